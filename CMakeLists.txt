@@ -1,0 +1,26 @@
+cmake_minimum_required(VERSION 3.20)
+project(bcs_explorer LANGUAGES CXX)
+
+# One project, two presets (CMakePresets.json): `native` (core, the `bcs` tool, tests,
+# benchmarks) and `wasm` (core + the web app, built with Debian's Emscripten 3.1.6).
+set(CMAKE_CXX_STANDARD 20)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "" FORCE)
+endif()
+set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+include(cmake/third_party.cmake)
+
+add_subdirectory(core)
+if(EMSCRIPTEN)
+  add_subdirectory(web)
+  add_subdirectory(tests/wasm)
+else()
+  add_subdirectory(cli)
+  enable_testing()
+  add_subdirectory(tests/core)
+  add_subdirectory(bench)
+endif()

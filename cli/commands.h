@@ -1,0 +1,19 @@
+#pragma once
+// One function per `bcs` subcommand; each returns the process exit status. They throw
+// bcs::Error for bad input; main() prints `bcs: <message>` on stderr and exits 1.
+#include <string>
+#include <vector>
+
+namespace bcs::cli {
+
+struct Command {
+  const char* name;
+  const char* summary;
+  int (*run)(const std::vector<std::string>& args);
+};
+
+// The table of subcommands (defined in main.cpp). Each command prints its own --help.
+const std::vector<Command>& commands();
+
+
+}  // namespace bcs::cli

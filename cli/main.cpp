@@ -1,0 +1,51 @@
+// `bcs`: the command-line face of the core, for researchers who want a cover mesh for a
+// figure and for scripts. Every subcommand is in its own file (command_*.cpp).
+#include <cstdio>
+#include <exception>
+#include <string>
+#include <vector>
+
+#include "cli/commands.h"
+
+namespace bcs::cli {
+
+const std::vector<Command>& commands() {
+  static const std::vector<Command> table = {
+  };
+  return table;
+}
+
+namespace {
+void print_help() {
+  std::printf(
+      "bcs - branched covering spaces of surfaces\n\n"
+      "usage: bcs COMMAND [options]   (bcs COMMAND --help for its options)\n\ncommands:\n");
+  for (const auto& c : commands()) std::printf("  %-10s %s\n", c.name, c.summary);
+}
+}  // namespace
+
+}  // namespace bcs::cli
+
+int main(int argc, char** argv) {
+  using namespace bcs::cli;
+  if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
+    print_help();
+    return argc < 2 ? 1 : 0;
+  }
+  const std::string name = argv[1];
+  std::vector<std::string> args(argv + 2, argv + argc);
+  for (const auto& c : commands()) {
+    if (name != c.name) continue;
+    try {
+      return c.run(args);
+    } catch (const std::bad_alloc&) {
+      std::fprintf(stderr, "bcs: out of memory: the input is too large for this machine\n");
+      return 1;
+    } catch (const std::exception& e) {
+      std::fprintf(stderr, "bcs: %s\n", e.what());
+      return 1;
+    }
+  }
+  std::fprintf(stderr, "bcs: unknown command '%s' (run bcs --help)\n", name.c_str());
+  return 1;
+}
