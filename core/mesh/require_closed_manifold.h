@@ -1,0 +1,21 @@
+#pragma once
+// The gate in front of fields and covers: they need a closed, connected, orientable,
+// consistently oriented manifold with finite coordinates, no degenerate faces and no unused
+// vertices. Anything else is refused with a MeshError of ONE line that says what is wrong
+// and which repair option fixes it (or that none can), e.g.
+//   mesh has 1 boundary loop (56 edges): branched covers need a closed surface; add --fill-holes
+#include <string>
+
+#include "core/mesh/surface_mesh.h"
+#include "core/mesh/triangle_soup.h"
+#include "core/mesh/validate.h"
+
+namespace bcs {
+
+// The first problem that rules the mesh out, as that one line; empty when it is acceptable.
+std::string closed_manifold_problem(const ValidationReport& r);
+
+// Throws MeshError with closed_manifold_problem(validate(soup)) unless it is empty.
+SurfaceMesh require_closed_manifold(const TriangleSoup& soup);
+
+}  // namespace bcs

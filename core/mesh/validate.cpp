@@ -1,0 +1,257 @@
+#include "core/mesh/validate.h"
+
+#include <algorithm>
+#include <cmath>
+#include <deque>
+
+#include "core/mesh/soup_edges.h"
+
+namespace bcs {
+
+namespace {
+
+bool finite(const Vec3& p) { return std::isfinite(p.x()) && std::isfinite(p.y()) && std::isfinite(p.z()); }
+
+double finite_bbox_diagonal(const std::vector<Vec3>& p) {
+  Vec3 lo = Vec3::Constant(INFINITY), hi = Vec3::Constant(-INFINITY);
+  for (const auto& x : p)
+    if (finite(x)) {
+      lo = lo.cwiseMin(x);
+      hi = hi.cwiseMax(x);
+    }
+  return lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
+}
+
+// Per-vertex count of fans: corners at a vertex are joined when their faces share an edge
+// through that vertex (whatever the number of faces on the edge).
+std::vector<int> fans_per_vertex(const TriangleSoup& s, const SoupEdges& se) {
+  const int nh = 3 * static_cast<int>(s.triangles.size());
+  UnionFind corners(nh);  // corner 3f+i sits at vertex triangle(f)[i]
+  auto corner_at = [&](int h, int v) {
+    const int f = h / 3;
+    for (int c = 0; c < 3; ++c)
+      if (s.triangles[f][c] == v) return 3 * f + c;
+    return -1;
+  };
+  for (int e = 0; e < se.num_edges(); ++e)
+    for (int end = 0; end < 2; ++end) {
+      const int v = se.vertices[e][end];
+      const int c0 = corner_at(*se.begin(e), v);
+      for (const int* h = se.begin(e) + 1; h != se.end(e); ++h) corners.unite(c0, corner_at(*h, v));
+    }
+  std::vector<int> fans(s.positions.size(), 0);
+  const int nv = static_cast<int>(s.positions.size());
+  for (int c = 0; c < nh; ++c)
+    if (is_proper_face(s.triangles[c / 3], nv) && corners.find(c) == c) ++fans[s.triangles[c / 3][c % 3]];
+  return fans;
+}
+
+}  // namespace
+
+std::vector<bool> degenerate_face_mask(const TriangleSoup& s) {
+  const int nv = static_cast<int>(s.positions.size());
+  const double diag = finite_bbox_diagonal(s.positions);
+  std::vector<bool> mask(s.triangles.size(), false);
+  for (size_t f = 0; f < s.triangles.size(); ++f) {
+    const auto& t = s.triangles[f];
+    bool in_range = true;
+    for (int c = 0; c < 3; ++c) in_range = in_range && t[c] >= 0 && t[c] < nv;
+    if (!in_range) continue;  // invalid, not degenerate
+    if (!is_proper_face(t, nv)) {
+      mask[f] = true;
+      continue;
+    }
+    const Vec3 &a = s.positions[t[0]], &b = s.positions[t[1]], &c = s.positions[t[2]];
+    if (!finite(a) || !finite(b) || !finite(c)) continue;
+    const double l2 = std::max({(b - a).squaredNorm(), (c - b).squaredNorm(), (a - c).squaredNorm()});
+    const double area = 0.5 * (b - a).cross(c - a).norm();
+    mask[f] = area <= kDegenerateRelativeArea * l2 || std::sqrt(l2) <= kDegenerateRelativeArea * diag;
+  }
+  return mask;
+}
+
+ValidationReport validate(const TriangleSoup& s) {
+  ValidationReport r;
+  r.name = s.name;
+  const int nv = static_cast<int>(s.positions.size());
+  const int nf = static_cast<int>(s.triangles.size());
+  r.V = nv;
+  r.F = nf;
+  for (const auto& p : s.positions) r.nonfinite_vertices += finite(p) ? 0 : 1;
+
+  std::vector<bool> proper(nf);
+  std::vector<bool> used(nv, false);
+  int proper_faces = 0;
+  for (int f = 0; f < nf; ++f) {
+    const auto& t = s.triangles[f];
+    proper[f] = is_proper_face(t, nv);
+    bool in_range = true;
+    for (int c = 0; c < 3; ++c) {
+      if (t[c] >= 0 && t[c] < nv) used[t[c]] = true;
+      else in_range = false;
+    }
+    if (!in_range) ++r.invalid_faces;
+    proper_faces += proper[f] ? 1 : 0;
+  }
+  for (int v = 0; v < nv; ++v) r.unused_vertices += used[v] ? 0 : 1;
+  for (bool d : degenerate_face_mask(s)) r.degenerate_faces += d ? 1 : 0;
+  {
+    std::vector<std::pair<std::array<int, 3>, int>> sorted;
+    for (int f = 0; f < nf; ++f) {
+      if (!proper[f]) continue;
+      auto t = s.triangles[f];
+      std::sort(t.begin(), t.end());
+      sorted.emplace_back(t, f);
+    }
+    std::sort(sorted.begin(), sorted.end());
+    for (size_t i = 1; i < sorted.size(); ++i) r.duplicate_faces += sorted[i].first == sorted[i - 1].first ? 1 : 0;
+  }
+
+  const SoupEdges se = build_soup_edges(s);
+  r.E = se.num_edges();
+
+  // Components: faces joined through shared edges.
+  UnionFind comp(nf);
+  for (int e = 0; e < se.num_edges(); ++e)
+    for (const int* h = se.begin(e) + 1; h != se.end(e); ++h) comp.unite(*se.begin(e) / 3, *h / 3);
+  std::vector<int> comp_id(nf, -1);
+  std::vector<int> root_to_comp(nf, -1);
+  for (int f = 0; f < nf; ++f) {
+    if (!proper[f]) continue;
+    const int root = comp.find(f);
+    if (root_to_comp[root] < 0) {
+      root_to_comp[root] = static_cast<int>(r.component_reports.size());
+      r.component_reports.emplace_back();
+    }
+    comp_id[f] = root_to_comp[root];
+    ++r.component_reports[comp_id[f]].faces;
+  }
+  auto comp_of_edge = [&](int e) { return comp_id[*se.begin(e) / 3]; };
+  auto& cr = r.component_reports;
+
+  // Vertices per component (a pinch vertex between two components counts in both).
+  {
+    std::vector<std::pair<int, int>> vc;  // (component, vertex)
+    vc.reserve(3 * static_cast<size_t>(proper_faces));
+    for (int f = 0; f < nf; ++f)
+      if (proper[f])
+        for (int v : s.triangles[f]) vc.emplace_back(comp_id[f], v);
+    std::sort(vc.begin(), vc.end());
+    vc.erase(std::unique(vc.begin(), vc.end()), vc.end());
+    for (const auto& [c, v] : vc) ++cr[c].vertices;
+  }
+
+  // Edges: manifoldness and boundary.
+  UnionFind boundary_graph(nv);
+  std::vector<int> boundary_degree(nv, 0);
+  for (int e = 0; e < se.num_edges(); ++e) {
+    ++cr[comp_of_edge(e)].edges;
+    const int k = se.num_faces_on(e);
+    if (k > 2) {
+      ++r.nonmanifold_edges;
+      cr[comp_of_edge(e)].manifold = false;
+    } else if (k == 1) {
+      ++r.boundary_edges;
+      boundary_graph.unite(se.vertices[e][0], se.vertices[e][1]);
+      ++boundary_degree[se.vertices[e][0]];
+      ++boundary_degree[se.vertices[e][1]];
+    }
+  }
+  {
+    // Loop lengths: boundary edges per connected piece of the boundary graph.
+    std::vector<int> loop_of_root(nv, -1);
+    std::vector<int> loop_comp;
+    for (int e = 0; e < se.num_edges(); ++e) {
+      if (se.num_faces_on(e) != 1) continue;
+      const int root = boundary_graph.find(se.vertices[e][0]);
+      if (loop_of_root[root] < 0) {
+        loop_of_root[root] = static_cast<int>(r.boundary_loop_lengths.size());
+        r.boundary_loop_lengths.push_back(0);
+        ++cr[comp_of_edge(e)].boundary_loops;
+      }
+      ++r.boundary_loop_lengths[loop_of_root[root]];
+    }
+    std::sort(r.boundary_loop_lengths.rbegin(), r.boundary_loop_lengths.rend());
+  }
+
+  // Pinch vertices.
+  {
+    const std::vector<int> fans = fans_per_vertex(s, se);
+    std::vector<bool> pinch(nv, false);
+    for (int v = 0; v < nv; ++v)
+      if (fans[v] > 1) {
+        ++r.nonmanifold_vertices;
+        pinch[v] = true;
+      }
+    for (int f = 0; f < nf; ++f)
+      if (proper[f])
+        for (int v : s.triangles[f])
+          if (pinch[v]) cr[comp_id[f]].manifold = false;
+  }
+
+  // Orientation: propagate a sign per face over two-face edges (BFS); a conflict means a
+  // non-orientable component, a flipped neighbour an inconsistent one.
+  {
+    std::vector<int> sign(nf, 0);
+    // Adjacency through two-face edges: (neighbour, same_direction).
+    std::vector<int> adj_first(nf + 1, 0);
+    std::vector<std::pair<int, bool>> adj_list;
+    {
+      std::vector<std::array<int, 3>> links;  // (f, g, same)
+      for (int e = 0; e < se.num_edges(); ++e) {
+        if (se.num_faces_on(e) != 2) continue;
+        const int h0 = se.begin(e)[0], h1 = se.begin(e)[1];
+        const bool same = soup_tail(s, h0) == soup_tail(s, h1);
+        if (same) {
+          r.consistently_oriented = false;
+          cr[comp_of_edge(e)].consistently_oriented = false;
+        }
+        links.push_back({h0 / 3, h1 / 3, same});
+        links.push_back({h1 / 3, h0 / 3, same});
+      }
+      for (const auto& l : links) ++adj_first[l[0] + 1];
+      for (int f = 0; f < nf; ++f) adj_first[f + 1] += adj_first[f];
+      adj_list.resize(links.size());
+      std::vector<int> fill(adj_first.begin(), adj_first.end() - 1);
+      for (const auto& l : links) adj_list[fill[l[0]]++] = {l[1], l[2] != 0};
+    }
+    std::deque<int> queue;
+    for (int f0 = 0; f0 < nf; ++f0) {
+      if (!proper[f0] || sign[f0] != 0) continue;
+      sign[f0] = 1;
+      queue.push_back(f0);
+      while (!queue.empty()) {
+        const int f = queue.front();
+        queue.pop_front();
+        for (int i = adj_first[f]; i < adj_first[f + 1]; ++i) {
+          const auto [g, same] = adj_list[i];
+          const int want = same ? -sign[f] : sign[f];
+          if (sign[g] == 0) {
+            sign[g] = want;
+            queue.push_back(g);
+          } else if (sign[g] != want) {
+            r.orientable = false;
+            cr[comp_id[f]].orientable = false;
+          }
+        }
+      }
+    }
+  }
+
+  // Euler characteristic and genus, whole and per component.
+  const int used_vertices = nv - r.unused_vertices;
+  r.chi = used_vertices - r.E + proper_faces;
+  for (auto& c : cr) {
+    c.chi = c.vertices - c.edges + c.faces;
+    if (c.manifold && c.orientable && (2 - c.chi - c.boundary_loops) % 2 == 0)
+      c.genus = (2 - c.chi - c.boundary_loops) / 2;
+  }
+  std::stable_sort(cr.begin(), cr.end(), [](const auto& a, const auto& b) { return a.faces > b.faces; });
+  r.components = static_cast<int>(cr.size());
+  if (r.components == 1 && r.closed() && r.manifold() && r.orientable && r.invalid_faces == 0 &&
+      r.nonfinite_vertices == 0 && cr[0].genus)
+    r.genus = cr[0].genus;
+  return r;
+}
+
+}  // namespace bcs
