@@ -1,0 +1,151 @@
+#include "core/mesh/homology.h"
+
+#include <algorithm>
+#include <deque>
+#include <string>
+
+#include "core/common/error.h"
+#include "core/mesh/topology.h"
+
+namespace bcs {
+
+namespace {
+
+// Path in a rooted tree between a and b, as the "up" steps from a to the common ancestor
+// followed by the reversed "up" steps of b: up[x] is the step from x to its parent.
+template <class Parent>
+void tree_path(int a, int b, const std::vector<int>& depth, Parent parent, std::vector<int>& from_a,
+               std::vector<int>& from_b) {
+  from_a.clear();
+  from_b.clear();
+  while (depth[a] > depth[b]) { from_a.push_back(a); a = parent(a); }
+  while (depth[b] > depth[a]) { from_b.push_back(b); b = parent(b); }
+  while (a != b) {
+    from_a.push_back(a);
+    a = parent(a);
+    from_b.push_back(b);
+    b = parent(b);
+  }
+}
+
+}  // namespace
+
+HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex, int root_face) {
+  if (m.num_faces() == 0) throw MeshError("mesh has no faces: homology generators need a closed surface");
+  for (int h = 0; h < m.num_halfedges(); ++h)
+    if (m.twin(h) < 0)
+      throw MeshError("mesh has a boundary: homology generators need a closed surface; add --fill-holes");
+  if (count_components(m) != 1)
+    throw MeshError("mesh is not connected: homology generators need one surface; add --largest-component");
+  if (root_vertex < 0) root_vertex = m.tail(0);
+  if (root_vertex >= m.num_vertices() || root_face < 0 || root_face >= m.num_faces())
+    throw Error("homology root out of range");
+
+  const int nv = m.num_vertices(), nf = m.num_faces(), nh = m.num_halfedges();
+  // Vertex adjacency over all halfedges (a pinch vertex has several fans).
+  std::vector<int> first(nv + 1, 0), out(nh);
+  for (int h = 0; h < nh; ++h) ++first[m.tail(h) + 1];
+  for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
+  {
+    std::vector<int> fill(first.begin(), first.end() - 1);
+    for (int h = 0; h < nh; ++h) out[fill[m.tail(h)]++] = h;
+  }
+  if (first[root_vertex] == first[root_vertex + 1]) throw Error("homology root vertex is unused");
+
+  // Primal tree: vup[v] runs from v to its parent.
+  std::vector<int> vup(nv, -1), vdepth(nv, -1);
+  std::vector<bool> in_tree(m.num_edges(), false);
+  std::deque<int> queue{root_vertex};
+  vdepth[root_vertex] = 0;
+  while (!queue.empty()) {
+    const int v = queue.front();
+    queue.pop_front();
+    for (int i = first[v]; i < first[v + 1]; ++i) {
+      const int h = out[i], w = m.head(h);
+      if (vdepth[w] >= 0) continue;
+      vdepth[w] = vdepth[v] + 1;
+      vup[w] = m.twin(h);
+      in_tree[m.edge(h)] = true;
+      queue.push_back(w);
+    }
+  }
+  // Dual cotree across the other edges: fup[f] has face f and crosses into its parent.
+  std::vector<int> fup(nf, -1), fdepth(nf, -1);
+  std::vector<bool> in_cotree(m.num_edges(), false);
+  queue = {root_face};
+  fdepth[root_face] = 0;
+  while (!queue.empty()) {
+    const int f = queue.front();
+    queue.pop_front();
+    for (int c = 0; c < 3; ++c) {
+      const int h = SurfaceMesh::halfedge(f, c);
+      if (in_tree[m.edge(h)]) continue;
+      const int g = SurfaceMesh::face_of(m.twin(h));
+      if (fdepth[g] >= 0) continue;
+      fdepth[g] = fdepth[f] + 1;
+      fup[g] = m.twin(h);
+      in_cotree[m.edge(h)] = true;
+      queue.push_back(g);
+    }
+  }
+
+  HomologyBasis basis;
+  std::vector<int> pa, pb;
+  for (int e = 0; e < m.num_edges(); ++e) {
+    if (in_tree[e] || in_cotree[e]) continue;
+    const int h = m.edge_halfedge(e);
+    basis.generator_edges.push_back(e);
+    // Dual: cross h from f1 into f2, then through C from f2 back to f1.
+    DualLoop d;
+    d.halfedges.push_back(h);
+    const int f1 = SurfaceMesh::face_of(h), f2 = SurfaceMesh::face_of(m.twin(h));
+    tree_path(f2, f1, fdepth, [&](int f) { return SurfaceMesh::face_of(m.twin(fup[f])); }, pa, pb);
+    for (int f : pa) d.halfedges.push_back(fup[f]);
+    for (auto it = pb.rbegin(); it != pb.rend(); ++it) d.halfedges.push_back(m.twin(fup[*it]));
+    basis.dual_loops.push_back(std::move(d));
+    // Primal: along h from u to w, then through T from w back to u.
+    std::vector<int> p{h};
+    tree_path(m.head(h), m.tail(h), vdepth, [&](int v) { return m.head(vup[v]); }, pa, pb);
+    for (int v : pa) p.push_back(vup[v]);
+    for (auto it = pb.rbegin(); it != pb.rend(); ++it) p.push_back(m.twin(vup[*it]));
+    basis.primal_loops.push_back(std::move(p));
+  }
+  // Euler's formula over the used vertices: exactly 2 - chi edges are left.
+  const int used = static_cast<int>(std::count_if(vdepth.begin(), vdepth.end(), [](int d) { return d >= 0; }));
+  const int chi = used - m.num_edges() + nf;
+  if (static_cast<int>(basis.dual_loops.size()) != 2 - chi)
+    throw InternalError("tree-cotree left " + std::to_string(basis.dual_loops.size()) +
+                        " edges on a surface of Euler characteristic " + std::to_string(chi));
+  return basis;
+}
+
+bool is_closed_dual_loop(const SurfaceMesh& m, const DualLoop& loop) {
+  const auto& hs = loop.halfedges;
+  if (hs.empty()) return false;
+  for (size_t i = 0; i < hs.size(); ++i) {
+    const int h = hs[i], next = hs[(i + 1) % hs.size()];
+    if (h < 0 || h >= m.num_halfedges() || next < 0 || next >= m.num_halfedges() || m.twin(h) < 0) return false;
+    if (SurfaceMesh::face_of(m.twin(h)) != SurfaceMesh::face_of(next)) return false;
+  }
+  return true;
+}
+
+bool is_closed_primal_loop(const SurfaceMesh& m, const std::vector<int>& hs) {
+  if (hs.empty()) return false;
+  for (size_t i = 0; i < hs.size(); ++i) {
+    const int h = hs[i], next = hs[(i + 1) % hs.size()];
+    if (h < 0 || h >= m.num_halfedges() || next < 0 || next >= m.num_halfedges()) return false;
+    if (m.head(h) != m.tail(next)) return false;
+  }
+  return true;
+}
+
+int intersection_mod2(const SurfaceMesh& m, const DualLoop& dual, const std::vector<int>& primal) {
+  std::vector<int> crossings(m.num_edges(), 0);
+  for (int h : dual.halfedges) crossings[m.edge(h)] ^= 1;
+  int parity = 0;
+  for (int h : primal) parity ^= crossings[m.edge(h)];
+  return parity;
+}
+
+}  // namespace bcs

@@ -1,0 +1,42 @@
+#pragma once
+// Homology generators of a closed connected surface by tree-cotree (Eppstein 2003;
+// Erickson & Whittlesey 2005): a spanning tree T of the vertices (BFS from a root vertex), a
+// spanning tree C of the faces across edges not in T (BFS from a root face); each of the
+// 2g edges in neither gives one generator.
+//
+// A generator is returned as a closed DUAL loop: halfedge h means "cross from face(h) to
+// face(twin(h))"; consecutive entries chain (face(twin(h_i)) == face(h_{i+1})) and the last
+// crosses back into the first's face. Its first entry crosses the generator's own edge, the
+// rest follow C. The matching PRIMAL loop (for display) runs along the same edge and then T:
+// halfedges with head(h_i) == tail(h_{i+1}), closed. The dual loops form a basis of H1(S, Z),
+// as do the primal loops; the field code measures holonomy along the dual ones.
+// Throws MeshError (one line) unless the mesh is closed and connected.
+#include <vector>
+
+#include "core/mesh/surface_mesh.h"
+
+namespace bcs {
+
+struct DualLoop {
+  std::vector<int> halfedges;
+};
+
+struct HomologyBasis {
+  std::vector<DualLoop> dual_loops;            // 2g, generator i
+  std::vector<std::vector<int>> primal_loops;  // 2g, through the same edge as dual loop i
+  std::vector<int> generator_edges;            // the edge of generator i (in neither tree)
+};
+
+// root_vertex < 0: the tail of halfedge 0; root_face: the cotree root.
+HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex = -1, int root_face = 0);
+
+// True when `loop` is a non-empty closed chain of dual crossings of m.
+bool is_closed_dual_loop(const SurfaceMesh& m, const DualLoop& loop);
+// True when `halfedges` is a non-empty closed chain of primal halfedges of m.
+bool is_closed_primal_loop(const SurfaceMesh& m, const std::vector<int>& halfedges);
+
+// Algebraic intersection number mod 2 of a dual loop with a primal loop: the parity of the
+// number of (crossing, edge-use) pairs on the same edge. A well-defined pairing on homology.
+int intersection_mod2(const SurfaceMesh& m, const DualLoop& dual, const std::vector<int>& primal);
+
+}  // namespace bcs
