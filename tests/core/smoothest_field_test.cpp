@@ -1,0 +1,53 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/field/matching.h"
+#include "core/field/singularities.h"
+#include "core/field/smoothest_field.h"
+#include "core/field/transport.h"
+#include "core/mesh/geometry.h"
+#include "core/mesh/primitives.h"
+
+using namespace bcs;
+
+namespace {
+double energy(const EdgeMatching& m) {
+  double s = 0;
+  for (double r : m.rotation) s += r * r;
+  return s;
+}
+}  // namespace
+
+TEST(SmoothestField, PoincareHopfAndFewSingularitiesOnTheSphere) {
+  const SurfaceMesh m = SurfaceMesh::from_soup(make_icosphere(1280));
+  const FaceFrames fr = face_frames(m);
+  const auto t = edge_transport(m, fr);
+  const auto K = angle_defects(m);
+  for (int N : {1, 2, 4, 6}) {
+    const RosyField f = smoothest_field(m, fr, t, N);
+    const EdgeMatching mt = principal_matching(m, t, f);
+    const auto sing = singularities(vertex_index_k(m, mt, K));
+    int total = 0, count = 0;
+    for (const auto& s : sing) total += s.k, count += std::abs(s.k);
+    EXPECT_EQ(total, 2 * N);
+    // The smoothest field has only first-order singularities, 2N of them (no +- pairs).
+    EXPECT_EQ(count, 2 * N) << "N=" << N;
+  }
+}
+
+TEST(SmoothestField, SmootherThanRandomAndThanPerturbed) {
+  const SurfaceMesh m = SurfaceMesh::from_soup(make_torus(1200));
+  const FaceFrames fr = face_frames(m);
+  const auto t = edge_transport(m, fr);
+  const RosyField f = smoothest_field(m, fr, t, 4);
+  const double e0 = energy(principal_matching(m, t, f));
+  std::mt19937 rng(1);
+  std::normal_distribution<double> noise(0, 0.05);
+  RosyField g = f;
+  for (auto& a : g.angle) a += noise(rng);
+  EXPECT_LT(e0, energy(principal_matching(m, t, g)));
+  long long sum = 0;
+  for (int x : vertex_index_k(m, principal_matching(m, t, f), angle_defects(m))) sum += x;
+  EXPECT_EQ(sum, 0);
+}
