@@ -1,0 +1,143 @@
+// Verification must be able to fail: deliberately corrupted covers are rejected, each with a
+// message naming what is wrong.
+#include <gtest/gtest.h>
+
+#include <numbers>
+#include <random>
+
+#include "core/common/error.h"
+#include "core/cover/branched_cover.h"
+#include "core/cover/cut_graph.h"
+#include "core/cover/verify_cover.h"
+#include "core/field/face_frames.h"
+#include "core/field/singularities.h"
+#include "core/field/transport.h"
+#include "core/mesh/geometry.h"
+#include "core/mesh/primitives.h"
+
+using namespace bcs;
+
+namespace {
+
+struct Fixture {
+  SurfaceMesh base;
+  RosyField field;
+  EdgeMatching matching;
+  std::vector<int> k;
+  CutGraph cut;
+  BranchedCover cover;
+};
+
+Fixture make(int N) {
+  Fixture x;
+  x.base = SurfaceMesh::from_soup(make_torus(400));
+  std::mt19937 rng(5);
+  std::uniform_real_distribution<double> u(-std::numbers::pi, std::numbers::pi);
+  x.field = RosyField{N, std::vector<double>(x.base.num_faces())};
+  for (auto& a : x.field.angle) a = u(rng);
+  x.matching = principal_matching(x.base, edge_transport(x.base, face_frames(x.base)), x.field);
+  x.k = vertex_index_k(x.base, x.matching, angle_defects(x.base));
+  x.cut = grow_cut_graph(x.base, x.matching, x.k);
+  x.cover = build_cover(x.base, x.cut, x.k);
+  return x;
+}
+
+bool mentions(const CoverReport& r, const std::string& what) {
+  for (const auto& f : r.failures)
+    if (f.find(what) != std::string::npos) return true;
+  return false;
+}
+
+CoverReport check(const Fixture& x, const SurfaceMesh& mesh) {
+  return check_cover(x.base, x.field, mesh, x.cover.base_face, x.cover.direction, x.cover.base_vertex);
+}
+
+}  // namespace
+
+TEST(CoverVerify, TheBuiltCoverPasses) {
+  const Fixture x = make(4);
+  const CoverReport r = verify_cover(x.base, x.field, x.cover);
+  EXPECT_TRUE(r.ok());
+  EXPECT_TRUE(r.closed && r.orientable && r.manifold && r.covering_map && r.lifted_indices);
+  EXPECT_TRUE(r.riemann_hurwitz_holds);
+  EXPECT_EQ(r.riemann_hurwitz_lhs, r.riemann_hurwitz_rhs);
+  EXPECT_FALSE(r.ramification.empty());
+  for (const auto& c : r.ramification) {
+    EXPECT_EQ(c.preimages, c.expected_preimages);
+    ASSERT_EQ(c.lifted_index.size(), c.cover_vertices.size());
+    for (int i : c.lifted_index) EXPECT_EQ(i, c.expected_lifted_index);
+  }
+}
+
+TEST(CoverVerify, AWrongDirectionIsRejected) {
+  Fixture x = make(4);
+  x.cover.direction[7] = (x.cover.direction[7] + 1) % 4;
+  const CoverReport r = check(x, x.cover.mesh);
+  EXPECT_FALSE(r.ok());
+  EXPECT_FALSE(r.covering_map);
+  EXPECT_THROW(verify_cover(x.base, x.field, x.cover), CoverError);
+}
+
+TEST(CoverVerify, AWrongGluingIsRejected) {
+  // Glue one edge with a wrong layer gap: the result is a fine surface, but a cover of a
+  // different field, so the matching across that edge is wrong.
+  Fixture x = make(4);
+  CutGraph bad = x.cut;
+  int e = 0;
+  while (x.base.is_boundary_edge(e)) ++e;
+  bad.layer_gap[e] = (bad.layer_gap[e] + 1) % 4;
+  std::vector<int> k = x.k;  // the shifts the bad gluing gives around the edge's endpoints
+  const int h = x.base.edge_halfedge(e);
+  k[x.base.tail(h)] -= 1;  // the fan of tail(h) crosses e from face(twin h) into face(h)
+  k[x.base.head(h)] += 1;
+  const BranchedCover wrong = build_cover(x.base, bad, k);
+  const CoverReport r = check_cover(x.base, x.field, wrong.mesh, wrong.base_face, wrong.direction, wrong.base_vertex);
+  EXPECT_FALSE(r.covering_map);
+  EXPECT_TRUE(mentions(r, "the field matches it to direction")) << (r.failures.empty() ? "" : r.failures[0]);
+}
+
+TEST(CoverVerify, AnOpenCoverIsRejected) {
+  const Fixture x = make(3);
+  std::vector<int> twin = x.cover.mesh.twins();
+  const int h = 10, t = twin[10];
+  twin[h] = twin[t] = -1;
+  const SurfaceMesh open = SurfaceMesh::from_gluing(x.cover.mesh.positions(), x.cover.mesh.triangles(), twin);
+  const CoverReport r = check(x, open);
+  EXPECT_FALSE(r.closed);
+  EXPECT_TRUE(mentions(r, "not closed"));
+}
+
+TEST(CoverVerify, MergedSheetsAreRejected) {
+  // Relabel one sheet of a regular base vertex as another: the twins still pair the same
+  // vertices, but that cover vertex now has two fans and the base vertex too few preimages.
+  const Fixture x = make(4);
+  int v = 0;
+  while (x.k[v] != 0) ++v;
+  const std::vector<int> first = cover_vertex_ranges(x.cover);
+  ASSERT_EQ(first[v + 1] - first[v], 4);
+  auto tris = x.cover.mesh.triangles();
+  for (auto& t : tris)
+    for (int& p : t)
+      if (p == first[v] + 1) p = first[v];
+  const SurfaceMesh merged = SurfaceMesh::from_gluing(x.cover.mesh.positions(), tris, x.cover.mesh.twins());
+  const CoverReport r = check(x, merged);
+  EXPECT_FALSE(r.manifold);
+  EXPECT_TRUE(mentions(r, "not a manifold vertex"));
+}
+
+TEST(CoverVerify, AWrongVertexMapIsRejected) {
+  Fixture x = make(2);
+  std::vector<int> bv = x.cover.base_vertex;
+  bv[0] = (bv[0] + 1) % x.base.num_vertices();
+  const CoverReport r = check_cover(x.base, x.field, x.cover.mesh, x.cover.base_face, x.cover.direction, bv);
+  EXPECT_FALSE(r.covering_map);
+  EXPECT_TRUE(mentions(r, "lies over base vertex"));
+}
+
+TEST(CoverVerify, AMissingLayerIsRejected) {
+  const Fixture x = make(3);
+  const Fixture y = make(2);
+  const CoverReport r = check(x, y.cover.mesh);
+  EXPECT_FALSE(r.ok());
+  EXPECT_TRUE(mentions(r, "faces but an 3-fold cover") || mentions(r, "needs"));
+}
