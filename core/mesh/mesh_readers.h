@@ -1,0 +1,49 @@
+#pragma once
+// Internal to mesh_io: one parser per format over a whole file held in memory, and the
+// helpers they share. `source` (a path or a buffer name) starts every message. Parsers throw
+// ParseError only; they keep NaN/Inf coordinates (validation reports them) and check every
+// declared count against the bytes left before reserving memory for it.
+#include <cstddef>
+#include <cstdint>
+#include <span>
+#include <string>
+#include <string_view>
+
+#include "core/common/error.h"
+#include "core/mesh/triangle_soup.h"
+
+namespace bcs::detail {
+
+TriangleSoup parse_obj(std::string_view text, const std::string& source);
+TriangleSoup parse_off(std::string_view text, const std::string& source);
+TriangleSoup parse_ply(std::span<const std::uint8_t> bytes, const std::string& source);
+// `binary` for .glb. `base_dir` is the folder external buffers are read from; empty for a
+// memory load, which then refuses external buffers.
+TriangleSoup parse_gltf(std::span<const std::uint8_t> bytes, bool binary,
+                        const std::string& source, const std::string& base_dir);
+
+[[noreturn]] inline void fail_at_line(const std::string& source, std::size_t line,
+                                      const std::string& what) {
+  throw ParseError(source + ":" + std::to_string(line) + ": " + what);
+}
+[[noreturn]] inline void fail_at_byte(const std::string& source, std::size_t offset,
+                                      const std::string& what) {
+  throw ParseError(source + ": byte " + std::to_string(offset) + ": " + what);
+}
+[[noreturn]] inline void fail(const std::string& source, const std::string& what) {
+  throw ParseError(source + ": " + what);
+}
+
+// Appends polygon (vertex ids) fan-triangulated from its first vertex: n-2 consecutive faces.
+inline void append_polygon(TriangleSoup& soup, const int* ids, std::size_t n) {
+  for (std::size_t k = 1; k + 1 < n; ++k) soup.triangles.push_back({ids[0], ids[k], ids[k + 1]});
+}
+
+// A mesh without faces is nothing the tools can use; every parser ends with this check.
+inline void require_faces(const TriangleSoup& soup, const std::string& source) {
+  if (soup.triangles.empty())
+    fail(source, "no faces found (" + std::to_string(soup.positions.size()) +
+                     " vertices): a surface mesh needs at least one triangle");
+}
+
+}  // namespace bcs::detail
