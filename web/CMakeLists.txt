@@ -1,1 +1,47 @@
-# Placeholder replaced by the web app target.
+# The web app: core + WebGL2 renderer + Dear ImGui panels + the JS bridge, linked into
+# public/app.js + public/app.wasm (an ES module factory, see web/README.md).
+set(imgui_dir "${PROJECT_SOURCE_DIR}/build/_deps/imgui/src")
+if(NOT EXISTS "${imgui_dir}/imgui.cpp")
+  message(FATAL_ERROR "Dear ImGui sources are missing in ${imgui_dir}: run scripts/fetch_imgui.sh")
+endif()
+
+# Dear ImGui 1.86 from Debian's source package: the library and its OpenGL ES 3 renderer.
+# The platform side (input, display size, time) is ours: web/imgui_platform.cpp.
+add_library(bcs_imgui STATIC
+  "${imgui_dir}/imgui.cpp" "${imgui_dir}/imgui_draw.cpp" "${imgui_dir}/imgui_tables.cpp"
+  "${imgui_dir}/imgui_widgets.cpp" "${imgui_dir}/backends/imgui_impl_opengl3.cpp")
+target_include_directories(bcs_imgui SYSTEM PUBLIC "${imgui_dir}" "${imgui_dir}/backends")
+target_compile_definitions(bcs_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3 IMGUI_DISABLE_DEMO_WINDOWS
+                                            IMGUI_DISABLE_DEBUG_TOOLS)
+target_link_libraries(bcs_imgui PUBLIC bcs_thirdparty)  # same -fexceptions as everything
+
+# Shaders: every shaders/*.glsl becomes a string in a generated .cpp (no runtime fetch).
+file(GLOB shader_files CONFIGURE_DEPENDS "${PROJECT_SOURCE_DIR}/shaders/*.glsl")
+set(shader_cpp "${CMAKE_CURRENT_BINARY_DIR}/shader_sources_embedded.cpp")
+add_custom_command(
+  OUTPUT "${shader_cpp}"
+  COMMAND "${CMAKE_COMMAND}" -DOUT=${shader_cpp} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake"
+  DEPENDS ${shader_files} "${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake"
+  COMMENT "Embedding shaders/*.glsl" VERBATIM)
+
+file(GLOB_RECURSE web_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
+add_executable(bcs_app ${web_sources} "${shader_cpp}")
+target_include_directories(bcs_app PRIVATE "${PROJECT_SOURCE_DIR}")
+target_link_libraries(bcs_app PRIVATE bcs_core bcs_imgui)
+target_compile_options(bcs_app PRIVATE -Wall -Wextra -Wno-unused-parameter)
+set_target_properties(bcs_app PROPERTIES
+  OUTPUT_NAME app SUFFIX ".js"
+  RUNTIME_OUTPUT_DIRECTORY "${PROJECT_SOURCE_DIR}/public")
+# Why each flag: web/README.md ("Build flags").
+target_link_options(bcs_app PRIVATE
+  -O3
+  "SHELL:-s BINARYEN_EXTRA_PASSES=--one-caller-inline-max-function-size=1000"
+  -fexceptions
+  -lembind
+  -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
+  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sMAXIMUM_MEMORY=2147483648
+  -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createBcsApp
+  -sENVIRONMENT=web
+  -sFILESYSTEM=0
+  -sEXPORTED_RUNTIME_METHODS=[])

@@ -1,0 +1,70 @@
+// The JS bridge: the only way tests, lessons and host pages talk to the app (documented in
+// web/README.md). startApp() loads app.js/app.wasm onto a canvas and returns the bridge
+// object at once; everything but `ready` needs `await bridge.ready` first.
+import { forwardInput } from './input.js';
+
+export function startApp({ canvas, showMessage = (text) => console.error(text), appUrl = new URL('../app.js', import.meta.url).href }) {
+  let app = null;
+  let frames = 0;
+  let waiters = [];
+
+  const frameDrawn = (n) => {
+    frames = n;
+    waiters = waiters.filter((w) => (n >= w.target ? (w.resolve(n), false) : true));
+  };
+
+  // Calls a C++ bridge command; a C++ exception arrives as {ok:false,error} (and the app
+  // has already shown it on the page): it is thrown here as an Error with that message.
+  const call = (name, args = {}) => {
+    if (!app) throw new Error('the 3D view is not ready yet: await bcs.ready first');
+    const result = JSON.parse(app.call(name, JSON.stringify(args)));
+    if (!result.ok) throw new Error(result.error);
+    return result.value;
+  };
+
+  const waitFrames = (n = 1) => new Promise((resolve) => {
+    const count = Math.max(1, Math.floor(n));
+    waiters.push({ target: frames + count, resolve });
+    call('requestFrames', { n: count });
+  });
+
+  const ready = (async () => {
+    let factory;
+    try {
+      factory = (await import(appUrl)).default;
+    } catch (e) {
+      throw new Error(`cannot load the app (${appUrl}): ${e.message}`);
+    }
+    let aborted = null;
+    app = await factory({
+      canvas,
+      onFrameDrawn: frameDrawn,
+      onAppError: showMessage,
+      onAbort: (what) => { aborted = String(what); },
+      print: (text) => console.log(text),
+      printErr: (text) => console.error(text),
+    }).catch((e) => {
+      throw new Error(`the app could not start: ${aborted || e.message || e}`);
+    });
+    call('state');  // throws when the app could not create its WebGL2 view
+    forwardInput(canvas, app);
+    await waitFrames(3);  // Dear ImGui shows its windows from the second frame on
+  })();
+  ready.catch((e) => showMessage(e.message));
+
+  return {
+    ready,
+    state: () => call('state'),
+    waitFrames,
+    meshes: () => call('meshes'),
+    setMesh: (name, faces) => call('setMesh', faces === undefined ? { name } : { name, faces }),
+    setWireframe: (on) => call('setWireframe', { on: Boolean(on) }),
+    setPanelsVisible: (on) => call('setPanelsVisible', { on: Boolean(on) }),
+    setBackground: (rgb) => call('setBackground', { color: rgb }),
+    setSurfaceColor: (rgb) => call('setSurfaceColor', { color: rgb }),
+    setCamera: (camera) => call('setCamera', camera),
+    resetCamera: () => call('resetCamera'),
+    project: (point) => call('project', { point }),
+    call,
+  };
+}

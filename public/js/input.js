@@ -1,0 +1,40 @@
+// Forwards the canvas's pointer, wheel and key events to the app (web/input_router.h decides
+// what goes to the camera and what to the ImGui panels). Keys are only seen while the canvas
+// has focus (it takes focus when pressed), so the rest of the page keeps its keyboard.
+const BUTTON_TO_IMGUI = [0, 2, 1, 3, 4];  // DOM: left, middle, right -> ImGui: left, right, middle
+const KIND = { mouse: 0, touch: 1, pen: 2 };
+
+export function forwardInput(canvas, app) {
+  const at = (e) => {
+    const r = canvas.getBoundingClientRect();
+    return [e.clientX - r.left, e.clientY - r.top];
+  };
+  const kind = (e) => KIND[e.pointerType] ?? 0;
+  const button = (e) => BUTTON_TO_IMGUI[e.button] ?? 0;
+
+  canvas.addEventListener('pointerdown', (e) => {
+    canvas.focus({ preventScroll: true });
+    canvas.setPointerCapture(e.pointerId);
+    app.pointer(0, e.pointerId, kind(e), ...at(e), button(e), e.shiftKey);
+    e.preventDefault();
+  });
+  canvas.addEventListener('pointermove', (e) => app.pointer(1, e.pointerId, kind(e), ...at(e), 0, e.shiftKey));
+  canvas.addEventListener('pointerup', (e) => app.pointer(2, e.pointerId, kind(e), ...at(e), button(e), e.shiftKey));
+  canvas.addEventListener('pointercancel', (e) => app.pointer(3, e.pointerId, kind(e), ...at(e), 0, false));
+  canvas.addEventListener('pointerleave', (e) => {
+    if (e.pointerType === 'mouse') app.pointer(4, e.pointerId, 0, ...at(e), 0, false);
+  });
+  canvas.addEventListener('contextmenu', (e) => e.preventDefault());  // right-drag pans
+  canvas.addEventListener('wheel', (e) => {
+    const scale = e.deltaMode === 1 ? 16 : e.deltaMode === 2 ? canvas.clientHeight : 1;
+    app.wheel(...at(e), e.deltaY * scale);
+    e.preventDefault();
+  }, { passive: false });
+  const key = (down) => (e) => {
+    const mods = (e.ctrlKey ? 1 : 0) | (e.shiftKey ? 2 : 0) | (e.altKey ? 4 : 0) | (e.metaKey ? 8 : 0);
+    const codepoint = [...e.key].length === 1 ? e.key.codePointAt(0) : 0;
+    if (app.key(e.key, down, mods, codepoint)) e.preventDefault();
+  };
+  canvas.addEventListener('keydown', key(true));
+  canvas.addEventListener('keyup', key(false));
+}

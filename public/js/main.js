@@ -1,0 +1,17 @@
+// The app page: start the app on the canvas, publish the bridge as window.bcs, and show the
+// app's messages (errors from the core, a failed start) in the message area.
+import { startApp } from './bridge.js';
+
+const status = document.getElementById('status');
+const box = document.getElementById('message');
+const text = document.getElementById('message-text');
+
+function showMessage(message) {
+  text.textContent = message;
+  box.hidden = false;
+}
+document.getElementById('message-close').addEventListener('click', () => { box.hidden = true; });
+
+const bcs = startApp({ canvas: document.getElementById('canvas'), showMessage });
+window.bcs = bcs;
+bcs.ready.then(() => { status.hidden = true; }, () => { status.hidden = true; });

@@ -1,0 +1,72 @@
+#pragma once
+// The running app: the current surface, the view, the camera, the render passes and the
+// ImGui layer. One instance lives for the page (web/main.cpp); the bridge (web/bridge.cpp)
+// and the input router reach it through app().
+// Frames are drawn on demand: an edit or input calls request_frames, and the browser's
+// animation callback (tick) draws only while frames are pending, so an idle page costs
+// nothing (laptops on battery, many embedded instances in one lesson page).
+#include <memory>
+#include <string>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/mesh/surface_mesh.h"
+#include "web/camera.h"
+#include "web/gl_context.h"
+#include "web/gpu_mesh.h"
+#include "web/imgui_layer.h"
+#include "web/input_router.h"
+#include "web/opaque_pass.h"
+#include "web/view_options.h"
+#include "web/view_panel.h"
+
+namespace bcs::web {
+
+class App {
+ public:
+  explicit App(const char* canvas_selector);  // throws bcs::Error without WebGL2
+
+  void tick(double time_ms);  // one browser animation frame
+
+  // Facts for the bridge: mesh name, V, E, F, chi, frames, camera, canvas, renderer.
+  nlohmann::json state() const;
+  // Replaces the surface by a built-in one; on error (thrown) the scene is unchanged.
+  void set_mesh(const std::string& name, int target_faces);
+  void reset_camera();
+  // Canvas CSS pixel position of a world point (y down), and its depth in [0,1] (>1 behind).
+  glm::vec3 project(const glm::vec3& world) const;
+  void request_frames(int n);
+  // Shows `message` on the page and keeps it as state().error.
+  void report_error(const std::string& message);
+
+  ViewOptions& options() { return options_; }
+  OrbitCamera& camera() { return camera_; }
+  InputRouter& input() { return input_; }
+
+ private:
+  void draw_frame(double time_s);
+  void apply(const ViewPanelEdits& edits);
+  MeshFacts facts() const;
+
+  GlContext gl_;
+  ImGuiLayer ui_;
+  OpaquePass opaque_;
+  ViewOptions options_;
+  OrbitCamera camera_;
+  InputRouter input_;
+
+  std::string mesh_name_;
+  int mesh_faces_ = 0;  // the requested resolution
+  SurfaceMesh mesh_;
+  std::unique_ptr<GpuMesh> gpu_mesh_;
+
+  int frames_ = 0;
+  int pending_frames_ = 0;
+  std::string last_error_;
+};
+
+App* app();  // nullptr until web/main.cpp created it (or when creating it failed)
+void set_app(std::unique_ptr<App> a);
+
+}  // namespace bcs::web

@@ -1,0 +1,157 @@
+// The C++ side of the JS bridge (web/README.md documents the JS API in public/js/bridge.js).
+// Commands are one entry point, `call(name, argsJson) -> resultJson`, so every C++
+// exception becomes {"ok":false,"error":"..."} plus a message on the page, never a crash.
+// Input forwarding has its own entry points: it runs on every pointer move.
+#include <emscripten/bind.h>
+
+#include <exception>
+#include <functional>
+#include <map>
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.h"
+#include "web/app.h"
+#include "web/builtin_meshes.h"
+
+namespace bcs::web {
+
+namespace {
+using nlohmann::json;
+using Command = std::function<json(App&, const json&)>;
+
+glm::vec3 vec3_arg(const json& a, const char* key) {
+  const auto& v = a.at(key);
+  if (!v.is_array() || v.size() != 3) throw Error(std::string("'") + key + "' must be an array of 3 numbers");
+  return {v[0].get<float>(), v[1].get<float>(), v[2].get<float>()};
+}
+
+const std::map<std::string, Command>& commands() {
+  static const std::map<std::string, Command> table = {
+      {"state", [](App& a, const json&) { return a.state(); }},
+      {"meshes", [](App&, const json&) { return json(builtin_mesh_names()); }},
+      {"setMesh",
+       [](App& a, const json& args) {
+         const std::string name = args.at("name").get<std::string>();
+         a.set_mesh(name, args.value("faces", default_face_count(name)));
+         return a.state();
+       }},
+      {"setWireframe",
+       [](App& a, const json& args) {
+         a.options().wireframe = args.at("on").get<bool>();
+         a.request_frames(2);
+         return json(a.options().wireframe);
+       }},
+      {"setPanelsVisible",
+       [](App& a, const json& args) {
+         a.options().show_panels = args.at("on").get<bool>();
+         a.request_frames(2);
+         return json(a.options().show_panels);
+       }},
+      {"setBackground",
+       [](App& a, const json& args) {
+         a.options().background = vec3_arg(args, "color");
+         a.request_frames(2);
+         return json(true);
+       }},
+      {"setSurfaceColor",
+       [](App& a, const json& args) {
+         a.options().surface_colour = vec3_arg(args, "color");
+         a.request_frames(2);
+         return json(true);
+       }},
+      {"setCamera",
+       [](App& a, const json& args) {
+         OrbitCamera& c = a.camera();
+         if (args.contains("yaw")) c.yaw = glm::radians(args["yaw"].get<float>());
+         if (args.contains("pitch")) c.pitch = glm::radians(args["pitch"].get<float>());
+         if (args.contains("distance")) {
+           const float d = args["distance"].get<float>();
+           if (!(d > 0)) throw Error("camera distance must be positive");
+           c.distance = d;
+         }
+         if (args.contains("target")) c.target = vec3_arg(args, "target");
+         orbit(c, 0, 0);  // normalise yaw, clamp pitch
+         a.request_frames(2);
+         return a.state()["camera"];
+       }},
+      {"resetCamera",
+       [](App& a, const json&) {
+         a.reset_camera();
+         return a.state()["camera"];
+       }},
+      {"project",
+       [](App& a, const json& args) {
+         const glm::vec3 p = a.project(vec3_arg(args, "point"));
+         return json{{"x", p.x}, {"y", p.y}, {"depth", p.z}};
+       }},
+      {"requestFrames",
+       [](App& a, const json& args) {
+         a.request_frames(std::max(1, args.value("n", 1)));
+         return json(true);
+       }},
+  };
+  return table;
+}
+
+std::string call(const std::string& name, const std::string& args_text) {
+  App* a = app();
+  try {
+    if (!a) throw Error("the 3D view did not start (see the message above the canvas)");
+    const auto it = commands().find(name);
+    if (it == commands().end()) throw Error("the bridge has no command '" + name + "'");
+    const json args = args_text.empty() ? json::object() : json::parse(args_text);
+    return json{{"ok", true}, {"value", it->second(*a, args)}}.dump();
+  } catch (const std::exception& e) {
+    const std::string message = e.what();
+    if (a) a->report_error(message);
+    return json{{"ok", false}, {"error", message}}.dump();
+  }
+}
+
+// phase: 0 down, 1 move, 2 up, 3 cancel, 4 leave; kind: 0 mouse, 1 touch, 2 pen.
+void pointer(int phase, int id, int kind, float x, float y, int button, bool shift) {
+  App* a = app();
+  if (!a) return;
+  try {
+    InputRouter& in = a->input();
+    const auto k = static_cast<PointerKind>(kind);
+    switch (phase) {
+      case 0: in.pointer_down(id, k, x, y, button, shift); break;
+      case 1: in.pointer_move(id, k, x, y); break;
+      case 2: in.pointer_up(id, k, x, y, button); break;
+      case 3: in.pointer_cancel(id); break;
+      default: in.mouse_leave(); break;
+    }
+    a->request_frames(3);
+  } catch (const std::exception& e) {
+    a->report_error(e.what());
+  }
+}
+
+void wheel(float x, float y, float dy) {
+  if (App* a = app()) {
+    a->input().wheel(x, y, dy);
+    a->request_frames(3);
+  }
+}
+
+// mods: 1 ctrl, 2 shift, 4 alt, 8 meta. Returns whether the app used the key.
+bool key(const std::string& key, bool down, int mods, unsigned codepoint) {
+  App* a = app();
+  if (!a) return false;
+  const bool used = a->input().key(key, down, mods & 1, mods & 2, mods & 4, mods & 8, codepoint);
+  a->request_frames(3);
+  return used;
+}
+}  // namespace
+
+}  // namespace bcs::web
+
+EMSCRIPTEN_BINDINGS(bcs_bridge) {
+  emscripten::function("call", &bcs::web::call);
+  emscripten::function("pointer", &bcs::web::pointer);
+  emscripten::function("wheel", &bcs::web::wheel);
+  emscripten::function("key", &bcs::web::key);
+}

@@ -1,0 +1,54 @@
+#include "web/gpu_mesh.h"
+
+#include <algorithm>
+#include <vector>
+
+#include "core/mesh/geometry.h"
+
+namespace bcs::web {
+
+BoundingSphere bounding_sphere(const SurfaceMesh& mesh) {
+  BoundingSphere b;
+  if (mesh.num_vertices() == 0) return b;
+  Vec3 lo = mesh.position(0), hi = lo;
+  for (const auto& p : mesh.positions()) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Vec3 c = 0.5 * (lo + hi);
+  double r = 0;
+  for (const auto& p : mesh.positions()) r = std::max(r, (p - c).norm());
+  b.centre = glm::vec3(c.x(), c.y(), c.z());
+  b.radius = r > 0 ? static_cast<float>(r) : 1.0f;
+  return b;
+}
+
+GpuMesh::GpuMesh(const SurfaceMesh& mesh)
+    : vao_(make_vertex_array()), vbo_(make_buffer()), num_faces_(mesh.num_faces()), bounds_(bounding_sphere(mesh)) {
+  const std::vector<Vec3> normals = vertex_normals(mesh);
+  std::vector<float> data;
+  data.reserve(static_cast<size_t>(num_faces_) * 18);
+  for (int f = 0; f < num_faces_; ++f)
+    for (int v : mesh.triangle(f)) {
+      const Vec3& p = mesh.position(v);
+      const Vec3& n = normals[v];
+      data.insert(data.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()), float(n.z())});
+    }
+  glBindVertexArray(vao_.id());
+  glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
+  glEnableVertexAttribArray(0);
+  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
+  glEnableVertexAttribArray(1);
+  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glBindVertexArray(0);
+  glBindBuffer(GL_ARRAY_BUFFER, 0);
+}
+
+void GpuMesh::draw() const {
+  glBindVertexArray(vao_.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3 * num_faces_);
+  glBindVertexArray(0);
+}
+
+}  // namespace bcs::web

@@ -1,0 +1,36 @@
+#pragma once
+// A SurfaceMesh uploaded for drawing: one vertex per face corner (position + smooth normal,
+// float32), drawn with glDrawArrays(GL_TRIANGLES). Corner expansion is what lets the shaders
+// derive barycentrics and face ids from gl_VertexID (shaders/surface.vert.glsl).
+#include <glm/glm.hpp>
+
+#include "core/mesh/surface_mesh.h"
+#include "web/gl_objects.h"
+
+namespace bcs::web {
+
+struct BoundingSphere {
+  glm::vec3 centre{0.0f};
+  float radius = 1.0f;
+};
+
+class GpuMesh {
+ public:
+  GpuMesh() = default;
+  // Uploads `mesh` with vertex normals from core (vertex_normals). Needs a current context.
+  explicit GpuMesh(const SurfaceMesh& mesh);
+
+  void draw() const;  // binds its vertex array; the caller has set program and uniforms
+  int num_faces() const { return num_faces_; }
+  const BoundingSphere& bounds() const { return bounds_; }
+
+ private:
+  GlVertexArray vao_;
+  GlBuffer vbo_;
+  int num_faces_ = 0;
+  BoundingSphere bounds_;
+};
+
+BoundingSphere bounding_sphere(const SurfaceMesh& mesh);  // box centre, farthest vertex
+
+}  // namespace bcs::web
