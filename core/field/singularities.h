@@ -13,6 +13,7 @@ namespace bcs {
 struct Singularity {
   int vertex;
   int k;  // index = k / N
+  friend bool operator==(const Singularity&, const Singularity&) = default;
 };
 
 // k_v for every vertex. Throws InternalError if a vertex's loop does not close (a bug) or

@@ -1,0 +1,71 @@
+#include <gtest/gtest.h>
+
+#include <random>
+
+#include "core/common/error.h"
+#include "core/field/designed_field.h"
+#include "core/field/singularity_edits.h"
+#include "core/mesh/homology.h"
+#include "core/mesh/primitives.h"
+
+using namespace bcs;
+
+namespace {
+long long sum_k(const SingularitySet& s) {
+  long long t = 0;
+  for (const auto& x : s) t += x.k;
+  return t;
+}
+}  // namespace
+
+TEST(SingularityEdits, OperationsKeepTheSum) {
+  SingularitySet s = {{1, 1}, {2, 1}, {3, 1}, {4, 1}};  // N=2 sphere: sum 4
+  s = add_pair(s, 10, 11);
+  EXPECT_EQ(sum_k(s), 4);
+  EXPECT_EQ(s.size(), 6u);
+  s = move_singularity(s, 10, 12);
+  EXPECT_EQ(k_at(s, 12), 1);
+  EXPECT_EQ(k_at(s, 10), 0);
+  s = merge_singularities(s, 1, 2);
+  EXPECT_EQ(k_at(s, 2), 2);
+  s = split_singularity(s, 2, 1, 1);
+  EXPECT_EQ(k_at(s, 1), 1);
+  s = remove_pair(s, 12, 11);
+  EXPECT_EQ(s, (SingularitySet{{1, 1}, {2, 1}, {3, 1}, {4, 1}}));
+  EXPECT_THROW(remove_pair(s, 1, 2), FieldError);
+  EXPECT_THROW(move_singularity(s, 99, 1), FieldError);
+  EXPECT_THROW(split_singularity(s, 1, 1, 5), FieldError);
+}
+
+TEST(SingularityEdits, ChangingNRescalesAndSaysWhat) {
+  std::string what;
+  const SingularitySet s = rescale_for_n({{1, 1}, {2, 1}, {3, 1}, {4, 1}}, 2, 4, 2, 0, &what);
+  EXPECT_EQ(sum_k(s), 8);
+  EXPECT_EQ(s, (SingularitySet{{1, 2}, {2, 2}, {3, 2}, {4, 2}}));
+  const SingularitySet t = rescale_for_n({{1, 1}, {2, 1}, {3, 1}, {4, 1}}, 4, 3, 2, 0, &what);  // 4/4 -> k'=1 each: sum 4, need 6
+  EXPECT_EQ(sum_k(t), 6);
+  EXPECT_NE(what.find("sum to N chi = 6"), std::string::npos) << what;
+}
+
+TEST(SingularityEdits, RandomEditSequencesKeepPrescribedSetAndPoincareHopf) {
+  const SurfaceMesh m = SurfaceMesh::from_soup(make_torus(900));
+  const auto loops = homology_generators(m).dual_loops;
+  PrescribedFieldSolver solver(m, loops);
+  std::mt19937 rng(3);
+  auto vertex = [&] { return static_cast<int>(rng() % m.num_vertices()); };
+  SingularitySet s;
+  for (int step = 0; step < 25; ++step) {
+    const int op = static_cast<int>(rng() % 3);
+    try {
+      if (op == 0 || s.empty()) s = add_pair(s, vertex(), vertex());
+      else if (op == 1) s = move_singularity(s, s[rng() % s.size()].vertex, vertex());
+      else s = merge_singularities(s, s[rng() % s.size()].vertex, s[rng() % s.size()].vertex);
+    } catch (const FieldError&) {
+      continue;  // e.g. the same vertex twice
+    }
+    const DesignedField d = design_field(m, loops, solver, 4, s, {});
+    std::vector<int> want(d.mesh.num_vertices(), 0);
+    for (const auto& x : s) want[x.vertex] = x.k;
+    ASSERT_EQ(d.k, want) << "step " << step;
+  }
+}
