@@ -5,9 +5,11 @@
 #include <numbers>
 #include <numeric>
 #include <random>
+#include <set>
 
 #include "core/cover/branched_cover.h"
 #include "core/cover/cut_graph.h"
+#include "core/cover/safe_base.h"
 #include "core/cover/verify_cover.h"
 #include "core/field/face_frames.h"
 #include "core/field/matching.h"
@@ -141,5 +143,40 @@ TEST(CoverRandomField, NoSingularitiesOnATorusGiveComponentsByHolonomy) {
       for (int g : b.report.components_genus) EXPECT_EQ(g, 1);
       EXPECT_TRUE(essential_cut_graph_edges(b.cut).empty() == (j == 0));
     }
+  }
+}
+
+TEST(CoverRandomField, SplittingSingularEdgesGivesASimplicialCover) {
+  const SurfaceMesh m = SurfaceMesh::from_soup(make_icosphere(320));
+  for (int N : {2, 3, 4, 5, 8}) {
+    const RosyField field = random_field(m.num_faces(), N, 40 + N);
+    const EdgeMatching mt = principal_matching(m, edge_transport(m, face_frames(m)), field);
+    const std::vector<int> k = vertex_index_k(m, mt, angle_defects(m));
+    const int before = static_cast<int>(singular_edges(m, k).size());
+    ASSERT_GT(before, 0) << "a random field should have adjacent singularities";
+    const SafeBase safe = split_singular_edges(m, field, k);
+    EXPECT_EQ(safe.edges_split, before);
+    EXPECT_EQ(safe.vertices_added, before);
+    EXPECT_EQ(safe.mesh.num_vertices(), m.num_vertices() + before);
+    EXPECT_EQ(safe.mesh.num_faces(), m.num_faces() + safe.faces_added);
+    EXPECT_TRUE(singular_edges(safe.mesh, safe.k).empty());
+    for (int v = 0; v < m.num_vertices(); ++v) ASSERT_EQ(safe.k[v], k[v]);
+    for (int v = m.num_vertices(); v < safe.mesh.num_vertices(); ++v) ASSERT_EQ(safe.k[v], 0);
+    const Built b = build_and_verify(safe.mesh, safe.field);
+    std::set<std::pair<int, int>> pairs;
+    for (int e = 0; e < b.cover.mesh.num_edges(); ++e) {
+      const int h = b.cover.mesh.edge_halfedge(e);
+      pairs.insert(std::minmax(b.cover.mesh.tail(h), b.cover.mesh.head(h)));
+    }
+    EXPECT_EQ(static_cast<int>(pairs.size()), b.cover.mesh.num_edges()) << "multi-edges in the cover, N=" << N;
+    // Without the split the cover has multi-edges (the reason for the split).
+    const Built raw = build_and_verify(m, field);
+    pairs.clear();
+    for (int e = 0; e < raw.cover.mesh.num_edges(); ++e) {
+      const int h = raw.cover.mesh.edge_halfedge(e);
+      pairs.insert(std::minmax(raw.cover.mesh.tail(h), raw.cover.mesh.head(h)));
+    }
+    EXPECT_LT(static_cast<int>(pairs.size()), raw.cover.mesh.num_edges());
+    EXPECT_EQ(raw.report.chi_cover, b.report.chi_cover);
   }
 }

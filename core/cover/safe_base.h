@@ -1,0 +1,31 @@
+#pragma once
+// Making the base safe for a simplicial cover (math.md): the N lifts of an edge that joins
+// two singular vertices would join the same two cover vertices (multi-edges), so every such
+// edge is split at its midpoint first. The split is exact for the field: sub-faces are
+// coplanar with their parent and take its vector (converted through 3D, re-measured in the
+// sub-face's frame), the midpoint gets index 0 and no other index changes. Original vertex
+// ids are kept and midpoints appended; an unsplit face keeps its id (split_edges.h).
+#include <vector>
+
+#include "core/field/rosy_field.h"
+#include "core/mesh/surface_mesh.h"
+
+namespace bcs {
+
+struct SafeBase {
+  SurfaceMesh mesh;
+  RosyField field;
+  std::vector<int> k;            // index numerators per vertex of `mesh`, re-measured
+  std::vector<int> parent_face;  // per face of `mesh`: the input face it lies in
+  int edges_split = 0, faces_added = 0, vertices_added = 0;
+};
+
+// Edges of `mesh` whose two endpoints have k != 0.
+std::vector<int> singular_edges(const SurfaceMesh& mesh, const std::vector<int>& k);
+
+// `k`: index numerators of `field` on `mesh`. With no such edge the input comes back as is.
+// Throws CoverError if re-measuring the split field changes an index (a rotation sitting on
+// the pi/N tie, where principal matching is ambiguous: re-solve the field).
+SafeBase split_singular_edges(const SurfaceMesh& mesh, const RosyField& field, const std::vector<int>& k);
+
+}  // namespace bcs

@@ -1,0 +1,102 @@
+// The sanity figures of math.md with prescribed fields, and the paper's property 8: a 2-RoSy
+// on the sphere with 2g + 2 singularities has a genus-g cover.
+#include <gtest/gtest.h>
+
+#include <algorithm>
+#include <numeric>
+#include <random>
+
+#include "core/cover/branched_cover.h"
+#include "core/cover/cut_graph.h"
+#include "core/cover/safe_base.h"
+#include "core/cover/verify_cover.h"
+#include "core/field/matching.h"
+#include "core/field/prescribed_field.h"
+#include "core/field/singularities.h"
+#include "core/field/transport.h"
+#include "core/mesh/geometry.h"
+#include "core/mesh/homology.h"
+#include "core/mesh/primitives.h"
+
+using namespace bcs;
+
+namespace {
+
+// k values placed on distinct random vertices.
+std::vector<Singularity> place(const SurfaceMesh& m, const std::vector<int>& ks, unsigned seed) {
+  std::vector<int> verts(m.num_vertices());
+  std::iota(verts.begin(), verts.end(), 0);
+  std::shuffle(verts.begin(), verts.end(), std::mt19937(seed));
+  std::vector<Singularity> s;
+  for (size_t i = 0; i < ks.size(); ++i) s.push_back({verts[i], ks[i]});
+  return s;
+}
+
+CoverReport cover_of(const SurfaceMesh& m, int N, const std::vector<int>& ks, unsigned seed = 1) {
+  PrescribedFieldSolver solver(m, homology_generators(m).dual_loops);
+  const PrescribedField pf = solver.solve(N, place(m, ks, seed));
+  const EdgeMatching mt = principal_matching(m, solver.transport(), pf.field);
+  const SafeBase safe = split_singular_edges(m, pf.field, vertex_index_k(m, mt, solver.angle_defects()));
+  EXPECT_TRUE(singular_edges(safe.mesh, safe.k).empty());
+  const EdgeMatching smt = principal_matching(safe.mesh, edge_transport(safe.mesh, face_frames(safe.mesh)), safe.field);
+  const CutGraph cut = grow_cut_graph(safe.mesh, smt, safe.k);
+  const BranchedCover cover = build_cover(safe.mesh, cut, safe.k);
+  return verify_cover(safe.mesh, safe.field, cover);
+}
+
+std::vector<int> repeat(int n, int k) { return std::vector<int>(n, k); }
+std::vector<int> join(std::vector<int> a, const std::vector<int>& b) {
+  a.insert(a.end(), b.begin(), b.end());
+  return a;
+}
+
+}  // namespace
+
+TEST(CoverSanity, MathNotesTable) {
+  const SurfaceMesh sphere = SurfaceMesh::from_soup(make_icosphere(1280));
+  const SurfaceMesh torus = SurfaceMesh::from_soup(make_torus(2400));
+  struct Row {
+    const SurfaceMesh* base;
+    int N;
+    std::vector<int> ks;
+    int chi;
+    std::vector<int> genus;
+  };
+  const std::vector<Row> rows = {
+      {&sphere, 2, repeat(4, 1), 0, {1}},
+      {&sphere, 2, join(repeat(5, 1), {-1}), -2, {2}},
+      {&torus, 2, {1, -1}, -2, {2}},
+      {&torus, 4, {1, -1}, -6, {4}},
+      {&torus, 3, {1, -1}, -4, {3}},
+      {&sphere, 4, repeat(8, 1), -16, {9}},
+      {&sphere, 4, repeat(4, 2), 0, {1, 1}},
+  };
+  for (const Row& row : rows) {
+    for (unsigned seed : {1u, 2u}) {
+      const CoverReport r = cover_of(*row.base, row.N, row.ks, seed);
+      EXPECT_EQ(r.chi_cover, row.chi) << "N=" << row.N << " S=" << row.ks.size();
+      EXPECT_EQ(r.components_genus, row.genus) << "N=" << row.N << " S=" << row.ks.size();
+      EXPECT_EQ(r.riemann_hurwitz_rhs, row.chi);
+      if (row.genus.size() == 1 && std::abs(row.ks[0]) == 1) EXPECT_EQ(r.handles_formula, row.genus[0]);
+      for (const auto& c : r.ramification) {
+        EXPECT_EQ(c.preimages, std::gcd(c.k, row.N));
+        for (int i : c.lifted_index) EXPECT_EQ(i, c.expected_lifted_index);
+      }
+    }
+  }
+}
+
+TEST(CoverSanity, SphereTwoFoldCoversGiveEveryGenus) {
+  const SurfaceMesh sphere = SurfaceMesh::from_soup(make_icosphere(1280));
+  for (int g = 1; g <= 8; ++g) {
+    const CoverReport r = cover_of(sphere, 2, join(repeat(g + 3, 1), repeat(g - 1, -1)), 10 + g);
+    EXPECT_EQ(r.components, 1);
+    EXPECT_EQ(r.genus, g);
+    EXPECT_EQ(r.handles_formula, g);
+    // -1/2 lifts to -2 (paper: N I - (N - 1)), +1/2 to 0.
+    for (const auto& c : r.ramification) {
+      ASSERT_EQ(c.lifted_index.size(), 1u);
+      EXPECT_EQ(c.lifted_index[0], c.k == 1 ? 0 : -2);
+    }
+  }
+}
