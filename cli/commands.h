@@ -15,5 +15,9 @@ struct Command {
 // The table of subcommands (defined in main.cpp). Each command prints its own --help.
 const std::vector<Command>& commands();
 
+int run_info(const std::vector<std::string>& args);       // command_info.cpp
+int run_primitive(const std::vector<std::string>& args);  // command_primitive.cpp
+int run_field(const std::vector<std::string>& args);      // command_field.cpp
+
 
 }  // namespace bcs::cli

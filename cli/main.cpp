@@ -6,11 +6,15 @@
 #include <vector>
 
 #include "cli/commands.h"
+#include "cli/mesh_input.h"
 
 namespace bcs::cli {
 
 const std::vector<Command>& commands() {
   static const std::vector<Command> table = {
+      {"info", "validation report of a mesh (topology, defects), optional repairs", run_info},
+      {"primitive", "write a built-in surface (icosphere, torus, genus2..genus8)", run_primitive},
+      {"field", "make or analyse an N-RoSy field (smoothest, prescribed singularities, or a .rosy file)", run_field},
   };
   return table;
 }
@@ -21,6 +25,7 @@ void print_help() {
       "bcs - branched covering spaces of surfaces\n\n"
       "usage: bcs COMMAND [options]   (bcs COMMAND --help for its options)\n\ncommands:\n");
   for (const auto& c : commands()) std::printf("  %-10s %s\n", c.name, c.summary);
+  std::printf("\nEvery command that reads a mesh takes the same %s", mesh_input_help());
 }
 }  // namespace
 

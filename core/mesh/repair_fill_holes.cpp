@@ -16,7 +16,7 @@ RepairStep fill_holes(TriangleSoup& s) {
       out.emplace(soup_tail(s, h), h);
       ++boundary;
     }
-  int filled = 0, untraced = 0, added_faces = 0, added_vertices = 0;
+  int filled = 0, untraced = 0, untraced_edges = 0, added_faces = 0, added_vertices = 0;
   while (!out.empty()) {
     // Trace: from a boundary halfedge a->b continue with one leaving b.
     std::vector<int> loop{out.begin()->second};
@@ -36,6 +36,7 @@ RepairStep fill_holes(TriangleSoup& s) {
     }
     if (!closed) {
       ++untraced;
+      untraced_edges += static_cast<int>(loop.size());
       continue;
     }
     ++filled;
@@ -54,13 +55,15 @@ RepairStep fill_holes(TriangleSoup& s) {
     added_faces += static_cast<int>(loop.size());
   }
   RepairStep r{"fill-holes", filled, false, ""};
-  r.message = "fill-holes: closed " + std::to_string(filled) + " boundary loop" + (filled == 1 ? "" : "s") + " (" +
-              std::to_string(boundary) + " edges) with " + std::to_string(added_faces) + " faces and " +
-              std::to_string(added_vertices) + " new vertices (appended)";
+  auto count = [](int n, const char* one, const char* many) { return std::to_string(n) + (n == 1 ? one : many); };
+  r.message = "fill-holes: closed " + count(filled, " boundary loop", " boundary loops") + " (" +
+              count(boundary - untraced_edges, " edge", " edges") + ") with " + count(added_faces, " face", " faces") +
+              " and " + count(added_vertices, " new vertex", " new vertices") + " (appended)";
   if (untraced)
-    r.message += "; " + std::to_string(untraced) +
-                 " boundary piece(s) could not be traced (inconsistent orientation: add --orient; a "
-                 "non-orientable surface cannot be closed this way)";
+    r.message += "; " + count(untraced_edges, " boundary edge", " boundary edges") + " in " +
+                 count(untraced, " piece", " pieces") +
+                 " could not be traced (inconsistent orientation: add --orient; a non-orientable surface "
+                 "cannot be closed this way)";
   return r;
 }
 

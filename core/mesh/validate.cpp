@@ -22,9 +22,9 @@ double finite_bbox_diagonal(const std::vector<Vec3>& p) {
   return lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
 }
 
-// Per-vertex count of fans: corners at a vertex are joined when their faces share an edge
-// through that vertex (whatever the number of faces on the edge).
-std::vector<int> fans_per_vertex(const TriangleSoup& s, const SoupEdges& se) {
+// One representative corner per fan: corners at a vertex are joined when their faces share
+// an edge through that vertex (whatever the number of faces on the edge).
+std::vector<int> fan_root_corners(const TriangleSoup& s, const SoupEdges& se) {
   const int nh = 3 * static_cast<int>(s.triangles.size());
   UnionFind corners(nh);  // corner 3f+i sits at vertex triangle(f)[i]
   auto corner_at = [&](int h, int v) {
@@ -39,11 +39,11 @@ std::vector<int> fans_per_vertex(const TriangleSoup& s, const SoupEdges& se) {
       const int c0 = corner_at(*se.begin(e), v);
       for (const int* h = se.begin(e) + 1; h != se.end(e); ++h) corners.unite(c0, corner_at(*h, v));
     }
-  std::vector<int> fans(s.positions.size(), 0);
+  std::vector<int> roots;
   const int nv = static_cast<int>(s.positions.size());
   for (int c = 0; c < nh; ++c)
-    if (is_proper_face(s.triangles[c / 3], nv) && corners.find(c) == c) ++fans[s.triangles[c / 3][c % 3]];
-  return fans;
+    if (is_proper_face(s.triangles[c / 3], nv) && corners.find(c) == c) roots.push_back(c);
+  return roots;
 }
 
 }  // namespace
@@ -174,19 +174,21 @@ ValidationReport validate(const TriangleSoup& s) {
     std::sort(r.boundary_loop_lengths.rbegin(), r.boundary_loop_lengths.rend());
   }
 
-  // Pinch vertices.
+  // Pinch vertices. A component is non-manifold only where one vertex has several fans
+  // inside it (two spheres touching at a point are two manifold components and one pinch).
   {
-    const std::vector<int> fans = fans_per_vertex(s, se);
-    std::vector<bool> pinch(nv, false);
-    for (int v = 0; v < nv; ++v)
-      if (fans[v] > 1) {
-        ++r.nonmanifold_vertices;
-        pinch[v] = true;
-      }
-    for (int f = 0; f < nf; ++f)
-      if (proper[f])
-        for (int v : s.triangles[f])
-          if (pinch[v]) cr[comp_id[f]].manifold = false;
+    const std::vector<int> fan_roots = fan_root_corners(s, se);
+    std::vector<int> fans(nv, 0);
+    std::vector<std::pair<int, int>> vertex_comp;  // (vertex, component) per fan
+    for (int c : fan_roots) {
+      const int v = s.triangles[c / 3][c % 3];
+      ++fans[v];
+      vertex_comp.emplace_back(v, comp_id[c / 3]);
+    }
+    for (int v = 0; v < nv; ++v) r.nonmanifold_vertices += fans[v] > 1 ? 1 : 0;
+    std::sort(vertex_comp.begin(), vertex_comp.end());
+    for (size_t i = 1; i < vertex_comp.size(); ++i)
+      if (vertex_comp[i] == vertex_comp[i - 1]) cr[vertex_comp[i].second].manifold = false;
   }
 
   // Orientation: propagate a sign per face over two-face edges (BFS); a conflict means a
