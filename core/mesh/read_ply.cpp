@@ -175,6 +175,10 @@ Layout find_layout(const Header& h, const std::string& source) {
 
 // ---- binary ---------------------------------------------------------------------------
 
+std::string item_name(const Element& e, std::int64_t i) {
+  return "element '" + e.name + "' item " + std::to_string(i) + " of " + std::to_string(e.count);
+}
+
 class BinaryReader {
  public:
   BinaryReader(std::span<const std::uint8_t> bytes, std::size_t pos, bool swap, const std::string& source)
@@ -184,8 +188,10 @@ class BinaryReader {
   std::size_t left() const { return bytes_.size() - pos_; }
   const std::uint8_t* here() const { return bytes_.data() + pos_; }
   void skip(std::size_t n) { pos_ += n; }  // callers check left() first
-  void need(std::size_t n, const std::string& what) const {
-    if (n > left()) fail_at_byte(source_, pos_, "file ends in " + what + " (truncated or wrong counts)");
+  // Messages are built only on failure: this runs for every value of the file.
+  void need(std::size_t n, const Element& e, std::int64_t i) const {
+    if (n > left())
+      fail_at_byte(source_, pos_, "file ends in " + item_name(e, i) + " (truncated or wrong counts)");
   }
 
   double value(Type t, const std::uint8_t* p) const {
@@ -206,8 +212,8 @@ class BinaryReader {
     }
     return 0;
   }
-  double read(Type t, const std::string& what) {
-    need(size_of(t), what);
+  double read(Type t, const Element& e, std::int64_t i) {
+    need(size_of(t), e, i);
     const double v = value(t, here());
     pos_ += size_of(t);
     return v;
@@ -225,10 +231,6 @@ class BinaryReader {
   bool swap_;
   const std::string& source_;
 };
-
-std::string item_name(const Element& e, std::int64_t i) {
-  return "element '" + e.name + "' item " + std::to_string(i) + " of " + std::to_string(e.count);
-}
 
 // Exact integer value of a list count or vertex index, whatever its stored type.
 bool as_index(double v, std::int64_t& out) {
@@ -302,13 +304,13 @@ void read_binary(std::span<const std::uint8_t> bytes, const Header& h, const Lay
       for (int p = 0; p < static_cast<int>(el.props.size()); ++p) {
         const Property& prop = el.props[p];
         if (!prop.is_list) {
-          in.need(size_of(prop.type), item_name(el, i));
+          in.need(size_of(prop.type), el, i);
           in.skip(size_of(prop.type));
           continue;
         }
         const std::size_t at = in.pos();
         std::int64_t n;
-        if (!as_index(in.read(prop.count_type, item_name(el, i)), n) || n < 0)
+        if (!as_index(in.read(prop.count_type, el, i), n) || n < 0)
           fail_at_byte(source, at, "negative list length in " + item_name(el, i));
         const std::size_t entry = size_of(prop.type);
         if (static_cast<std::uint64_t>(n) > in.left() / entry)
@@ -323,7 +325,7 @@ void read_binary(std::span<const std::uint8_t> bytes, const Header& h, const Lay
         for (std::int64_t k = 0; k < n; ++k) {
           const std::size_t id_at = in.pos();
           std::int64_t id;
-          if (!as_index(in.read(prop.type, item_name(el, i)), id)) id = -1;
+          if (!as_index(in.read(prop.type, el, i), id)) id = -1;
           check_vertex_id(id, nv, i, source, id_at, true);
           polygon.push_back(static_cast<int>(id));
         }
