@@ -2,9 +2,12 @@
 
 #include <algorithm>
 #include <deque>
+#include <limits>
+#include <queue>
 #include <string>
 
 #include "core/common/error.h"
+#include "core/mesh/soup_edges.h"  // UnionFind
 #include "core/mesh/topology.h"
 
 namespace bcs {
@@ -52,9 +55,59 @@ HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex, int roo
   }
   if (first[root_vertex] == first[root_vertex + 1]) throw Error("homology root vertex is unused");
 
-  // Primal tree: vup[v] runs from v to its parent.
-  std::vector<int> vup(nv, -1), vdepth(nv, -1);
+  // Dual cotree first, as a shortest-path tree of the faces (centroid distances) from the
+  // root face: fup[f] has face f and crosses into its parent.
+  std::vector<Vec3> centroid(nf);
+  for (int f = 0; f < nf; ++f)
+    centroid[f] = (m.position(m.triangle(f)[0]) + m.position(m.triangle(f)[1]) + m.position(m.triangle(f)[2])) / 3.0;
+  auto crossing = [&](int h) { return (centroid[SurfaceMesh::face_of(h)] - centroid[SurfaceMesh::face_of(m.twin(h))]).norm(); };
+  std::vector<int> fup(nf, -1), fdepth(nf, -1);
+  std::vector<double> fdist(nf, std::numeric_limits<double>::infinity());
+  std::vector<bool> done(nf, false);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  fdist[root_face] = 0;
+  fdepth[root_face] = 0;
+  heap.push({0.0, root_face});
+  while (!heap.empty()) {
+    const int f = heap.top().second;
+    heap.pop();
+    if (done[f]) continue;
+    done[f] = true;
+    if (fup[f] >= 0) fdepth[f] = fdepth[SurfaceMesh::face_of(m.twin(fup[f]))] + 1;
+    for (int c = 0; c < 3; ++c) {
+      const int h = SurfaceMesh::halfedge(f, c), g = SurfaceMesh::face_of(m.twin(h));
+      const double d = fdist[f] + crossing(h);
+      if (!done[g] && d < fdist[g]) {
+        fdist[g] = d;
+        fup[g] = m.twin(h);
+        heap.push({d, g});
+      }
+    }
+  }
+  std::vector<bool> in_cotree(m.num_edges(), false);
+  for (int f = 0; f < nf; ++f)
+    if (fup[f] >= 0) in_cotree[m.edge(fup[f])] = true;
+
+  // Primal tree: a maximum spanning tree of the other edges, weighted by the length of the
+  // dual loop each would close, so the leftover edges close the shortest dual loops
+  // (Erickson & Whittlesey's greedy system, on the dual). vup[v] runs from v to its parent.
+  std::vector<std::pair<double, int>> candidates;
+  for (int e = 0; e < m.num_edges(); ++e) {
+    if (in_cotree[e]) continue;
+    const int h = m.edge_halfedge(e);
+    candidates.emplace_back(fdist[SurfaceMesh::face_of(h)] + fdist[SurfaceMesh::face_of(m.twin(h))] + crossing(h), e);
+  }
+  std::sort(candidates.begin(), candidates.end(), std::greater<>());
   std::vector<bool> in_tree(m.num_edges(), false);
+  {
+    UnionFind uf(nv);
+    for (const auto& [w, e] : candidates) {
+      const int h = m.edge_halfedge(e);
+      if (uf.unite(m.tail(h), m.head(h))) in_tree[e] = true;
+    }
+  }
+  std::vector<int> vup(nv, -1), vdepth(nv, -1);
   std::deque<int> queue{root_vertex};
   vdepth[root_vertex] = 0;
   while (!queue.empty()) {
@@ -62,30 +115,10 @@ HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex, int roo
     queue.pop_front();
     for (int i = first[v]; i < first[v + 1]; ++i) {
       const int h = out[i], w = m.head(h);
-      if (vdepth[w] >= 0) continue;
+      if (!in_tree[m.edge(h)] || vdepth[w] >= 0) continue;
       vdepth[w] = vdepth[v] + 1;
       vup[w] = m.twin(h);
-      in_tree[m.edge(h)] = true;
       queue.push_back(w);
-    }
-  }
-  // Dual cotree across the other edges: fup[f] has face f and crosses into its parent.
-  std::vector<int> fup(nf, -1), fdepth(nf, -1);
-  std::vector<bool> in_cotree(m.num_edges(), false);
-  queue = {root_face};
-  fdepth[root_face] = 0;
-  while (!queue.empty()) {
-    const int f = queue.front();
-    queue.pop_front();
-    for (int c = 0; c < 3; ++c) {
-      const int h = SurfaceMesh::halfedge(f, c);
-      if (in_tree[m.edge(h)]) continue;
-      const int g = SurfaceMesh::face_of(m.twin(h));
-      if (fdepth[g] >= 0) continue;
-      fdepth[g] = fdepth[f] + 1;
-      fup[g] = m.twin(h);
-      in_cotree[m.edge(h)] = true;
-      queue.push_back(g);
     }
   }
 

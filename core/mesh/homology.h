@@ -1,8 +1,10 @@
 #pragma once
 // Homology generators of a closed connected surface by tree-cotree (Eppstein 2003;
-// Erickson & Whittlesey 2005): a spanning tree T of the vertices (BFS from a root vertex), a
-// spanning tree C of the faces across edges not in T (BFS from a root face); each of the
-// 2g edges in neither gives one generator.
+// Erickson & Whittlesey 2005): a spanning tree C of the faces (shortest paths between face
+// centroids from a root face), a spanning tree T of the vertices over edges not in C (the
+// maximum spanning tree by the length of the dual loop an edge would close: the greedy
+// choice that keeps the dual loops short); each of the 2g edges in neither gives one
+// generator.
 //
 // A generator is returned as a closed DUAL loop: halfedge h means "cross from face(h) to
 // face(twin(h))"; consecutive entries chain (face(twin(h_i)) == face(h_{i+1})) and the last
