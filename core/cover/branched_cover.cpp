@@ -10,21 +10,21 @@ namespace bcs {
 namespace {
 
 // Components of the cover from the base's dual graph and the layer gaps alone: along a dual
-// spanning tree layer l of f is joined to layer l + phi_g - phi_f of g; every other edge
+// spanning tree layer l of f is joined to layer l + phase_g - phase_f of g; every other edge
 // closes a loop whose total shift z joins layers z apart, so a base component whose loops
-// have shifts generating d Z_N carries d cover components, (l - phi_f) mod d.
+// have shifts generating d Z_N carries d cover components, (l - phase_f) mod d.
 void label_components(const SurfaceMesh& base, const CutGraph& cut, BranchedCover& cover) {
   const int nf = base.num_faces(), N = cut.N;
-  std::vector<int> phi(nf, -1), base_comp(nf, -1), order;
+  cover.phase.assign(nf, 0);
+  cover.base_component.assign(nf, -1);
+  std::vector<int> order;
   order.reserve(nf);
-  std::vector<int> modulus, first;
   int total = 0;
   for (int s = 0; s < nf; ++s) {
-    if (base_comp[s] >= 0) continue;
-    const int c = static_cast<int>(modulus.size());
+    if (cover.base_component[s] >= 0) continue;
+    const int c = static_cast<int>(cover.component_modulus.size());
     int d = N;
-    phi[s] = 0;
-    base_comp[s] = c;
+    cover.base_component[s] = c;
     const size_t begin = order.size();
     order.push_back(s);
     for (size_t q = begin; q < order.size(); ++q) {
@@ -32,45 +32,56 @@ void label_components(const SurfaceMesh& base, const CutGraph& cut, BranchedCove
       for (int i = 0; i < 3; ++i) {
         const int h = SurfaceMesh::halfedge(f, i);
         const int g = SurfaceMesh::face_of(base.twin(h));
-        const int shifted = (phi[f] + cut.crossing_layer_gap(base, h)) % N;
-        if (base_comp[g] < 0) {
-          base_comp[g] = c;
-          phi[g] = shifted;
+        const int shifted = (cover.phase[f] + cut.crossing_layer_gap(base, h)) % N;
+        if (cover.base_component[g] < 0) {
+          cover.base_component[g] = c;
+          cover.phase[g] = shifted;
           order.push_back(g);
         } else {
-          d = std::gcd(d, ((shifted - phi[g]) % N + N) % N);
+          d = std::gcd(d, ((shifted - cover.phase[g]) % N + N) % N);
         }
       }
     }
-    modulus.push_back(d);
-    first.push_back(total);
+    cover.component_modulus.push_back(d);
+    cover.component_first.push_back(total);
     total += d;
   }
   cover.num_components = total;
-  cover.component.resize(static_cast<size_t>(N) * nf);
-  for (int l = 0; l < N; ++l)
-    for (int f = 0; f < nf; ++f) {
-      const int c = base_comp[f];
-      cover.component[static_cast<size_t>(l) * nf + f] = first[c] + ((l - phi[f]) % N + N) % N % modulus[c];
-    }
 }
 
 }  // namespace
+
+int BranchedCover::component(int cf) const {
+  const int f = base_face(cf), c = base_component[f];
+  return component_first[c] + ((layer(cf) - phase[f]) % N + N) % N % component_modulus[c];
+}
+
+std::vector<int> BranchedCover::cover_vertices_over(int v) const {
+  std::vector<int> out;
+  for (int c = 0; c < sheets[v]; ++c)
+    out.push_back(regular_rank[v] >= 0 ? c * regular_count + regular_rank[v] : ramified_first[v] + c);
+  return out;
+}
 
 BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const std::vector<int>& k) {
   const int N = cut.N, nf = base.num_faces(), nv = base.num_vertices(), nh = base.num_halfedges();
   if (static_cast<int>(cut.offset.size()) != nf || static_cast<int>(cut.layer_gap.size()) != base.num_edges() ||
       static_cast<int>(k.size()) != nv)
     throw InternalError("build_cover: the cut graph or the indices do not belong to this mesh");
-  if (static_cast<long long>(N) * nh >= (1LL << 31))
+  if (static_cast<long long>(N) * nh >= (1LL << 31) || static_cast<long long>(N) * nv >= (1LL << 31))
     throw CoverError("a " + std::to_string(N) + "-fold cover of " + std::to_string(nf) +
                      " faces has more halfedges than 32-bit ids can count: lower N or use a coarser mesh");
 
+  BranchedCover cover;
+  cover.N = N;
+  cover.base_faces = nf;
+  cover.offset = cut.offset;
+
   // Per base halfedge: its layer gap, and the layer shift accumulated walking the fan of its
-  // tail from vertex_halfedge(tail) (reduced mod the vertex's sheet count below).
+  // tail from vertex_halfedge(tail).
   std::vector<int> gap(nh), shift(nh, -1);
   for (int h = 0; h < nh; ++h) gap[h] = cut.crossing_layer_gap(base, h);
-  std::vector<int> sheets(nv, 0), first(nv + 1, 0);
+  cover.sheets.assign(nv, 0);
   for (int v = 0; v < nv; ++v) {
     const int h0 = base.vertex_halfedge(v);
     if (h0 < 0) throw CoverError("base vertex " + std::to_string(v) + " is used by no face: remove unused vertices");
@@ -85,83 +96,109 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
     if (((s - k[v]) % N + N) % N != 0)
       throw InternalError("layers shift by " + std::to_string(s) + " around base vertex " + std::to_string(v) +
                           " but its index is " + std::to_string(k[v]) + "/" + std::to_string(N));
-    sheets[v] = std::gcd(s, N);
-    first[v + 1] = first[v] + sheets[v];
+    cover.sheets[v] = std::gcd(s, N);
   }
   for (int h = 0; h < nh; ++h)
     if (shift[h] < 0)
       throw CoverError("base vertex " + std::to_string(base.tail(h)) +
                        " has more than one fan of faces (a pinch vertex): the base must be a manifold");
-  const int ncv = first[nv];
+  cover.regular_rank.assign(nv, -1);
+  cover.ramified_first.assign(nv, -1);
+  int R = 0;
+  for (int v = 0; v < nv; ++v)
+    if (cover.sheets[v] == N) cover.regular_rank[v] = R++;
+  cover.regular_count = R;
+  int ncv = N * R;
+  for (int v = 0; v < nv; ++v)
+    if (cover.sheets[v] != N) {
+      cover.ramified_first[v] = ncv;
+      ncv += cover.sheets[v];
+    }
 
-  const long long ncf = static_cast<long long>(N) * nf;
-  std::vector<std::array<int, 3>> tris(ncf);
-  std::vector<int> twin(3 * ncf);
-  // sheet[h] = ((l - shift[h]) mod N) mod sheets[tail(h)] for the current layer l, stepped
-  // by one per layer (cheaper than two divisions per corner).
-  std::vector<int> sheet(nh);
+  // Per base corner: the cover vertex it lifts to in the current layer, stepped once per
+  // layer (sheet + 1, wrapping after the vertex's sheet count), cheaper than divisions.
+  struct Corner {
+    int id, step, sheet, sheets;
+  };
+  std::vector<Corner> corner(nh);
   for (int h = 0; h < nh; ++h) {
-    const int d = sheets[base.tail(h)];
-    sheet[h] = (d - shift[h] % d) % d;
+    const int v = base.tail(h), d = cover.sheets[v];
+    const int sheet = (d - shift[h] % d) % d;  // sheet of layer 0: (0 - shift) mod N mod d
+    const bool regular = cover.regular_rank[v] >= 0;
+    const int step = regular ? R : 1;
+    corner[h] = {(regular ? cover.regular_rank[v] : cover.ramified_first[v]) + sheet * step, step, sheet, d};
   }
-  const auto& btris = base.triangles();
+  const long long ncf = static_cast<long long>(N) * nf;
+  std::vector<std::array<int, 3>> tris;
+  std::vector<int> twin;
+  tris.reserve(ncf);
+  twin.reserve(3 * ncf);
   const auto& btwin = base.twins();
   for (int l = 0; l < N; ++l) {
-    std::array<int, 3>* tl = tris.data() + static_cast<size_t>(l) * nf;
-    int* wl = twin.data() + static_cast<size_t>(l) * nh;
     for (int f = 0; f < nf; ++f) {
+      std::array<int, 3> t;
       for (int i = 0; i < 3; ++i) {
         const int h = 3 * f + i;
-        const int v = btris[f][i];
-        tl[f][i] = first[v] + sheet[h];
-        if (++sheet[h] == sheets[v]) sheet[h] = 0;
+        Corner& c = corner[h];
+        t[i] = c.id;
+        c.id += c.step;
+        if (++c.sheet == c.sheets) {
+          c.sheet = 0;
+          c.id -= c.sheets * c.step;
+        }
         int m = l + gap[h];
         if (m >= N) m -= N;
-        wl[h] = m * nh + btwin[h];
+        twin.push_back(m * nh + btwin[h]);
       }
+      tris.push_back(t);
     }
   }
   std::vector<Vec3> positions(ncv);
-  BranchedCover cover;
   cover.base_vertex.resize(ncv);
-  for (int v = 0; v < nv; ++v)
-    for (int p = first[v]; p < first[v + 1]; ++p) {
+  for (int v = 0; v < nv; ++v) {
+    if (cover.regular_rank[v] < 0) continue;
+    for (int c = 0; c < N; ++c) {
+      const int p = c * R + cover.regular_rank[v];
       positions[p] = base.position(v);
       cover.base_vertex[p] = v;
     }
-  cover.N = N;
-  cover.base_faces = nf;
-  cover.mesh = SurfaceMesh::from_gluing(std::move(positions), std::move(tris), std::move(twin));
-  cover.base_face.resize(ncf);
-  cover.direction.resize(ncf);
-  for (int l = 0; l < N; ++l)
-    for (int f = 0; f < nf; ++f) {
-      const size_t cf = static_cast<size_t>(l) * nf + f;
-      cover.base_face[cf] = f;
-      int d = l + cut.offset[f];
-      cover.direction[cf] = d >= N ? d - N : d;
+  }
+  for (int v = 0; v < nv; ++v)
+    for (int c = 0; cover.regular_rank[v] < 0 && c < cover.sheets[v]; ++c) {
+      positions[cover.ramified_first[v] + c] = base.position(v);
+      cover.base_vertex[cover.ramified_first[v] + c] = v;
     }
+  cover.mesh = SurfaceMesh::from_gluing(std::move(positions), std::move(tris), std::move(twin));
   for (int v = 0; v < nv; ++v) {
     if (k[v] == 0) continue;
     Ramification r;
     r.base_vertex = v;
     r.k = k[v];
-    r.preimages = sheets[v];
-    r.e = N / sheets[v];
-    for (int p = first[v]; p < first[v + 1]; ++p) r.cover_vertices.push_back(p);
+    r.preimages = cover.sheets[v];
+    r.e = N / cover.sheets[v];
+    r.cover_vertices = cover.cover_vertices_over(v);
     cover.ramification.push_back(std::move(r));
   }
   label_components(base, cut, cover);
   return cover;
 }
 
-std::vector<int> cover_vertex_ranges(const BranchedCover& cover) {
-  int nv = 0;
-  for (int v : cover.base_vertex) nv = std::max(nv, v + 1);
-  std::vector<int> first(nv + 1, 0);
-  for (int v : cover.base_vertex) ++first[v + 1];
-  for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
-  return first;
+std::vector<int> cover_face_base_faces(const BranchedCover& cover) {
+  std::vector<int> out(cover.mesh.num_faces());
+  for (int cf = 0; cf < cover.mesh.num_faces(); ++cf) out[cf] = cover.base_face(cf);
+  return out;
+}
+
+std::vector<int> cover_face_layers(const BranchedCover& cover) {
+  std::vector<int> out(cover.mesh.num_faces());
+  for (int cf = 0; cf < cover.mesh.num_faces(); ++cf) out[cf] = cover.layer(cf);
+  return out;
+}
+
+std::vector<int> cover_face_directions(const BranchedCover& cover) {
+  std::vector<int> out(cover.mesh.num_faces());
+  for (int cf = 0; cf < cover.mesh.num_faces(); ++cf) out[cf] = cover.direction(cf);
+  return out;
 }
 
 }  // namespace bcs

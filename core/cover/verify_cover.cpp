@@ -325,7 +325,8 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
 }
 
 CoverReport verify_cover(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover) {
-  CoverReport r = check_cover(base, field, cover.mesh, cover.base_face, cover.direction, cover.base_vertex);
+  CoverReport r = check_cover(base, field, cover.mesh, cover_face_base_faces(cover), cover_face_directions(cover),
+                              cover.base_vertex);
   if (!r.ok())
     throw CoverError("the cover failed verification: " + r.failures.front() +
                      (r.failures.size() > 1 ? " (" + to_string(r.failures.size()) + " failures in all)" : ""));

@@ -49,7 +49,8 @@ bool mentions(const CoverReport& r, const std::string& what) {
 }
 
 CoverReport check(const Fixture& x, const SurfaceMesh& mesh) {
-  return check_cover(x.base, x.field, mesh, x.cover.base_face, x.cover.direction, x.cover.base_vertex);
+  return check_cover(x.base, x.field, mesh, cover_face_base_faces(x.cover), cover_face_directions(x.cover),
+                     x.cover.base_vertex);
 }
 
 }  // namespace
@@ -71,10 +72,12 @@ TEST(CoverVerify, TheBuiltCoverPasses) {
 
 TEST(CoverVerify, AWrongDirectionIsRejected) {
   Fixture x = make(4);
-  x.cover.direction[7] = (x.cover.direction[7] + 1) % 4;
-  const CoverReport r = check(x, x.cover.mesh);
+  std::vector<int> dir = cover_face_directions(x.cover);
+  dir[7] = (dir[7] + 1) % 4;
+  const CoverReport r = check_cover(x.base, x.field, x.cover.mesh, cover_face_base_faces(x.cover), dir, x.cover.base_vertex);
   EXPECT_FALSE(r.ok());
   EXPECT_FALSE(r.covering_map);
+  x.cover.offset[7] = (x.cover.offset[7] + 1) % 4;  // the same corruption inside the cover
   EXPECT_THROW(verify_cover(x.base, x.field, x.cover), CoverError);
 }
 
@@ -91,7 +94,8 @@ TEST(CoverVerify, AWrongGluingIsRejected) {
   k[x.base.tail(h)] -= 1;  // the fan of tail(h) crosses e from face(twin h) into face(h)
   k[x.base.head(h)] += 1;
   const BranchedCover wrong = build_cover(x.base, bad, k);
-  const CoverReport r = check_cover(x.base, x.field, wrong.mesh, wrong.base_face, wrong.direction, wrong.base_vertex);
+  const CoverReport r = check_cover(x.base, x.field, wrong.mesh, cover_face_base_faces(wrong),
+                                    cover_face_directions(wrong), wrong.base_vertex);
   EXPECT_FALSE(r.covering_map);
   EXPECT_TRUE(mentions(r, "the field matches it to direction")) << (r.failures.empty() ? "" : r.failures[0]);
 }
@@ -113,12 +117,12 @@ TEST(CoverVerify, MergedSheetsAreRejected) {
   const Fixture x = make(4);
   int v = 0;
   while (x.k[v] != 0) ++v;
-  const std::vector<int> first = cover_vertex_ranges(x.cover);
-  ASSERT_EQ(first[v + 1] - first[v], 4);
+  const std::vector<int> lifts = x.cover.cover_vertices_over(v);
+  ASSERT_EQ(lifts.size(), 4u);
   auto tris = x.cover.mesh.triangles();
   for (auto& t : tris)
     for (int& p : t)
-      if (p == first[v] + 1) p = first[v];
+      if (p == lifts[1]) p = lifts[0];
   const SurfaceMesh merged = SurfaceMesh::from_gluing(x.cover.mesh.positions(), tris, x.cover.mesh.twins());
   const CoverReport r = check(x, merged);
   EXPECT_FALSE(r.manifold);
@@ -129,7 +133,8 @@ TEST(CoverVerify, AWrongVertexMapIsRejected) {
   Fixture x = make(2);
   std::vector<int> bv = x.cover.base_vertex;
   bv[0] = (bv[0] + 1) % x.base.num_vertices();
-  const CoverReport r = check_cover(x.base, x.field, x.cover.mesh, x.cover.base_face, x.cover.direction, bv);
+  const CoverReport r = check_cover(x.base, x.field, x.cover.mesh, cover_face_base_faces(x.cover),
+                                    cover_face_directions(x.cover), bv);
   EXPECT_FALSE(r.covering_map);
   EXPECT_TRUE(mentions(r, "lies over base vertex"));
 }
