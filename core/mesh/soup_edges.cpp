@@ -1,7 +1,6 @@
 #include "core/mesh/soup_edges.h"
 
 #include <algorithm>
-#include <cstdint>
 #include <numeric>
 #include <utility>
 
@@ -18,27 +17,33 @@ SoupEdges build_soup_edges(const TriangleSoup& soup) {
   const int nh = 3 * static_cast<int>(soup.triangles.size());
   SoupEdges se;
   se.edge_of.assign(nh, -1);
-  // Sort (edge key, halfedge) pairs: one pass groups the halfedges of every edge.
-  std::vector<std::pair<std::uint64_t, int>> keyed;
-  keyed.reserve(nh);
-  for (int h = 0; h < nh; ++h) {
-    if (!is_proper_face(soup.triangles[h / 3], nv)) continue;
-    const int t = soup_tail(soup, h), d = soup_head(soup, h);
-    const int a = std::min(t, d), b = std::max(t, d);
-    keyed.emplace_back((static_cast<std::uint64_t>(a) << 32) | static_cast<std::uint32_t>(b), h);
+  // Bucket halfedges by their smaller endpoint (counting sort), then order each bucket by
+  // the larger one: linear time apart from the small per-vertex sorts.
+  auto lo = [&](int h) { return std::min(soup_tail(soup, h), soup_head(soup, h)); };
+  auto hi = [&](int h) { return std::max(soup_tail(soup, h), soup_head(soup, h)); };
+  std::vector<int> start(nv + 1, 0);
+  for (int h = 0; h < nh; ++h)
+    if (is_proper_face(soup.triangles[h / 3], nv)) ++start[lo(h) + 1];
+  for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
+  se.halfedges.resize(start[nv]);
+  {
+    std::vector<int> fill(start.begin(), start.end() - 1);
+    for (int h = 0; h < nh; ++h)
+      if (is_proper_face(soup.triangles[h / 3], nv)) se.halfedges[fill[lo(h)]++] = h;
   }
-  std::sort(keyed.begin(), keyed.end());
-  se.halfedges.reserve(keyed.size());
-  for (size_t i = 0; i < keyed.size(); ++i) {
-    if (i == 0 || keyed[i].first != keyed[i - 1].first) {
-      se.first.push_back(static_cast<int>(i));
-      se.vertices.push_back({static_cast<int>(keyed[i].first >> 32),
-                             static_cast<int>(keyed[i].first & 0xffffffffu)});
+  for (int v = 0; v < nv; ++v) {
+    int* b = se.halfedges.data() + start[v];
+    int* e = se.halfedges.data() + start[v + 1];
+    std::sort(b, e, [&](int x, int y) { return hi(x) != hi(y) ? hi(x) < hi(y) : x < y; });
+    for (int* p = b; p < e; ++p) {
+      if (p == b || hi(*p) != hi(p[-1])) {
+        se.first.push_back(static_cast<int>(p - se.halfedges.data()));
+        se.vertices.push_back({v, hi(*p)});
+      }
+      se.edge_of[*p] = static_cast<int>(se.vertices.size()) - 1;
     }
-    se.halfedges.push_back(keyed[i].second);
-    se.edge_of[keyed[i].second] = static_cast<int>(se.vertices.size()) - 1;
   }
-  se.first.push_back(static_cast<int>(keyed.size()));
+  se.first.push_back(static_cast<int>(se.halfedges.size()));
   return se;
 }
 

@@ -95,20 +95,24 @@ ValidationReport validate(const TriangleSoup& s) {
   }
   for (int v = 0; v < nv; ++v) r.unused_vertices += used[v] ? 0 : 1;
   for (bool d : degenerate_face_mask(s)) r.degenerate_faces += d ? 1 : 0;
-  {
-    std::vector<std::pair<std::array<int, 3>, int>> sorted;
-    for (int f = 0; f < nf; ++f) {
-      if (!proper[f]) continue;
-      auto t = s.triangles[f];
-      std::sort(t.begin(), t.end());
-      sorted.emplace_back(t, f);
-    }
-    std::sort(sorted.begin(), sorted.end());
-    for (size_t i = 1; i < sorted.size(); ++i) r.duplicate_faces += sorted[i].first == sorted[i - 1].first ? 1 : 0;
-  }
-
   const SoupEdges se = build_soup_edges(s);
   r.E = se.num_edges();
+
+  // Duplicates share every edge, so compare only the faces on each face's first edge.
+  for (int f = 0; f < nf; ++f) {
+    if (!proper[f]) continue;
+    auto key = s.triangles[f];
+    std::sort(key.begin(), key.end());
+    const int e = se.edge_of[3 * f];
+    for (const int* h = se.begin(e); h != se.end(e) && *h / 3 < f; ++h) {
+      auto other = s.triangles[*h / 3];
+      std::sort(other.begin(), other.end());
+      if (other == key) {
+        ++r.duplicate_faces;
+        break;
+      }
+    }
+  }
 
   // Components: faces joined through shared edges.
   UnionFind comp(nf);
@@ -129,16 +133,24 @@ ValidationReport validate(const TriangleSoup& s) {
   auto comp_of_edge = [&](int e) { return comp_id[*se.begin(e) / 3]; };
   auto& cr = r.component_reports;
 
-  // Vertices per component (a pinch vertex between two components counts in both).
+  // Vertices per component. A vertex normally touches one; the rare vertex shared by
+  // several (a pinch between components) is counted once in each.
   {
-    std::vector<std::pair<int, int>> vc;  // (component, vertex)
-    vc.reserve(3 * static_cast<size_t>(proper_faces));
+    std::vector<int> vertex_comp(nv, -1);  // -2: several components
     for (int f = 0; f < nf; ++f)
       if (proper[f])
-        for (int v : s.triangles[f]) vc.emplace_back(comp_id[f], v);
-    std::sort(vc.begin(), vc.end());
-    vc.erase(std::unique(vc.begin(), vc.end()), vc.end());
-    for (const auto& [c, v] : vc) ++cr[c].vertices;
+        for (int v : s.triangles[f])
+          vertex_comp[v] = vertex_comp[v] == -1 || vertex_comp[v] == comp_id[f] ? comp_id[f] : -2;
+    std::vector<std::pair<int, int>> shared;  // (component, vertex) for the rare ones
+    for (int f = 0; f < nf; ++f)
+      if (proper[f])
+        for (int v : s.triangles[f])
+          if (vertex_comp[v] == -2) shared.emplace_back(comp_id[f], v);
+    std::sort(shared.begin(), shared.end());
+    shared.erase(std::unique(shared.begin(), shared.end()), shared.end());
+    for (int v = 0; v < nv; ++v)
+      if (vertex_comp[v] >= 0) ++cr[vertex_comp[v]].vertices;
+    for (const auto& [c, v] : shared) ++cr[c].vertices;
   }
 
   // Edges: manifoldness and boundary.
