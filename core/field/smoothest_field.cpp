@@ -1,5 +1,6 @@
 #include "core/field/smoothest_field.h"
 
+#include <Eigen/Dense>
 #include <Eigen/SparseCholesky>
 #include <cmath>
 #include <complex>
@@ -39,25 +40,33 @@ RosyField smoothest_field(const SurfaceMesh& mesh, const FaceFrames& frames, con
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>> solver(A);
   if (solver.info() != Eigen::Success) throw InternalError("connection Laplacian factorisation failed");
 
-  Eigen::VectorXcd x(nf);
-  for (int f = 0; f < nf; ++f) x[f] = std::polar(1.0, 0.37 * f);  // deterministic start
-  auto mnorm = [&](const Eigen::VectorXcd& v) {
-    double s = 0;
-    for (int f = 0; f < nf; ++f) s += area[f] * std::norm(v[f]);
-    return std::sqrt(s);
-  };
-  x /= mnorm(x);
+  // Plain inverse iteration converges like lambda1/lambda2, close to 1 on surfaces with
+  // near-degenerate optima (tori, symmetric shapes). Subspace iteration on a block of vectors
+  // with a Rayleigh-Ritz step converges like lambda1/lambda(b+1) instead.
+  constexpr int b = 4;
+  Eigen::MatrixXcd X(nf, b);
+  for (int j = 0; j < b; ++j)
+    for (int f = 0; f < nf; ++f) X(f, j) = std::polar(1.0, 0.37 * f * (j + 1) + 0.11 * j);
+  const Eigen::VectorXd sqrt_area = Eigen::Map<const Eigen::VectorXd>(area.data(), nf).cwiseSqrt();
   int it = 0;
   double lambda = 0, prev = -1;
-  for (; it < 200; ++it) {
-    Eigen::VectorXcd mx(nf);
-    for (int f = 0; f < nf; ++f) mx[f] = area[f] * x[f];
-    x = solver.solve(mx);
-    x /= mnorm(x);
-    lambda = (x.adjoint() * (A * x))(0).real() - shift;
-    if (prev >= 0 && std::abs(prev - lambda) <= 1e-10 * std::max(1.0, std::abs(lambda))) break;
+  for (; it < 40; ++it) {
+    Eigen::MatrixXcd MX = Eigen::Map<const Eigen::VectorXd>(area.data(), nf).asDiagonal() * X;
+    X = solver.solve(MX);
+    // M-orthonormalise (QR of M^1/2 X), then Rayleigh-Ritz in the block.
+    Eigen::MatrixXcd Y = sqrt_area.asDiagonal() * X;
+    Eigen::HouseholderQR<Eigen::MatrixXcd> qr(Y);
+    Y = qr.householderQ() * Eigen::MatrixXcd::Identity(nf, b);
+    X = sqrt_area.cwiseInverse().asDiagonal() * Y;
+    const Eigen::MatrixXcd AX = A * X;
+    const Eigen::MatrixXcd small = X.adjoint() * AX;
+    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (small + small.adjoint()));
+    X = X * es.eigenvectors();
+    lambda = es.eigenvalues()[0] - shift;
+    if (prev >= 0 && std::abs(prev - lambda) <= 1e-6 * std::abs(lambda)) break;  // vector error ~ sqrt
     prev = lambda;
   }
+  const Eigen::VectorXcd x = X.col(0);
   if (stats) *stats = {it + 1, lambda};
   RosyField field{N, std::vector<double>(nf)};
   for (int f = 0; f < nf; ++f) field.angle[f] = std::arg(x[f]) / N;
