@@ -151,3 +151,53 @@ TEST(PrimitiveCli, WritesAGenusThreeSurfaceThatInfoRecognises) {
   EXPECT_NE(r.err.find("genus2"), std::string::npos) << r.err;
   EXPECT_NE(bcs("primitive torus").status, 0);  // no --out
 }
+
+TEST(InfoCli, WeldJoinsASplitTetrahedron) {
+  // Each face with its own three vertices, as an exporter that splits at seams writes it.
+  const fs::path split = scratch() / "split_tet.obj";
+  {
+    std::ofstream f(split);
+    const double p[4][3] = {{1, 1, 1}, {1, -1, -1}, {-1, 1, -1}, {-1, -1, 1}};
+    const int faces[4][3] = {{0, 1, 2}, {0, 3, 1}, {0, 2, 3}, {1, 3, 2}};
+    for (const auto& t : faces)
+      for (int v : t) f << "v " << p[v][0] << " " << p[v][1] << " " << p[v][2] << "\n";
+    for (int i = 0; i < 4; ++i) f << "f " << 3 * i + 1 << " " << 3 * i + 2 << " " << 3 * i + 3 << "\n";
+  }
+  CliRun r = bcs("info '" + split.string() + "' --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("V"), 12);
+  EXPECT_EQ(j.at("components"), 4);
+  EXPECT_TRUE(j.at("genus").is_null());
+  r = bcs("info '" + split.string() + "' --weld --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("V"), 4);
+  EXPECT_EQ(j.at("genus"), 0);
+  EXPECT_EQ(j.at("renumbered"), true);
+}
+
+TEST(InfoCli, LargestComponentOfTheHourglassSaysItRenumbers) {
+  const fs::path out = scratch() / "half_hourglass.obj";
+  CliRun r = bcs("info " + data("bad_nonmanifold_vertex_hourglass_ico.obj") + " --largest-component --out '" +
+                 out.string() + "'");
+  ASSERT_EQ(r.status, 0) << r.err;
+  EXPECT_NE(r.out.find("kept 1 of 2 components"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("RENUMBERED"), std::string::npos) << r.out;
+  r = bcs("info '" + out.string() + "' --json");
+  const auto j = nlohmann::json::parse(r.out);
+  EXPECT_EQ(j.at("genus"), 0);
+  EXPECT_EQ(j.at("nonmanifold_vertices"), 0);
+  EXPECT_EQ(j.at("F"), 20);
+}
+
+TEST(InfoCli, RepairsAreListedInTheJson) {
+  const CliRun r = bcs("info " + data("open_camelhead.off") + " --fill-holes --json");
+  ASSERT_EQ(r.status, 0) << r.err;
+  const auto j = nlohmann::json::parse(r.out);
+  ASSERT_EQ(j.at("repairs").size(), 1u);
+  EXPECT_EQ(j.at("repairs")[0].at("name"), "fill-holes");
+  EXPECT_EQ(j.at("repairs")[0].at("changed"), 1);
+  EXPECT_EQ(j.at("genus"), 0);
+  EXPECT_EQ(j.at("V"), 11382);
+}
