@@ -4,6 +4,7 @@ precision highp float;
 precision highp int;
 #include "lighting.glsl"
 #include "wireframe.glsl"
+#include "outline.glsl"
 
 uniform vec3 u_colour;  // linear RGB
 
@@ -15,6 +16,8 @@ flat in int v_face;
 out vec4 o_colour;
 
 void main() {
-  vec3 c = shade_surface(u_colour, normalize(v_normal_view), v_pos_view, gl_FrontFacing);
-  o_colour = vec4(srgb_from_linear(apply_wireframe(c, v_bary)), 1.0);
+  vec3 n = normalize(v_normal_view);
+  vec3 c = shade_surface(u_colour, n, v_pos_view, gl_FrontFacing);
+  c = apply_silhouette(apply_wireframe(c, v_bary), u_colour, n, v_pos_view);
+  o_colour = vec4(srgb_from_linear(c), 1.0);
 }

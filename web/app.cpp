@@ -2,11 +2,16 @@
 
 #include <GLES3/gl3.h>
 
+#include <algorithm>
+#include <cmath>
 #include <exception>
+
+#include <glm/gtc/matrix_transform.hpp>
 
 #include "core/common/error.h"
 #include "web/builtin_meshes.h"
 #include "web/page_hooks.h"
+#include "web/palette.h"
 
 namespace bcs::web {
 
@@ -18,8 +23,12 @@ App* app() { return g_app.get(); }
 void set_app(std::unique_ptr<App> a) { g_app = std::move(a); }
 
 App::App(const char* canvas_selector)
-    : gl_(canvas_selector), ui_(gl_.size().pixel_ratio), input_(ui_, camera_) {
+    : gl_(canvas_selector),
+      ui_(gl_.size().pixel_ratio),
+      peel_(gl_.float_render_targets(), gl_.float_blending()),
+      input_(ui_, camera_) {
   input_.on_reset = [this] { reset_camera(); };
+  input_.on_click = [this](float x, float y) { pick(x, y, true); };
   set_mesh("torus", default_face_count("torus"));
   reset_camera();
 }
@@ -33,13 +42,96 @@ void App::set_mesh(const std::string& name, int target_faces) {
   gpu_mesh_ = std::move(gpu);
   mesh_name_ = name;
   mesh_faces_ = target_faces;
+  picked_.reset();  // face ids belong to the old mesh
   if (!same_kind) reset_camera();
   request_frames(2);
 }
 
 void App::reset_camera() {
-  camera_ = framed_camera(gpu_mesh_ ? gpu_mesh_->bounds() : BoundingSphere{}, options_.up);
+  camera_ = framed_camera(scene_bounds(), options_.up);
   request_frames(2);
+}
+
+void App::set_layers(std::vector<LayerSpec> layers) {
+  layer_specs_ = std::move(layers);
+  picked_.reset();
+  reset_camera();  // the layers' extent is the new scene
+}
+
+std::vector<SurfaceLayer> App::surface_layers() const {
+  std::vector<SurfaceLayer> out;
+  const bool translucent = options_.mode != SurfaceMode::opaque;
+  if (layer_specs_.empty()) {
+    SurfaceLayer l;
+    l.mesh = gpu_mesh_.get();
+    l.colour = options_.surface_colour;
+    l.opacity = translucent ? options_.opacity : 1.0f;
+    out.push_back(l);
+    return out;
+  }
+  for (size_t i = 0; i < layer_specs_.size(); ++i) {
+    const LayerSpec& spec = layer_specs_[i];
+    SurfaceLayer l;
+    l.mesh = gpu_mesh_.get();
+    l.id = static_cast<int>(i);
+    l.model = glm::scale(glm::translate(glm::mat4(1.0f), spec.translate), glm::vec3(spec.scale));
+    l.colour = spec.colour.value_or(layer_colour(static_cast<int>(i)));
+    l.opacity = translucent ? std::clamp(options_.opacity * spec.opacity, 0.0f, 1.0f) : 1.0f;
+    out.push_back(l);
+  }
+  return out;
+}
+
+FrameView App::frame_view() const {
+  const CanvasSize& s = gl_.size();
+  FrameView view;
+  view.view = camera_view(camera_);
+  view.proj = camera_projection(camera_, s.css_width / s.css_height, scene_bounds());
+  view.up_view = glm::normalize(glm::mat3(view.view) * up_vector(camera_.up));
+  view.width = s.width;
+  view.height = s.height;
+  view.pixel_ratio = s.pixel_ratio;
+  return view;
+}
+
+std::optional<PickResult> App::pick(float x, float y, bool focus) {
+  const FrameView view = frame_view();
+  const std::vector<SurfaceLayer> layers = surface_layers();
+  const PickHit hit = pick_.pick(layers, view, static_cast<int>(x * view.pixel_ratio), static_cast<int>(y * view.pixel_ratio));
+  if (hit.face < 0 || hit.face >= mesh_.num_faces()) return std::nullopt;
+  glm::mat4 model(1.0f);
+  for (const auto& l : layers)
+    if (l.id == hit.layer) model = l.model;
+  // The exact point: the pixel's viewing ray meets the picked triangle's plane.
+  glm::vec3 corner[3];
+  for (int c = 0; c < 3; ++c) {
+    const Vec3& p = mesh_.position(mesh_.triangle(hit.face)[c]);
+    corner[c] = glm::vec3(model * glm::vec4(p.x(), p.y(), p.z(), 1.0f));
+  }
+  const CanvasSize& s = gl_.size();
+  const glm::mat4 inv = glm::inverse(view.proj * view.view);
+  const glm::vec2 ndc(2.0f * x / s.css_width - 1.0f, 1.0f - 2.0f * y / s.css_height);
+  const glm::vec4 a = inv * glm::vec4(ndc, -1.0f, 1.0f), b = inv * glm::vec4(ndc, 1.0f, 1.0f);
+  const glm::vec3 origin = glm::vec3(a) / a.w, dir = glm::normalize(glm::vec3(b) / b.w - origin);
+  const glm::vec3 n = glm::cross(corner[1] - corner[0], corner[2] - corner[0]);
+  const float denom = glm::dot(n, dir);
+  PickResult r{hit, (corner[0] + corner[1] + corner[2]) / 3.0f};
+  if (std::abs(denom) > 1e-12f) r.point = origin + dir * (glm::dot(n, corner[0] - origin) / denom);
+  picked_ = r;
+  if (focus) {
+    // Keep the eye where it is and turn it towards the picked point.
+    const glm::vec3 eye = camera_eye(camera_);
+    camera_.target = r.point;
+    camera_.distance = std::max(glm::length(eye - r.point), 1e-4f);
+    const glm::vec3 d = (eye - r.point) / camera_.distance;
+    const glm::vec3 up = up_vector(camera_.up);
+    camera_.pitch = std::asin(std::clamp(glm::dot(d, up), -1.0f, 1.0f));
+    const glm::vec3 e0 = camera_.up == UpAxis::z ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
+    const glm::vec3 e1 = camera_.up == UpAxis::z ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    camera_.yaw = std::atan2(glm::dot(d, e1), glm::dot(d, e0));
+  }
+  request_frames(2);
+  return r;
 }
 
 void App::request_frames(int n) { pending_frames_ = std::max(pending_frames_, n); }
@@ -55,8 +147,7 @@ MeshFacts App::facts() const {
 
 glm::vec3 App::project(const glm::vec3& world) const {
   const CanvasSize& s = gl_.size();
-  const BoundingSphere scene = gpu_mesh_ ? gpu_mesh_->bounds() : BoundingSphere{};
-  const glm::vec4 clip = camera_projection(camera_, s.css_width / s.css_height, scene) * camera_view(camera_) *
+  const glm::vec4 clip = camera_projection(camera_, s.css_width / s.css_height, scene_bounds()) * camera_view(camera_) *
                          glm::vec4(world, 1.0f);
   const glm::vec3 ndc = glm::vec3(clip) / clip.w;
   return {(ndc.x * 0.5f + 0.5f) * s.css_width, (0.5f - ndc.y * 0.5f) * s.css_height,
@@ -75,6 +166,18 @@ nlohmann::json App::state() const {
       {"chi", f.euler_characteristic},
       {"frames", frames_},
       {"wireframe", options_.wireframe},
+      {"silhouette", options_.silhouette},
+      {"mode", options_.mode == SurfaceMode::opaque    ? "opaque"
+               : options_.mode == SurfaceMode::peeling ? "peeling"
+                                                       : "blending"},
+      {"peels", options_.peels},
+      {"opacity", options_.opacity},
+      {"peelingSupported", peel_.supported()},
+      {"layers", static_cast<int>(surface_layers().size())},
+      {"picked", picked_ ? nlohmann::json{{"layer", picked_->hit.layer},
+                                          {"face", picked_->hit.face},
+                                          {"point", {picked_->point.x, picked_->point.y, picked_->point.z}}}
+                         : nlohmann::json(nullptr)},
       {"panelsVisible", options_.show_panels},
       {"background", {options_.background.x, options_.background.y, options_.background.z}},
       {"surfaceColor", {options_.surface_colour.x, options_.surface_colour.y, options_.surface_colour.z}},
@@ -120,7 +223,7 @@ void App::draw_frame(double time_s) {
   input_.viewport_height = s.css_height;
   // UI first: its edits (a checkbox, a new mesh) show in this very frame.
   const bool more_input = ui_.new_frame(s.css_width, s.css_height, s.pixel_ratio, time_s);
-  if (options_.show_panels) apply(draw_view_panel(options_, facts(), mesh_faces_, ""));
+  if (options_.show_panels) apply(draw_view_panel(options_, facts(), mesh_faces_, peel_.supported()));
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, s.width, s.height);
@@ -129,25 +232,38 @@ void App::draw_frame(double time_s) {
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
 
-  FrameView view;
-  view.view = camera_view(camera_);
-  view.proj = camera_projection(camera_, s.css_width / s.css_height, gpu_mesh_->bounds());
-  view.up_view = glm::normalize(glm::mat3(view.view) * up_vector(camera_.up));
-  view.width = s.width;
-  view.height = s.height;
-  view.pixel_ratio = s.pixel_ratio;
-  SurfaceLayer base;
-  base.mesh = gpu_mesh_.get();
-  base.colour = options_.surface_colour;
+  const FrameView view = frame_view();
+  const std::vector<SurfaceLayer> layers = surface_layers();
   SurfaceStyle style;
   style.wireframe = options_.wireframe;
   style.wire_width = options_.wire_width;
-  opaque_.draw({base}, view, style);
+  style.silhouette = options_.silhouette;
+  switch (options_.mode) {
+    case SurfaceMode::opaque: opaque_.draw(layers, view, style); break;
+    case SurfaceMode::peeling:
+      if (peel_.supported()) peel_.draw(layers, view, style, options_.background, std::clamp(options_.peels, 1, 16));
+      else blend_.draw(sorted_back_to_front(layers, view), view, style);
+      break;
+    case SurfaceMode::blending: blend_.draw(layers, view, style); break;
+  }
 
   ui_.render();
   if (more_input) request_frames(1);
   ++frames_;
   notify_frame_drawn(frames_);
+}
+
+BoundingSphere App::scene_bounds() const {
+  const BoundingSphere b = gpu_mesh_ ? gpu_mesh_->bounds() : BoundingSphere{};
+  if (layer_specs_.empty()) return b;
+  // A sphere around every layer's copy of the surface's sphere.
+  glm::vec3 centre(0.0f);
+  for (const auto& l : layer_specs_) centre += l.translate + l.scale * b.centre;
+  centre /= static_cast<float>(layer_specs_.size());
+  float radius = 0;
+  for (const auto& l : layer_specs_)
+    radius = std::max(radius, glm::length(l.translate + l.scale * b.centre - centre) + l.scale * b.radius);
+  return {centre, radius};
 }
 
 }  // namespace bcs::web

@@ -6,6 +6,8 @@
 // animation callback (tick) draws only while frames are pending, so an idle page costs
 // nothing (laptops on battery, many embedded instances in one lesson page).
 #include <memory>
+#include <optional>
+#include <vector>
 #include <string>
 
 #include <glm/glm.hpp>
@@ -17,11 +19,29 @@
 #include "web/gpu_mesh.h"
 #include "web/imgui_layer.h"
 #include "web/input_router.h"
+#include "web/blend_pass.h"
 #include "web/opaque_pass.h"
+#include "web/peel_pass.h"
+#include "web/pick_pass.h"
 #include "web/view_options.h"
 #include "web/view_panel.h"
 
 namespace bcs::web {
+
+// One drawn copy of the current surface. With no specs the surface is drawn once in the
+// surface colour; several specs (a stand-in for the cover's sheets until covers are drawn)
+// are placed by translate + uniform scale and coloured from the palette unless given.
+struct LayerSpec {
+  glm::vec3 translate{0.0f};
+  float scale = 1.0f;
+  std::optional<glm::vec3> colour;  // sRGB
+  float opacity = 1.0f;             // times ViewOptions::opacity
+};
+
+struct PickResult {
+  PickHit hit;
+  glm::vec3 point{0.0f};  // world position of the picked point on the face
+};
 
 class App {
  public:
@@ -34,6 +54,10 @@ class App {
   // Replaces the surface by a built-in one; on error (thrown) the scene is unchanged.
   void set_mesh(const std::string& name, int target_faces);
   void reset_camera();
+  // Replaces the drawn layers (empty: the surface once).
+  void set_layers(std::vector<LayerSpec> layers);
+  // What is under canvas CSS pixel (x, y); with `focus` the camera then orbits around it.
+  std::optional<PickResult> pick(float x, float y, bool focus);
   // Canvas CSS pixel position of a world point (y down), and its depth in [0,1] (>1 behind).
   glm::vec3 project(const glm::vec3& world) const;
   void request_frames(int n);
@@ -48,10 +72,18 @@ class App {
   void draw_frame(double time_s);
   void apply(const ViewPanelEdits& edits);
   MeshFacts facts() const;
+  FrameView frame_view() const;
+  BoundingSphere scene_bounds() const;  // of every drawn layer
+  std::vector<SurfaceLayer> surface_layers() const;
 
   GlContext gl_;
   ImGuiLayer ui_;
   OpaquePass opaque_;
+  PeelPass peel_;
+  BlendPass blend_;
+  PickPass pick_;
+  std::vector<LayerSpec> layer_specs_;
+  std::optional<PickResult> picked_;
   ViewOptions options_;
   OrbitCamera camera_;
   InputRouter input_;

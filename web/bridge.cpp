@@ -4,6 +4,7 @@
 // Input forwarding has its own entry points: it runs on every pointer move.
 #include <emscripten/bind.h>
 
+#include <algorithm>
 #include <exception>
 #include <functional>
 #include <map>
@@ -48,6 +49,50 @@ const std::map<std::string, Command>& commands() {
          a.options().show_panels = args.at("on").get<bool>();
          a.request_frames(2);
          return json(a.options().show_panels);
+       }},
+      {"setSilhouette",
+       [](App& a, const json& args) {
+         a.options().silhouette = args.at("on").get<bool>();
+         a.request_frames(2);
+         return json(a.options().silhouette);
+       }},
+      {"setSurfaceMode",
+       [](App& a, const json& args) {
+         const std::string mode = args.at("mode").get<std::string>();
+         ViewOptions& o = a.options();
+         if (mode == "opaque") o.mode = SurfaceMode::opaque;
+         else if (mode == "peeling") o.mode = SurfaceMode::peeling;
+         else if (mode == "blending") o.mode = SurfaceMode::blending;
+         else throw Error("surface mode '" + mode + "' is unknown: use opaque, peeling or blending");
+         if (args.contains("peels")) {
+           const int peels = args["peels"].get<int>();
+           if (peels < 1 || peels > 16) throw Error("peels must be between 1 and 16, got " + std::to_string(peels));
+           o.peels = peels;
+         }
+         if (args.contains("opacity")) o.opacity = std::clamp(args["opacity"].get<float>(), 0.0f, 1.0f);
+         a.request_frames(2);
+         return json{{"mode", mode}, {"peels", o.peels}, {"opacity", o.opacity}};
+       }},
+      {"setLayers",
+       [](App& a, const json& args) {
+         std::vector<LayerSpec> specs;
+         for (const auto& l : args.at("layers")) {
+           LayerSpec spec;
+           if (l.contains("translate")) spec.translate = vec3_arg(l, "translate");
+           spec.scale = l.value("scale", 1.0f);
+           if (!(spec.scale > 0)) throw Error("layer scale must be positive");
+           if (l.contains("color")) spec.colour = vec3_arg(l, "color");
+           spec.opacity = l.value("opacity", 1.0f);
+           specs.push_back(spec);
+         }
+         a.set_layers(std::move(specs));
+         return json(a.state()["layers"]);
+       }},
+      {"pick",
+       [](App& a, const json& args) {
+         const auto r = a.pick(args.at("x").get<float>(), args.at("y").get<float>(), args.value("focus", false));
+         if (!r) return json(nullptr);
+         return json{{"layer", r->hit.layer}, {"face", r->hit.face}, {"point", {r->point.x, r->point.y, r->point.z}}};
        }},
       {"setBackground",
        [](App& a, const json& args) {

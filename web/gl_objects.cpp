@@ -59,6 +59,13 @@ GlFramebuffer make_framebuffer(const std::vector<GLuint>& colour_textures, GLuin
   return fb;
 }
 
+void draw_fullscreen_triangle() {
+  static GlVertexArray empty = make_vertex_array();  // WebGL2 draws need a bound VAO
+  glBindVertexArray(empty.id());
+  glDrawArrays(GL_TRIANGLES, 0, 3);
+  glBindVertexArray(0);
+}
+
 namespace {
 GLuint compile(GLenum kind, const std::string& file, const std::string& source) {
   const GLuint s = glCreateShader(kind);

@@ -50,6 +50,9 @@ GlTexture make_texture_2d(GLenum internal_format, GLenum format, GLenum type, in
 // Throws bcs::Error when the combination is incomplete (names the status).
 GlFramebuffer make_framebuffer(const std::vector<GLuint>& colour_textures, GLuint depth_texture = 0);
 
+// Draws one triangle covering the viewport (shaders/fullscreen.vert.glsl); program set by caller.
+void draw_fullscreen_triangle();
+
 // A linked program from two files of shaders/ (see web/shader_library.h); throws
 // bcs::InternalError with the driver's log when compiling or linking fails.
 class GlProgram {

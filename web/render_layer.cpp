@@ -20,6 +20,8 @@ void set_surface_uniforms(const GlProgram& p, const FrameView& view, const Surfa
   p.set("u_wireframe", style.wireframe ? 1 : 0);
   p.set("u_wire_width", style.wire_width * view.pixel_ratio);
   p.set("u_wire_colour", linear_from_srgb(style.wire_colour));
+  p.set("u_silhouette", style.silhouette ? 1 : 0);
+  p.set("u_silhouette_width", style.silhouette_width * view.pixel_ratio);
 }
 
 }  // namespace bcs::web

@@ -28,6 +28,8 @@ struct SurfaceLayer {
 
 struct SurfaceStyle {
   bool wireframe = false;
+  bool silhouette = true;
+  float silhouette_width = 1.5f;               // CSS pixels
   glm::vec3 wire_colour{0.08f, 0.09f, 0.11f};  // sRGB
   float wire_width = 1.0f;                     // CSS pixels
 };

@@ -9,7 +9,15 @@
 
 namespace bcs::web {
 
+// How surfaces are drawn: opaque, translucent by dual depth peeling (order-independent), or
+// translucent by plain blending in submission order (the fallback; order-dependent).
+enum class SurfaceMode { opaque, peeling, blending };
+
 struct ViewOptions {
+  SurfaceMode mode = SurfaceMode::opaque;
+  int peels = 4;                                   // dual depth peels: up to 2 x peels layers
+  float opacity = 0.55f;                           // of every layer in translucent modes
+  bool silhouette = true;
   bool wireframe = false;
   float wire_width = 1.0f;                         // CSS pixels
   glm::vec3 background{0.94f, 0.95f, 0.97f};

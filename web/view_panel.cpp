@@ -6,9 +6,11 @@
 namespace bcs::web {
 
 ViewPanelEdits draw_view_panel(ViewOptions& o, const MeshFacts& mesh, int requested_faces,
-                               const std::string& renderer_note) {
+                               bool peeling_supported) {
   ViewPanelEdits edits;
   ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
+  // On a phone the panel would hide the surface: it starts folded there.
+  ImGui::SetNextWindowCollapsed(ImGui::GetIO().DisplaySize.x < 480, ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSizeConstraints(ImVec2(200, 0), ImVec2(300, 10000));
   if (!ImGui::Begin("View", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
     ImGui::End();
@@ -25,6 +27,27 @@ ViewPanelEdits draw_view_panel(ViewOptions& o, const MeshFacts& mesh, int reques
   ImGui::SliderInt("Faces", &faces, 32, 20000, "%d", ImGuiSliderFlags_Logarithmic);
   if (ImGui::IsItemDeactivatedAfterEdit()) edits.faces = faces;
   ImGui::Checkbox("Wireframe", &o.wireframe);
+  ImGui::SameLine();
+  ImGui::Checkbox("Silhouettes", &o.silhouette);
+  int mode = static_cast<int>(o.mode);
+  if (ImGui::Combo("Look", &mode, "Opaque\0Translucent: depth peeling\0Translucent: plain blending\0"))
+    o.mode = static_cast<SurfaceMode>(mode);
+  if (o.mode != SurfaceMode::opaque) {
+    ImGui::SliderFloat("Opacity", &o.opacity, 0.05f, 1.0f, "%.2f");
+    if (o.mode == SurfaceMode::peeling) {
+      if (peeling_supported) {
+        ImGui::SliderInt("Peels", &o.peels, 1, 16);
+        ImGui::SameLine();
+        ImGui::TextDisabled("(%d layers)", 2 * o.peels);
+      } else {
+        ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 240);
+        ImGui::TextColored(ImVec4(0.6f, 0.25f, 0.0f, 1.0f),
+                           "Depth peeling needs float render targets (EXT_color_buffer_float, "
+                           "EXT_float_blend), which this browser lacks: using sorted blending.");
+        ImGui::PopTextWrapPos();
+      }
+    }
+  }
   ImGui::ColorEdit3("Surface", &o.surface_colour.x, ImGuiColorEditFlags_NoInputs);
   ImGui::SameLine();
   ImGui::ColorEdit3("Background", &o.background.x, ImGuiColorEditFlags_NoInputs);
@@ -38,7 +61,6 @@ ViewPanelEdits draw_view_panel(ViewOptions& o, const MeshFacts& mesh, int reques
   ImGui::Separator();
   ImGui::Text("V %d   E %d   F %d", mesh.vertices, mesh.edges, mesh.faces);
   ImGui::Text("chi = V - E + F = %d", mesh.euler_characteristic);
-  if (!renderer_note.empty()) ImGui::TextDisabled("%s", renderer_note.c_str());
   ImGui::End();
   return edits;
 }

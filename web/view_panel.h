@@ -21,7 +21,9 @@ struct ViewPanelEdits {
   bool up_changed = false;
 };
 
+// `peeling_supported`: whether this browser can run dual depth peeling (else the panel says
+// that translucency falls back to sorted blending).
 ViewPanelEdits draw_view_panel(ViewOptions& options, const MeshFacts& mesh, int requested_faces,
-                               const std::string& renderer_note);
+                               bool peeling_supported);
 
 }  // namespace bcs::web

@@ -1,0 +1,25 @@
+#version 300 es
+// Plain alpha blending (the fallback when float render targets are missing): shaded like
+// the opaque pass, with the layer's opacity. Order-dependent by nature.
+precision highp float;
+precision highp int;
+#include "lighting.glsl"
+#include "wireframe.glsl"
+#include "outline.glsl"
+
+uniform vec3 u_colour;
+uniform float u_opacity;
+
+in vec3 v_pos_view;
+in vec3 v_normal_view;
+in vec3 v_bary;
+flat in int v_face;
+
+out vec4 o_colour;
+
+void main() {
+  vec3 n = normalize(v_normal_view);
+  vec3 c = shade_surface(u_colour, n, v_pos_view, gl_FrontFacing);
+  c = apply_silhouette(apply_wireframe(c, v_bary), u_colour, n, v_pos_view);
+  o_colour = vec4(srgb_from_linear(c), u_opacity);
+}
