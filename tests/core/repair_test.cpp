@@ -2,6 +2,10 @@
 
 #include <gtest/gtest.h>
 
+#include <cmath>
+#include <random>
+
+
 #include "core/mesh/primitives.h"
 #include "core/mesh/require_closed_manifold.h"
 #include "core/mesh/validate.h"
@@ -166,4 +170,33 @@ TEST(Repair, ApplyRepairsMakesAnAcceptableSurface) {
   const SurfaceMesh m = require_closed_manifold(s);
   EXPECT_EQ(m.euler_characteristic(), 0);
   EXPECT_GT(signed_volume(s), 0);
+}
+
+TEST(Repair, RandomSoupsNeverBreakValidationOrRepairs) {
+  // Garbage in (random ids, some out of range or repeated, NaN coordinates): validation and
+  // every repair must finish, keep their counting invariants, and never crash.
+  std::mt19937 rng(7);
+  for (int trial = 0; trial < 200; ++trial) {
+    TriangleSoup s;
+    const int nv = 3 + static_cast<int>(rng() % 30), nf = static_cast<int>(rng() % 60);
+    std::uniform_real_distribution<double> u(-1, 1);
+    for (int v = 0; v < nv; ++v) s.positions.push_back(Vec3(u(rng), u(rng), rng() % 50 ? u(rng) : NAN));
+    for (int f = 0; f < nf; ++f) {
+      std::array<int, 3> t;
+      for (int& x : t) x = static_cast<int>(rng() % (nv + 2)) - (rng() % 40 == 0 ? nv + 5 : 0);
+      s.triangles.push_back(t);
+    }
+    const ValidationReport r = validate(s);
+    int loop_edges = 0;
+    for (int l : r.boundary_loop_lengths) loop_edges += l;
+    ASSERT_EQ(loop_edges, r.boundary_edges);
+    ASSERT_LE(r.E, 3 * r.F);
+    ASSERT_GE(r.V, r.unused_vertices);
+    RepairOptions all;
+    all.orient = all.fill_holes = all.remove_degenerate = all.drop_unused = all.largest_component = true;
+    ASSERT_NO_THROW(apply_repairs(s, all));  // repairs report what they cannot do
+    const ValidationReport after = validate(s);
+    ASSERT_EQ(after.unused_vertices, 0);  // drop-unused runs last
+    ASSERT_LE(after.components, 1);       // largest-component ran before it
+  }
 }
