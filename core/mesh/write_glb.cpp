@@ -39,8 +39,10 @@ std::vector<std::uint8_t> glb_bytes(const TriangleSoup& mesh, const std::vector<
   if (nv * 36 > std::numeric_limits<std::uint32_t>::max() - 4096)
     throw Error(name + ": too many faces for a .glb (the binary buffer would exceed 4 GB)");
   for (std::size_t v = 0; v < mesh.positions.size(); ++v)
-    if (!mesh.positions[v].allFinite())
-      throw Error(name + ": vertex " + std::to_string(v) + " has a NaN or infinite coordinate, which glTF cannot hold");
+    if (!std::all_of(mesh.positions[v].data(), mesh.positions[v].data() + 3,
+                     [](double x) { return std::abs(x) <= std::numeric_limits<float>::max(); }))  // NaN too
+      throw Error(name + ": vertex " + std::to_string(v) +
+                  " has a NaN, infinite or huge coordinate, which glTF's 32-bit floats cannot hold");
 
   // Layout of the binary chunk: all positions, then all normals, then all colours (float VEC3).
   std::vector<std::uint8_t> bin;

@@ -256,6 +256,11 @@ TEST(MeshIo, ObjErrorNamesTheLineOfAContinuedStatement) {
   }
 }
 
+TEST(MeshIo, TextFormatsSkipAUtf8ByteOrderMark) {
+  EXPECT_EQ(from_text("\xEF\xBB\xBFv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", MeshFormat::obj).triangles.size(), 1u);
+  EXPECT_EQ(from_text("\xEF\xBB\xBFOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshFormat::off).triangles.size(), 1u);
+}
+
 TEST(MeshIo, ObjForwardReferencesAreAllowed) {
   const TriangleSoup s = from_text("f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n", MeshFormat::obj);
   EXPECT_EQ(s.triangles[0], (std::array<int, 3>{0, 1, 2}));
@@ -524,6 +529,10 @@ TEST(MeshIo, GlbRefusesMismatchedColoursAndNonFiniteCoordinates) {
   EXPECT_THROW(glb_bytes(s, {{1, 0, 0}}), Error);
   s.positions[3].x() = std::numeric_limits<double>::quiet_NaN();
   EXPECT_THROW(glb_bytes(s, {}), Error);
+  s.positions[3].x() = 1e300;  // finite, but not as a float
+  EXPECT_THROW(glb_bytes(s, {}), Error);
+  s.positions[3].x() = 1e30;
+  EXPECT_NO_THROW(glb_bytes(s, {}));
 }
 
 TEST(MeshIo, WriteMeshRefusesUnknownExtensions) {
