@@ -1,0 +1,98 @@
+#include "core/scene/scene_params.h"
+
+#include <nlohmann/json.hpp>
+
+#include "core/common/error.h"
+
+namespace bcs {
+
+using nlohmann::json;
+
+std::string scene_to_json(const SceneParams& p, bool include_mesh_data) {
+  json j;
+  j["schema"] = 1;
+  json m = {{"kind", p.mesh.kind}, {"name", p.mesh.name}};
+  if (p.mesh.kind == "primitive") m["faces"] = p.mesh.faces;
+  if (p.mesh.kind == "file" && include_mesh_data && p.mesh.data) m["data"] = *p.mesh.data;
+  j["mesh"] = m;
+  j["N"] = p.N;
+  json sing = json::array();
+  for (const auto& s : p.singularities) sing.push_back({s.vertex, s.k});
+  json hol = json::array();
+  for (const auto& h : p.holonomy) hol.push_back(h ? json(*h) : json(nullptr));
+  j["field"] = {{"mode", p.field_mode}, {"singularities", sing}, {"holonomy", hol}};
+  j["seed_face"] = p.seed_face;
+  json tr = json::array();
+  for (const auto& t : p.layer_transforms) tr.push_back({{"t", t.translate}, {"r", t.rotate_deg}, {"s", t.scale}});
+  j["layers"] = {{"mode", p.layers}, {"explode", p.explode}, {"transforms", tr}};
+  if (!p.view_json.empty()) j["view"] = json::parse(p.view_json, nullptr, false);
+  return j.dump();
+}
+
+namespace {
+
+template <class T>
+T get(const json& j, const char* key, const std::string& where) {
+  if (!j.contains(key)) throw Error("scene: " + where + " has no \"" + key + "\"");
+  try {
+    return j.at(key).get<T>();
+  } catch (const json::exception&) {
+    throw Error("scene: " + where + "." + key + " has the wrong type");
+  }
+}
+
+}  // namespace
+
+SceneParams scene_from_json(const std::string& text) {
+  json j = json::parse(text, nullptr, false);
+  if (j.is_discarded() || !j.is_object()) throw Error("scene: not a JSON object (the scene file or link is damaged)");
+  if (get<int>(j, "schema", "scene") != 1) throw Error("scene: unknown schema version (this app reads schema 1)");
+  SceneParams p;
+  const json m = get<json>(j, "mesh", "scene");
+  p.mesh.kind = get<std::string>(m, "kind", "mesh");
+  p.mesh.name = get<std::string>(m, "name", "mesh");
+  if (p.mesh.kind == "primitive") {
+    p.mesh.faces = get<int>(m, "faces", "mesh");
+  } else if (p.mesh.kind == "file") {
+    if (!m.contains("data")) throw Error("scene: the mesh file \"" + p.mesh.name + "\" is not in the scene (open the file again)");
+    p.mesh.data = std::make_shared<const std::string>(get<std::string>(m, "data", "mesh"));
+  } else if (p.mesh.kind != "sample") {
+    throw Error("scene: mesh.kind must be primitive, sample or file");
+  }
+  p.N = get<int>(j, "N", "scene");
+  check_rosy_n(p.N);
+  const json f = get<json>(j, "field", "scene");
+  p.field_mode = get<std::string>(f, "mode", "field");
+  if (p.field_mode != "prescribed" && p.field_mode != "smoothest") throw Error("scene: field.mode must be prescribed or smoothest");
+  for (const auto& s : get<json>(f, "singularities", "field")) {
+    if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() || !s[1].is_number_integer())
+      throw Error("scene: field.singularities entries must be [vertex, k] pairs of integers");
+    p.singularities.push_back({s[0].get<int>(), s[1].get<int>()});
+  }
+  p.singularities = normalized(p.singularities);
+  if (f.contains("holonomy"))
+    for (const auto& h : f.at("holonomy")) {
+      if (h.is_null()) p.holonomy.push_back(std::nullopt);
+      else if (h.is_number_integer()) p.holonomy.push_back(h.get<int>());
+      else throw Error("scene: field.holonomy entries must be integers or null");
+    }
+  if (j.contains("seed_face")) p.seed_face = get<int>(j, "seed_face", "scene");
+  if (j.contains("layers")) {
+    const json l = j.at("layers");
+    if (l.contains("mode")) p.layers = get<std::string>(l, "mode", "layers");
+    if (p.layers != "colocated" && p.layers != "stacked") throw Error("scene: layers.mode must be colocated or stacked");
+    if (l.contains("explode")) p.explode = get<double>(l, "explode", "layers");
+    if (l.contains("transforms"))
+      for (const auto& t : l.at("transforms")) {
+        LayerTransform lt;
+        lt.translate = get<std::array<double, 3>>(t, "t", "layer transform");
+        lt.rotate_deg = get<std::array<double, 3>>(t, "r", "layer transform");
+        lt.scale = get<double>(t, "s", "layer transform");
+        p.layer_transforms.push_back(lt);
+      }
+  }
+  if (j.contains("view")) p.view_json = j.at("view").dump();
+  return p;
+}
+
+}  // namespace bcs
