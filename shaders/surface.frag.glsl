@@ -1,5 +1,6 @@
 #version 300 es
-// Opaque surface: smooth shading, optional wireframe. Output is sRGB.
+// Surface colour for the opaque and plain-blending passes: smooth shading, optional
+// wireframe and silhouettes. Output is sRGB with the layer's opacity as alpha (1 when opaque).
 precision highp float;
 precision highp int;
 #include "lighting.glsl"
@@ -7,6 +8,7 @@ precision highp int;
 #include "outline.glsl"
 
 uniform vec3 u_colour;  // linear RGB
+uniform float u_opacity;
 
 in vec3 v_pos_view;
 in vec3 v_normal_view;
@@ -19,5 +21,5 @@ void main() {
   vec3 n = normalize(v_normal_view);
   vec3 c = shade_surface(u_colour, n, v_pos_view, gl_FrontFacing);
   c = apply_silhouette(apply_wireframe(c, v_bary), u_colour, n, v_pos_view);
-  o_colour = vec4(srgb_from_linear(c), 1.0);
+  o_colour = vec4(srgb_from_linear(c), u_opacity);
 }

@@ -4,7 +4,7 @@
 
 namespace bcs::web {
 
-BlendPass::BlendPass() : program_("surface.vert.glsl", "surface_blend.frag.glsl") {}
+BlendPass::BlendPass() : program_("surface.vert.glsl", "surface.frag.glsl") {}
 
 void BlendPass::draw(const std::vector<SurfaceLayer>& layers, const FrameView& view, const SurfaceStyle& style) const {
   glEnable(GL_DEPTH_TEST);

@@ -28,6 +28,15 @@ glm::vec3 vec3_arg(const json& a, const char* key) {
   return {v[0].get<float>(), v[1].get<float>(), v[2].get<float>()};
 }
 
+// A command {"on": bool} that sets one ViewOptions flag.
+Command toggle(bool ViewOptions::*flag) {
+  return [flag](App& a, const json& args) {
+    a.options().*flag = args.at("on").get<bool>();
+    a.request_frames(2);
+    return json(a.options().*flag);
+  };
+}
+
 const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> table = {
       {"state", [](App& a, const json&) { return a.state(); }},
@@ -38,24 +47,9 @@ const std::map<std::string, Command>& commands() {
          a.set_mesh(name, args.value("faces", default_face_count(name)));
          return a.state();
        }},
-      {"setWireframe",
-       [](App& a, const json& args) {
-         a.options().wireframe = args.at("on").get<bool>();
-         a.request_frames(2);
-         return json(a.options().wireframe);
-       }},
-      {"setPanelsVisible",
-       [](App& a, const json& args) {
-         a.options().show_panels = args.at("on").get<bool>();
-         a.request_frames(2);
-         return json(a.options().show_panels);
-       }},
-      {"setSilhouette",
-       [](App& a, const json& args) {
-         a.options().silhouette = args.at("on").get<bool>();
-         a.request_frames(2);
-         return json(a.options().silhouette);
-       }},
+      {"setWireframe", toggle(&ViewOptions::wireframe)},
+      {"setPanelsVisible", toggle(&ViewOptions::show_panels)},
+      {"setSilhouette", toggle(&ViewOptions::silhouette)},
       {"setSurfaceMode",
        [](App& a, const json& args) {
          const std::string mode = args.at("mode").get<std::string>();
