@@ -1,5 +1,6 @@
 #include <map>
 
+#include "core/common/plural.h"
 #include "core/mesh/repair.h"
 #include "core/mesh/soup_edges.h"
 
@@ -55,13 +56,12 @@ RepairStep fill_holes(TriangleSoup& s) {
     added_faces += static_cast<int>(loop.size());
   }
   RepairStep r{"fill-holes", filled, false, ""};
-  auto count = [](int n, const char* one, const char* many) { return std::to_string(n) + (n == 1 ? one : many); };
-  r.message = "fill-holes: closed " + count(filled, " boundary loop", " boundary loops") + " (" +
-              count(boundary - untraced_edges, " edge", " edges") + ") with " + count(added_faces, " face", " faces") +
-              " and " + count(added_vertices, " new vertex", " new vertices") + " (appended)";
+  r.message = "fill-holes: closed " + count_noun(filled, "boundary loop", "boundary loops") + " (" +
+              count_noun(boundary - untraced_edges, "edge", "edges") + ") with " + count_noun(added_faces, "face", "faces") +
+              " and " + count_noun(added_vertices, "new vertex", "new vertices") + " (appended)";
   if (untraced)
-    r.message += "; " + count(untraced_edges, " boundary edge", " boundary edges") + " in " +
-                 count(untraced, " piece", " pieces") +
+    r.message += "; " + count_noun(untraced_edges, "boundary edge", "boundary edges") + " in " +
+                 count_noun(untraced, "piece", "pieces") +
                  " could not be traced (inconsistent orientation: add --orient; a non-orientable surface "
                  "cannot be closed this way)";
   return r;

@@ -1,29 +1,25 @@
 #include "core/mesh/require_closed_manifold.h"
 
 #include "core/common/error.h"
+#include "core/common/plural.h"
 
 namespace bcs {
 
-namespace {
-std::string count(int n, const std::string& one, const std::string& many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-}  // namespace
 
 std::string closed_manifold_problem(const ValidationReport& r) {
   if (r.F == 0) return "mesh has no faces: branched covers need a closed surface";
   if (r.invalid_faces)
-    return "mesh has " + count(r.invalid_faces, "face", "faces") +
+    return "mesh has " + count_noun(r.invalid_faces, "face", "faces") +
            " referring to vertices that do not exist: fix the file";
   if (r.nonfinite_vertices)
-    return "mesh has " + count(r.nonfinite_vertices, "vertex", "vertices") +
+    return "mesh has " + count_noun(r.nonfinite_vertices, "vertex", "vertices") +
            " with NaN or infinite coordinates: fix the file";
   if (r.nonmanifold_edges)
-    return "mesh has " + count(r.nonmanifold_edges, "non-manifold edge", "non-manifold edges") +
+    return "mesh has " + count_noun(r.nonmanifold_edges, "non-manifold edge", "non-manifold edges") +
            " (edges with more than two faces): branched covers need a manifold surface; repair it "
            "in a modelling tool";
   if (r.nonmanifold_vertices)
-    return "mesh has " + count(r.nonmanifold_vertices, "non-manifold vertex", "non-manifold vertices") +
+    return "mesh has " + count_noun(r.nonmanifold_vertices, "non-manifold vertex", "non-manifold vertices") +
            " (pinch points where separate fans of faces meet): branched covers need a manifold "
            "surface; repair it in a modelling tool";
   if (!r.orientable)
@@ -32,8 +28,8 @@ std::string closed_manifold_problem(const ValidationReport& r) {
   if (r.boundary_loops()) {
     int edges = 0;
     for (int l : r.boundary_loop_lengths) edges += l;
-    return "mesh has " + count(r.boundary_loops(), "boundary loop", "boundary loops") + " (" +
-           count(edges, "edge", "edges") + "): branched covers need a closed surface; add --fill-holes";
+    return "mesh has " + count_noun(r.boundary_loops(), "boundary loop", "boundary loops") + " (" +
+           count_noun(edges, "edge", "edges") + "): branched covers need a closed surface; add --fill-holes";
   }
   if (!r.consistently_oriented)
     return "mesh faces are not consistently oriented: branched covers need a consistent orientation; "
@@ -42,10 +38,10 @@ std::string closed_manifold_problem(const ValidationReport& r) {
     return "mesh has " + std::to_string(r.components) +
            " components: fields and covers need one connected surface; add --largest-component";
   if (r.degenerate_faces)
-    return "mesh has " + count(r.degenerate_faces, "degenerate (zero-area) face", "degenerate (zero-area) faces") +
+    return "mesh has " + count_noun(r.degenerate_faces, "degenerate (zero-area) face", "degenerate (zero-area) faces") +
            ": tangent directions are undefined there; add --remove-degenerate";
   if (r.unused_vertices)
-    return "mesh has " + count(r.unused_vertices, "unused vertex", "unused vertices") +
+    return "mesh has " + count_noun(r.unused_vertices, "unused vertex", "unused vertices") +
            " (in no face): add --drop-unused (it renumbers the vertices)";
   return "";
 }

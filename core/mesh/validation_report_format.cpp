@@ -2,20 +2,17 @@
 
 #include <sstream>
 
+#include "core/common/plural.h"
+
 namespace bcs {
 
-namespace {
-std::string plural(int n, const char* one, const char* many) {
-  return std::to_string(n) + " " + (n == 1 ? one : many);
-}
-}  // namespace
 
 std::string report_text(const ValidationReport& r) {
   std::ostringstream o;
   o << "mesh " << (r.name.empty() ? "(unnamed)" : r.name) << "\n";
   o << "  V " << r.V << "  E " << r.E << "  F " << r.F << "  chi " << r.chi << "\n";
   o << "  components " << r.components;
-  if (r.unused_vertices) o << " (plus " << plural(r.unused_vertices, "unused vertex", "unused vertices") << ")";
+  if (r.unused_vertices) o << " (plus " << count_noun(r.unused_vertices, "unused vertex", "unused vertices") << ")";
   o << "\n";
   o << "  boundary loops " << r.boundary_loops();
   if (r.boundary_loops()) {
@@ -43,23 +40,23 @@ std::string report_text(const ValidationReport& r) {
   // Problems, each with what to do about it.
   std::vector<std::string> problems;
   if (r.invalid_faces)
-    problems.push_back(plural(r.invalid_faces, "face refers", "faces refer") + " to vertices that do not exist");
+    problems.push_back(count_noun(r.invalid_faces, "face refers", "faces refer") + " to vertices that do not exist");
   if (r.nonfinite_vertices)
-    problems.push_back(plural(r.nonfinite_vertices, "vertex has", "vertices have") + " NaN or infinite coordinates");
+    problems.push_back(count_noun(r.nonfinite_vertices, "vertex has", "vertices have") + " NaN or infinite coordinates");
   if (r.nonmanifold_edges)
-    problems.push_back(plural(r.nonmanifold_edges, "non-manifold edge", "non-manifold edges") +
+    problems.push_back(count_noun(r.nonmanifold_edges, "non-manifold edge", "non-manifold edges") +
                        " (more than two faces): repair the mesh in a modelling tool");
   if (r.nonmanifold_vertices)
-    problems.push_back(plural(r.nonmanifold_vertices, "non-manifold (pinch) vertex", "non-manifold (pinch) vertices") +
+    problems.push_back(count_noun(r.nonmanifold_vertices, "non-manifold (pinch) vertex", "non-manifold (pinch) vertices") +
                        ": repair the mesh in a modelling tool");
   if (!r.orientable) problems.push_back("not orientable (a Moebius-like band)");
   else if (!r.consistently_oriented) problems.push_back("faces are not consistently oriented: add --orient");
   if (r.boundary_loops()) problems.push_back("open surface: add --fill-holes for a closed one");
   if (r.degenerate_faces)
-    problems.push_back(plural(r.degenerate_faces, "degenerate face", "degenerate faces") + ": add --remove-degenerate");
-  if (r.duplicate_faces) problems.push_back(plural(r.duplicate_faces, "duplicate face", "duplicate faces"));
+    problems.push_back(count_noun(r.degenerate_faces, "degenerate face", "degenerate faces") + ": add --remove-degenerate");
+  if (r.duplicate_faces) problems.push_back(count_noun(r.duplicate_faces, "duplicate face", "duplicate faces"));
   if (r.unused_vertices)
-    problems.push_back(plural(r.unused_vertices, "unused vertex", "unused vertices") + ": add --drop-unused");
+    problems.push_back(count_noun(r.unused_vertices, "unused vertex", "unused vertices") + ": add --drop-unused");
   if (r.components > 1) problems.push_back("several components: add --largest-component to keep one");
   if (problems.empty()) o << "  ok: a closed, connected, orientable manifold\n";
   for (const auto& p : problems) o << "  problem: " << p << "\n";

@@ -9,19 +9,13 @@
 #include "core/common/error.h"
 #include "core/mesh/geometry.h"
 #include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/signed_volume.h"
 #include "core/mesh/validate.h"
 
 using namespace bcs;
 
 namespace {
 
-// Signed volume (divergence theorem): positive when the normals point outward.
-double signed_volume(const TriangleSoup& s) {
-  double v = 0;
-  for (const auto& t : s.triangles)
-    v += s.positions[t[0]].dot(s.positions[t[1]].cross(s.positions[t[2]])) / 6.0;
-  return v;
-}
 
 double min_corner_angle_degrees(const SurfaceMesh& m) {
   double lo = 180;

@@ -8,6 +8,7 @@
 
 #include "core/mesh/primitives.h"
 #include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/signed_volume.h"
 #include "core/mesh/validate.h"
 #include "tests/core/soup_builders.h"
 
@@ -15,11 +16,6 @@ using namespace bcs;
 
 namespace {
 
-double signed_volume(const TriangleSoup& s) {
-  double v = 0;
-  for (const auto& t : s.triangles) v += s.positions[t[0]].dot(s.positions[t[1]].cross(s.positions[t[2]]));
-  return v / 6;
-}
 
 // Two faces across edge a-b of `s`: returns {f, g, c, d} with f = (a, b, c) rotated, g the
 // other face containing b->a and d its third vertex. Uses the first face's first edge.
