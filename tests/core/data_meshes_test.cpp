@@ -108,6 +108,10 @@ TEST(DataMeshes, FillingHolesClosesTheOpenMeshes) {
   for (const auto& [file, genus] : std::map<std::string, int>{{"open_chipped-torus.obj", 1}, {"open_camelhead.off", 0}}) {
     SCOPED_TRACE(file);
     TriangleSoup s = read_mesh(data(file));
+    const ValidationReport before = validate(s);
+    ASSERT_EQ(before.components, 1);
+    EXPECT_EQ(before.component_reports[0].genus, genus);  // an orientable surface with one hole
+    EXPECT_EQ(before.chi, 2 - 2 * genus - 1);
     const auto original = s.positions;
     apply_repairs(s, o);
     const ValidationReport r = validate(s);
