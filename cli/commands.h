@@ -18,6 +18,8 @@ const std::vector<Command>& commands();
 int run_info(const std::vector<std::string>& args);       // command_info.cpp
 int run_primitive(const std::vector<std::string>& args);  // command_primitive.cpp
 int run_field(const std::vector<std::string>& args);      // command_field.cpp
+int run_cover(const std::vector<std::string>& args);      // command_cover.cpp
+int run_verify(const std::vector<std::string>& args);     // command_verify.cpp
 
 
 }  // namespace bcs::cli

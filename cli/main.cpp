@@ -15,6 +15,8 @@ const std::vector<Command>& commands() {
       {"info", "validation report of a mesh (topology, defects), optional repairs", run_info},
       {"primitive", "write a built-in surface (icosphere, torus, genus2..genus8)", run_primitive},
       {"field", "make or analyse an N-RoSy field (smoothest, prescribed singularities, or a .rosy file)", run_field},
+      {"cover", "build and verify the branched cover of a mesh for an N-RoSy field, write it with its map", run_cover},
+      {"verify", "check a base mesh, field, cover mesh and cover map against each other", run_verify},
   };
   return table;
 }

@@ -1,0 +1,181 @@
+// `bcs cover`: the branched covering space of a mesh for an N-RoSy field, verified, written as
+// a mesh (+ map, base, field, cut graph) with a JSON report of its topology.
+#include <chrono>
+#include <cstdio>
+#include <fstream>
+#include <nlohmann/json.hpp>
+
+#include "cli/commands.h"
+#include "cli/cover_report_json.h"
+#include "cli/field_input.h"
+#include "cli/mesh_input.h"
+#include "core/common/error.h"
+#include "core/cover/branched_cover.h"
+#include "core/cover/cover_layout.h"
+#include "core/cover/cover_map_file.h"
+#include "core/cover/cover_memory.h"
+#include "core/cover/cut_graph.h"
+#include "core/cover/safe_base.h"
+#include "core/cover/verify_cover.h"
+#include "core/field/holonomy.h"
+#include "core/field/rosy_file.h"
+#include "core/field/transport.h"
+#include "core/mesh/geometry.h"
+#include "core/mesh/mesh_io.h"
+
+namespace bcs::cli {
+
+namespace {
+
+const char* kHelp =
+    "usage: bcs cover MESH --n N (--smoothest | --singularities SPEC [--holonomy H] | --field FIELD.rosy)\n"
+    "                 --out COVER.obj|.ply|.glb [--map COVER.map] [--base-out BASE.obj] [--field-out FIELD.rosy]\n"
+    "                 [--cut-graph EDGES.txt] [--json] [--report FILE] [--layers colocated|stacked]\n"
+    "                 [--max-memory MB] [--seed FACE] [--no-refine] [repair options]\n\n"
+    "Builds the N-sheeted branched cover of a closed orientable mesh for an N-RoSy field (the\n"
+    "surface on which the field lifts to an ordinary vector field), checks it (closed manifold,\n"
+    "covering map, Riemann-Hurwitz, preimages, lifted indices) and writes it.\n\n"
+    "  --out COVER           .obj/.ply: exact topology; .glb: for viewers, one colour per layer\n"
+    "  --map COVER.map       `bcsmap N F_base V_base F_cover V_cover`, then `f BASEFACE LAYER DIRECTION`\n"
+    "                        per cover face and `v BASEVERTEX` per cover vertex (ids of the refined base)\n"
+    "  --base-out BASE.obj   the base the cover maps onto (the input, or its refinement: original\n"
+    "                        vertices first, new ones appended)\n"
+    "  --field-out F.rosy    the field on that base\n"
+    "  --cut-graph EDGES     one line `u w gap essential(0/1)` per cut-graph edge\n"
+    "  --layers MODE         colocated (default: every cover vertex at its base vertex) or stacked\n"
+    "  --max-memory MB       refuse covers estimated above MB (default 2048)\n"
+    "  --seed FACE           seed face of the region growing (default: farthest from singularities)\n"
+    "  --json                print the JSON report on stdout; --report FILE writes it to FILE\n";
+
+double ms_since(std::chrono::steady_clock::time_point t) {
+  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
+}
+
+std::string cut_graph_text(const SurfaceMesh& base, const CutGraph& cut) {
+  std::string s;
+  for (int e : cut_graph_edges(base, cut)) {
+    const int h = base.edge_halfedge(e);
+    s += std::to_string(base.tail(h)) + " " + std::to_string(base.head(h)) + " " + std::to_string(cut.layer_gap[e]) +
+         (cut.layer_gap[e] != 0 ? " 1\n" : " 0\n");
+  }
+  return s;
+}
+
+void write_text(const std::string& path, const std::string& text, const char* what) {
+  std::ofstream f(path, std::ios::binary);
+  if (!(f << text)) throw Error(path + ": cannot write the " + what);
+}
+
+}  // namespace
+
+int run_cover(const std::vector<std::string>& argv) {
+  std::set<std::string> with_value = {"out", "map", "base-out", "field-out", "cut-graph", "report", "layers",
+                                      "max-memory", "seed"},
+                        flags = {"json", "help"};
+  add_mesh_input_options(with_value, flags);
+  add_field_input_options(with_value, flags);
+  const Args args(argv, with_value, flags);
+  if (args.has("help")) {
+    std::printf("%s\n%s\n%s", kHelp, field_input_help(), mesh_input_help());
+    return 0;
+  }
+  if (args.positional().size() != 1) throw Error("bcs cover needs exactly one MESH file (see bcs cover --help)");
+  const auto out = args.value("out");
+  if (!out) throw Error("--out COVER.obj|.ply|.glb is required");
+  const MeshFormat out_format = mesh_format_from_path(*out);
+  if (out_format != MeshFormat::obj && out_format != MeshFormat::ply && out_format != MeshFormat::glb)
+    throw Error(*out + ": the cover is written as .obj, .ply or .glb");
+  const std::string layers = args.value_or("layers", "colocated");
+  if (layers != "colocated" && layers != "stacked")
+    throw Error("--layers must be colocated or stacked, not '" + layers + "'");
+  const int max_memory = args.int_value("max-memory", static_cast<int>(kDefaultCoverMemoryLimitMB));
+  if (max_memory < 1) throw Error("--max-memory must be a positive number of MB");
+
+  const auto t_load = std::chrono::steady_clock::now();
+  ClosedMeshInput loaded = load_closed_manifold(args.positional()[0], args);
+  const double load_ms = ms_since(t_load);
+  // Refuse hopeless sizes before solving anything (the base only grows from here).
+  if (args.has("n")) check_cover_memory(args.int_value("n", 1), loaded.mesh.num_faces(), max_memory);
+  FieldInput in = field_from_args(std::move(loaded.mesh), args);
+  const int N = in.field.N;
+
+  // The field as principal matching reads it; a rotation on the pi/N tie is ambiguous.
+  const auto t_safe = std::chrono::steady_clock::now();
+  const FaceFrames frames = face_frames(in.mesh);
+  const EdgeMatching matching = principal_matching(in.mesh, edge_transport(in.mesh, frames), in.field);
+  if (!is_representable(matching))
+    throw CoverError("the field turns by " + std::to_string(max_rotation_over_bound(matching)) +
+                     " x pi/N across some edge, where principal matching is ambiguous: re-solve or smooth the field");
+  const std::vector<int> k0 = vertex_index_k(in.mesh, matching, angle_defects(in.mesh));
+  const std::vector<int> holonomy = generator_holonomies(in.mesh, matching, in.generators);
+  if (args.has("no-refine")) {
+    const auto bad = singular_edges(in.mesh, k0);
+    if (!bad.empty()) {
+      const int h = in.mesh.edge_halfedge(bad[0]);
+      throw CoverError("singular vertices " + std::to_string(in.mesh.tail(h)) + " and " + std::to_string(in.mesh.head(h)) +
+                       " share an edge (" + std::to_string(bad.size()) +
+                       " such edges), so their lifts would form multi-edges: drop --no-refine to split them");
+    }
+  }
+  const SafeBase safe = split_singular_edges(in.mesh, in.field, k0);
+  check_cover_memory(N, safe.mesh.num_faces(), max_memory);
+  const EdgeMatching safe_matching =
+      principal_matching(safe.mesh, edge_transport(safe.mesh, face_frames(safe.mesh)), safe.field);
+  const double safe_ms = ms_since(t_safe);
+
+  const auto t_build = std::chrono::steady_clock::now();
+  const CutGraph cut = grow_cut_graph(safe.mesh, safe_matching, safe.k, args.int_value("seed", -1));
+  BranchedCover cover = build_cover(safe.mesh, cut, safe.k);
+  const double build_ms = ms_since(t_build);
+
+  const auto t_verify = std::chrono::steady_clock::now();
+  const CoverReport report = verify_cover(safe.mesh, safe.field, cover);  // throws with the numbers
+  const double verify_ms = ms_since(t_verify);
+
+  const auto t_out = std::chrono::steady_clock::now();
+  TriangleSoup soup = cover.mesh.to_soup();
+  soup.name = "cover";
+  if (layers == "stacked") soup.positions = stacked_positions(cover, 0.6 * bounding_box_diagonal(safe.mesh.positions()));
+  write_mesh(*out, soup, out_format == MeshFormat::glb ? layer_colors(cover) : std::vector<std::array<float, 3>>{});
+  if (auto p = args.value("map")) write_cover_map(*p, cover_map_of(cover, safe.mesh.num_vertices()));
+  if (auto p = args.value("base-out")) write_mesh(*p, safe.mesh.to_soup());
+  if (auto p = args.value("field-out")) write_rosy_file(*p, face_frames(safe.mesh), safe.field);
+  if (auto p = args.value("cut-graph")) write_text(*p, cut_graph_text(safe.mesh, cut), "cut graph");
+  const double out_ms = ms_since(t_out);
+
+  nlohmann::json j = cover_report_json(report);
+  j["source"] = in.source;
+  j["base_faces"] = safe.mesh.num_faces();
+  j["base_vertices"] = safe.mesh.num_vertices();
+  j["generators"] = nlohmann::json::array();
+  for (size_t i = 0; i < holonomy.size(); ++i) j["generators"].push_back({{"id", i}, {"holonomy_k", holonomy[i]}});
+  j["cut_edges"] = cut_graph_edges(safe.mesh, cut).size();
+  j["essential_cut_edges"] = essential_cut_graph_edges(cut).size();
+  j["seed_face"] = cut.seeds.empty() ? -1 : cut.seeds[0];
+  j["refined_faces_added"] = in.faces_added + safe.faces_added;
+  j["singular_edges_split"] = safe.edges_split;
+  j["memory_estimate_mb"] = (cover_memory_estimate(N, safe.mesh.num_faces()) + (1 << 20) - 1) >> 20;
+  j["repairs"] = loaded.input.report;
+  j["timings_ms"] = {{"load", load_ms},          {"field", in.solve_ms}, {"safe_base", safe_ms},
+                     {"construction", build_ms}, {"verification", verify_ms}, {"output", out_ms}};
+  if (auto r = args.value("report")) write_text(*r, j.dump(2) + "\n", "report");
+  if (args.has("json")) {
+    std::printf("%s\n", j.dump(2).c_str());
+    return 0;
+  }
+  for (const auto& line : loaded.input.report) std::printf("repair: %s\n", line.c_str());
+  std::printf("%d-fold branched cover of %d faces (chi %d, %d faces added by refinement): %d faces, %d vertices\n", N,
+              safe.mesh.num_faces(), report.chi_base, in.faces_added + safe.faces_added, report.faces, report.vertices);
+  std::printf("chi %d, %d component%s, genus %s, handles %d%s\n", report.chi_cover, report.components,
+              report.components == 1 ? "" : "s", report.genus ? std::to_string(*report.genus).c_str() : "per component",
+              report.handles,
+              report.handles_formula ? (" (formula N g(S) + (S/2 - 1)(N - 1) = " + std::to_string(*report.handles_formula) + ")").c_str() : "");
+  std::printf("Riemann-Hurwitz: %d = %d (%s); %zu ramified or singular base vertices; all checks passed\n",
+              report.riemann_hurwitz_lhs, report.riemann_hurwitz_rhs, report.riemann_hurwitz_holds ? "holds" : "FAILS",
+              report.ramification.size());
+  std::printf("cut graph %zu edges, essential %zu; timings: construction %.1f ms, verification %.1f ms, output %.1f ms\n",
+              cut_graph_edges(safe.mesh, cut).size(), essential_cut_graph_edges(cut).size(), build_ms, verify_ms, out_ms);
+  return 0;
+}
+
+}  // namespace bcs::cli
