@@ -12,6 +12,7 @@
 #include "web/builtin_meshes.h"
 #include "web/page_hooks.h"
 #include "web/palette.h"
+#include "web/ui_items.h"
 
 namespace bcs::web {
 
@@ -223,6 +224,7 @@ void App::draw_frame(double time_s) {
   input_.viewport_height = s.css_height;
   // UI first: its edits (a checkbox, a new mesh) show in this very frame.
   const bool more_input = ui_.new_frame(s.css_width, s.css_height, s.pixel_ratio, time_s);
+  clear_ui_items();
   if (options_.show_panels) apply(draw_view_panel(options_, facts(), mesh_faces_, peel_.supported()));
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);

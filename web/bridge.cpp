@@ -15,6 +15,7 @@
 #include "core/common/error.h"
 #include "web/app.h"
 #include "web/builtin_meshes.h"
+#include "web/ui_items.h"
 
 namespace bcs::web {
 
@@ -41,6 +42,7 @@ const std::map<std::string, Command>& commands() {
   static const std::map<std::string, Command> table = {
       {"state", [](App& a, const json&) { return a.state(); }},
       {"meshes", [](App&, const json&) { return json(builtin_mesh_names()); }},
+      {"uiItems", [](App&, const json&) { return ui_items(); }},
       {"setMesh",
        [](App& a, const json& args) {
          const std::string name = args.at("name").get<std::string>();

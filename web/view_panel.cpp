@@ -2,6 +2,7 @@
 
 #include "imgui.h"
 #include "web/builtin_meshes.h"
+#include "web/ui_items.h"
 
 namespace bcs::web {
 
@@ -12,7 +13,9 @@ ViewPanelEdits draw_view_panel(ViewOptions& o, const MeshFacts& mesh, int reques
   // On a phone the panel would hide the surface: it starts folded there.
   ImGui::SetNextWindowCollapsed(ImGui::GetIO().DisplaySize.x < 480, ImGuiCond_FirstUseEver);
   ImGui::SetNextWindowSizeConstraints(ImVec2(200, 0), ImVec2(300, 10000));
-  if (!ImGui::Begin("View", nullptr, ImGuiWindowFlags_AlwaysAutoResize)) {
+  const bool open = ImGui::Begin("View", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  note_ui_item("View");
+  if (!open) {
     ImGui::End();
     return edits;
   }
@@ -22,16 +25,21 @@ ViewPanelEdits draw_view_panel(ViewOptions& o, const MeshFacts& mesh, int reques
       if (ImGui::Selectable(name.c_str(), name == mesh.name)) edits.mesh = name;
     ImGui::EndCombo();
   }
+  note_ui_item("Mesh");
   static int faces = 0;
   if (!ImGui::IsAnyItemActive()) faces = requested_faces;
   ImGui::SliderInt("Faces", &faces, 32, 20000, "%d", ImGuiSliderFlags_Logarithmic);
   if (ImGui::IsItemDeactivatedAfterEdit()) edits.faces = faces;
+  note_ui_item("Faces");
   ImGui::Checkbox("Wireframe", &o.wireframe);
+  note_ui_item("Wireframe");
   ImGui::SameLine();
   ImGui::Checkbox("Silhouettes", &o.silhouette);
+  note_ui_item("Silhouettes");
   int mode = static_cast<int>(o.mode);
   if (ImGui::Combo("Look", &mode, "Opaque\0Translucent: depth peeling\0Translucent: plain blending\0"))
     o.mode = static_cast<SurfaceMode>(mode);
+  note_ui_item("Look");
   if (o.mode != SurfaceMode::opaque) {
     ImGui::SliderFloat("Opacity", &o.opacity, 0.05f, 1.0f, "%.2f");
     if (o.mode == SurfaceMode::peeling) {
@@ -58,6 +66,7 @@ ViewPanelEdits draw_view_panel(ViewOptions& o, const MeshFacts& mesh, int reques
   }
   ImGui::PopItemWidth();
   if (ImGui::Button("Reset view (R)")) edits.reset_camera = true;
+  note_ui_item("Reset view");
   ImGui::Separator();
   ImGui::Text("V %d   E %d   F %d", mesh.vertices, mesh.edges, mesh.faces);
   ImGui::Text("chi = V - E + F = %d", mesh.euler_characteristic);

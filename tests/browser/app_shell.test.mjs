@@ -177,6 +177,60 @@ test('a core error becomes a page message and keeps the scene', async () => {
   assert.equal(await page.locator('#message').isVisible(), false);
 });
 
+test('a real click on the ImGui "Wireframe" checkbox toggles it', async () => {
+  const items = (await bridge(page, 'uiItems')).value;
+  const box = items.Wireframe;
+  assert.ok(box && box.w > 0 && box.h > 0, `the panel reports where Wireframe is: ${JSON.stringify(items)}`);
+  const canvas = await page.locator('#canvas').boundingBox();
+  const was = (await state(page)).wireframe;
+  await page.mouse.click(canvas.x + box.x + box.h / 2, canvas.y + box.y + box.h / 2);
+  await waitFrames(page, 3);
+  assert.equal((await state(page)).wireframe, !was, 'one click toggles it');
+  await page.mouse.click(canvas.x + box.x + box.h / 2, canvas.y + box.y + box.h / 2);
+  await waitFrames(page, 3);
+  assert.equal((await state(page)).wireframe, was, 'a second click toggles it back');
+});
+
+test('keys reach the app only while the canvas has focus; Tab still leaves it', async () => {
+  await page.locator('#canvas').focus();
+  await page.keyboard.press('Tab');
+  assert.notEqual(await page.evaluate(() => document.activeElement?.id), 'canvas', 'Tab moves the focus on');
+  const yaw0 = (await state(page)).camera.yaw;
+  await page.keyboard.press('ArrowLeft');
+  await waitFrames(page, 1);
+  assert.equal((await state(page)).camera.yaw, yaw0, 'arrows typed elsewhere do not orbit');
+});
+
+test('touch: one finger orbits, two fingers pinch-zoom', async () => {
+  const ctx = await env.browser.newContext({ viewport: { width: 900, height: 600 }, hasTouch: true });
+  const p = await ctx.newPage();
+  try {
+    await p.goto(env.baseUrl);
+    await waitForReady(p);
+    const cdp = await ctx.newCDPSession(p);
+    const box = await p.locator('#canvas').boundingBox();
+    const at = (x, y, id) => ({ x: box.x + x, y: box.y + y, id });
+    const touch = (type, points) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: points });
+    const s0 = await state(p);
+    const [cx, cy] = [s0.canvas.cssWidth * 0.55, s0.canvas.cssHeight * 0.75];
+    await touch('touchStart', [at(cx, cy, 1)]);
+    for (let i = 1; i <= 5; ++i) await touch('touchMove', [at(cx + 15 * i, cy, 1)]);
+    await touch('touchEnd', []);
+    await waitFrames(p, 2);
+    const s1 = await state(p);
+    assert.notEqual(s1.camera.yaw, s0.camera.yaw, 'one finger orbits');
+    await touch('touchStart', [at(cx - 20, cy, 1), at(cx + 20, cy, 2)]);
+    for (let i = 1; i <= 5; ++i) await touch('touchMove', [at(cx - 20 - 12 * i, cy, 1), at(cx + 20 + 12 * i, cy, 2)]);
+    await touch('touchEnd', []);
+    await waitFrames(p, 2);
+    const s2 = await state(p);
+    assert.ok(s2.camera.distance < s1.camera.distance * 0.6, `spreading two fingers zooms in: ${s1.camera.distance} -> ${s2.camera.distance}`);
+    assert.ok(Math.abs(s2.camera.yaw - s1.camera.yaw) < 1e-3, 'a symmetric pinch does not orbit');
+  } finally {
+    await ctx.close();
+  }
+});
+
 test('no console errors or warnings so far', () => {
   assert.deepEqual(tab.problems, []);
 });

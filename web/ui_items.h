@@ -1,0 +1,14 @@
+#pragma once
+// Where the named ImGui controls were drawn in the last frame (CSS pixels, canvas origin),
+// so tests and lessons can point at a control ("click Wireframe") through the bridge.
+#include <string>
+
+#include <nlohmann/json.hpp>
+
+namespace bcs::web {
+
+void clear_ui_items();                        // at the start of each frame's UI
+void note_ui_item(const std::string& name);   // right after an ImGui widget: records its rect
+nlohmann::json ui_items();                    // {name: {x, y, w, h}}
+
+}  // namespace bcs::web
