@@ -47,6 +47,10 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
       throw new Error(`the app could not start: ${aborted || e.message || e}`);
     });
     call('state');  // throws when the app could not create its WebGL2 view
+    canvas.addEventListener('webglcontextlost', (e) => {
+      e.preventDefault();
+      showMessage('The 3D view lost its graphics context (the GPU was reset or is out of memory): reload the page.');
+    });
     forwardInput(canvas, app);
     await waitFrames(3);  // Dear ImGui shows its windows from the second frame on
   })();
