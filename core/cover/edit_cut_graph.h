@@ -1,0 +1,44 @@
+#pragma once
+// Editing the essential cut graph (paper sections 6 and 8) without changing the cover: an
+// edit moves one face across the cut, i.e. adds delta to its combing offset, which changes
+// the layer gaps of its three edges by the same amount (gaps recomputed, never typed in).
+//  - replace_edge_by_two: essential edge e of triangle f is replaced by f's other two edges
+//    (delta = minus e's gap out of f, so e's gap becomes 0);
+//  - replace_two_by_third: two essential edges of f with the same gap out of f are replaced by
+//    f's third edge.
+// Refused (CoverError with the reason) when the edge or face does not fit the operation, or
+// when a singular vertex of f would be left without an essential edge ("no singularity is
+// removed from the essential cut graph"). Edges that become essential leave the dual tree, so
+// the essential cut graph stays inside the cut graph; the growth order is not changed.
+// `checked_edit` rebuilds and verifies the cover after the edit and throws InternalError if
+// its chi, components or genus per component changed (paper property 7: they cannot).
+#include <vector>
+
+#include "core/cover/cut_graph.h"
+#include "core/cover/verify_cover.h"
+
+namespace bcs {
+
+CutGraph replace_edge_by_two(const SurfaceMesh& mesh, const CutGraph& cut, const std::vector<int>& k, int edge,
+                             int face);
+CutGraph replace_two_by_third(const SurfaceMesh& mesh, const CutGraph& cut, const std::vector<int>& k, int face,
+                              int third_edge);
+
+// Adds delta (mod N) to face f's offset and updates the gaps of its edges (no checks).
+void shift_face_offset(const SurfaceMesh& mesh, CutGraph& cut, int face, int delta);
+
+// The topology a cover must keep under edits.
+struct CoverTopology {
+  int chi = 0;
+  std::vector<int> components_genus;
+  bool operator==(const CoverTopology&) const = default;
+};
+CoverTopology topology_of(const CoverReport& report);
+
+enum class CutGraphEditKind { replace_edge_by_two, replace_two_by_third };
+// Applies the edit (kind, edge, face as above: for replace_two_by_third `edge` is the third
+// edge), rebuilds and verifies the cover, and compares its topology with `before`.
+CutGraph checked_edit(const SurfaceMesh& mesh, const RosyField& field, const std::vector<int>& k,
+                      const CutGraph& cut, CutGraphEditKind kind, int edge, int face, const CoverTopology& before);
+
+}  // namespace bcs
