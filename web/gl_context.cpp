@@ -7,6 +7,7 @@
 #include <cmath>
 
 #include "core/common/error.h"
+#include "web/page_hooks.h"
 
 namespace bcs::web {
 
@@ -27,8 +28,11 @@ GlContext::GlContext(const char* canvas_selector) : selector_(canvas_selector) {
                 "hardware acceleration");
   handle_ = static_cast<int>(h);
   emscripten_webgl_make_context_current(h);
-  float_targets_ = emscripten_webgl_enable_extension(h, "EXT_color_buffer_float");
-  float_blend_ = emscripten_webgl_enable_extension(h, "EXT_float_blend");
+  // The page may turn float targets off (bcsOptions.floatTargets = false) to try the fallback.
+  if (page_option("floatTargets", true)) {
+    float_targets_ = emscripten_webgl_enable_extension(h, "EXT_color_buffer_float");
+    float_blend_ = emscripten_webgl_enable_extension(h, "EXT_float_blend");
+  }
   auto str = [](GLenum e) { const auto* s = reinterpret_cast<const char*>(glGetString(e)); return std::string(s ? s : ""); };
   renderer_ = str(GL_RENDERER);
   version_ = str(GL_VERSION);

@@ -7,5 +7,7 @@ namespace bcs::web {
 
 void notify_frame_drawn(int frames);           // Module.onFrameDrawn(frames)
 void notify_error(const std::string& message); // Module.onAppError(message): shown on the page
+// Module.bcsOptions[name] when it is a boolean, else `fallback` (startApp's `options`).
+bool page_option(const char* name, bool fallback);
 
 }  // namespace bcs::web

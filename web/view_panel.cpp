@@ -53,6 +53,7 @@ ViewPanelEdits draw_view_panel(ViewOptions& o, const MeshFacts& mesh, int reques
                            "Depth peeling needs float render targets (EXT_color_buffer_float, "
                            "EXT_float_blend), which this browser lacks: using sorted blending.");
         ImGui::PopTextWrapPos();
+        note_ui_item("Peeling unsupported");
       }
     }
   }

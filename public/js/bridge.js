@@ -3,7 +3,9 @@
 // object at once; everything but `ready` needs `await bridge.ready` first.
 import { forwardInput } from './input.js';
 
-export function startApp({ canvas, showMessage = (text) => console.error(text), appUrl = new URL('../app.js', import.meta.url).href }) {
+// `options` (optional): { floatTargets: false } runs the app as if the browser lacked float
+// render targets (to see the translucency fallback).
+export function startApp({ canvas, showMessage = (text) => console.error(text), appUrl = new URL('../app.js', import.meta.url).href, options = {} }) {
   let app = null;
   let frames = 0;
   let waiters = [];
@@ -38,6 +40,7 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
     let aborted = null;
     app = await factory({
       canvas,
+      bcsOptions: options,
       onFrameDrawn: frameDrawn,
       onAppError: showMessage,
       onAbort: (what) => { aborted = String(what); },

@@ -12,6 +12,9 @@ function showMessage(message) {
 }
 document.getElementById('message-close').addEventListener('click', () => { box.hidden = true; });
 
-const bcs = startApp({ canvas: document.getElementById('canvas'), showMessage });
+// ?floatTargets=0 shows the app as a browser without float render targets sees it.
+const params = new URLSearchParams(location.search);
+const options = params.get('floatTargets') === '0' ? { floatTargets: false } : {};
+const bcs = startApp({ canvas: document.getElementById('canvas'), showMessage, options });
 window.bcs = bcs;
 bcs.ready.then(() => { status.hidden = true; }, () => { status.hidden = true; });

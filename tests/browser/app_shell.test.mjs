@@ -231,6 +231,24 @@ test('touch: one finger orbits, two fingers pinch-zoom', async () => {
   }
 });
 
+test('resizing the page resizes the drawing buffer and redraws by itself', async () => {
+  const before = await state(page);
+  await page.setViewportSize({ width: 760, height: 520 });
+  await page.waitForFunction((f) => {
+    const s = window.bcs.state();
+    return s.canvas.cssHeight === 520 && s.frames > f;
+  }, before.frames, { timeout: 60_000 });
+  const s = await state(page);
+  assert.equal(s.canvas.height, 520);
+  assert.equal(s.canvas.width, Math.round(s.canvas.cssWidth));
+  assert.ok(s.canvas.cssWidth < before.canvas.cssWidth);
+  const img = await canvasPixels(page);
+  assert.deepEqual([img.width, img.height], [Math.round(s.canvas.cssWidth), 520], 'the picture fills the new canvas');
+  await page.setViewportSize({ width: W, height: H });
+  await page.waitForFunction(() => window.bcs.state().canvas.cssHeight === 600, null, { timeout: 60_000 });
+  await waitFrames(page, 2);
+});
+
 test('no console errors or warnings so far', () => {
   assert.deepEqual(tab.problems, []);
 });

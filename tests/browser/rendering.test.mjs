@@ -107,6 +107,28 @@ test('clicking the surface picks a face and focuses the camera there', async () 
   assert.equal((await bridge(page, 'pick', hole.x, hole.y)).value, null);
 });
 
+test('without float render targets, peeling falls back to blending and the panel says so', async () => {
+  const other = await openPage(env, { pagePath: '?floatTargets=0', viewport: { width: 900, height: 600 } });
+  try {
+    await waitForReady(other.page);
+    let s = await state(other.page);
+    assert.equal(s.peelingSupported, false);
+    await bridge(other.page, 'setLayers', [A, B]);
+    assert.equal((await bridge(other.page, 'setSurfaceMode', 'peeling', { peels: 4 })).error, undefined);
+    await waitFrames(other.page, 3);
+    const note = (await bridge(other.page, 'uiItems')).value['Peeling unsupported'];
+    assert.ok(note && note.w > 0 && note.h > 0, 'the View panel shows the fallback note');
+    const img = await canvasPixels(other.page);
+    const centre = img.at(img.width / 2 + 60, img.height / 2 + 60);
+    s = await state(other.page);
+    assert.equal(s.mode, 'peeling');
+    assert.ok(colourDistance(centre, s.background.map((v) => Math.round(v * 255))) > 20, 'the layers are still drawn');
+    assert.deepEqual(other.problems, []);
+  } finally {
+    await other.close();
+  }
+});
+
 test('no console errors or warnings', () => {
   assert.deepEqual(tab.problems, []);
 });
