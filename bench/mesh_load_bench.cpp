@@ -33,8 +33,9 @@ void report(benchmark::State& state, const bcs::TriangleSoup& soup, const std::s
   state.counters["MB"] = static_cast<double>(std::filesystem::file_size(path)) / 1e6;
 }
 
-void BM_ReadBinaryPly(benchmark::State& state) {
-  const std::string path = cached_file(".ply");
+// Reading alone, for one format of the same mesh.
+void BM_Read(benchmark::State& state, const char* ext) {
+  const std::string path = cached_file(ext);
   bcs::TriangleSoup soup;
   for (auto _ : state) {
     soup = bcs::read_mesh(path);
@@ -63,21 +64,11 @@ void BM_ReadBinaryPlyAndBuildConnectivity(benchmark::State& state) {
   state.counters["chi"] = chi;  // 0: the torus came back whole
 }
 
-void BM_ReadObj(benchmark::State& state) {
-  const std::string path = cached_file(".obj");
-  bcs::TriangleSoup soup;
-  for (auto _ : state) {
-    soup = bcs::read_mesh(path);
-    benchmark::DoNotOptimize(soup.triangles.data());
-  }
-  report(state, soup, path);
-}
-
 }  // namespace
 
-BENCHMARK(BM_ReadBinaryPly)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Read, binary_ply, ".ply")->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_BuildConnectivity)->Unit(benchmark::kMillisecond);
 BENCHMARK(BM_ReadBinaryPlyAndBuildConnectivity)->Unit(benchmark::kMillisecond);
-BENCHMARK(BM_ReadObj)->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Read, obj, ".obj")->Unit(benchmark::kMillisecond);
 
 BENCHMARK_MAIN();

@@ -34,6 +34,14 @@ TriangleSoup parse_gltf(std::span<const std::uint8_t> bytes, bool binary,
   throw ParseError(source + ": " + what);
 }
 
+// The text of an OBJ/OFF file without a UTF-8 byte-order mark; a NUL byte means binary data.
+inline std::string_view text_body(std::string_view text, const char* format, const std::string& source) {
+  if (const auto nul = text.find('\0'); nul != std::string_view::npos)
+    fail_at_byte(source, nul, std::string("NUL byte in an ") + format + " file: this is binary data, not " + format + " text");
+  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);
+  return text;
+}
+
 // Appends polygon (vertex ids) fan-triangulated from its first vertex: n-2 consecutive faces.
 inline void append_polygon(TriangleSoup& soup, const int* ids, std::size_t n) {
   for (std::size_t k = 1; k + 1 < n; ++k) soup.triangles.push_back({ids[0], ids[k], ids[k + 1]});

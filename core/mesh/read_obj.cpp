@@ -47,9 +47,7 @@ struct ForwardReference {  // a positive index beyond the vertices defined so fa
 }  // namespace
 
 TriangleSoup parse_obj(std::string_view text, const std::string& source) {
-  if (const auto nul = text.find('\0'); nul != std::string_view::npos)
-    fail_at_byte(source, nul, "NUL byte in an OBJ file: this is binary data, not OBJ text");
-  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte-order mark
+  text = text_body(text, "OBJ", source);
   TriangleSoup soup;
   LineScanner lines(text, /*continuations=*/true);
   std::string_view line, tok;

@@ -60,9 +60,7 @@ std::int64_t read_count(Tokens& toks, const char* what, const std::string& sourc
 }  // namespace
 
 TriangleSoup parse_off(std::string_view text, const std::string& source) {
-  if (const auto nul = text.find('\0'); nul != std::string_view::npos)
-    fail_at_byte(source, nul, "NUL byte in an OFF file: this is binary data, not OFF text");
-  if (text.starts_with("\xEF\xBB\xBF")) text.remove_prefix(3);  // a UTF-8 byte-order mark
+  text = text_body(text, "OFF", source);
   LineScanner lines(text);
   Tokens toks;
   std::string_view tok;

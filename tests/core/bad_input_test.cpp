@@ -13,8 +13,11 @@
 #include "core/common/error.h"
 #include "core/mesh/mesh_io.h"
 #include "core/mesh/primitives.h"
+#include "tests/core/io_test_files.h"
 
 using namespace bcs;
+using bcs::test::file_bytes;
+using bcs::test::temp_dir;
 
 namespace {
 
@@ -128,18 +131,7 @@ std::string memory_parse_error(std::span<const std::uint8_t> bytes, MeshFormat f
   return "";
 }
 
-std::vector<std::uint8_t> file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
-std::filesystem::path temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("bcs_bad_input_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
 void write_bytes(const std::filesystem::path& path, const std::string& bytes) {
   std::ofstream(path, std::ios::binary) << bytes;

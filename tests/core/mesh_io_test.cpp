@@ -13,10 +13,13 @@
 #include "core/common/error.h"
 #include "core/mesh/mesh_io.h"
 #include "core/mesh/primitives.h"
+#include "tests/core/io_test_files.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/mesh/weld.h"
 
 using namespace bcs;
+using bcs::test::file_bytes;
+using bcs::test::temp_dir;
 
 namespace {
 
@@ -47,18 +50,7 @@ const Expected kExpected[] = {
     {"bad_nonorientable_moebius.obj", 280, 448},
 };
 
-std::filesystem::path temp_dir() {
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("bcs_mesh_io_test_" + std::to_string(::testing::UnitTest::GetInstance()->random_seed()) + "_" +
-                    ::testing::UnitTest::GetInstance()->current_test_info()->name());
-  std::filesystem::create_directories(dir);
-  return dir;
-}
 
-std::vector<std::uint8_t> file_bytes(const std::string& path) {
-  std::ifstream in(path, std::ios::binary);
-  return {std::istreambuf_iterator<char>(in), {}};
-}
 
 std::span<const std::uint8_t> as_bytes(const std::string& s) {
   return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
