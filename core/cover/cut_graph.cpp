@@ -64,7 +64,7 @@ std::vector<int> dual_components(const SurfaceMesh& mesh, int& count) {
 }  // namespace
 
 CutGraph grow_cut_graph(const SurfaceMesh& mesh, const EdgeMatching& matching, const std::vector<int>& k,
-                        int seed) {
+                        int seed, const std::vector<char>* keep_cut) {
   const int nf = mesh.num_faces();
   const int N = matching.N;
   if (seed >= nf)
@@ -104,7 +104,7 @@ CutGraph grow_cut_graph(const SurfaceMesh& mesh, const EdgeMatching& matching, c
       for (int c = 0; c < 3; ++c) {
         const int h = SurfaceMesh::halfedge(f, c);
         const int g = SurfaceMesh::face_of(mesh.twin(h));
-        if (reached[g]) continue;
+        if (reached[g] || (keep_cut && (*keep_cut)[mesh.edge(h)])) continue;
         reached[g] = 1;
         cut.parent_halfedge[g] = h;
         cut.offset[g] = (cut.offset[f] + matching.crossing_gap(mesh, h)) % N;
@@ -113,6 +113,9 @@ CutGraph grow_cut_graph(const SurfaceMesh& mesh, const EdgeMatching& matching, c
       }
     }
   }
+  if (static_cast<int>(cut.order.size()) != nf)
+    throw CoverError("the edges kept in the cut graph separate " + std::to_string(nf - cut.order.size()) +
+                     " faces from the seed: they must not cut the surface apart");
   recompute_layer_gaps(mesh, matching, cut);
   return cut;
 }

@@ -41,9 +41,12 @@ struct CutGraph {
 std::vector<int> dual_distance_to_singularities(const SurfaceMesh& mesh, const std::vector<int>& k);
 
 // `k`: index numerators per vertex (singularities.h). `seed` >= 0 replaces the automatic seed
-// of its component. Throws CoverError for a seed out of range or a mesh with boundary edges.
+// of its component. `keep_cut` (per edge, optional): edges the tree must not cross, so they
+// stay in the cut graph (rearrange_cut_graph.h); they must not disconnect the dual graph.
+// Throws CoverError for a seed out of range, a mesh with boundary edges, or keep_cut edges that
+// cut the surface apart.
 CutGraph grow_cut_graph(const SurfaceMesh& mesh, const EdgeMatching& matching, const std::vector<int>& k,
-                        int seed = -1);
+                        int seed = -1, const std::vector<char>* keep_cut = nullptr);
 
 // layer_gap from the offsets (after offsets changed).
 void recompute_layer_gaps(const SurfaceMesh& mesh, const EdgeMatching& matching, CutGraph& cut);
