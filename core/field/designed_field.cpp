@@ -153,21 +153,18 @@ DesignedField design_field(const SurfaceMesh& mesh, const std::vector<DualLoop>&
     if (round == 0) {  // keep the designed holonomies fixed through refinement
       hol.assign(pf.holonomy.begin(), pf.holonomy.end());
     }
-    const EdgeMatching mt = principal_matching(out.mesh, current->transport(), pf.field);
     // The designed rotations themselves must stay below pi/N: a larger one wraps to another
     // principal value, and the field would read back other singularities.
-    if (pf.max_rotation_over_bound * bound < bound - kRepresentabilityMargin && is_representable(mt)) {
+    if (pf.max_rotation_over_bound * bound < bound - kRepresentabilityMargin) {
+      FieldAnalysis a = analyze_field(out.mesh, current->transport(), current->angle_defects(), pf.field, out.generators);
+      if (!a.representable) throw InternalError("designed rotations below pi/N read back above it");
       out.field = std::move(pf.field);
-      out.k = vertex_index_k(out.mesh, mt, current->angle_defects());
-      out.holonomy = generator_holonomies(out.mesh, mt, out.generators);
-      out.energy = 0;
-      for (double r : mt.rotation) out.energy += r * r;
-      out.max_rotation_over_bound = max_rotation_over_bound(mt);
       std::vector<int> want(out.mesh.num_vertices(), 0);
       for (const auto& s : sing) want[s.vertex] = s.k;
-      if (want != out.k) throw InternalError("a representable designed field reads back other singularities");
-      for (size_t i = 0; i < out.holonomy.size(); ++i)
-        if (out.holonomy[i] != *hol[i]) throw InternalError("a representable designed field reads back other holonomies");
+      if (want != a.k) throw InternalError("a representable designed field reads back other singularities");
+      for (size_t i = 0; i < a.holonomy.size(); ++i)
+        if (a.holonomy[i] != *hol[i]) throw InternalError("a representable designed field reads back other holonomies");
+      out.analysis = std::move(a);
       out.refine_rounds = round;
       out.faces_added = out.mesh.num_faces() - f0;
       out.vertices_added = out.mesh.num_vertices() - mesh.num_vertices();

@@ -11,6 +11,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/field/field_analysis.h"
 #include "core/field/prescribed_field.h"
 #include "core/mesh/homology.h"
 
@@ -26,10 +27,7 @@ struct DesignedField {
   std::vector<DualLoop> generators;     // on `mesh`
   std::vector<int> parent_face;         // per face of `mesh`: the input face it lies in
   RosyField field;
-  std::vector<int> k;                   // re-measured index numerator per vertex
-  std::vector<int> holonomy;            // re-measured per generator
-  double energy = 0;                    // sum over edges of squared principal rotation
-  double max_rotation_over_bound = 0;   // re-measured
+  FieldAnalysis analysis;               // re-measured from `field` (k, holonomies, energy...)
   int faces_added = 0, vertices_added = 0, refine_rounds = 0;
 };
 

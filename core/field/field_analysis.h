@@ -24,5 +24,9 @@ struct FieldAnalysis {
 };
 
 FieldAnalysis analyze_field(const SurfaceMesh& mesh, const RosyField& field, const std::vector<DualLoop>& generators);
+// The same with the mesh's transport and angle defects already at hand (no recomputation).
+FieldAnalysis analyze_field(const SurfaceMesh& mesh, const std::vector<double>& transport,
+                            const std::vector<double>& angle_defects, const RosyField& field,
+                            const std::vector<DualLoop>& generators);
 
 }  // namespace bcs

@@ -60,8 +60,10 @@ std::shared_ptr<FieldStage> make_field_stage(const MeshStage& m, const ScenePara
     st->generators = std::move(d.generators);
     st->field = std::move(d.field);
     st->faces_added = d.faces_added;
+    st->analysis = std::move(d.analysis);
+    return st;
   }
-  st->analysis = analyze_field(st->mesh, st->field, st->generators);
+  st->analysis = analyze_field(st->mesh, m.solver->transport(), m.solver->angle_defects(), st->field, st->generators);
   return st;
 }
 

@@ -36,7 +36,7 @@ void expect_reads_back(const DesignedField& d, const std::vector<Singularity>& r
   std::vector<int> want(d.mesh.num_vertices(), 0);
   for (const auto& s : req) want[s.vertex] = s.k;
   EXPECT_EQ(k, want);
-  EXPECT_EQ(generator_holonomies(d.mesh, mt, d.generators), d.holonomy);
+  EXPECT_EQ(generator_holonomies(d.mesh, mt, d.generators), d.analysis.holonomy);
 }
 
 }  // namespace
@@ -49,8 +49,8 @@ TEST(DesignedField, TorusPairWithPrescribedHolonomies) {
     for (int h0 = 0; h0 < N; ++h0) {
       const DesignedField d = design_field(s.mesh, s.loops, *s.solver, N, req, {h0, (h0 + 1) % N});
       expect_reads_back(d, req);
-      EXPECT_EQ(d.holonomy[0], h0);
-      EXPECT_EQ(d.holonomy[1], (h0 + 1) % N);
+      EXPECT_EQ(d.analysis.holonomy[0], h0);
+      EXPECT_EQ(d.analysis.holonomy[1], (h0 + 1) % N);
     }
   }
 }
@@ -71,7 +71,7 @@ TEST(DesignedField, LargeNOnTheTorusRefinesUntilRepresentable) {
   const std::vector<Singularity> req = {{5, 1}, {200, -1}, {400, 1}, {500, -1}};
   const DesignedField d = design_field(s.mesh, s.loops, *s.solver, 100, req, {});
   expect_reads_back(d, req);
-  EXPECT_LT(d.max_rotation_over_bound, 1.0);
+  EXPECT_LT(d.analysis.max_rotation_over_bound, 1.0);
 }
 
 TEST(DesignedField, RandomSetsOnAGenusTwoSurfaceAndHighN) {

@@ -66,6 +66,6 @@ TEST(SingularityEdits, RandomEditSequencesKeepPrescribedSetAndPoincareHopf) {
     const DesignedField d = design_field(m, loops, solver, 4, s, {});
     std::vector<int> want(d.mesh.num_vertices(), 0);
     for (const auto& x : s) want[x.vertex] = x.k;
-    ASSERT_EQ(d.k, want) << "step " << step;
+    ASSERT_EQ(d.analysis.k, want) << "step " << step;
   }
 }
