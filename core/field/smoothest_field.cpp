@@ -63,7 +63,7 @@ RosyField smoothest_field(const SurfaceMesh& mesh, const FaceFrames& frames, con
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (small + small.adjoint()));
     X = X * es.eigenvectors();
     lambda = es.eigenvalues()[0] - shift;
-    if (prev >= 0 && std::abs(prev - lambda) <= 1e-6 * std::abs(lambda)) break;  // vector error ~ sqrt
+    if (prev >= 0 && std::abs(prev - lambda) <= 1e-5 * std::abs(lambda)) break;  // energy within ~1e-5 of the optimum
     prev = lambda;
   }
   const Eigen::VectorXcd x = X.col(0);

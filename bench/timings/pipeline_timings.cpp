@@ -1,0 +1,90 @@
+// Times the interactive steps of the pipeline, natively or in wasm (same source): smoothest
+// field, prescribed first solve (factorisation included), re-solve after moving one
+// singularity, and the scene's whole "move a singularity" edit (field + verified cover).
+// Each figure is the median of several runs after a warm-up run (V8 optimises late).
+// Usage: pipeline_timings [--quick]
+#include <algorithm>
+#include <chrono>
+#include <cstdio>
+#include <cstring>
+#include <functional>
+#include <string>
+#include <vector>
+
+#include "core/field/designed_field.h"
+#include "core/field/singularity_edits.h"
+#include "core/field/smoothest_field.h"
+#include "core/field/transport.h"
+#include "core/mesh/homology.h"
+#include "core/mesh/primitives.h"
+#include "core/scene/scene.h"
+
+using namespace bcs;
+
+namespace {
+
+double median_ms(int runs, const std::function<void()>& f) {
+  f();  // warm-up
+  std::vector<double> t;
+  for (int i = 0; i < runs; ++i) {
+    const auto a = std::chrono::steady_clock::now();
+    f();
+    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
+  }
+  std::sort(t.begin(), t.end());
+  return t[t.size() / 2];
+}
+
+void report(const char* what, int faces, double ms) { std::printf("%-52s faces %7d  %9.2f ms\n", what, faces, ms); }
+
+}  // namespace
+
+int main(int argc, char** argv) {
+  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  const int runs = quick ? 3 : 7;
+  const SurfaceMesh m = SurfaceMesh::from_soup(make_primitive("torus", 40000));
+  const FaceFrames fr = face_frames(m);
+  const auto tr = edge_transport(m, fr);
+  report("smoothest 4-RoSy field", m.num_faces(), median_ms(runs, [&] { smoothest_field(m, fr, tr, 4); }));
+
+  const auto loops = homology_generators(m).dual_loops;
+  SingularitySet sing = {{10, 1}, {m.num_vertices() / 2 + 37, -1}, {m.num_vertices() / 3, 1}, {m.num_vertices() / 4, -1}};
+  report("prescribed 4-RoSy, first solve (factorisation)", m.num_faces(), median_ms(runs, [&] {
+           PrescribedFieldSolver solver(m, loops);
+           solver.solve(4, sing);
+         }));
+  PrescribedFieldSolver solver(m, loops);
+  auto move = [&](SingularitySet& s) {
+    const int from = s.back().vertex;
+    s = move_singularity(s, from, m.head(m.vertex_halfedge(from)));
+  };
+  report("prescribed re-solve after moving one singularity", m.num_faces(), median_ms(runs * 3, [&] {
+           move(sing);
+           solver.solve(4, sing);
+         }));
+  report("design_field (re-solve + integrate + read-back)", m.num_faces(), median_ms(runs * 3, [&] {
+           move(sing);
+           design_field(m, loops, solver, 4, sing, {});
+         }));
+
+  for (int faces : {10000, 40000}) {
+    SceneParams p;
+    p.mesh = {"primitive", "torus", faces, nullptr};
+    p.N = 4;
+    p.singularities = {{10, 1}, {faces / 4 + 13, -1}};
+    Scene scene(p);
+    const int F = scene.mesh().base.num_faces();
+    double build = 0, verify = 0;
+    int count = 0;
+    const double total = median_ms(runs, [&] {
+      const int v = scene.params().singularities[0].vertex;
+      scene.move_singularity(v, scene.mesh().base.head(scene.mesh().base.vertex_halfedge(v)));
+      build += scene.cover().build_ms;
+      verify += scene.cover().verify_ms;
+      ++count;
+    });
+    report(("scene move, N=4 (field + cover + verify), " + std::to_string(F) + " faces").c_str(), F, total);
+    std::printf("%-52s               cover build %.2f ms, verification %.2f ms (means)\n", "", build / count, verify / count);
+  }
+  return 0;
+}
