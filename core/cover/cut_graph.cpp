@@ -3,6 +3,7 @@
 #include <string>
 
 #include "core/common/error.h"
+#include "core/mesh/topology.h"
 
 namespace bcs {
 
@@ -33,35 +34,6 @@ std::vector<int> dual_distance_to_singularities(const SurfaceMesh& mesh, const s
   return dist;
 }
 
-namespace {
-
-// Faces of each dual-graph component, components in order of their smallest face id.
-std::vector<int> dual_components(const SurfaceMesh& mesh, int& count) {
-  const int nf = mesh.num_faces();
-  std::vector<int> comp(nf, -1);
-  std::vector<int> stack;
-  count = 0;
-  for (int s = 0; s < nf; ++s) {
-    if (comp[s] >= 0) continue;
-    comp[s] = count;
-    stack.push_back(s);
-    while (!stack.empty()) {
-      const int f = stack.back();
-      stack.pop_back();
-      for (int c = 0; c < 3; ++c) {
-        const int t = mesh.twin(SurfaceMesh::halfedge(f, c));
-        if (t >= 0 && comp[SurfaceMesh::face_of(t)] < 0) {
-          comp[SurfaceMesh::face_of(t)] = count;
-          stack.push_back(SurfaceMesh::face_of(t));
-        }
-      }
-    }
-    ++count;
-  }
-  return comp;
-}
-
-}  // namespace
 
 CutGraph grow_cut_graph(const SurfaceMesh& mesh, const EdgeMatching& matching, const std::vector<int>& k,
                         int seed, const std::vector<char>* keep_cut) {
@@ -79,7 +51,7 @@ CutGraph grow_cut_graph(const SurfaceMesh& mesh, const EdgeMatching& matching, c
                         std::to_string(mesh.num_vertices()) + " vertices");
 
   int ncomp = 0;
-  const std::vector<int> comp = dual_components(mesh, ncomp);
+  const std::vector<int> comp = face_components(mesh, &ncomp);  // numbered by smallest face
   const std::vector<int> dist = dual_distance_to_singularities(mesh, k);
   CutGraph cut;
   cut.N = N;

@@ -9,6 +9,7 @@
 #include "core/field/singularities.h"
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
+#include "core/mesh/topology.h"
 
 namespace bcs {
 
@@ -167,25 +168,8 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
   // Topology: chi, components through glued edges, genus of each.
   r.chi_cover = cover.euler_characteristic();
   {
-    std::vector<int> comp(ncf, -1), stack;
     int nc = 0;
-    for (int s = 0; s < ncf; ++s) {
-      if (comp[s] >= 0) continue;
-      comp[s] = nc;
-      stack.push_back(s);
-      while (!stack.empty()) {
-        const int f = stack.back();
-        stack.pop_back();
-        for (int i = 0; i < 3; ++i) {
-          const int g = SurfaceMesh::face_of(cover.twin(3 * f + i));
-          if (comp[g] < 0) {
-            comp[g] = nc;
-            stack.push_back(g);
-          }
-        }
-      }
-      ++nc;
-    }
+    const std::vector<int> comp = face_components(cover, &nc);
     std::vector<long long> chi(nc, 0);
     for (int f = 0; f < ncf; ++f) ++chi[comp[f]];
     for (int e = 0; e < cover.num_edges(); ++e) --chi[comp[SurfaceMesh::face_of(cover.edge_halfedge(e))]];
@@ -237,29 +221,7 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
     if (!r.riemann_hurwitz_holds)
       fail.add("Riemann-Hurwitz fails: the cover has chi = " + to_string(r.chi_cover) + " but N chi(S) - sum(N - gcd) = " +
                to_string(rhs));
-    int base_components = 0;
-    {
-      // The base is connected when one face reaches all through glued edges.
-      std::vector<char> seen(base.num_faces(), 0);
-      std::vector<int> stack;
-      for (int s = 0; s < base.num_faces(); ++s) {
-        if (seen[s]) continue;
-        ++base_components;
-        seen[s] = 1;
-        stack.push_back(s);
-        while (!stack.empty()) {
-          const int f = stack.back();
-          stack.pop_back();
-          for (int i = 0; i < 3; ++i) {
-            const int t = base.twin(3 * f + i);
-            if (t >= 0 && !seen[SurfaceMesh::face_of(t)]) {
-              seen[SurfaceMesh::face_of(t)] = 1;
-              stack.push_back(SurfaceMesh::face_of(t));
-            }
-          }
-        }
-      }
-    }
+    const int base_components = count_components(base);
     if (r.components == 1 && base_components == 1 && first_order) {
       const long long two_g = static_cast<long long>(N) * (2 - r.chi_base) + static_cast<long long>(singular - 2) * (N - 1);
       r.handles_formula = static_cast<int>(two_g / 2);

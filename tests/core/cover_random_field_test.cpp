@@ -17,18 +17,13 @@
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
 #include "core/mesh/primitives.h"
+#include "tests/core/cover_test_support.h"
 
 using namespace bcs;
 
 namespace {
 
-RosyField random_field(int nf, int N, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-std::numbers::pi, std::numbers::pi);
-  RosyField f{N, std::vector<double>(nf)};
-  for (auto& a : f.angle) a = u(rng);
-  return f;
-}
+RosyField random_field(int nf, int N, unsigned seed) { return bcs_test::random_rosy_field(nf, N, seed); }
 
 struct Built {
   std::vector<int> k;

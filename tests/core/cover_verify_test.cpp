@@ -14,6 +14,7 @@
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
 #include "core/mesh/primitives.h"
+#include "tests/core/cover_test_support.h"
 
 using namespace bcs;
 
@@ -31,10 +32,7 @@ struct Fixture {
 Fixture make(int N) {
   Fixture x;
   x.base = SurfaceMesh::from_soup(make_torus(400));
-  std::mt19937 rng(5);
-  std::uniform_real_distribution<double> u(-std::numbers::pi, std::numbers::pi);
-  x.field = RosyField{N, std::vector<double>(x.base.num_faces())};
-  for (auto& a : x.field.angle) a = u(rng);
+  x.field = bcs_test::random_rosy_field(x.base.num_faces(), N, 5);
   x.matching = principal_matching(x.base, edge_transport(x.base, face_frames(x.base)), x.field);
   x.k = vertex_index_k(x.base, x.matching, angle_defects(x.base));
   x.cut = grow_cut_graph(x.base, x.matching, x.k);
