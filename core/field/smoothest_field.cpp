@@ -50,7 +50,7 @@ RosyField smoothest_field(const SurfaceMesh& mesh, const FaceFrames& frames, con
   const Eigen::VectorXd sqrt_area = Eigen::Map<const Eigen::VectorXd>(area.data(), nf).cwiseSqrt();
   int it = 0;
   double lambda = 0, prev = -1;
-  for (; it < 40; ++it) {
+  for (; it < 25; ++it) {
     Eigen::MatrixXcd MX = Eigen::Map<const Eigen::VectorXd>(area.data(), nf).asDiagonal() * X;
     X = solver.solve(MX);
     // M-orthonormalise (QR of M^1/2 X), then Rayleigh-Ritz in the block.
@@ -63,7 +63,7 @@ RosyField smoothest_field(const SurfaceMesh& mesh, const FaceFrames& frames, con
     Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (small + small.adjoint()));
     X = X * es.eigenvectors();
     lambda = es.eigenvalues()[0] - shift;
-    if (prev >= 0 && std::abs(prev - lambda) <= 1e-5 * std::abs(lambda)) break;  // energy within ~1e-5 of the optimum
+    if (prev >= 0 && std::abs(prev - lambda) <= 1e-4 * std::abs(lambda)) break;  // energy stable to 1e-4
     prev = lambda;
   }
   const Eigen::VectorXcd x = X.col(0);
