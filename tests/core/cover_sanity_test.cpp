@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <numeric>
+#include <optional>
 #include <random>
 
 #include "core/cover/branched_cover.h"
@@ -11,7 +12,7 @@
 #include "core/cover/safe_base.h"
 #include "core/cover/verify_cover.h"
 #include "core/field/matching.h"
-#include "core/field/prescribed_field.h"
+#include "core/field/designed_field.h"
 #include "core/field/singularities.h"
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
@@ -32,11 +33,17 @@ std::vector<Singularity> place(const SurfaceMesh& m, const std::vector<int>& ks,
   return s;
 }
 
-CoverReport cover_of(const SurfaceMesh& m, int N, const std::vector<int>& ks, unsigned seed = 1) {
-  PrescribedFieldSolver solver(m, homology_generators(m).dual_loops);
-  const PrescribedField pf = solver.solve(N, place(m, ks, seed));
-  const EdgeMatching mt = principal_matching(m, solver.transport(), pf.field);
-  const SafeBase safe = split_singular_edges(m, pf.field, vertex_index_k(m, mt, solver.angle_defects()));
+CoverReport cover_of(const SurfaceMesh& m, int N, const std::vector<int>& ks, unsigned seed = 1,
+                     const std::vector<std::optional<int>>& holonomy = {}) {
+  // Designed with refinement where the field would turn by pi/N or more across an edge (index
+  // 1 at a valence-6 vertex already needs it for N = 3), so it reads back exactly.
+  const auto gens = homology_generators(m).dual_loops;
+  PrescribedFieldSolver solver(m, gens);
+  const DesignedField d = design_field(m, gens, solver, N, place(m, ks, seed), holonomy);
+  const EdgeMatching mt = principal_matching(d.mesh, edge_transport(d.mesh, face_frames(d.mesh)), d.field);
+  const std::vector<int> k = vertex_index_k(d.mesh, mt, angle_defects(d.mesh));
+  EXPECT_EQ(static_cast<int>(singularities(k).size()), static_cast<int>(ks.size()));
+  const SafeBase safe = split_singular_edges(d.mesh, d.field, k);
   EXPECT_TRUE(singular_edges(safe.mesh, safe.k).empty());
   const EdgeMatching smt = principal_matching(safe.mesh, edge_transport(safe.mesh, face_frames(safe.mesh)), safe.field);
   const CutGraph cut = grow_cut_graph(safe.mesh, smt, safe.k);
@@ -61,6 +68,7 @@ TEST(CoverSanity, MathNotesTable) {
     std::vector<int> ks;
     int chi;
     std::vector<int> genus;
+    std::vector<std::optional<int>> holonomy = {};  // empty: the smoothest choice
   };
   const std::vector<Row> rows = {
       {&sphere, 2, repeat(4, 1), 0, {1}},
@@ -70,16 +78,22 @@ TEST(CoverSanity, MathNotesTable) {
       {&torus, 3, {1, -1}, -4, {3}},
       {&sphere, 4, repeat(8, 1), -16, {9}},
       {&sphere, 4, repeat(4, 2), 0, {1, 1}},
+      // k a multiple of N: singular (integer index) but unramified, N separate spheres.
+      {&sphere, 2, {2, 2}, 4, {0, 0}},
+      {&sphere, 3, {3, 3}, 6, {0, 0, 0}},
+      {&torus, 2, {2, -2}, 0, {1, 1}, {0, 0}},  // trivial holonomy: two tori
+      {&torus, 2, {2, -2}, 0, {1}, {1, 0}},     // holonomy 1 joins the layers: one torus
   };
   for (const Row& row : rows) {
     for (unsigned seed : {1u, 2u}) {
-      const CoverReport r = cover_of(*row.base, row.N, row.ks, seed);
+      const CoverReport r = cover_of(*row.base, row.N, row.ks, seed, row.holonomy);
       EXPECT_EQ(r.chi_cover, row.chi) << "N=" << row.N << " S=" << row.ks.size();
       EXPECT_EQ(r.components_genus, row.genus) << "N=" << row.N << " S=" << row.ks.size();
       EXPECT_EQ(r.riemann_hurwitz_rhs, row.chi);
       if (row.genus.size() == 1 && std::abs(row.ks[0]) == 1) EXPECT_EQ(r.handles_formula, row.genus[0]);
       for (const auto& c : r.ramification) {
         EXPECT_EQ(c.preimages, std::gcd(c.k, row.N));
+        if (c.k % row.N == 0) EXPECT_EQ(c.e, 1);
         for (int i : c.lifted_index) EXPECT_EQ(i, c.expected_lifted_index);
       }
     }
