@@ -1,5 +1,7 @@
 #include <gtest/gtest.h>
 
+#include "tests/core/cover_test_support.h"
+
 #include <numbers>
 #include <random>
 
@@ -14,13 +16,7 @@ using namespace bcs;
 
 namespace {
 
-RosyField random_field(int nf, int N, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-std::numbers::pi, std::numbers::pi);
-  RosyField f{N, std::vector<double>(nf)};
-  for (auto& a : f.angle) a = u(rng);
-  return f;
-}
+RosyField random_field(int nf, int N, unsigned seed) { return bcs_test::random_rosy_field(nf, N, seed); }
 
 }  // namespace
 

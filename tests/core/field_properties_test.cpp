@@ -3,6 +3,8 @@
 // motions and renumbering.
 #include <gtest/gtest.h>
 
+#include "tests/core/cover_test_support.h"
+
 #include <Eigen/Dense>
 #include <algorithm>
 #include <filesystem>
@@ -37,13 +39,7 @@ std::vector<std::string> closed_files() {
 
 SurfaceMesh load(const std::string& path) { return require_closed_manifold(read_mesh(path)); }
 
-RosyField random_field(int nf, int N, unsigned seed) {
-  std::mt19937 rng(seed);
-  std::uniform_real_distribution<double> u(-std::numbers::pi, std::numbers::pi);
-  RosyField f{N, std::vector<double>(nf)};
-  for (auto& a : f.angle) a = u(rng);
-  return f;
-}
+RosyField random_field(int nf, int N, unsigned seed) { return bcs_test::random_rosy_field(nf, N, seed); }
 
 std::vector<Singularity> random_set(int nv, int N, int chi, int count, unsigned seed, bool first_order) {
   std::mt19937 rng(seed);

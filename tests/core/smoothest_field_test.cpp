@@ -2,6 +2,7 @@
 
 #include <random>
 
+#include "core/field/field_analysis.h"
 #include "core/field/matching.h"
 #include "core/field/singularities.h"
 #include "core/field/smoothest_field.h"
@@ -11,13 +12,6 @@
 
 using namespace bcs;
 
-namespace {
-double energy(const EdgeMatching& m) {
-  double s = 0;
-  for (double r : m.rotation) s += r * r;
-  return s;
-}
-}  // namespace
 
 TEST(SmoothestField, PoincareHopfAndFewSingularitiesOnTheSphere) {
   const SurfaceMesh m = SurfaceMesh::from_soup(make_icosphere(1280));
@@ -41,12 +35,12 @@ TEST(SmoothestField, SmootherThanRandomAndThanPerturbed) {
   const FaceFrames fr = face_frames(m);
   const auto t = edge_transport(m, fr);
   const RosyField f = smoothest_field(m, fr, t, 4);
-  const double e0 = energy(principal_matching(m, t, f));
+  const double e0 = analyze_field(m, t, angle_defects(m), f, {}).energy;
   std::mt19937 rng(1);
   std::normal_distribution<double> noise(0, 0.05);
   RosyField g = f;
   for (auto& a : g.angle) a += noise(rng);
-  EXPECT_LT(e0, energy(principal_matching(m, t, g)));
+  EXPECT_LT(e0, analyze_field(m, t, angle_defects(m), g, {}).energy);
   long long sum = 0;
   for (int x : vertex_index_k(m, principal_matching(m, t, f), angle_defects(m))) sum += x;
   EXPECT_EQ(sum, 0);
