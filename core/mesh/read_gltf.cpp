@@ -42,6 +42,13 @@ bool no_read(std::vector<unsigned char>*, std::string* err, const std::string&, 
 bool no_write(std::string*, const std::string&, const std::vector<unsigned char>&, void*) {
   return false;
 }
+// A file load looks for external buffers next to the .gltf only (tinygltf would also try the
+// current directory, which could silently pick up an unrelated file of the same name).
+bool exists_beside(const std::string& path, void* base_dir) {
+  const std::string& dir = *static_cast<const std::string*>(base_dir);
+  const std::string prefix = !dir.empty() && dir.back() == '/' ? dir : dir + "/";
+  return path.rfind(prefix, 0) == 0 && tinygltf::FileExists(path, nullptr);
+}
 
 class Extractor {
  public:
@@ -231,7 +238,11 @@ TriangleSoup parse_gltf(std::span<const std::uint8_t> bytes, bool binary, const 
   tinygltf::TinyGLTF loader;
   loader.SetImageLoader(ignore_image, nullptr);
   const bool from_memory = base_dir.empty();
-  if (from_memory) loader.SetFsCallbacks({no_file, same_path, no_read, no_write, nullptr});
+  if (from_memory)
+    loader.SetFsCallbacks({no_file, same_path, no_read, no_write, nullptr});
+  else
+    loader.SetFsCallbacks({exists_beside, tinygltf::ExpandFilePath, tinygltf::ReadWholeFile, no_write,
+                           const_cast<std::string*>(&base_dir)});
   tinygltf::Model model;
   std::string err, warn;
   bool ok = false;

@@ -467,6 +467,13 @@ TEST(MeshIo, GltfExternalBufferFromFileButNotFromMemory) {
   } catch (const ParseError& e) {
     EXPECT_NE(std::string(e.what()).find("a memory load cannot read"), std::string::npos) << e.what();
   }
+  // A buffer is looked up beside the .gltf only, never in the current directory.
+  std::filesystem::create_directories(dir / "elsewhere");
+  std::filesystem::rename(dir / "square.bin", dir / "elsewhere" / "square.bin");
+  const auto cwd = std::filesystem::current_path();
+  std::filesystem::current_path(dir / "elsewhere");
+  EXPECT_THROW(read_mesh((dir / "square.gltf").string()), ParseError);
+  std::filesystem::current_path(cwd);
   std::filesystem::remove_all(dir);
 }
 
