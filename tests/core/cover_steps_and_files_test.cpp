@@ -7,6 +7,7 @@
 #include "core/common/error.h"
 #include "core/cover/branched_cover.h"
 #include "core/cover/construction_steps.h"
+#include "core/cover/cover_layout.h"
 #include "core/cover/cover_map_file.h"
 #include "core/cover/cover_memory.h"
 #include "core/cover/cut_graph.h"
@@ -132,4 +133,49 @@ TEST(CoverMemory, RefusesAboveTheLimitWithTheEstimate) {
     EXPECT_NE(m.find("--max-memory"), std::string::npos);
   }
   EXPECT_EQ(cover_memory_estimate(10, 100), 1000LL * kCoverBytesPerTriangle);
+}
+
+TEST(CoverSteps, StitchOrderFollowsTheGrowthAndLayersStack) {
+  const Fixture x = make(5, 4);
+  const ConstructionSteps s = construction_steps(x.base, x.cut);
+  std::vector<int> rank(x.base.num_faces());
+  for (size_t i = 0; i < s.growth_order.size(); ++i) rank[s.growth_order[i]] = static_cast<int>(i);
+  int last = -1;
+  for (int e : s.stitch_order) {
+    const int h = x.base.edge_halfedge(e);
+    const int closed = std::max(rank[SurfaceMesh::face_of(h)], rank[SurfaceMesh::face_of(x.base.twin(h))]);
+    EXPECT_GE(closed, last);
+    last = closed;
+  }
+  // Offsets in the steps are the ones the cover uses: layer l of f carries (l + offset) mod N.
+  for (int f = 0; f < x.base.num_faces(); ++f)
+    for (int l = 0; l < 5; ++l) ASSERT_EQ(x.cover.direction(x.cover.cover_face(l, f)), (l + s.offset[f]) % 5);
+}
+
+TEST(CoverLayout, StackedLayersRiseByLayer) {
+  const Fixture x = make(4, 6);
+  const std::vector<Vec3> p = stacked_positions(x.cover, 2.0);
+  ASSERT_EQ(p.size(), static_cast<size_t>(x.cover.mesh.num_vertices()));
+  for (int v = 0; v < x.cover.mesh.num_vertices(); ++v) {
+    const double dz = p[v].z() - x.cover.mesh.position(v).z();
+    EXPECT_GE(dz, -1e-12);
+    EXPECT_LE(dz, 2.0 * 3 + 1e-12);
+    EXPECT_EQ(p[v].x(), x.cover.mesh.position(v).x());
+  }
+  // A regular vertex away from the essential cut graph sits exactly at its layer's height.
+  const auto ess = essential_cut_graph_edges(x.cut);
+  std::vector<char> on_cut(x.base.num_vertices(), 0);
+  for (int e : ess) {
+    const int h = x.base.edge_halfedge(e);
+    on_cut[x.base.tail(h)] = on_cut[x.base.head(h)] = 1;
+  }
+  for (int v = 0; v < x.base.num_vertices(); ++v) {
+    if (on_cut[v] || x.k[v] != 0) continue;
+    const std::vector<int> lifts = x.cover.cover_vertices_over(v);
+    for (int c = 0; c < 4; ++c) EXPECT_NEAR(p[lifts[c]].z() - x.base.position(v).z(), 2.0 * c, 1e-9);
+    break;
+  }
+  const auto colors = layer_colors(x.cover);
+  ASSERT_EQ(colors.size(), static_cast<size_t>(x.cover.mesh.num_faces()));
+  EXPECT_NE(colors[x.cover.cover_face(0, 0)], colors[x.cover.cover_face(1, 0)]);
 }
