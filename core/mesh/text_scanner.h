@@ -83,8 +83,8 @@ struct Tokens {
 };
 
 // Splits text into lines (LF, CRLF or lone CR), counting them from 1. With `continuations`, a
-// line ending in a backslash is joined with the next one (OBJ); the joined line is reported
-// with the number of its first physical line.
+// line ending in a backslash is joined with the next one (OBJ), unless it is a `#` comment;
+// the joined line is reported with the number of its first physical line.
 class LineScanner {
  public:
   explicit LineScanner(std::string_view text, bool continuations = false)
@@ -94,7 +94,7 @@ class LineScanner {
     if (pos_ >= text_.size()) return false;
     line_ = next_physical_;
     std::string_view physical = take_physical();
-    if (!continuations_ || !ends_with_backslash(physical)) {
+    if (!continuations_ || !ends_with_backslash(physical) || is_comment(physical)) {
       line = physical;
       return true;
     }
@@ -128,6 +128,12 @@ class LineScanner {
   static std::string_view trim_right(std::string_view s) {
     while (!s.empty() && is_space(s.back())) s.remove_suffix(1);
     return s;
+  }
+  // A comment ending in a backslash (a Windows path) does not swallow the next line.
+  static bool is_comment(std::string_view s) {
+    std::size_t i = 0;
+    while (i < s.size() && is_space(s[i])) ++i;
+    return i < s.size() && s[i] == '#';
   }
   static bool ends_with_backslash(std::string_view s) {
     s = trim_right(s);

@@ -253,6 +253,11 @@ TEST(MeshIo, TextFormatsSkipAUtf8ByteOrderMark) {
   EXPECT_EQ(from_text("\xEF\xBB\xBFOFF\n3 1 0\n0 0 0\n1 0 0\n0 1 0\n3 0 1 2\n", MeshFormat::off).triangles.size(), 1u);
 }
 
+TEST(MeshIo, ObjCommentEndingInBackslashDoesNotSwallowTheNextLine) {
+  const TriangleSoup s = from_text("# exported from C:\\models\\\nv 0 0 0\nv 1 0 0\nv 0 1 0\nf 1 2 3\n", MeshFormat::obj);
+  EXPECT_EQ(s.positions.size(), 3u);
+}
+
 TEST(MeshIo, ObjForwardReferencesAreAllowed) {
   const TriangleSoup s = from_text("f 1 2 3\nv 0 0 0\nv 1 0 0\nv 0 1 0\n", MeshFormat::obj);
   EXPECT_EQ(s.triangles[0], (std::array<int, 3>{0, 1, 2}));
