@@ -8,6 +8,7 @@ precision highp int;
 #include "lighting.glsl"
 #include "wireframe.glsl"
 #include "outline.glsl"
+#include "highlight.glsl"
 
 uniform vec3 u_colour;
 uniform float u_opacity;
@@ -42,7 +43,7 @@ void main() {
   }
   vec3 n = normalize(v_normal_view);
   vec3 c = shade_surface(u_colour, n, v_pos_view, gl_FrontFacing);
-  c = apply_silhouette(apply_wireframe(c, v_bary), u_colour, n, v_pos_view);
+  c = apply_silhouette(apply_wireframe(apply_highlight(c, v_face), v_bary), u_colour, n, v_pos_view);
   if (z == nearest) {
     float keep = 1.0 - front.a;
     o_front = vec4(front.rgb + keep * u_opacity * c, 1.0 - keep * (1.0 - u_opacity));

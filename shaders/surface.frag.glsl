@@ -6,6 +6,7 @@ precision highp int;
 #include "lighting.glsl"
 #include "wireframe.glsl"
 #include "outline.glsl"
+#include "highlight.glsl"
 
 uniform vec3 u_colour;  // linear RGB
 uniform float u_opacity;
@@ -20,6 +21,6 @@ out vec4 o_colour;
 void main() {
   vec3 n = normalize(v_normal_view);
   vec3 c = shade_surface(u_colour, n, v_pos_view, gl_FrontFacing);
-  c = apply_silhouette(apply_wireframe(c, v_bary), u_colour, n, v_pos_view);
+  c = apply_silhouette(apply_wireframe(apply_highlight(c, v_face), v_bary), u_colour, n, v_pos_view);
   o_colour = vec4(srgb_from_linear(c), u_opacity);
 }

@@ -30,9 +30,18 @@ add_executable(bcs_app ${web_sources} "${shader_cpp}")
 target_include_directories(bcs_app PRIVATE "${PROJECT_SOURCE_DIR}")
 target_link_libraries(bcs_app PRIVATE bcs_core bcs_imgui)
 target_compile_options(bcs_app PRIVATE -Wall -Wextra -Wno-unused-parameter)
+# Only the `wasm` preset's build folder writes into public/ (what serve.sh and the browser
+# tests serve); any other wasm build folder keeps its app in <build>/public, so parallel
+# builds never leave public/ with an app.js and an app.wasm from two different links.
+if(CMAKE_BINARY_DIR STREQUAL "${PROJECT_SOURCE_DIR}/build/wasm")
+  set(app_out "${PROJECT_SOURCE_DIR}/public")
+else()
+  set(app_out "${CMAKE_BINARY_DIR}/public")
+endif()
+set(BCS_APP_OUTPUT_DIR "${app_out}" CACHE PATH "Folder for app.js + app.wasm")
 set_target_properties(bcs_app PROPERTIES
   OUTPUT_NAME app SUFFIX ".js"
-  RUNTIME_OUTPUT_DIRECTORY "${PROJECT_SOURCE_DIR}/public")
+  RUNTIME_OUTPUT_DIRECTORY "${BCS_APP_OUTPUT_DIR}")
 # Why each flag: web/README.md ("Build flags").
 target_link_options(bcs_app PRIVATE
   -O3

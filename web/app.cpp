@@ -67,6 +67,7 @@ std::vector<SurfaceLayer> App::surface_layers() const {
     l.mesh = gpu_mesh_.get();
     l.colour = options_.surface_colour;
     l.opacity = translucent ? options_.opacity : 1.0f;
+    if (picked_ && picked_->hit.layer == l.id) l.highlight_face = picked_->hit.face;
     out.push_back(l);
     return out;
   }
@@ -78,6 +79,7 @@ std::vector<SurfaceLayer> App::surface_layers() const {
     l.model = glm::scale(glm::translate(glm::mat4(1.0f), spec.translate), glm::vec3(spec.scale));
     l.colour = spec.colour.value_or(layer_colour(static_cast<int>(i)));
     l.opacity = translucent ? std::clamp(options_.opacity * spec.opacity, 0.0f, 1.0f) : 1.0f;
+    if (picked_ && picked_->hit.layer == l.id) l.highlight_face = picked_->hit.face;
     out.push_back(l);
   }
   return out;

@@ -17,6 +17,8 @@ void set_surface_uniforms(const GlProgram& p, const FrameView& view, const Surfa
   p.set("u_up_view", view.up_view);
   p.set("u_colour", linear_from_srgb(layer.colour));
   p.set("u_opacity", layer.opacity);
+  p.set("u_highlight_face", layer.highlight_face);
+  p.set("u_highlight_colour", linear_from_srgb(glm::vec3(0.80f, 0.47f, 0.65f)));  // Okabe-Ito reddish purple
   p.set("u_wireframe", style.wireframe ? 1 : 0);
   p.set("u_wire_width", style.wire_width * view.pixel_ratio);
   p.set("u_wire_colour", linear_from_srgb(style.wire_colour));

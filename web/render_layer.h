@@ -24,6 +24,7 @@ struct SurfaceLayer {
   glm::vec3 colour{0.8f};  // sRGB in [0,1]
   float opacity = 1.0f;    // used by translucent passes only
   int id = 0;              // reported by picking
+  int highlight_face = -1; // drawn in the highlight colour (the picked face)
 };
 
 struct SurfaceStyle {

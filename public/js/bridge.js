@@ -9,10 +9,18 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
   let app = null;
   let frames = 0;
   let waiters = [];
+  let grabs = [];  // screenshot requests, served right after the next frame is drawn
 
   const frameDrawn = (n) => {
     frames = n;
     waiters = waiters.filter((w) => (n >= w.target ? (w.resolve(n), false) : true));
+    // The drawing buffer is readable only until the browser presents it (no
+    // preserveDrawingBuffer, which would cost every frame): read it now, inside the frame.
+    if (grabs.length) {
+      const url = canvas.toDataURL('image/png');
+      grabs.forEach((resolve) => resolve(url));
+      grabs = [];
+    }
   };
 
   // Calls a C++ bridge command; a C++ exception arrives as {ok:false,error} (and the app
@@ -77,6 +85,11 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
     setCamera: (camera) => call('setCamera', camera),
     resetCamera: () => call('resetCamera'),
     project: (point) => call('project', { point }),
+    // PNG data URL of the 3D view (ImGui panels included) as the next frame draws it.
+    screenshot: () => new Promise((resolve) => {
+      grabs.push(resolve);
+      call('requestFrames', { n: 1 });
+    }),
     call,
   };
 }

@@ -9,6 +9,7 @@ import {
   launch, openPage, waitForReady, state, waitFrames, bridge, canvasPixels, colourDistance,
   differingFraction, countPixels, artifactsDir, saveArtifact,
 } from './harness.mjs';
+import { decodePng } from './png.mjs';
 
 let env, tab, page;
 const W = 900, H = 600;  // the canvas gets the width the lesson panel leaves
@@ -247,6 +248,19 @@ test('resizing the page resizes the drawing buffer and redraws by itself', async
   await page.setViewportSize({ width: W, height: H });
   await page.waitForFunction(() => window.bcs.state().canvas.cssHeight === 600, null, { timeout: 60_000 });
   await waitFrames(page, 2);
+});
+
+test('bcs.screenshot() gives the picture the page shows', async () => {
+  await waitFrames(page, 2);
+  const url = await page.evaluate(() => window.bcs.screenshot());
+  assert.match(url, /^data:image\/png;base64,/);
+  const own = decodePng(Buffer.from(url.split(',')[1], 'base64'));
+  const shown = await canvasPixels(page);
+  assert.deepEqual([own.width, own.height], [shown.width, shown.height]);
+  const diff = differingFraction(own, shown, 8);
+  assert.ok(diff < 0.01, `the exported PNG differs from the page in ${(100 * diff).toFixed(2)}% of pixels`);
+  const bg = rgb255((await state(page)).background);
+  assert.ok(countPixels(own, CENTRE, (p) => colourDistance(p, bg) > 40) > 0.2 * CENTRE.w * CENTRE.h, 'and shows the torus');
 });
 
 test('no console errors or warnings so far', () => {

@@ -76,12 +76,7 @@ export const bridge = (page, name, ...args) => page.evaluate(([n, a]) => {
 // in CSS pixels when deviceScaleFactor is 1. `file` (optional) also saves the PNG.
 export async function canvasPixels(page, file) {
   const png = await page.locator('#canvas').screenshot(file ? { path: file } : {});
-  const img = decodePng(png);
-  img.at = (x, y) => {
-    const i = (Math.round(y) * img.width + Math.round(x)) * 4;
-    return Array.from(img.data.subarray(i, i + 4));
-  };
-  return img;
+  return decodePng(png);
 }
 
 export function colourDistance(a, b) {

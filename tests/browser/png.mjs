@@ -51,5 +51,9 @@ export function decodePng(buffer) {
     }
     prev.set(cur);
   }
-  return { width, height, data: out };
+  const at = (x, y) => {
+    const i = (Math.round(y) * width + Math.round(x)) * 4;
+    return Array.from(out.subarray(i, i + 4));
+  };
+  return { width, height, data: out, at };  // at(x, y) -> [r, g, b, a]
 }

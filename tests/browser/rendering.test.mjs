@@ -87,6 +87,7 @@ test('more peels reveal more layers', async () => {
 
 test('clicking the surface picks a face and focuses the camera there', async () => {
   await render([], 'opaque');
+  await bridge(page, 'setSurfaceColor', [0.34, 0.61, 0.84]);  // blue: the highlight is reddish
   await bridge(page, 'resetCamera');
   await waitFrames(page, 2);
   const s0 = await state(page);
@@ -102,6 +103,10 @@ test('clicking the surface picks a face and focuses the camera there', async () 
   assert.ok(dist < 0.1, `the camera now orbits the clicked point (off by ${dist.toFixed(3)})`);
   const eyeMoved = Math.hypot(...s1.camera.eye.map((e, i) => e - s0.camera.eye[i]));
   assert.ok(eyeMoved < 1e-3, 'focusing turns the camera, it does not move the eye');
+  // The picked face is drawn in the highlight colour (reddish purple over the blue surface).
+  const q = (await bridge(page, 'project', s1.picked.point)).value;
+  const c = (await canvasPixels(page)).at(q.x, q.y);
+  assert.ok(c[0] > c[2], `the picked face is highlighted at (${q.x.toFixed(0)}, ${q.y.toFixed(0)}): ${c}`);
   // The hole at the centre is background: clicking it picks nothing and keeps the camera.
   const hole = (await bridge(page, 'project', [0, 0, 0])).value;
   assert.equal((await bridge(page, 'pick', hole.x, hole.y)).value, null);
