@@ -21,7 +21,7 @@ const char* field_input_help() {
          "  --n N                 symmetry order N >= 1 (1: a vector field, 4: a cross field)\n"
          "  --smoothest           the globally smoothest N-RoSy field; singularities fall where they may\n"
          "  --singularities SPEC  prescribed singularities VERTEX:K,... (index K/N, 0-based vertex ids of\n"
-         "                        the mesh as read); the K must sum to N chi\n"
+         "                        the mesh as read); the K must sum to N chi; \"\" for none (chi = 0)\n"
          "  --holonomy H          generator holonomies GENERATOR:K,... (in multiples of 2 pi/N; default\n"
          "                        the smoothest choice); generators are numbered as --json lists them\n"
          "  --field IN.rosy       an existing field (`rosy N F` + one vector per face); --n optional\n"
@@ -53,6 +53,7 @@ std::vector<std::pair<int, int>> parse_pairs(const std::string& spec, const std:
 
 std::vector<Singularity> parse_singularity_spec(const std::string& spec, int nv) {
   std::vector<Singularity> s;
+  if (spec.empty()) return s;  // no singularities: valid where chi = 0 (a torus)
   for (auto [v, k] : parse_pairs(spec, "VERTEX", "--singularities")) {
     if (v < 0 || v >= nv)
       throw Error("--singularities: vertex " + std::to_string(v) + " does not exist (the mesh has vertices 0.." +

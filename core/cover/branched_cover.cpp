@@ -168,7 +168,8 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
       positions[cover.ramified_first[v] + c] = base.position(v);
       cover.base_vertex[cover.ramified_first[v] + c] = v;
     }
-  cover.mesh = SurfaceMesh::from_gluing(std::move(positions), std::move(tris), std::move(twin));
+  // The gluing is checked once, by verify_cover (mutual, opposite twins), not also here.
+  cover.mesh = SurfaceMesh::from_gluing(std::move(positions), std::move(tris), std::move(twin), /*check_gluing=*/false);
   for (int v = 0; v < nv; ++v) {
     if (k[v] == 0) continue;
     Ramification r;

@@ -14,28 +14,38 @@ std::vector<int> vertex_index_k(const SurfaceMesh& mesh, const EdgeMatching& mat
   constexpr double kTwoPi = 2 * std::numbers::pi;
   const int N = matching.N;
   const double sector = kTwoPi / N;
-  std::vector<int> k(mesh.num_vertices(), 0);
-  bool closed = true;
-  long long total = 0;
-  for (int v = 0; v < mesh.num_vertices(); ++v) {
-    if (mesh.vertex_halfedge(v) < 0) continue;
-    if (mesh.is_boundary_vertex(v)) {
-      closed = false;
+  const int nv = mesh.num_vertices();
+  // One pass over the halfedges: halfedge h contributes the crossing prev(h), from face(h)
+  // to the next face counter-clockwise about tail(h) (no per-vertex fan lists).
+  std::vector<double> raw(defects.begin(), defects.end());
+  std::vector<long long> turns(nv, 0);
+  std::vector<char> skip(nv, 1);  // unused or boundary vertices get k = 0
+  for (int h = 0; h < mesh.num_halfedges(); ++h) skip[mesh.tail(h)] = 0;
+  for (int h = 0; h < mesh.num_halfedges(); ++h) {
+    const int v = mesh.tail(h), c = SurfaceMesh::prev(h);
+    if (mesh.twin(c) < 0) {
+      skip[v] = 2;
       continue;
     }
-    double raw = defects[v];
-    long long turns = 0;
-    for (int h : mesh.outgoing_halfedges(v)) {
-      const int crossing = SurfaceMesh::prev(h);  // from face(h) to the next face counter-clockwise
-      const int t = matching.crossing_turns(mesh, crossing);
-      turns += t;
-      raw += matching.crossing_rotation(mesh, crossing) + sector * t;
+    const int e = mesh.edge(c);
+    const bool canonical = mesh.edge_halfedge(e) == c;
+    const int t = canonical ? matching.turns[e] : -matching.turns[e];
+    turns[v] += t;
+    raw[v] += (canonical ? matching.rotation[e] : -matching.rotation[e]) + sector * t;
+  }
+  std::vector<int> k(nv, 0);
+  bool closed = true;
+  long long total = 0;
+  for (int v = 0; v < nv; ++v) {
+    if (skip[v]) {
+      closed = closed && skip[v] != 2;
+      continue;
     }
-    const double m = std::round(raw / kTwoPi);
-    if (std::abs(raw - kTwoPi * m) > 1e-7)
+    const double m = std::round(raw[v] / kTwoPi);
+    if (std::abs(raw[v] - kTwoPi * m) > 1e-7)
       throw InternalError("index of vertex " + std::to_string(v) + " is not a multiple of 1/N (residual " +
-                          std::to_string(raw - kTwoPi * m) + " rad): transport or defects are inconsistent");
-    k[v] = static_cast<int>(static_cast<long long>(N) * static_cast<long long>(m) - turns);
+                          std::to_string(raw[v] - kTwoPi * m) + " rad): transport or defects are inconsistent");
+    k[v] = static_cast<int>(static_cast<long long>(N) * static_cast<long long>(m) - turns[v]);
     total += k[v];
   }
   if (closed && total != static_cast<long long>(N) * mesh.euler_characteristic())

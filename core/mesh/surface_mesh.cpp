@@ -84,7 +84,7 @@ SurfaceMesh SurfaceMesh::from_triangles(std::vector<Vec3> positions,
 
 SurfaceMesh SurfaceMesh::from_gluing(std::vector<Vec3> positions,
                                      std::vector<std::array<int, 3>> triangles,
-                                     std::vector<int> twin) {
+                                     std::vector<int> twin, bool check_gluing) {
   const int nv = static_cast<int>(positions.size());
   check_indices(nv, triangles);
   SurfaceMesh m;
@@ -97,8 +97,9 @@ SurfaceMesh SurfaceMesh::from_gluing(std::vector<Vec3> positions,
   const int nh = m.num_halfedges();
   for (int h = 0; h < nh; ++h) {
     const int t = m.twin_[h];
-    if (t < 0) continue;
-    if (t >= nh || t == h || m.twin_[t] != h || m.tail(t) != m.head(h) || m.head(t) != m.tail(h))
+    if (t >= nh) throw MeshError("gluing of halfedge " + std::to_string(h) + " refers to a halfedge that does not exist");
+    if (t < 0 || !check_gluing) continue;
+    if (t == h || m.twin_[t] != h || m.tail(t) != m.head(h) || m.head(t) != m.tail(h))
       throw MeshError("gluing of halfedge " + std::to_string(h) +
                       " is not a mutual, opposite pairing of the same two vertices");
   }

@@ -29,9 +29,12 @@ class SurfaceMesh {
 
   // Explicit gluing: twin[3f+i] is the halfedge glued to 3f+i (-1 for boundary). Twins must
   // be mutual and run between the same two vertices in opposite directions (else MeshError).
+  // `check_gluing = false` skips that check (only the index ranges are checked): for a
+  // constructor whose result is verified anyway (the cover: verify_cover checks every twin),
+  // so the check is not paid twice on millions of halfedges.
   static SurfaceMesh from_gluing(std::vector<Vec3> positions,
                                  std::vector<std::array<int, 3>> triangles,
-                                 std::vector<int> twin);
+                                 std::vector<int> twin, bool check_gluing = true);
 
   int num_vertices() const { return static_cast<int>(positions_.size()); }
   int num_faces() const { return static_cast<int>(triangles_.size()); }
