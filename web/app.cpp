@@ -12,6 +12,7 @@
 #include "web/builtin_meshes.h"
 #include "web/page_hooks.h"
 #include "web/palette.h"
+#include "web/scene_panels.h"
 #include "web/ui_items.h"
 
 namespace bcs::web {
@@ -60,6 +61,9 @@ void App::set_layers(std::vector<LayerSpec> layers) {
 }
 
 std::vector<SurfaceLayer> App::surface_layers() const {
+  if (scene_.visible())
+    return scene_.layers(options_.mode != SurfaceMode::opaque, options_.opacity, picked_ ? picked_->hit.layer : -1,
+                         picked_ ? picked_->hit.face : -1);
   std::vector<SurfaceLayer> out;
   const bool translucent = options_.mode != SurfaceMode::opaque;
   if (layer_specs_.empty()) {
@@ -101,15 +105,16 @@ std::optional<PickResult> App::pick(float x, float y, bool focus) {
   const FrameView view = frame_view();
   const std::vector<SurfaceLayer> layers = surface_layers();
   const PickHit hit = pick_.pick(layers, view, static_cast<int>(x * view.pixel_ratio), static_cast<int>(y * view.pixel_ratio));
-  if (hit.face < 0 || hit.face >= mesh_.num_faces()) return std::nullopt;
+  const auto scene_tri = scene_.visible() ? scene_.world_triangle(hit.layer, hit.face) : std::nullopt;
+  if (scene_.visible() ? !scene_tri : (hit.face < 0 || hit.face >= mesh_.num_faces())) return std::nullopt;
   glm::mat4 model(1.0f);
   for (const auto& l : layers)
     if (l.id == hit.layer) model = l.model;
   // The exact point: the pixel's viewing ray meets the picked triangle's plane.
   glm::vec3 corner[3];
   for (int c = 0; c < 3; ++c) {
-    const Vec3& p = mesh_.position(mesh_.triangle(hit.face)[c]);
-    corner[c] = glm::vec3(model * glm::vec4(p.x(), p.y(), p.z(), 1.0f));
+    const Vec3& p = scene_tri ? Vec3::Zero().eval() : mesh_.position(mesh_.triangle(hit.face)[c]);
+    corner[c] = scene_tri ? (*scene_tri)[c] : glm::vec3(model * glm::vec4(p.x(), p.y(), p.z(), 1.0f));
   }
   const CanvasSize& s = gl_.size();
   const glm::mat4 inv = glm::inverse(view.proj * view.view);
@@ -121,6 +126,7 @@ std::optional<PickResult> App::pick(float x, float y, bool focus) {
   PickResult r{hit, (corner[0] + corner[1] + corner[2]) / 3.0f};
   if (std::abs(denom) > 1e-12f) r.point = origin + dir * (glm::dot(n, corner[0] - origin) / denom);
   picked_ = r;
+  if (scene_.visible() && scene_.on_pick(hit.layer, hit.face, r.point)) focus = false;
   if (focus) {
     // Keep the eye where it is and turn it towards the picked point.
     const glm::vec3 eye = camera_eye(camera_);
@@ -199,6 +205,7 @@ nlohmann::json App::state() const {
         {"renderer", gl_.renderer()},
         {"floatRenderTargets", gl_.float_render_targets()},
         {"floatBlending", gl_.float_blending()}}},
+      {"scene", scene_.state()},
       {"error", last_error_},
   };
 }
@@ -227,7 +234,10 @@ void App::draw_frame(double time_s) {
   // UI first: its edits (a checkbox, a new mesh) show in this very frame.
   const bool more_input = ui_.new_frame(s.css_width, s.css_height, s.pixel_ratio, time_s);
   clear_ui_items();
-  if (options_.show_panels) apply(draw_view_panel(options_, facts(), mesh_faces_, peel_.supported()));
+  if (options_.show_panels) {
+    apply(draw_view_panel(options_, facts(), mesh_faces_, peel_.supported()));
+    if (scene_.visible()) draw_scene_panels(*this);
+  }
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, s.width, s.height);
@@ -235,6 +245,7 @@ void App::draw_frame(double time_s) {
   glClearDepthf(1.0f);
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+  if (scene_.visible()) scene_.sync_gpu();
 
   const FrameView view = frame_view();
   const std::vector<SurfaceLayer> layers = surface_layers();
@@ -251,6 +262,7 @@ void App::draw_frame(double time_s) {
     case SurfaceMode::blending: blend_.draw(layers, view, style); break;
   }
 
+  if (scene_.visible()) scene_.draw_overlay(overlay_, view);
   ui_.render();
   if (more_input) request_frames(1);
   ++frames_;
@@ -258,6 +270,7 @@ void App::draw_frame(double time_s) {
 }
 
 BoundingSphere App::scene_bounds() const {
+  if (scene_.visible()) return scene_.bounds();
   const BoundingSphere b = gpu_mesh_ ? gpu_mesh_->bounds() : BoundingSphere{};
   if (layer_specs_.empty()) return b;
   // A sphere around every layer's copy of the surface's sphere.

@@ -23,6 +23,7 @@
 #include "web/opaque_pass.h"
 #include "web/peel_pass.h"
 #include "web/pick_pass.h"
+#include "web/scene_view.h"
 #include "web/view_options.h"
 #include "web/view_panel.h"
 
@@ -67,6 +68,7 @@ class App {
   ViewOptions& options() { return options_; }
   OrbitCamera& camera() { return camera_; }
   InputRouter& input() { return input_; }
+  SceneView& scene() { return scene_; }
 
  private:
   void draw_frame(double time_s);
@@ -82,6 +84,8 @@ class App {
   PeelPass peel_;
   BlendPass blend_;
   PickPass pick_;
+  OverlayPass overlay_;
+  SceneView scene_{[this](const std::string& m) { report_error(m); }};  // drawn when visible
   std::vector<LayerSpec> layer_specs_;
   std::optional<PickResult> picked_;
   ViewOptions options_;

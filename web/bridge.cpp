@@ -15,6 +15,7 @@
 #include "core/common/error.h"
 #include "web/app.h"
 #include "web/builtin_meshes.h"
+#include "web/scene_commands.h"
 #include "web/ui_items.h"
 
 namespace bcs::web {
@@ -46,6 +47,7 @@ const std::map<std::string, Command>& commands() {
       {"setMesh",
        [](App& a, const json& args) {
          const std::string name = args.at("name").get<std::string>();
+         a.scene().set_visible(false);  // the stand-in surface, not the scene
          a.set_mesh(name, args.value("faces", default_face_count(name)));
          return a.state();
        }},
@@ -81,6 +83,7 @@ const std::map<std::string, Command>& commands() {
            spec.opacity = l.value("opacity", 1.0f);
            specs.push_back(spec);
          }
+         a.scene().set_visible(false);
          a.set_layers(std::move(specs));
          return json(a.state()["layers"]);
        }},
@@ -141,8 +144,11 @@ std::string call(const std::string& name, const std::string& args_text) {
   try {
     if (!a) throw Error("the 3D view did not start (see the message above the canvas)");
     const auto it = commands().find(name);
-    if (it == commands().end()) throw Error("the bridge has no command '" + name + "'");
     const json args = args_text.empty() ? json::object() : json::parse(args_text);
+    if (it == commands().end()) {
+      if (auto v = scene_command(*a, name, args)) return json{{"ok", true}, {"value", *v}}.dump();
+      throw Error("the bridge has no command '" + name + "'");
+    }
     return json{{"ok", true}, {"value", it->second(*a, args)}}.dump();
   } catch (const std::exception& e) {
     const std::string message = e.what();
@@ -158,6 +164,7 @@ void pointer(int phase, int id, int kind, float x, float y, int button, bool shi
   try {
     InputRouter& in = a->input();
     const auto k = static_cast<PointerKind>(kind);
+    if (scene_pointer(*a, phase, kind, x, y, button)) return a->request_frames(3);
     switch (phase) {
       case 0: in.pointer_down(id, k, x, y, button, shift); break;
       case 1: in.pointer_move(id, k, x, y); break;
@@ -182,6 +189,7 @@ void wheel(float x, float y, float dy) {
 bool key(const std::string& key, bool down, int mods, unsigned codepoint) {
   App* a = app();
   if (!a) return false;
+  if (down && scene_key(*a, key, mods)) return a->request_frames(3), true;
   const bool used = a->input().key(key, down, mods & 1, mods & 2, mods & 4, mods & 8, codepoint);
   a->request_frames(3);
   return used;

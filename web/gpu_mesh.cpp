@@ -23,12 +23,13 @@ BoundingSphere bounding_sphere(const SurfaceMesh& mesh) {
   return b;
 }
 
-GpuMesh::GpuMesh(const SurfaceMesh& mesh)
-    : vao_(make_vertex_array()), vbo_(make_buffer()), num_faces_(mesh.num_faces()), bounds_(bounding_sphere(mesh)) {
-  const std::vector<Vec3> normals = vertex_normals(mesh);
+GpuMesh::GpuMesh(const SurfaceMesh& mesh) : GpuMesh(mesh, vertex_normals(mesh), 0, mesh.num_faces()) {}
+
+GpuMesh::GpuMesh(const SurfaceMesh& mesh, const std::vector<Vec3>& normals, int first_face, int num_faces)
+    : vao_(make_vertex_array()), vbo_(make_buffer()), num_faces_(num_faces), bounds_(bounding_sphere(mesh)) {
   std::vector<float> data;
   data.reserve(static_cast<size_t>(num_faces_) * 18);
-  for (int f = 0; f < num_faces_; ++f)
+  for (int f = first_face; f < first_face + num_faces_; ++f)
     for (int v : mesh.triangle(f)) {
       const Vec3& p = mesh.position(v);
       const Vec3& n = normals[v];

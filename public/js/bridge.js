@@ -2,6 +2,7 @@
 // web/README.md). startApp() loads app.js/app.wasm onto a canvas and returns the bridge
 // object at once; everything but `ready` needs `await bridge.ready` first.
 import { forwardInput } from './input.js';
+import { sceneMethods } from './scene_bridge.js';
 
 // `options` (optional): { floatTargets: false } runs the app as if the browser lacked float
 // render targets (to see the translucency fallback).
@@ -90,6 +91,7 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
       grabs.push(resolve);
       call('requestFrames', { n: 1 });
     }),
+    ...sceneMethods(call, () => app, waitFrames),
     call,
   };
 }

@@ -1,6 +1,7 @@
 // The app page: start the app on the canvas, publish the bridge as window.bcs, and show the
 // app's messages (errors from the core, a failed start) in the message area.
 import { startApp } from './bridge.js';
+import { setupScenePage } from './scene_page.js';
 
 const status = document.getElementById('status');
 const box = document.getElementById('message');
@@ -17,4 +18,5 @@ const params = new URLSearchParams(location.search);
 const options = params.get('floatTargets') === '0' ? { floatTargets: false } : {};
 const bcs = startApp({ canvas: document.getElementById('canvas'), showMessage, options });
 window.bcs = bcs;
+setupScenePage(bcs, showMessage, params);
 bcs.ready.then(() => { status.hidden = true; }, () => { status.hidden = true; });

@@ -21,7 +21,7 @@ const PANEL = { x: 12, y: 12, w: 150, h: 90 };
 
 before(async () => {
   env = await launch();
-  tab = await openPage(env, { viewport: { width: W, height: H } });
+  tab = await openPage(env, { pagePath: '?shell=1', viewport: { width: W, height: H } });
   page = tab.page;
   await waitForReady(page);
   const s = await state(page);

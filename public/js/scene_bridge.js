@@ -1,0 +1,97 @@
+// The scene's bridge methods (spread into the bridge object by bridge.js; web/README.md,
+// "Scene"). Commands go through the same call() channel; bytes (sample and user meshes,
+// exports) through the app's own embind functions. Every edit returns state().scene.
+const samplesUrl = new URL('../samples/', import.meta.url);
+
+function base64url(text) {
+  const bytes = new TextEncoder().encode(text);
+  let bin = '';
+  for (const b of bytes) bin += String.fromCharCode(b);
+  return btoa(bin).replace(/\+/g, '-').replace(/\//g, '_').replace(/=+$/, '');
+}
+
+function fromBase64url(s) {
+  if (!/^[A-Za-z0-9_-]*$/.test(s)) throw new Error('it is not base64url text');
+  const bin = atob(s.replace(/-/g, '+').replace(/_/g, '/') + '==='.slice((s.length + 3) % 4));
+  return new TextDecoder('utf-8', { fatal: true }).decode(Uint8Array.from(bin, (c) => c.charCodeAt(0)));
+}
+
+export function sceneMethods(call, getApp, waitFrames) {
+  const result = (text) => {
+    const r = JSON.parse(text);
+    if (!r.ok) throw new Error(r.error);
+    return r.value;
+  };
+  const fetchSample = async (name) => {
+    const res = await fetch(new URL(name, samplesUrl));
+    if (!res.ok) throw new Error(`cannot fetch the sample mesh ${name} (HTTP ${res.status})`);
+    return new Uint8Array(await res.arrayBuffer());
+  };
+  // A heavy edit: say so, let the page draw that, then run it.
+  const working = async (what, fn) => {
+    const status = typeof document !== 'undefined' && document.getElementById('status');
+    if (status) { status.textContent = `working: ${what}...`; status.hidden = false; }
+    await new Promise((resolve) => requestAnimationFrame(() => resolve()));
+    try { return await fn(); } finally { if (status) status.hidden = true; }
+  };
+  const loadSceneJson = async (text) => {
+    let parsed = null;
+    try { parsed = JSON.parse(text); } catch { /* the core says what is wrong */ }
+    if (parsed?.mesh?.kind === 'sample') {
+      const bytes = await fetchSample(String(parsed.mesh.name));
+      return result(getApp().sceneApplyJson(text, bytes));
+    }
+    return call('loadSceneJson', { json: text });
+  };
+  const scene = {
+    showScene: (on = true) => call('showScene', { on }),
+    sceneState: () => call('sceneState'),
+    setN: (N) => call('setN', { N }),
+    smoothest: () => call('smoothest'),
+    prescribed: () => call('prescribed'),
+    addPair: (plus, minus) => call('addPair', { plus, minus }),
+    moveSingularity: (from, to) => call('moveSingularity', { from, to }),
+    removePair: (a, b) => call('removePair', { a, b }),
+    mergeSingularities: (a, b) => call('mergeSingularities', { a, b }),
+    splitSingularity: (v, part, to) => call('splitSingularity', { v, part, to }),
+    setHolonomy: (i, k) => call('setHolonomy', { i, k: k ?? null }),
+    setSeedFace: (face) => call('setSeedFace', { face }),
+    undo: () => call('undo'),
+    redo: () => call('redo'),
+    setScenePrimitive: (name, faces) => call('setScenePrimitive', faces === undefined ? { name } : { name, faces }),
+    setArrangement: (arrangement) => call('setArrangement', { arrangement }),
+    setSceneLayers: (options) => call('setSceneLayers', options),
+    setLayerTransform: (layer, t) => call('setLayerTransform', { layer, ...t }),
+    resetLayerTransforms: () => call('resetLayerTransforms'),
+    setStep: (step) => call('setStep', { step }),
+    setTool: (tool) => call('setTool', { tool }),
+    clearFiber: () => call('clearFiber'),
+    // What a click at canvas CSS pixel (x, y) highlights: state().scene.fiber.
+    pickFiber: (x, y) => { call('pick', { x, y }); return call('sceneState').fiber; },
+    baseVertexWorld: (vertex) => call('baseVertexWorld', { vertex }),
+    faceWorld: (face, layer = 0) => call('baseFaceWorld', { face, layer }),
+    timings: () => call('timings'),
+    sceneJson: (includeMesh = true) => call('sceneJson', { includeMesh }),
+    loadSceneJson,
+    loadSample: (name) => working(`opening ${name}`, async () => result(getApp().sceneLoadMesh('sample', name, await fetchSample(name)))),
+    loadMeshFile: (name, bytes) => working(`opening ${name}`, async () => result(getApp().sceneLoadMesh('file', name, bytes))),
+    // The page's address with ?scene= (base64url of the scene JSON; meshes by reference).
+    sceneUrl: (base = (typeof location !== 'undefined' ? location.href : 'http://localhost/')) => {
+      const text = call('sceneJson', { includeMesh: false });
+      if (JSON.parse(text).mesh.kind === 'file')
+        throw new Error('a scene on a mesh file you opened cannot be put in a link: download the scene file instead');
+      const url = new URL(base);
+      url.searchParams.set('scene', base64url(text));
+      return url.href;
+    },
+    // Opens the scene of a ?scene= value; a broken one throws one line (the scene is kept).
+    openSceneParam: async (value) => {
+      let text;
+      try { text = fromBase64url(value); } catch (e) { throw new Error(`the scene in this link is broken (${e.message}): showing the default scene`); }
+      try { return await loadSceneJson(text); } catch (e) { throw new Error(`the scene in this link is broken (${e.message}): showing the default scene`); }
+    },
+    coverGlb: () => new Uint8Array(getApp().sceneCoverGlb()),
+    coverObj: () => call('coverObj'),
+  };
+  return scene;
+}

@@ -1,0 +1,23 @@
+#pragma once
+// The scene's ImGui windows: "Topology" (always shown with the scene: the core report's
+// numbers, the Riemann-Hurwitz equation filled in, every check), and "Scene" (surface,
+// field design, layers, construction steps). They edit the scene through SceneView::run, so
+// a failed edit shows the core's message and keeps the scene. Heavy edits (N, surface) are
+// run one frame after the click, so "working..." is on screen while they run.
+#include <string>
+
+#include "core/cover/verify_cover.h"
+
+namespace bcs::web {
+
+class App;
+class SceneView;
+
+void draw_scene_panels(App& app);
+void draw_topology_panel(const SceneView& view);
+void draw_design_panel(App& app);
+
+// "chi(B) = N chi(S) - sum (N - gcd(k, N)) : -2 = 2*0 - 2*(2-1)" from the report's numbers.
+std::string riemann_hurwitz_line(const CoverReport& report);
+
+}  // namespace bcs::web

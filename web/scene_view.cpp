@@ -1,0 +1,513 @@
+#include "web/scene_view.h"
+
+#include <algorithm>
+#include <chrono>
+#include <cmath>
+#include <exception>
+#include <numeric>
+#include <set>
+
+#include <glm/gtc/matrix_transform.hpp>
+
+#include "core/common/error.h"
+#include "core/cover/cover_layout.h"
+#include "core/field/rosy_field.h"
+#include "core/mesh/geometry.h"
+#include "web/palette.h"
+
+namespace bcs::web {
+
+namespace {
+using nlohmann::json;
+using Clock = std::chrono::steady_clock;
+double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
+
+glm::vec3 gl(const Vec3& p) { return {float(p.x()), float(p.y()), float(p.z())}; }
+
+constexpr int kGrowthChunks = 12;
+constexpr int kStitchChunks = 6;
+// Index sign colours (Okabe-Ito): positive vermillion, negative blue.
+const glm::vec4 kPositive{0.835f, 0.369f, 0.0f, 1.0f}, kNegative{0.0f, 0.447f, 0.698f, 1.0f};
+glm::vec4 sign_colour(int k) { return k > 0 ? kPositive : kNegative; }
+float order_size(int k) { return 9.0f + 4.0f * float(std::min(std::abs(k), 4)); }
+}  // namespace
+
+SceneView::SceneView(Reporter report_error) : report_(std::move(report_error)), scene_(std::make_unique<Scene>()) {}
+
+bool SceneView::run(const std::function<void(Scene&)>& edit, bool report) {
+  const auto t0 = Clock::now();
+  try {
+    edit(*scene_);
+    error_.clear();
+    edit_ms_ = ms_since(t0);
+    return true;
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    if (report && report_) report_(error_);
+    return false;
+  }
+}
+
+void SceneView::commit_layout() {
+  const Layout l = layout;
+  run([&](Scene& s) {
+    s.edit([&](SceneParams& p) {
+      p.layers = l.layers;
+      p.explode = l.explode;
+      p.layer_transforms = l.transforms;
+    });
+  });
+}
+
+void SceneView::sync_gpu() {
+  if (scene_->revision() != layout_revision_) {
+    const SceneParams& p = scene_->params();
+    layout = {p.layers, p.explode, p.layer_transforms};
+    layout_revision_ = scene_->revision();
+  }
+  if (uploaded_revision_ == scene_->revision() && base_gpu_) return;
+  // Layout-only revisions keep the buffers: compare what the buffers were built from.
+  const CoverStage* now = &scene_->cover();
+  uploaded_revision_ = scene_->revision();
+  if (built_from_ == now && base_gpu_) return;
+  built_from_ = now;
+  const auto t0 = Clock::now();
+  const BranchedCover& c = now->cover;
+  base_gpu_ = std::make_unique<GpuMesh>(base());
+  const std::vector<Vec3> normals = vertex_normals(c.mesh);
+  layer_gpu_.clear();
+  for (int l = 0; l < c.N; ++l) layer_gpu_.push_back(std::make_unique<GpuMesh>(c.mesh, normals, l * c.base_faces, c.base_faces));
+  frames_ = face_frames(base());
+  fiber_.reset();
+  pending_.reset();
+  step = std::min(step, num_steps() - 1);
+  glFinish();  // the upload is part of the measured edit
+  upload_ms_ = ms_since(t0);
+}
+
+void SceneView::ensure_steps() const {
+  if (steps_revision_ == scene_->field_revision() * 7919 + scene_->revision()) return;
+  steps_revision_ = scene_->field_revision() * 7919 + scene_->revision();
+  steps_ = construction_steps(base(), scene_->cover().cut);
+  growth_rank_.assign(base().num_faces(), 0);
+  for (size_t i = 0; i < steps_.growth_order.size(); ++i) growth_rank_[steps_.growth_order[i]] = static_cast<int>(i);
+}
+
+int SceneView::num_steps() const { return 1 + kGrowthChunks + 4 + kStitchChunks; }
+
+std::string SceneView::step_name() const {
+  if (step < 0) return "the verified cover";
+  if (step == 0) return "seed face";
+  if (step <= kGrowthChunks) return "region growing (" + std::to_string(step) + "/" + std::to_string(kGrowthChunks) + ")";
+  const int s = step - kGrowthChunks;
+  if (s == 1) return "cut graph";
+  if (s == 2) return "essential cut graph";
+  if (s == 3) return "cut open along the essential cut graph";
+  if (s == 4) return "replicate N layers";
+  return "stitch across the essential edges (" + std::to_string(s - 4) + "/" + std::to_string(kStitchChunks) + ")";
+}
+
+glm::mat4 SceneView::model(int layer_id) const {
+  const BoundingSphere b = bounding_sphere(base());
+  const float d = 2.0f * b.radius;
+  const int N = scene_->params().N;
+  const bool side = arrangement == Arrangement::side_by_side;
+  if (layer_id == 0) return glm::translate(glm::mat4(1.0f), glm::vec3(side ? -0.65f * d : 0.0f, 0, 0));
+  const int l = layer_id - 1;
+  const float spread = static_cast<float>((layout.layers == "stacked" ? 1.0 : 0.0) + layout.explode);
+  const glm::vec3 offset(side ? 0.65f * d : 0.0f, 0, (l - 0.5f * (N - 1)) * 0.75f * d * spread);
+  glm::mat4 m = glm::translate(glm::mat4(1.0f), offset + b.centre);
+  if (l < static_cast<int>(layout.transforms.size())) {
+    const LayerTransform& t = layout.transforms[l];
+    m = glm::translate(m, glm::vec3(t.translate[0], t.translate[1], t.translate[2]));
+    m = glm::rotate(m, glm::radians(float(t.rotate_deg[2])), glm::vec3(0, 0, 1));
+    m = glm::rotate(m, glm::radians(float(t.rotate_deg[1])), glm::vec3(0, 1, 0));
+    m = glm::rotate(m, glm::radians(float(t.rotate_deg[0])), glm::vec3(1, 0, 0));
+    m = glm::scale(m, glm::vec3(float(t.scale)));
+  }
+  return glm::translate(m, -b.centre);
+}
+
+std::vector<SurfaceLayer> SceneView::layers(bool translucent, float opacity, int picked_layer, int picked_face) const {
+  std::vector<SurfaceLayer> out;
+  if (!base_gpu_) return out;
+  const bool cover_built = step < 0 || step > kGrowthChunks + 3;
+  const bool show_base = arrangement != Arrangement::cover_only || !cover_built;
+  const bool show_cover = arrangement != Arrangement::base_only && cover_built;
+  auto add = [&](const GpuMesh* mesh, int id, glm::vec3 colour) {
+    SurfaceLayer l;
+    l.mesh = mesh;
+    l.id = id;
+    l.model = model(id);
+    l.colour = colour;
+    l.opacity = translucent ? opacity : 1.0f;
+    out.push_back(l);
+  };
+  if (show_base) add(base_gpu_.get(), 0, glm::vec3(0.80f, 0.81f, 0.84f));
+  if (show_cover)
+    for (size_t l = 0; l < layer_gpu_.size(); ++l) add(layer_gpu_[l].get(), 1 + int(l), layer_colour(int(l)));
+  return out;
+}
+
+BoundingSphere SceneView::bounds() const {
+  const BoundingSphere b = bounding_sphere(base());
+  std::vector<int> ids{0};
+  for (int l = 0; l < scene_->params().N; ++l) ids.push_back(1 + l);
+  glm::vec3 lo(1e30f), hi(-1e30f);
+  float scale = 1;
+  for (int id : ids) {
+    const glm::mat4 m = model(id);
+    const glm::vec3 c = glm::vec3(m * glm::vec4(b.centre, 1.0f));
+    const float s = glm::length(glm::vec3(m[0]));
+    scale = std::max(scale, s);
+    lo = glm::min(lo, c - glm::vec3(b.radius * s));
+    hi = glm::max(hi, c + glm::vec3(b.radius * s));
+  }
+  return {0.5f * (lo + hi), 0.5f * glm::length(hi - lo)};
+}
+
+std::optional<std::array<glm::vec3, 3>> SceneView::world_triangle(int layer_id, int face) const {
+  if (layer_id < 0 || layer_id > scene_->params().N || face < 0 || face >= base().num_faces()) return std::nullopt;
+  const glm::mat4 m = model(layer_id);
+  std::array<glm::vec3, 3> out;
+  for (int c = 0; c < 3; ++c) out[c] = glm::vec3(m * glm::vec4(gl(base().position(base().triangle(face)[c])), 1.0f));
+  return out;
+}
+
+glm::vec3 SceneView::base_position(int v) const { return gl(base().position(v)); }
+
+int SceneView::nearest_vertex(int f, const glm::vec3& world) const {
+  const auto tri = world_triangle(0, f);
+  if (!tri) return -1;
+  int best = 0;
+  for (int c = 1; c < 3; ++c)
+    if (glm::length((*tri)[c] - world) < glm::length((*tri)[best] - world)) best = c;
+  return base().triangle(f)[best];
+}
+
+std::vector<std::pair<int, glm::vec3>> SceneView::singularity_positions() const {
+  std::vector<std::pair<int, glm::vec3>> out;
+  const glm::mat4 m = model(0);
+  for (const auto& s : scene_->field().analysis.singularities)
+    out.push_back({s.vertex, glm::vec3(m * glm::vec4(base_position(s.vertex), 1.0f))});
+  return out;
+}
+
+bool SceneView::end_drag() {
+  const int from = drag_from_, to = drag_to_;
+  drag_from_ = drag_to_ = -1;
+  if (from < 0 || to < 0 || from == to) return false;
+  return run([&](Scene& s) { s.move_singularity(from, to); });
+}
+
+void SceneView::add_fiber_points_for_vertex(Fiber& fb, int v) const {
+  // Each lift of v is drawn on one layer holding it (the first met walking v's fan).
+  const BranchedCover& c = scene_->cover().cover;
+  const SurfaceMesh& b = base();
+  std::set<int> seen;
+  for (int h : b.outgoing_halfedges(v)) {
+    const int f = SurfaceMesh::face_of(h), corner = SurfaceMesh::corner_of(h);
+    for (int l = 0; l < c.N; ++l) {
+      const int cv = c.mesh.triangle(c.cover_face(l, f))[corner];
+      if (!seen.insert(cv).second) continue;
+      FiberPoint p;
+      p.layer = l;
+      p.face = f;
+      p.cover_vertex = cv;
+      p.direction = c.direction(c.cover_face(l, f));
+      p.local = base_position(v);
+      fb.points.push_back(p);
+    }
+  }
+}
+
+bool SceneView::on_pick(int layer_id, int face, const glm::vec3& world) {
+  if (dragging()) return true;
+  const auto tri = world_triangle(layer_id, face);
+  if (!tri) return false;
+  if (tool != SceneTool::fibers && layer_id == 0) {
+    const int v = nearest_vertex(face, world);
+    if (!pending_) {
+      pending_ = v;
+      return true;
+    }
+    const int a = *pending_;
+    pending_.reset();
+    const SceneTool t = tool;
+    run([&](Scene& s) {
+      const int ka = k_at(s.params().singularities, a);
+      switch (t) {
+        case SceneTool::place_pair: s.add_pair(a, v); break;
+        case SceneTool::remove_pair: s.remove_pair(a, v); break;
+        case SceneTool::merge: s.merge_singularities(a, v); break;
+        case SceneTool::split: s.split_singularity(a, ka > 0 ? 1 : -1, v); break;
+        default: break;
+      }
+    });
+    return true;
+  }
+  // Barycentric coordinates of the picked point in the picked triangle.
+  const glm::vec3 e0 = (*tri)[1] - (*tri)[0], e1 = (*tri)[2] - (*tri)[0], q = world - (*tri)[0];
+  const float d00 = glm::dot(e0, e0), d01 = glm::dot(e0, e1), d11 = glm::dot(e1, e1);
+  const float d20 = glm::dot(q, e0), d21 = glm::dot(q, e1), den = d00 * d11 - d01 * d01;
+  float bv = den != 0 ? (d11 * d20 - d01 * d21) / den : 1.0f / 3, bw = den != 0 ? (d00 * d21 - d01 * d20) / den : 1.0f / 3;
+  bv = std::clamp(bv, 0.0f, 1.0f), bw = std::clamp(bw, 0.0f, 1.0f - bv);
+  const glm::vec3 bary(1.0f - bv - bw, bv, bw);
+  Fiber fb;
+  fb.from = layer_id == 0 ? "base" : "cover";
+  fb.base_face = face;
+  fb.bary = bary;
+  const auto& t = base().triangle(face);
+  const glm::vec3 local = bary.x * base_position(t[0]) + bary.y * base_position(t[1]) + bary.z * base_position(t[2]);
+  const BranchedCover& c = scene_->cover().cover;
+  // Near a corner (within the inner quarter of the face towards it) the fiber is that vertex's.
+  int corner = 0;
+  for (int i = 1; i < 3; ++i)
+    if (bary[i] > bary[corner]) corner = i;
+  const bool at_vertex = bary[corner] > 0.75f;
+  if (at_vertex) {
+    fb.base_vertex = t[corner];
+    fb.k = scene_->cover().safe.k[t[corner]];
+  }
+  if (layer_id == 0) {
+    if (at_vertex) {
+      add_fiber_points_for_vertex(fb, t[corner]);
+    } else {
+      for (int l = 0; l < c.N; ++l) {
+        FiberPoint p;
+        p.layer = l;
+        p.face = face;
+        p.direction = c.direction(c.cover_face(l, face));
+        p.local = local;
+        fb.points.push_back(p);
+      }
+    }
+  } else {
+    FiberPoint own;
+    own.layer = layer_id - 1;
+    own.face = face;
+    own.direction = c.direction(c.cover_face(layer_id - 1, face));
+    own.local = at_vertex ? base_position(t[corner]) : local;
+    if (at_vertex) own.cover_vertex = c.mesh.triangle(c.cover_face(layer_id - 1, face))[corner];
+    FiberPoint on_base;
+    on_base.face = face;
+    on_base.local = own.local;
+    fb.points = {on_base, own};
+  }
+  fiber_ = fb;
+  return false;
+}
+
+void SceneView::overlay_base(OverlayBatch& b) const {
+  const FieldStage& fs = scene_->field();
+  const SurfaceMesh& fm = fs.mesh;
+  auto line = [&](const Vec3& p, const Vec3& q, glm::vec4 colour) {
+    b.lines.push_back({gl(p), colour, 1});
+    b.lines.push_back({gl(q), colour, 1});
+  };
+  const SurfaceMesh& bm = base();
+  const CutGraph& cut = scene_->cover().cut;
+  if (show_cut_graph && step < 0)
+    for (int e : cut_graph_edges(bm, cut)) {
+      const int h = bm.edge_halfedge(e);
+      line(bm.position(bm.tail(h)), bm.position(bm.head(h)), {0.35f, 0.35f, 0.40f, 1.0f});
+    }
+  if (show_essential && step < 0)
+    for (int e : essential_cut_graph_edges(cut)) {
+      const int h = bm.edge_halfedge(e);
+      line(bm.position(bm.tail(h)), bm.position(bm.head(h)), {0.80f, 0.10f, 0.45f, 1.0f});
+    }
+  if (show_generators && step < 0)
+    for (size_t i = 0; i < fs.generators.size(); ++i) {
+      const glm::vec4 colour(layer_colour(int(i) + 2), 1.0f);
+      for (int h : fs.generators[i].halfedges) {
+        const Vec3 mid = 0.5 * (fm.position(fm.tail(h)) + fm.position(fm.head(h)));
+        line(face_centroid(fm, SurfaceMesh::face_of(h)), mid, colour);
+        line(mid, face_centroid(fm, SurfaceMesh::face_of(fm.twin(h))), colour);
+      }
+    }
+  if (show_glyphs)
+    for (const auto& s : fs.analysis.singularities) {
+      glm::vec4 colour = sign_colour(s.k);
+      if (drag_from_ == s.vertex) colour.w = 0.35f;
+      b.points.push_back({gl(fm.position(s.vertex)), colour, order_size(s.k)});
+    }
+  if (drag_from_ >= 0 && drag_to_ >= 0 && drag_to_ < fm.num_vertices())
+    b.points.push_back({gl(fm.position(drag_to_)), sign_colour(k_at(scene_->params().singularities, drag_from_)), 14});
+  if (pending_ && *pending_ < fm.num_vertices())
+    b.points.push_back({gl(fm.position(*pending_)), {0.94f, 0.89f, 0.26f, 1.0f}, 14});
+}
+
+void SceneView::overlay_steps(OverlayBatch& b) const {
+  ensure_steps();
+  const SurfaceMesh& bm = base();
+  const int F = bm.num_faces();
+  auto edge_line = [&](int e, glm::vec4 colour) {
+    const int h = bm.edge_halfedge(e);
+    b.lines.push_back({gl(bm.position(bm.tail(h))), colour, 1});
+    b.lines.push_back({gl(bm.position(bm.head(h))), colour, 1});
+  };
+  if (step <= kGrowthChunks) {
+    const int reached = step == 0 ? static_cast<int>(steps_.seeds.size())
+                                  : static_cast<int>(std::ceil(double(F) * step / kGrowthChunks));
+    for (int i = 0; i < std::min(reached, F); ++i) {
+      const int f = steps_.growth_order[i];
+      const bool seed = std::find(steps_.seeds.begin(), steps_.seeds.end(), f) != steps_.seeds.end();
+      b.points.push_back({gl(face_centroid(bm, f)), glm::vec4(layer_colour(steps_.offset[f]), 1.0f), seed ? 16.0f : 5.0f});
+    }
+    return;
+  }
+  const int s = step - kGrowthChunks;
+  if (s == 1)
+    for (int e : steps_.cut_edges) edge_line(e, {0.35f, 0.35f, 0.40f, 1.0f});
+  if (s >= 2)
+    for (int e : steps_.essential_edges) edge_line(e, {0.80f, 0.10f, 0.45f, 1.0f});
+}
+
+void SceneView::draw_overlay(OverlayPass& pass, const FrameView& view) const {
+  if (!base_gpu_) return;
+  std::vector<OverlayBatch> batches;
+  const bool cover_built = step < 0 || step > kGrowthChunks + 3;
+  OverlayBatch base_batch;
+  base_batch.model = model(0);
+  if (arrangement != Arrangement::cover_only || !cover_built) {
+    overlay_base(base_batch);
+    if (step >= 0) overlay_steps(base_batch);
+  }
+  const BranchedCover& c = scene_->cover().cover;
+  const float d = 2.0f * bounding_sphere(base()).radius;
+  std::vector<OverlayBatch> layer_batches(c.N);
+  for (int l = 0; l < c.N; ++l) layer_batches[l].model = model(1 + l);
+  if (cover_built && arrangement != Arrangement::base_only) {
+    // Ramification points: each lift on one layer holding it.
+    if (show_glyphs && step < 0)
+      for (const auto& r : c.ramification) {
+        if (r.preimages == c.N) continue;
+        Fiber tmp;
+        add_fiber_points_for_vertex(tmp, r.base_vertex);
+        for (const auto& p : tmp.points)
+          layer_batches[p.layer].points.push_back({p.local, sign_colour(r.k), order_size(r.k)});
+      }
+    // Stitching: essential edges on every layer, stitched ones green.
+    if (step > kGrowthChunks + 3) {
+      ensure_steps();
+      const int s = step - kGrowthChunks - 4;
+      const int total = static_cast<int>(steps_.stitch_order.size());
+      const int done = static_cast<int>(std::ceil(double(total) * s / kStitchChunks));
+      const SurfaceMesh& bm = base();
+      for (int i = 0; i < total; ++i) {
+        const int h = bm.edge_halfedge(steps_.stitch_order[i]);
+        const glm::vec4 colour = i < done ? glm::vec4(0.0f, 0.62f, 0.45f, 1.0f) : glm::vec4(0.80f, 0.10f, 0.45f, 1.0f);
+        for (auto& lb : layer_batches) {
+          lb.lines.push_back({gl(bm.position(bm.tail(h))), colour, 1});
+          lb.lines.push_back({gl(bm.position(bm.head(h))), colour, 1});
+        }
+      }
+    }
+  }
+  // The fiber: points, and on cover points an arrow along the direction they carry.
+  if (fiber_) {
+    const glm::vec4 mark(0.95f, 0.95f, 0.95f, 1.0f);
+    for (const auto& p : fiber_->points) {
+      OverlayBatch& tb = p.layer < 0 ? base_batch : layer_batches[p.layer];
+      tb.points.push_back({p.local, mark, 12});
+      if (p.layer >= 0 && p.direction >= 0) {
+        const Vec3 dir = rosy_direction(frames_, scene_->cover().safe.field, p.face, p.direction);
+        const glm::vec3 tip = p.local + 0.06f * d * gl(dir);
+        tb.lines.push_back({p.local, {0.05f, 0.05f, 0.05f, 1.0f}, 1});
+        tb.lines.push_back({tip, {0.05f, 0.05f, 0.05f, 1.0f}, 1});
+        tb.points.push_back({tip, {0.05f, 0.05f, 0.05f, 1.0f}, 5});
+      }
+    }
+  }
+  batches.push_back(std::move(base_batch));
+  for (auto& lb : layer_batches) batches.push_back(std::move(lb));
+  pass.draw(batches, view, 0.004f * d);
+}
+
+json SceneView::state() const {
+  const Scene& s = *scene_;
+  const CoverStage& cs = s.cover();
+  const CoverReport& r = cs.report;
+  const SurfaceMesh& b = base();
+  json sing = json::array();
+  for (const auto& x : s.field().analysis.singularities)
+    sing.push_back({{"vertex", x.vertex}, {"k", x.k}, {"index", double(x.k) / s.params().N}});
+  bool preimages = true;
+  for (const auto& rc : r.ramification) preimages = preimages && rc.preimages == rc.expected_preimages;
+  json fiber = nullptr;
+  if (fiber_) {
+    json pts = json::array();
+    for (const auto& p : fiber_->points) {
+      const glm::vec3 w = glm::vec3(model(p.layer + 1 > 0 ? p.layer + 1 : 0) * glm::vec4(p.local, 1.0f));
+      pts.push_back({{"layer", p.layer}, {"face", p.face}, {"coverVertex", p.cover_vertex},
+                     {"direction", p.direction}, {"world", {w.x, w.y, w.z}}});
+    }
+    fiber = {{"from", fiber_->from}, {"baseFace", fiber_->base_face}, {"baseVertex", fiber_->base_vertex},
+             {"k", fiber_->k}, {"bary", {fiber_->bary.x, fiber_->bary.y, fiber_->bary.z}}, {"points", pts},
+             {"count", fiber_->from == "base" ? int(fiber_->points.size()) : 1}};
+  }
+  json hol = s.field().analysis.holonomy;
+  const SceneParams& p = s.params();
+  return {
+      {"visible", visible_},
+      {"revision", s.revision()},
+      {"mesh", {{"kind", p.mesh.kind}, {"name", p.mesh.name}, {"faces", p.mesh.faces}}},
+      {"N", p.N},
+      {"fieldMode", p.field_mode},
+      {"base", {{"V", b.num_vertices()}, {"E", b.num_edges()}, {"F", b.num_faces()}, {"chi", b.euler_characteristic()}}},
+      {"baseAsRead",
+       {{"V", s.mesh().base.num_vertices()}, {"E", s.mesh().base.num_edges()}, {"F", s.mesh().base.num_faces()},
+        {"chi", s.mesh().base.euler_characteristic()}}},
+      {"cover",
+       {{"V", r.vertices}, {"E", r.edges}, {"F", r.faces}, {"chi", r.chi_cover}, {"components", r.components},
+        {"genus", r.genus ? json(*r.genus) : json(nullptr)}, {"componentsGenus", r.components_genus},
+        {"riemannHurwitz", {{"lhs", r.riemann_hurwitz_lhs}, {"rhs", r.riemann_hurwitz_rhs}, {"holds", r.riemann_hurwitz_holds}}},
+        {"checks",
+         {{"closed", r.closed}, {"manifold", r.manifold}, {"orientable", r.orientable}, {"coveringMap", r.covering_map},
+          {"riemannHurwitz", r.riemann_hurwitz_holds}, {"preimages", preimages}, {"liftedIndices", r.lifted_indices}}},
+        {"buildMs", cs.build_ms}, {"verifyMs", cs.verify_ms}}},
+      {"singularities", sing},
+      {"poincareHopf", {{"sumK", s.field().analysis.sum_k}, {"Nchi", (long long)p.N * s.mesh().base.euler_characteristic()},
+                        {"holds", s.field().analysis.poincare_hopf}}},
+      {"holonomy", hol},
+      {"generators", static_cast<int>(s.field().generators.size())},
+      {"canUndo", s.can_undo()},
+      {"canRedo", s.can_redo()},
+      {"layers", p.layers},
+      {"explode", p.explode},
+      {"arrangement", arrangement == Arrangement::side_by_side ? "side-by-side"
+                      : arrangement == Arrangement::overlaid   ? "overlaid"
+                      : arrangement == Arrangement::base_only  ? "base"
+                                                               : "cover"},
+      {"step", step},
+      {"steps", num_steps()},
+      {"stepName", step_name()},
+      {"fiber", fiber},
+      {"pending", pending_ ? json(*pending_) : json(nullptr)},
+      {"error", error_},
+      {"editMs", edit_ms_},
+      {"uploadMs", upload_ms_},
+  };
+}
+
+TriangleSoup SceneView::cover_soup() const {
+  const SurfaceMesh& m = scene_->cover().cover.mesh;
+  TriangleSoup s;
+  s.positions = m.positions();
+  s.triangles = m.triangles();
+  s.name = "cover";
+  return s;
+}
+
+std::vector<std::array<float, 3>> SceneView::cover_face_colours() const {
+  const BranchedCover& c = scene_->cover().cover;
+  std::vector<std::array<float, 3>> out(c.mesh.num_faces());
+  for (int f = 0; f < c.mesh.num_faces(); ++f) {
+    const glm::vec3 col = layer_colour(c.layer(f));
+    out[f] = {col.x, col.y, col.z};
+  }
+  return out;
+}
+
+}  // namespace bcs::web

@@ -1,0 +1,151 @@
+#pragma once
+// The app's Scene (core/scene/scene.h) made visible: base and cover as render layers (layer
+// id 0 = the base, id 1 + l = cover layer l, each drawn from its own GpuMesh so it gets its
+// own palette colour and transform), the overlay glyphs (singularities, ramification points,
+// cut graphs, generator loops, the highlighted fiber), the fiber of a picked point, and the
+// facts for state(). GPU buffers are rebuilt only when the scene's revision changes; layout
+// and layer transforms are matrices (they never rebuild the cover). Every number shown comes
+// from the core's stages (CoverReport, FieldAnalysis), never recomputed here.
+#include <array>
+#include <functional>
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/cover/construction_steps.h"
+#include "core/field/face_frames.h"
+#include "core/scene/scene.h"
+#include "web/gpu_mesh.h"
+#include "web/overlay_pass.h"
+#include "web/render_layer.h"
+
+namespace bcs::web {
+
+enum class Arrangement { side_by_side, overlaid, base_only, cover_only };
+
+// One highlighted point of a fiber: on the base (layer -1) or on cover layer `layer`.
+struct FiberPoint {
+  int layer = -1;
+  int face = -1;          // base face (of the cover's base) it lies in
+  int cover_vertex = -1;  // when the fiber is over a vertex
+  int direction = -1;     // the field direction the cover face carries (cover points only)
+  glm::vec3 local{0.0f};  // model-space position (before the layer's transform)
+};
+
+struct Fiber {
+  std::string from;  // "base" or "cover"
+  int base_face = -1;
+  int base_vertex = -1;  // set when the pick snapped to a vertex
+  int k = 0;             // index numerator there
+  glm::vec3 bary{1.0f / 3};
+  std::vector<FiberPoint> points;
+};
+
+// What the user is doing with base clicks.
+enum class SceneTool { fibers, place_pair, remove_pair, merge, split };
+
+class SceneView {
+ public:
+  using Reporter = std::function<void(const std::string&)>;
+  explicit SceneView(Reporter report_error);
+
+  Scene& scene() { return *scene_; }
+  const Scene& scene() const { return *scene_; }
+  bool visible() const { return visible_; }
+  void set_visible(bool on) { visible_ = on; }
+
+  // Runs an edit of the scene; a thrown core error is reported (one line) and the scene kept.
+  // Returns whether it succeeded.
+  bool run(const std::function<void(Scene&)>& edit, bool report = true);
+  const std::string& last_error() const { return error_; }
+  double last_edit_ms() const { return edit_ms_; }
+  double last_upload_ms() const { return upload_ms_; }
+
+  // Re-uploads what changed since the last call (needs the GL context).
+  void sync_gpu();
+
+  Arrangement arrangement = Arrangement::side_by_side;
+  SceneTool tool = SceneTool::fibers;
+  bool show_cut_graph = false, show_essential = true, show_generators = true, show_glyphs = true;
+
+  std::vector<SurfaceLayer> layers(bool translucent, float opacity, int picked_layer, int picked_face) const;
+  BoundingSphere bounds() const;
+  glm::mat4 model(int layer_id) const;
+  // World corners of `face` of layer `layer_id`, or nullopt for an unknown layer/face.
+  std::optional<std::array<glm::vec3, 3>> world_triangle(int layer_id, int face) const;
+
+  // A click at world point `p` on (layer_id, face). Returns true when the click was used by a
+  // tool (the camera should then not move).
+  bool on_pick(int layer_id, int face, const glm::vec3& p);
+  const std::optional<Fiber>& fiber() const { return fiber_; }
+  void clear_fiber() { fiber_.reset(); }
+  std::optional<int> pending_vertex() const { return pending_; }
+
+  // Dragging a singularity: start when a glyph is under the pointer (`vertex`), preview the
+  // target while moving, commit one move_singularity on release.
+  void begin_drag(int vertex) { drag_from_ = vertex, drag_to_ = vertex; }
+  bool dragging() const { return drag_from_ >= 0; }
+  int drag_source() const { return drag_from_; }
+  int drag_target() const { return drag_to_; }
+  void drag_to(int vertex) { drag_to_ = vertex; }
+  bool end_drag();  // returns whether the scene changed
+  // Singular vertices of the base with their world positions (for hit tests).
+  std::vector<std::pair<int, glm::vec3>> singularity_positions() const;
+  int nearest_vertex(int base_face, const glm::vec3& world) const;
+
+  // The layer layout drawn: the scene's (layers, explode, layer_transforms), edited live by
+  // the sliders and committed to the scene (one undo step) when a slider is released.
+  struct Layout {
+    std::string layers = "colocated";
+    double explode = 0;
+    std::vector<LayerTransform> transforms;
+  };
+  Layout layout;
+  void commit_layout();  // layout -> scene params (rebuilds nothing)
+
+  // Construction step shown (-1: the finished cover).
+  int step = -1;
+  int num_steps() const;
+  std::string step_name() const;
+
+  void draw_overlay(OverlayPass& pass, const FrameView& view) const;
+  nlohmann::json state() const;
+
+  // Cover as a coloured soup (for .glb) and as exact topology (for .obj).
+  TriangleSoup cover_soup() const;
+  std::vector<std::array<float, 3>> cover_face_colours() const;
+
+ private:
+  const SurfaceMesh& base() const { return scene_->cover().safe.mesh; }
+  glm::vec3 base_position(int v) const;
+  void add_fiber_points_for_vertex(Fiber& fb, int v) const;
+  void overlay_base(OverlayBatch& b) const;
+  void overlay_steps(OverlayBatch& b) const;
+
+  Reporter report_;
+  std::unique_ptr<Scene> scene_;
+  bool visible_ = false;
+  std::string error_;
+  double edit_ms_ = 0, upload_ms_ = 0;
+
+  int uploaded_revision_ = -1;
+  const CoverStage* built_from_ = nullptr;  // the cover stage the buffers show
+  int layout_revision_ = -1;  // scene revision `layout` was read from
+  mutable int steps_revision_ = -1;
+  std::unique_ptr<GpuMesh> base_gpu_;
+  std::vector<std::unique_ptr<GpuMesh>> layer_gpu_;
+  FaceFrames frames_;  // of the cover's base, for the directions fibers carry
+  void ensure_steps() const;
+  mutable ConstructionSteps steps_;
+  mutable std::vector<int> growth_rank_;  // per base face: its position in the growth order
+
+  std::optional<Fiber> fiber_;
+  std::optional<int> pending_;  // first vertex of a two-click tool
+  int drag_from_ = -1, drag_to_ = -1;
+};
+
+}  // namespace bcs::web
