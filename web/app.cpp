@@ -45,6 +45,7 @@ void App::set_mesh(const std::string& name, int target_faces) {
   mesh_name_ = name;
   mesh_faces_ = target_faces;
   picked_.reset();  // face ids belong to the old mesh
+  lic_.mesh_changed();
   if (!same_kind) reset_camera();
   request_frames(2);
 }
@@ -205,6 +206,7 @@ nlohmann::json App::state() const {
         {"renderer", gl_.renderer()},
         {"floatRenderTargets", gl_.float_render_targets()},
         {"floatBlending", gl_.float_blending()}}},
+      {"lic", lic_.facts()},
       {"scene", scene_.state()},
       {"error", last_error_},
   };
@@ -236,6 +238,7 @@ void App::draw_frame(double time_s) {
   clear_ui_items();
   if (options_.show_panels) {
     apply(draw_view_panel(options_, facts(), mesh_faces_, peel_.supported()));
+    draw_lic_controls(lic_.settings());
     if (scene_.visible()) draw_scene_panels(*this);
   }
 
@@ -253,7 +256,9 @@ void App::draw_frame(double time_s) {
   style.wireframe = options_.wireframe;
   style.wire_width = options_.wire_width;
   style.silhouette = options_.silhouette;
-  switch (options_.mode) {
+  if (lic_.on() && lic_.draw(mesh_, gpu_mesh_.get(), layers, view, style, time_s)) {
+    if (lic_.animating()) request_frames(1);
+  } else switch (options_.mode) {
     case SurfaceMode::opaque: opaque_.draw(layers, view, style); break;
     case SurfaceMode::peeling:
       if (peel_.supported()) peel_.draw(layers, view, style, options_.background, std::clamp(options_.peels, 1, 16));

@@ -19,6 +19,7 @@
 #include "web/gpu_mesh.h"
 #include "web/imgui_layer.h"
 #include "web/input_router.h"
+#include "web/lic_view.h"
 #include "web/blend_pass.h"
 #include "web/opaque_pass.h"
 #include "web/peel_pass.h"
@@ -69,6 +70,7 @@ class App {
   OrbitCamera& camera() { return camera_; }
   InputRouter& input() { return input_; }
   SceneView& scene() { return scene_; }
+  LicView& lic() { return lic_; }
 
  private:
   void draw_frame(double time_s);
@@ -86,6 +88,7 @@ class App {
   PickPass pick_;
   OverlayPass overlay_;
   SceneView scene_{[this](const std::string& m) { report_error(m); }};  // drawn when visible
+  LicView lic_;  // line integral convolution of the field (replaces the surface pass when on)
   std::vector<LayerSpec> layer_specs_;
   std::optional<PickResult> picked_;
   ViewOptions options_;

@@ -130,6 +130,12 @@ const std::map<std::string, Command>& commands() {
          const glm::vec3 p = a.project(vec3_arg(args, "point"));
          return json{{"x", p.x}, {"y", p.y}, {"depth", p.z}};
        }},
+      {"setLic",
+       [](App& a, const json& args) {
+         const json facts = a.lic().apply(args);
+         a.request_frames(2);
+         return facts;
+       }},
       {"requestFrames",
        [](App& a, const json& args) {
          a.request_frames(std::max(1, args.value("n", 1)));

@@ -91,6 +91,7 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
       grabs.push(resolve);
       call('requestFrames', { n: 1 });
     }),
+    setLic: (options) => call('setLic', options),
     ...sceneMethods(call, () => app, waitFrames),
     call,
   };
