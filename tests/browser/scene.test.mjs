@@ -322,3 +322,61 @@ test('construction steps run forwards and backwards and end on the cover', async
   assert.equal((await run('setStep', -1)).value.stepName, 'the verified cover');
   assert.match((await run('setStep', s.steps)).error, /does not exist/);
 });
+
+// Visible base faces whose centres are clear of every singularity glyph: [{f, x, y}] (page px).
+async function clearBaseFaces(count) {
+  const found = await page.evaluate((n) => {
+    const b = window.bcs, st = b.sceneState();
+    const glyphs = st.singularities.map((x) => b.project(b.baseVertexWorld(x.vertex)));
+    const out = [];
+    for (let f = 0; f < st.base.F && out.length < n; f += 53) {
+      const q = b.project(b.faceWorld(f));
+      if (q.depth >= 1 || q.x < 40 || q.y < 40 || q.x > 600 || q.y > 560) continue;
+      if (!glyphs.every((g) => Math.hypot(g.x - q.x, g.y - q.y) > 30)) continue;
+      if (out.some((o) => Math.hypot(o.x - q.x, o.y - q.y) < 60)) continue;
+      const r = b.pick(q.x, q.y);
+      if (r && r.layer === 0 && r.face === f) out.push({ f, x: q.x, y: q.y });
+    }
+    b.clearFiber();
+    return out;
+  }, count);
+  const box = await page.locator('#canvas').boundingBox();
+  return found.map((o) => ({ ...o, x: box.x + o.x, y: box.y + o.y }));
+}
+
+test('placing a +- pair by clicking two base points (real clicks) adds two singularities', async () => {
+  await fresh();
+  const s0 = await scene();
+  await run('setTool', 'placePair');
+  const [a, b] = await clearBaseFaces(2);
+  assert.ok(a && b, 'two clear base faces');
+  const cam0 = (await page.evaluate(() => window.bcs.state())).camera;
+  await page.mouse.click(a.x, a.y);
+  await waitFrames(page, 1);
+  assert.notEqual((await scene()).pending, null, 'the first click is remembered');
+  await page.mouse.click(b.x, b.y);
+  await waitFrames(page, 1);
+  const s1 = await scene();
+  await run('setTool', 'fibers');
+  assert.equal(s1.singularities.length, s0.singularities.length + 2);
+  assert.equal(s1.poincareHopf.sumK, s1.poincareHopf.Nchi);
+  assert.equal(s1.cover.genus, 3, 'four first-order singularities of a 2-field on a torus: genus 3');
+  assert.deepEqual((await page.evaluate(() => window.bcs.state())).camera.target, cam0.target, 'placing does not move the camera');
+});
+
+test('a layer transform moves that layer only and rebuilds nothing', async () => {
+  await fresh();
+  const [a] = await clearBaseFaces(1);
+  const box = await page.locator('#canvas').boundingBox();
+  const f0 = await page.evaluate(([x, y]) => window.bcs.pickFiber(x, y), [a.x - box.x, a.y - box.y]);
+  assert.equal(f0.points.length, 2);
+  const r0 = await scene();
+  await run('setLayerTransform', 1, { translate: [1, 0, 0] });
+  const s1 = await scene();
+  assert.equal(s1.fiber?.points.length, 2, 'the fiber is kept: the cover was not rebuilt');
+  const w0 = f0.points.map((p) => p.world), w1 = s1.fiber.points.map((p) => p.world);
+  assert.deepEqual(w1[0].map((v) => v.toFixed(4)), w0[0].map((v) => v.toFixed(4)), 'layer 0 stays');
+  assert.deepEqual(w1[1].map((v, i) => (v - w0[1][i]).toFixed(4)), ['1.0000', '0.0000', '0.0000'], 'layer 1 moved by (1, 0, 0)');
+  assert.equal(s1.uploadMs, r0.uploadMs, 'no buffers were uploaded');
+  assert.equal(s1.canUndo, true);
+});
