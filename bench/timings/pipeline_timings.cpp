@@ -5,6 +5,7 @@
 // Usage: pipeline_timings [--quick]
 #include <algorithm>
 #include <chrono>
+#include <ctime>
 #include <cstdio>
 #include <cstring>
 #include <functional>
@@ -23,19 +24,27 @@ using namespace bcs;
 
 namespace {
 
+// Median wall time, and the median process CPU time (a fairer figure on a loaded machine).
+double last_cpu_ms = 0;
 double median_ms(int runs, const std::function<void()>& f) {
   f();  // warm-up
-  std::vector<double> t;
+  std::vector<double> t, c;
   for (int i = 0; i < runs; ++i) {
     const auto a = std::chrono::steady_clock::now();
+    const std::clock_t ca = std::clock();
     f();
+    c.push_back(1000.0 * static_cast<double>(std::clock() - ca) / CLOCKS_PER_SEC);
     t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
   }
   std::sort(t.begin(), t.end());
+  std::sort(c.begin(), c.end());
+  last_cpu_ms = c[c.size() / 2];
   return t[t.size() / 2];
 }
 
-void report(const char* what, int faces, double ms) { std::printf("%-52s faces %7d  %9.2f ms\n", what, faces, ms); }
+void report(const char* what, int faces, double ms) {
+  std::printf("%-52s faces %7d  %9.2f ms wall  %9.2f ms cpu\n", what, faces, ms, last_cpu_ms);
+}
 
 }  // namespace
 
