@@ -112,10 +112,14 @@ glm::mat4 SceneView::model(int layer_id) const {
   const float d = 2.0f * b.radius;
   const int N = scene_->params().N;
   const bool side = arrangement == Arrangement::side_by_side;
-  if (layer_id == 0) return glm::translate(glm::mat4(1.0f), glm::vec3(side ? -0.65f * d : 0.0f, 0, 0));
+  // Side by side along the screen's horizontal at the default camera azimuth (camera.h's yaw
+  // 0.6): the base on the left, the cover on the right. Fixed in the world, so orbiting
+  // does not move them.
+  const glm::vec3 across = side ? 0.65f * d * glm::vec3(-std::sin(0.6f), std::cos(0.6f), 0.0f) : glm::vec3(0.0f);
+  if (layer_id == 0) return glm::translate(glm::mat4(1.0f), -across);
   const int l = layer_id - 1;
   const float spread = static_cast<float>((layout.layers == "stacked" ? 1.0 : 0.0) + layout.explode);
-  const glm::vec3 offset(side ? 0.65f * d : 0.0f, 0, (l - 0.5f * (N - 1)) * 0.75f * d * spread);
+  const glm::vec3 offset = across + glm::vec3(0, 0, (l - 0.5f * (N - 1)) * 0.75f * d * spread);
   glm::mat4 m = glm::translate(glm::mat4(1.0f), offset + b.centre);
   if (l < static_cast<int>(layout.transforms.size())) {
     const LayerTransform& t = layout.transforms[l];

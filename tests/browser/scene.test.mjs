@@ -347,9 +347,9 @@ async function clearBaseFaces(count) {
 test('placing a +- pair by clicking two base points (real clicks) adds two singularities', async () => {
   await fresh();
   const s0 = await scene();
-  await run('setTool', 'placePair');
-  const [a, b] = await clearBaseFaces(2);
+  const [a, b] = await clearBaseFaces(2);  // before the tool: its picks would place vertices
   assert.ok(a && b, 'two clear base faces');
+  await run('setTool', 'placePair');
   const cam0 = (await page.evaluate(() => window.bcs.state())).camera;
   await page.mouse.click(a.x, a.y);
   await waitFrames(page, 1);
