@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "core/scene/base64.h"
 
 namespace bcs {
 
@@ -13,7 +14,7 @@ std::string scene_to_json(const SceneParams& p, bool include_mesh_data) {
   j["schema"] = 1;
   json m = {{"kind", p.mesh.kind}, {"name", p.mesh.name}};
   if (p.mesh.kind == "primitive") m["faces"] = p.mesh.faces;
-  if (p.mesh.kind == "file" && include_mesh_data && p.mesh.data) m["data"] = *p.mesh.data;
+  if (p.mesh.kind == "file" && include_mesh_data && p.mesh.data) m["data_base64"] = base64_encode(*p.mesh.data);
   j["mesh"] = m;
   j["N"] = p.N;
   json sing = json::array();
@@ -54,8 +55,8 @@ SceneParams scene_from_json(const std::string& text) {
   if (p.mesh.kind == "primitive") {
     p.mesh.faces = get<int>(m, "faces", "mesh");
   } else if (p.mesh.kind == "file") {
-    if (!m.contains("data")) throw Error("scene: the mesh file \"" + p.mesh.name + "\" is not in the scene (open the file again)");
-    p.mesh.data = std::make_shared<const std::string>(get<std::string>(m, "data", "mesh"));
+    if (!m.contains("data_base64")) throw Error("scene: the mesh file \"" + p.mesh.name + "\" is not in the scene (open the file again)");
+    p.mesh.data = std::make_shared<const std::string>(base64_decode(get<std::string>(m, "data_base64", "mesh")));
   } else if (p.mesh.kind != "sample") {
     throw Error("scene: mesh.kind must be primitive, sample or file");
   }

@@ -42,7 +42,7 @@ struct SceneParams {
   std::string view_json;                  // opaque camera/view state of the app, kept verbatim
 };
 
-// JSON with "schema": 1. from_json throws Error (one line: which key is wrong and why); it
+// JSON with "schema": 1 (a user's mesh file goes in mesh.data_base64, binary or not). from_json throws Error (one line: which key is wrong and why); it
 // never returns partial parameters.
 std::string scene_to_json(const SceneParams& p, bool include_mesh_data = true);
 SceneParams scene_from_json(const std::string& json);

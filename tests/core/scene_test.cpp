@@ -1,7 +1,11 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"
+#include "core/scene/base64.h"
 #include "core/scene/scene.h"
+
+#include <fstream>
+#include <sstream>
 
 using namespace bcs;
 
@@ -79,4 +83,26 @@ TEST(Scene, UserFileMeshAndSmoothestMode) {
   // A broken file is refused and the scene stays.
   EXPECT_THROW(s.edit([](SceneParams& q) { q.mesh = {"file", "x.obj", 0, std::make_shared<const std::string>("v 0 0\n")}; }), Error);
   EXPECT_EQ(s.params().mesh.name, "tet.obj");
+}
+
+TEST(Scene, BinaryMeshFileSurvivesTheSceneJson) {
+  std::ifstream f(std::string(BCS_TEST_DATA_DIR) + "/genus1_bob_small.ply", std::ios::binary);
+  std::stringstream ss;
+  ss << f.rdbuf();
+  SceneParams p;
+  p.mesh = {"file", "bob.ply", 0, std::make_shared<const std::string>(ss.str())};
+  p.N = 2;
+  p.singularities = {{3, 1}, {100, -1}};
+  Scene s(p);
+  const std::string json = scene_to_json(s.params());
+  const SceneParams back = scene_from_json(json);
+  ASSERT_TRUE(back.mesh.data);
+  EXPECT_EQ(*back.mesh.data, ss.str());
+  Scene t(back);
+  EXPECT_EQ(t.cover().report.chi_cover, s.cover().report.chi_cover);
+  EXPECT_EQ(base64_decode(base64_encode("ab")), "ab");
+  EXPECT_EQ(base64_encode("abc"), "YWJj");
+  EXPECT_EQ(base64_encode("a"), "YQ==");
+  EXPECT_THROW(base64_decode("YQ="), Error);
+  EXPECT_THROW(base64_decode("Y*=="), Error);
 }
