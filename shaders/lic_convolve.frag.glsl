@@ -27,16 +27,16 @@ out vec4 o_lic;
 
 const float TAU = 6.28318530718;
 
-// The field frame at pixel position x; false off the surface.
+// The field frame at pixel position x; false off the surface or where there is no field
+// (the G-buffer's background and field-less layers hold a zero frame).
 bool frame_at(vec2 x, out vec2 a, out vec2 b) {
   ivec2 px = ivec2(floor(x));
   ivec2 size = textureSize(u_basis, 0);
   if (any(lessThan(px, ivec2(0))) || any(greaterThanEqual(px, size))) return false;
-  if (texelFetch(u_noise, px, 0).a < 0.5) return false;
   vec4 e = texelFetch(u_basis, px, 0) * 2.0 - 1.0;
   a = e.xy;
   b = e.zw;
-  return true;
+  return dot(a, a) + dot(b, b) > 0.01;  // the larger has length 1 where there is a field
 }
 
 vec2 safe_normalize(vec2 v) {
@@ -45,10 +45,14 @@ vec2 safe_normalize(vec2 v) {
 }
 
 // The field direction (screen space, unit) nearest to `prev` among the n of this frame.
+// N = 1, 2, 4 need no trigonometry (SwiftShader runs this per step and pixel).
 vec2 nearest_direction(vec2 a, vec2 b, vec2 prev, float n) {
+  if (n == 1.0) return safe_normalize(a);
   float det = a.x * b.y - a.y * b.x;
   if (abs(det) < 1e-3) return safe_normalize(dot(prev, a) >= 0.0 ? a : -a);  // seen edge-on
   vec2 c = vec2(b.y * prev.x - b.x * prev.y, a.x * prev.y - a.y * prev.x) / det;  // prev in (a, b)
+  if (n == 2.0) return safe_normalize(c.x >= 0.0 ? a : -a);
+  if (n == 4.0) return safe_normalize(abs(c.x) >= abs(c.y) ? (c.x >= 0.0 ? a : -a) : (c.y >= 0.0 ? b : -b));
   float k = floor(atan(c.y, c.x) * n / TAU + 0.5);
   float angle = TAU * k / n;
   return safe_normalize(cos(angle) * a + sin(angle) * b);

@@ -48,8 +48,8 @@ void LicPass::draw(const std::vector<LicLayer>& layers, const FrameView& view, c
 
   // 1. G-buffer.
   glBindFramebuffer(GL_FRAMEBUFFER, gbuffer_fb_.id());
-  const float zero[4] = {0, 0, 0, 0};
-  glClearBufferfv(GL_COLOR, 0, zero);
+  const float zero[4] = {0, 0, 0, 0}, no_frame[4] = {0.5f, 0.5f, 0.5f, 0.5f};  // encodes (0, 0, 0, 0)
+  glClearBufferfv(GL_COLOR, 0, no_frame);
   glClearBufferfv(GL_COLOR, 1, zero);
   const float far = 1.0f;
   glClearBufferfv(GL_DEPTH, 0, &far);
