@@ -249,6 +249,7 @@ void App::draw_frame(double time_s) {
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
   if (scene_.visible()) scene_.sync_gpu();
+  if (scene_.visible() && lic_.on()) scene_.show_lic_fields(lic_);
 
   const FrameView view = frame_view();
   const std::vector<SurfaceLayer> layers = surface_layers();

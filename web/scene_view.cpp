@@ -78,11 +78,34 @@ void SceneView::sync_gpu() {
   layer_gpu_.clear();
   for (int l = 0; l < c.N; ++l) layer_gpu_.push_back(std::make_unique<GpuMesh>(c.mesh, normals, l * c.base_faces, c.base_faces));
   frames_ = face_frames(base());
+  ++gpu_generation_;
   fiber_.reset();
   pending_.reset();
   step = std::min(step, num_steps() - 1);
   glFinish();  // the upload is part of the measured edit
   upload_ms_ = ms_since(t0);
+}
+
+void SceneView::show_lic_fields(LicView& lic) {
+  if (!base_gpu_ || lic_generation_ == gpu_generation_) return;
+  lic_generation_ = gpu_generation_;
+  lic.clear_fields();
+  const CoverStage& st = scene_->cover();
+  const BranchedCover& c = st.cover;
+  lic.show_field(base_gpu_.get(), base(), rosy_vectors(frames_, st.safe.field), c.N);
+  for (int l = 0; l < c.N && l < static_cast<int>(layer_gpu_.size()); ++l) {
+    // Layer l alone (its faces, the cover's vertex ids), with the lifted vector field.
+    std::vector<std::array<int, 3>> tris(c.mesh.triangles().begin() + l * c.base_faces,
+                                         c.mesh.triangles().begin() + (l + 1) * c.base_faces);
+    std::vector<Vec3> vectors(c.base_faces);
+    for (int f = 0; f < c.base_faces; ++f) {
+      const int cf = c.cover_face(l, f);
+      vectors[f] = rosy_direction(frames_, st.safe.field, c.base_face(cf), c.direction(cf));
+    }
+    const SurfaceMesh layer = SurfaceMesh::from_gluing(c.mesh.positions(), std::move(tris),
+                                                       std::vector<int>(3 * c.base_faces, -1));
+    lic.show_field(layer_gpu_[l].get(), layer, vectors, 1);
+  }
 }
 
 void SceneView::ensure_steps() const {

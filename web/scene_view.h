@@ -20,6 +20,7 @@
 #include "core/field/face_frames.h"
 #include "core/scene/scene.h"
 #include "web/gpu_mesh.h"
+#include "web/lic_view.h"
 #include "web/overlay_pass.h"
 #include "web/render_layer.h"
 
@@ -67,6 +68,9 @@ class SceneView {
 
   // Re-uploads what changed since the last call (needs the GL context).
   void sync_gpu();
+  // Hands LIC the fields of what is drawn (after sync_gpu, only when the buffers changed):
+  // the base with its N-RoSy, each cover layer with the direction its faces carry (N = 1).
+  void show_lic_fields(LicView& lic);
 
   Arrangement arrangement = Arrangement::side_by_side;
   SceneTool tool = SceneTool::fibers;
@@ -133,6 +137,7 @@ class SceneView {
   double edit_ms_ = 0, upload_ms_ = 0;
 
   int uploaded_revision_ = -1;
+  int gpu_generation_ = 0, lic_generation_ = -1;  // buffers rebuilt / fields handed to LIC
   const CoverStage* built_from_ = nullptr;  // the cover stage the buffers show
   int layout_revision_ = -1;  // scene revision `layout` was read from
   mutable int steps_revision_ = -1;

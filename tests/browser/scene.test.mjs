@@ -380,3 +380,21 @@ test('a layer transform moves that layer only and rebuilds nothing', async () =>
   assert.equal(s1.uploadMs, r0.uploadMs, 'no buffers were uploaded');
   assert.equal(s1.canUndo, true);
 });
+
+test('LIC on the scene draws the base N-RoSy and each cover layer\'s lifted field', async () => {
+  await fresh();
+  const plain = await canvasPixels(page);
+  const on = await run('setLic', { on: true, animate: false });
+  assert.equal(on.error, undefined, on.error);
+  await waitFrames(page, 2);
+  const { lic } = await page.evaluate(() => window.bcs.state());
+  const s = await scene();
+  // One field for the base and one per cover layer (N = 2: three).
+  assert.equal(lic.shownFields, s.N + 1);
+  const withLic = await canvasPixels(page);
+  let differ = 0;
+  for (let i = 0; i < plain.data.length; i += 4)
+    if (Math.abs(plain.data[i] - withLic.data[i]) + Math.abs(plain.data[i + 1] - withLic.data[i + 1]) > 30) ++differ;
+  assert.ok(differ / (plain.data.length / 4) > 0.05, `LIC changed only ${differ} pixels`);
+  await run('setLic', { on: false });
+});
