@@ -19,6 +19,7 @@
 #include <numeric>
 #include <random>
 
+#include "core/common/stopwatch.h"
 #include "core/cover/branched_cover.h"
 #include "core/cover/cut_graph.h"
 #include "core/cover/safe_base.h"
@@ -117,10 +118,6 @@ const Case& paper_case() {
   return c;
 }
 const Case& pick(const benchmark::State& state) { return state.range(0) == 0 ? given_case() : paper_case(); }
-
-double ms_since(std::chrono::steady_clock::time_point t0) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-}
 
 void BM_Construction(benchmark::State& state) {
   const Case& c = pick(state);

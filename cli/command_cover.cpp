@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/common/stopwatch.h"
 #include "cli/commands.h"
 #include "cli/cover_report_json.h"
 #include "cli/field_input.h"
@@ -46,10 +47,6 @@ const char* kHelp =
     "  --max-memory MB       refuse covers estimated above MB (default 2048)\n"
     "  --seed FACE           seed face of the region growing (default: farthest from singularities)\n"
     "  --json                print the JSON report on stdout; --report FILE writes it to FILE\n";
-
-double ms_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
 
 std::string cut_graph_text(const SurfaceMesh& base, const CutGraph& cut) {
   std::string s;

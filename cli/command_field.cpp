@@ -5,6 +5,7 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
+#include "core/common/stopwatch.h"
 #include "cli/commands.h"
 #include "cli/field_input.h"
 #include "cli/mesh_input.h"
@@ -29,10 +30,6 @@ const char* kHelp =
     "                        original vertices first, in order, new ones appended)\n"
     "  --json                print one JSON object on stdout instead of the text report\n"
     "  --report FILE         write the same JSON object to FILE\n";
-
-double ms_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
 
 }  // namespace
 

@@ -1,3 +1,4 @@
+#include "core/common/stopwatch.h"
 #include "core/scene/scene.h"
 
 #include <chrono>
@@ -16,10 +17,6 @@
 namespace bcs {
 
 namespace {
-
-double ms_since(std::chrono::steady_clock::time_point t) {
-  return std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t).count();
-}
 
 bool same_mesh(const MeshSource& a, const MeshSource& b) {
   return a.kind == b.kind && a.name == b.name && (a.kind != "primitive" || a.faces == b.faces) &&
