@@ -18,6 +18,7 @@
 #include "core/cover/cut_graph.h"
 #include "core/cover/safe_base.h"
 #include "core/cover/verify_cover.h"
+#include "core/scene/scene.h"
 #include "core/field/holonomy.h"
 #include "core/field/rosy_file.h"
 #include "core/field/transport.h"
@@ -114,20 +115,15 @@ int run_cover(const std::vector<std::string>& argv) {
                        " such edges), so their lifts would form multi-edges: drop --no-refine to split them");
     }
   }
-  const SafeBase safe = split_singular_edges(in.mesh, in.field, k0);
-  check_cover_memory(N, safe.mesh.num_faces(), max_memory);
-  const EdgeMatching safe_matching =
-      principal_matching(safe.mesh, edge_transport(safe.mesh, face_frames(safe.mesh)), safe.field);
-  const double safe_ms = ms_since(t_safe);
-
-  const auto t_build = std::chrono::steady_clock::now();
-  const CutGraph cut = grow_cut_graph(safe.mesh, safe_matching, safe.k, args.int_value("seed", -1));
-  BranchedCover cover = build_cover(safe.mesh, cut, safe.k);
-  const double build_ms = ms_since(t_build);
-
-  const auto t_verify = std::chrono::steady_clock::now();
-  const CoverReport report = verify_cover(safe.mesh, safe.field, cover);  // throws with the numbers
-  const double verify_ms = ms_since(t_verify);
+  const int seed = args.int_value("seed", -1);
+  const double check_ms = ms_since(t_safe);
+  // Safe base, memory check, cut graph, cover and verification (throws with the numbers).
+  const CoverStage stage = build_verified_cover(in.mesh, in.field, k0, seed, max_memory);
+  const SafeBase& safe = stage.safe;
+  const CutGraph& cut = stage.cut;
+  const BranchedCover& cover = stage.cover;
+  const CoverReport& report = stage.report;
+  const double safe_ms = check_ms + stage.safe_ms, build_ms = stage.build_ms, verify_ms = stage.verify_ms;
 
   const auto t_out = std::chrono::steady_clock::now();
   TriangleSoup soup = cover.mesh.to_soup();

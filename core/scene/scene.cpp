@@ -93,13 +93,16 @@ SceneParams default_scene_params() {
   return p;
 }
 
-CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k, int seed) {
+CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k, int seed,
+                                std::int64_t memory_limit_mb) {
   CoverStage st;
-  const auto t0 = std::chrono::steady_clock::now();
+  const auto ts = std::chrono::steady_clock::now();
   st.safe = split_singular_edges(base, field, k);
+  check_cover_memory(field.N, st.safe.mesh.num_faces(), memory_limit_mb);
   const FaceFrames fr = face_frames(st.safe.mesh);
   const EdgeMatching mt = principal_matching(st.safe.mesh, edge_transport(st.safe.mesh, fr), st.safe.field);
-  if (seed >= st.safe.mesh.num_faces()) seed = -1;
+  st.safe_ms = ms_since(ts);
+  const auto t0 = std::chrono::steady_clock::now();
   st.cut = grow_cut_graph(st.safe.mesh, mt, st.safe.k, seed);
   st.cover = build_cover(st.safe.mesh, st.cut, st.safe.k);
   st.build_ms = ms_since(t0);
@@ -131,8 +134,10 @@ void Scene::commit(SceneParams next, const std::string* sample_bytes, bool recor
       throw CoverError("the " + std::to_string(next.N) + "-fold cover would have " + std::to_string(faces) +
                        " triangles (the app builds up to " + std::to_string(kMaxSceneCoverFaces) +
                        "): lower N or use a coarser mesh; bcs cover builds larger ones");
-    check_cover_memory(next.N, field->mesh.num_faces(), 1536);
-    cover = std::make_shared<CoverStage>(build_verified_cover(field->mesh, field->field, field->analysis.k, next.seed_face));
+    cover = std::make_shared<CoverStage>(
+        build_verified_cover(field->mesh, field->field, field->analysis.k,
+                             next.seed_face < field->mesh.num_faces() ? next.seed_face : -1,  // stale after refining
+                             /*memory_limit_mb=*/1536));
   }
   // Everything computed: now change the scene (nothing below throws).
   if (record_undo) {

@@ -13,6 +13,7 @@
 #include <vector>
 
 #include "core/cover/branched_cover.h"
+#include "core/cover/cover_memory.h"
 #include "core/cover/cut_graph.h"
 #include "core/cover/safe_base.h"
 #include "core/cover/verify_cover.h"
@@ -43,7 +44,7 @@ struct CoverStage {
   CutGraph cut;
   BranchedCover cover;
   CoverReport report;  // verified: build throws unless every check holds
-  double build_ms = 0, verify_ms = 0;
+  double safe_ms = 0, build_ms = 0, verify_ms = 0;
 };
 
 // Largest cover a scene builds (faces); above it the edit is refused with the figure.
@@ -98,9 +99,10 @@ class Scene {
   int revision_ = 0, mesh_revision_ = 0, field_revision_ = 0;
 };
 
-// The stages of a mesh + field, as the CLI and the scene both build them: safe base, cut
-// graph, cover, verification (throws CoverError unless every check holds).
+// The stages of a mesh + field, as the CLI and the scene both build them: safe base, the
+// memory check (CoverError above `memory_limit_mb`), cut graph, cover, verification (throws
+// CoverError unless every check holds).
 CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k,
-                                int seed_face = -1);
+                                int seed_face = -1, std::int64_t memory_limit_mb = kDefaultCoverMemoryLimitMB);
 
 }  // namespace bcs
