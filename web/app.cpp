@@ -12,6 +12,7 @@
 #include "web/builtin_meshes.h"
 #include "web/page_hooks.h"
 #include "web/palette.h"
+#include "web/scene_commands.h"
 #include "web/scene_panels.h"
 #include "web/ui_items.h"
 
@@ -103,6 +104,53 @@ FrameView App::frame_view() const {
 }
 
 std::optional<PickResult> App::pick(float x, float y, bool focus) {
+  const std::optional<PickResult> hit = surface_hit(x, y);
+  if (!hit) return std::nullopt;
+  const PickResult r = *hit;
+  picked_ = r;
+  if (scene_.visible() && scene_.on_pick(r.hit.layer, r.hit.face, r.point)) focus = false;
+  if (focus) {
+    // Keep the eye where it is and turn it towards the picked point.
+    const glm::vec3 eye = camera_eye(camera_);
+    camera_.target = r.point;
+    camera_.distance = std::max(glm::length(eye - r.point), 1e-4f);
+    const glm::vec3 d = (eye - r.point) / camera_.distance;
+    const glm::vec3 up = up_vector(camera_.up);
+    camera_.pitch = std::asin(std::clamp(glm::dot(d, up), -1.0f, 1.0f));
+    const glm::vec3 e0 = camera_.up == UpAxis::z ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
+    const glm::vec3 e1 = camera_.up == UpAxis::z ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+    camera_.yaw = std::atan2(glm::dot(d, e1), glm::dot(d, e0));
+  }
+  request_frames(2);
+  return r;
+}
+
+void App::request_hover(float x, float y) {
+  hover_at_ = glm::vec2(x, y);
+  request_frames(1);
+}
+
+void App::end_hover() {
+  hover_at_.reset();
+  scene_.clear_hover();
+  request_frames(2);
+}
+
+void App::update_hover() {
+  // One pick per frame at most, however fast the pointer moves.
+  const glm::vec2 at = *hover_at_;
+  hover_at_.reset();
+  if (options_.show_panels && ui_.window_at(at.x, at.y)) {  // over a panel: nothing in the scene is hovered
+    if (scene_.hover()) scene_.clear_hover(), request_frames(2);
+    return;
+  }
+  const int vertex = scene_.show_glyphs ? singularity_under(*this, at.x, at.y) : -1;
+  const std::optional<PickResult> hit = vertex >= 0 ? std::nullopt : surface_hit(at.x, at.y);
+  if (scene_.on_hover(vertex, hit ? hit->hit.layer : -1, hit ? hit->hit.face : -1, hit ? hit->point : glm::vec3(0.0f)))
+    request_frames(2);
+}
+
+std::optional<PickResult> App::surface_hit(float x, float y) {
   const FrameView view = frame_view();
   const std::vector<SurfaceLayer> layers = surface_layers();
   const PickHit hit = pick_.pick(layers, view, static_cast<int>(x * view.pixel_ratio), static_cast<int>(y * view.pixel_ratio));
@@ -126,21 +174,6 @@ std::optional<PickResult> App::pick(float x, float y, bool focus) {
   const float denom = glm::dot(n, dir);
   PickResult r{hit, (corner[0] + corner[1] + corner[2]) / 3.0f};
   if (std::abs(denom) > 1e-12f) r.point = origin + dir * (glm::dot(n, corner[0] - origin) / denom);
-  picked_ = r;
-  if (scene_.visible() && scene_.on_pick(hit.layer, hit.face, r.point)) focus = false;
-  if (focus) {
-    // Keep the eye where it is and turn it towards the picked point.
-    const glm::vec3 eye = camera_eye(camera_);
-    camera_.target = r.point;
-    camera_.distance = std::max(glm::length(eye - r.point), 1e-4f);
-    const glm::vec3 d = (eye - r.point) / camera_.distance;
-    const glm::vec3 up = up_vector(camera_.up);
-    camera_.pitch = std::asin(std::clamp(glm::dot(d, up), -1.0f, 1.0f));
-    const glm::vec3 e0 = camera_.up == UpAxis::z ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
-    const glm::vec3 e1 = camera_.up == UpAxis::z ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-    camera_.yaw = std::atan2(glm::dot(d, e1), glm::dot(d, e0));
-  }
-  request_frames(2);
   return r;
 }
 
@@ -233,6 +266,7 @@ void App::tick(double time_ms) {
 void App::draw_frame(double time_s) {
   const CanvasSize& s = gl_.size();
   input_.viewport_height = s.css_height;
+  if (hover_at_ && scene_.visible()) update_hover();  // before the UI, which shows its tooltip
   // UI first: its edits (a checkbox, a new mesh) show in this very frame.
   const bool more_input = ui_.new_frame(s.css_width, s.css_height, s.pixel_ratio, time_s);
   clear_ui_items();
@@ -241,6 +275,7 @@ void App::draw_frame(double time_s) {
     draw_lic_controls(lic_.settings());
     if (scene_.visible()) draw_scene_panels(*this);
   }
+  if (scene_.visible()) draw_hover_tooltip(scene_);
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, s.width, s.height);

@@ -60,6 +60,12 @@ class App {
   void set_layers(std::vector<LayerSpec> layers);
   // What is under canvas CSS pixel (x, y); with `focus` the camera then orbits around it.
   std::optional<PickResult> pick(float x, float y, bool focus);
+  // What is under (x, y), with no effect on the scene or camera.
+  std::optional<PickResult> surface_hit(float x, float y);
+  // The mouse rests at (x, y) with no button pressed: the scene's hover is updated on the
+  // next frame (one pick per frame however fast it moves); end_hover when it leaves.
+  void request_hover(float x, float y);
+  void end_hover();
   // Canvas CSS pixel position of a world point (y down), and its depth in [0,1] (>1 behind).
   glm::vec3 project(const glm::vec3& world) const;
   void request_frames(int n);
@@ -74,6 +80,7 @@ class App {
 
  private:
   void draw_frame(double time_s);
+  void update_hover();
   void apply(const ViewPanelEdits& edits);
   MeshFacts facts() const;
   FrameView frame_view() const;
@@ -91,6 +98,7 @@ class App {
   LicView lic_;  // line integral convolution of the field (replaces the surface pass when on)
   std::vector<LayerSpec> layer_specs_;
   std::optional<PickResult> picked_;
+  std::optional<glm::vec2> hover_at_;
   ViewOptions options_;
   OrbitCamera camera_;
   InputRouter input_;

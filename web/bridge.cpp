@@ -93,6 +93,12 @@ const std::map<std::string, Command>& commands() {
          if (!r) return json(nullptr);
          return json{{"layer", r->hit.layer}, {"face", r->hit.face}, {"point", {r->point.x, r->point.y, r->point.z}}};
        }},
+      {"hitTest",
+       [](App& a, const json& args) {
+         const auto r = a.surface_hit(args.at("x").get<float>(), args.at("y").get<float>());
+         if (!r) return json(nullptr);
+         return json{{"layer", r->hit.layer}, {"face", r->hit.face}, {"point", {r->point.x, r->point.y, r->point.z}}};
+       }},
       {"setBackground",
        [](App& a, const json& args) {
          a.options().background = vec3_arg(args, "color");
@@ -163,7 +169,8 @@ std::string call(const std::string& name, const std::string& args_text) {
   }
 }
 
-// phase: 0 down, 1 move, 2 up, 3 cancel, 4 leave; kind: 0 mouse, 1 touch, 2 pen.
+// phase: 0 down, 1 move, 2 up, 3 cancel, 4 leave; kind: 0 mouse, 1 touch, 2 pen; for a move
+// `button` is the DOM's pressed-buttons mask (0: hovering).
 void pointer(int phase, int id, int kind, float x, float y, int button, bool shift) {
   App* a = app();
   if (!a) return;

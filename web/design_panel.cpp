@@ -100,7 +100,7 @@ void field_section(App& app, SceneView& sv) {
   ImGui::SameLine();
   ImGui::RadioButton("split", &tool, 4);
   if (tool != static_cast<int>(sv.tool)) sv.tool = static_cast<SceneTool>(tool);
-  if (sv.tool != SceneTool::fibers)
+  if (sv.tool != SceneTool::fibers && sv.tool != SceneTool::edit_cut)
     ImGui::TextDisabled(sv.pending_vertex() ? "now click the second vertex" : "click the first vertex");
   ImGui::TextDisabled("Drag a singularity glyph to move it.");
 
@@ -178,7 +178,25 @@ void layers_section(App& app, SceneView& sv) {
   ImGui::PopItemWidth();
 }
 
+void cut_edit_section(SceneView& sv) {
+  bool editing = sv.tool == SceneTool::edit_cut;
+  if (ImGui::Checkbox("click edits the cut graph", &editing)) {
+    sv.tool = editing ? SceneTool::edit_cut : SceneTool::fibers;
+    if (editing) sv.show_essential = true;
+  }
+  note_ui_item("click edits the cut graph");
+  if (editing) ImGui::TextDisabled("Click beside a magenta edge to move it across its face,\nor beside the free edge of a face with two.");
+  const Scene& s = sv.scene();
+  const int edits = static_cast<int>(s.params().cut_edits.size());
+  ImGui::Text("%d edit%s; cover chi %d, %d component%s (unchanged by edits)", edits, edits == 1 ? "" : "s",
+              s.cover().report.chi_cover, s.cover().report.components, s.cover().report.components == 1 ? "" : "s");
+  ImGui::BeginDisabled(edits == 0);
+  if (ImGui::SmallButton("undo all cut edits")) sv.run([](Scene& sc) { sc.clear_cut_edits(); });
+  ImGui::EndDisabled();
+}
+
 void construction_section(App& app, SceneView& sv, double time_s) {
+  cut_edit_section(sv);
   ImGui::Checkbox("cut graph", &sv.show_cut_graph);
   ImGui::SameLine();
   ImGui::Checkbox("essential", &sv.show_essential);
@@ -242,6 +260,14 @@ void draw_design_panel(App& app) {
   if (ImGui::CollapsingHeader("Layers")) layers_section(app, sv);
   if (ImGui::CollapsingHeader("Cut graph and construction")) construction_section(app, sv, ImGui::GetTime());
   ImGui::End();
+}
+
+void draw_hover_tooltip(const SceneView& sv) {
+  const std::string text = sv.hover_text();
+  if (text.empty()) return;
+  ImGui::BeginTooltip();
+  ImGui::TextUnformatted(text.c_str());
+  ImGui::EndTooltip();
 }
 
 void draw_scene_panels(App& app) {

@@ -10,6 +10,7 @@
 #include <imgui.h>
 
 #include "core/common/error.h"
+#include "core/cover/edit_cut_graph.h"
 #include "core/mesh/mesh_io.h"
 #include "core/scene/scene_params.h"
 #include "web/app.h"
@@ -154,15 +155,38 @@ const std::map<std::string, SceneCommand>& table() {
          a.request_frames(2);
          return sv.state();
        }},
-      {"setTool", [](App&, SceneView& sv, const json& args) {
+      {"setTool", [](App& a, SceneView& sv, const json& args) {
          const std::string t = args.at("tool").get<std::string>();
-         if (t == "fibers") sv.tool = SceneTool::fibers;
-         else if (t == "placePair") sv.tool = SceneTool::place_pair;
-         else if (t == "removePair") sv.tool = SceneTool::remove_pair;
-         else if (t == "merge") sv.tool = SceneTool::merge;
-         else if (t == "split") sv.tool = SceneTool::split;
-         else throw Error("tool '" + t + "' is unknown: use fibers, placePair, removePair, merge or split");
+         const std::optional<SceneTool> tool = tool_from_name(t);
+         if (!tool) throw Error("tool '" + t + "' is unknown: use fibers, placePair, removePair, merge, split or editCut");
+         sv.tool = *tool;
+         if (sv.tool == SceneTool::edit_cut) sv.show_essential = true;  // what the clicks edit
+         a.request_frames(2);
          return sv.state();
+       }},
+      {"editCutGraph", [](App& a, SceneView& sv, const json& args) {
+         const int face = args.at("face").get<int>(), e = args.at("edge").get<int>();
+         if (!args.contains("kind")) return edit(a, sv, [&](Scene& s) { s.edit_cut_graph_at(face, e); });
+         const std::string kind = args["kind"].get<std::string>();
+         if (kind != "edgeByTwo" && kind != "twoByThird") throw Error("cut-graph edit kind must be edgeByTwo or twoByThird");
+         const CutGraphEdit ce{kind == "edgeByTwo" ? CutGraphEditKind::replace_edge_by_two : CutGraphEditKind::replace_two_by_third, e, face};
+         return edit(a, sv, [&](Scene& s) { s.edit_cut_graph(ce); });
+       }},
+      {"clearCutEdits", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.clear_cut_edits(); }); }},
+      {"cutGraph", [](App&, SceneView& sv, const json&) {
+         // The essential cut graph: per edge its ends, its two faces and the gap crossing from
+         // the first face (of the edge's canonical halfedge) to the second.
+         const CoverStage& cs = sv.scene().cover();
+         const SurfaceMesh& m = cs.safe.mesh;
+         json essential = json::array();
+         for (int e : essential_cut_graph_edges(cs.cut)) {
+           const int h = m.edge_halfedge(e);
+           essential.push_back({{"edge", e}, {"vertices", {m.tail(h), m.head(h)}},
+                                {"faces", {SurfaceMesh::face_of(h), SurfaceMesh::face_of(m.twin(h))}},
+                                {"gap", cs.cut.crossing_layer_gap(m, h)}});
+         }
+         return json{{"essential", essential}, {"cutEdges", cut_graph_edges(m, cs.cut).size()},
+                     {"edits", sv.scene().params().cut_edits.size()}};
        }},
       {"clearFiber", [](App& a, SceneView& sv, const json&) { sv.clear_fiber(); a.request_frames(2); return sv.state(); }},
       {"sceneJson", [](App& a, SceneView&, const json& args) {
@@ -239,25 +263,38 @@ void apply_scene_json(App& app, const std::string& text, const std::string* samp
   app.request_frames(3);
 }
 
+int singularity_under(App& app, float x, float y) {
+  SceneView& sv = app.scene();
+  int best = -1;
+  float best_d = 10;
+  for (const auto& [v, world] : sv.singularity_positions()) {
+    const glm::vec3 s = app.project(world);
+    const float d = std::hypot(s.x - x, s.y - y);
+    if (s.z <= 1 && d <= best_d) best = v, best_d = d;
+  }
+  return best;
+}
+
 bool scene_pointer(App& app, int phase, int kind, float x, float y, int button) {
   // A press on a singularity glyph drags it (one move_singularity on release); a press that
-  // does not move more than a few pixels is a click on the glyph: its fiber.
+  // does not move more than a few pixels is a click on the glyph: its fiber. A mouse moving
+  // with no button pressed (`button` is then the pressed-buttons mask) hovers.
   static glm::vec2 press{0.0f};
   static bool moved = false;
   SceneView& sv = app.scene();
-  if (!sv.visible() || sv.step >= 0) return false;
+  if (!sv.visible()) return false;
+  if (phase == 4) app.end_hover();
+  else if (phase == 1 && kind == 0 && button == 0 && !sv.dragging()) app.request_hover(x, y);
+  if (sv.step >= 0) return false;
   if (phase == 0) {
     if (button != 0 || ImGui::GetIO().WantCaptureMouse || !sv.show_glyphs) return false;
-    for (const auto& [v, world] : sv.singularity_positions()) {
-      const glm::vec3 s = app.project(world);
-      if (s.z <= 1 && std::hypot(s.x - x, s.y - y) <= 10) {
-        sv.begin_drag(v);
-        press = {x, y};
-        moved = false;
-        return true;
-      }
-    }
-    return false;
+    const int v = singularity_under(app, x, y);
+    if (v < 0) return false;
+    app.end_hover();
+    sv.begin_drag(v);
+    press = {x, y};
+    moved = false;
+    return true;
   }
   if (!sv.dragging()) return false;
   if (phase == 1) {

@@ -16,6 +16,9 @@ class SceneView;
 void draw_scene_panels(App& app);
 void draw_topology_panel(const SceneView& view);
 void draw_design_panel(App& app);
+// The hover tooltip (a singularity's index, an edge's gap, what a cut-graph click would do);
+// drawn with or without the panels.
+void draw_hover_tooltip(const SceneView& view);
 
 // "chi(B) = N chi(S) - sum (N - gcd(k, N)) : -2 = 2*0 - 2*(2-1)" from the report's numbers.
 std::string riemann_hurwitz_line(const CoverReport& report);

@@ -5,11 +5,14 @@
 #include <cmath>
 #include <exception>
 #include <numeric>
+#include <cstdio>
 #include <set>
 
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/common/error.h"
+#include "core/common/stopwatch.h"
+#include "core/cover/edit_cut_graph.h"
 #include "core/cover/cover_layout.h"
 #include "core/field/rosy_field.h"
 #include "core/mesh/geometry.h"
@@ -20,7 +23,6 @@ namespace bcs::web {
 namespace {
 using nlohmann::json;
 using Clock = std::chrono::steady_clock;
-double ms_since(Clock::time_point t) { return std::chrono::duration<double, std::milli>(Clock::now() - t).count(); }
 
 glm::vec3 gl(const Vec3& p) { return {float(p.x()), float(p.y()), float(p.z())}; }
 
@@ -31,6 +33,25 @@ const glm::vec4 kPositive{0.835f, 0.369f, 0.0f, 1.0f}, kNegative{0.0f, 0.447f, 0
 glm::vec4 sign_colour(int k) { return k > 0 ? kPositive : kNegative; }
 float order_size(int k) { return 9.0f + 4.0f * float(std::min(std::abs(k), 4)); }
 }  // namespace
+
+const char* tool_name(SceneTool t) {
+  switch (t) {
+    case SceneTool::fibers: return "fibers";
+    case SceneTool::place_pair: return "placePair";
+    case SceneTool::remove_pair: return "removePair";
+    case SceneTool::merge: return "merge";
+    case SceneTool::split: return "split";
+    case SceneTool::edit_cut: return "editCut";
+  }
+  return "fibers";
+}
+
+std::optional<SceneTool> tool_from_name(const std::string& name) {
+  for (SceneTool t : {SceneTool::fibers, SceneTool::place_pair, SceneTool::remove_pair, SceneTool::merge, SceneTool::split,
+                      SceneTool::edit_cut})
+    if (name == tool_name(t)) return t;
+  return std::nullopt;
+}
 
 SceneView::SceneView(Reporter report_error) : report_(std::move(report_error)), scene_(std::make_unique<Scene>()) {}
 
@@ -80,6 +101,7 @@ void SceneView::sync_gpu() {
   frames_ = face_frames(base());
   ++gpu_generation_;
   fiber_.reset();
+  clear_hover();
   pending_.reset();
   step = std::min(step, num_steps() - 1);
   glFinish();  // the upload is part of the measured edit
@@ -248,10 +270,33 @@ void SceneView::add_fiber_points_for_vertex(Fiber& fb, int v) const {
   }
 }
 
+std::optional<glm::vec3> SceneView::barycentric(int layer_id, int face, const glm::vec3& world) const {
+  const auto tri = world_triangle(layer_id, face);
+  if (!tri) return std::nullopt;
+  const glm::vec3 e0 = (*tri)[1] - (*tri)[0], e1 = (*tri)[2] - (*tri)[0], q = world - (*tri)[0];
+  const float d00 = glm::dot(e0, e0), d01 = glm::dot(e0, e1), d11 = glm::dot(e1, e1);
+  const float d20 = glm::dot(q, e0), d21 = glm::dot(q, e1), den = d00 * d11 - d01 * d01;
+  float bv = den != 0 ? (d11 * d20 - d01 * d21) / den : 1.0f / 3, bw = den != 0 ? (d00 * d21 - d01 * d20) / den : 1.0f / 3;
+  bv = std::clamp(bv, 0.0f, 1.0f), bw = std::clamp(bw, 0.0f, 1.0f - bv);
+  return glm::vec3(1.0f - bv - bw, bv, bw);
+}
+
+int SceneView::nearest_edge(int face, const glm::vec3& bary) const {
+  // The side opposite the corner with the smallest weight; side i runs from corner i to i + 1.
+  int c = 0;
+  for (int i = 1; i < 3; ++i)
+    if (bary[i] < bary[c]) c = i;
+  return base().edge(SurfaceMesh::halfedge(face, (c + 1) % 3));
+}
+
 bool SceneView::on_pick(int layer_id, int face, const glm::vec3& world) {
   if (dragging()) return true;
-  const auto tri = world_triangle(layer_id, face);
-  if (!tri) return false;
+  if (!world_triangle(layer_id, face)) return false;
+  if (tool == SceneTool::edit_cut && layer_id == 0) {
+    const int e = nearest_edge(face, *barycentric(0, face, world));
+    run([&](Scene& s) { s.edit_cut_graph_at(face, e); });
+    return true;
+  }
   if (tool != SceneTool::fibers && layer_id == 0) {
     const int v = nearest_vertex(face, world);
     if (!pending_) {
@@ -273,13 +318,14 @@ bool SceneView::on_pick(int layer_id, int face, const glm::vec3& world) {
     });
     return true;
   }
-  // Barycentric coordinates of the picked point in the picked triangle.
-  const glm::vec3 e0 = (*tri)[1] - (*tri)[0], e1 = (*tri)[2] - (*tri)[0], q = world - (*tri)[0];
-  const float d00 = glm::dot(e0, e0), d01 = glm::dot(e0, e1), d11 = glm::dot(e1, e1);
-  const float d20 = glm::dot(q, e0), d21 = glm::dot(q, e1), den = d00 * d11 - d01 * d01;
-  float bv = den != 0 ? (d11 * d20 - d01 * d21) / den : 1.0f / 3, bw = den != 0 ? (d00 * d21 - d01 * d20) / den : 1.0f / 3;
-  bv = std::clamp(bv, 0.0f, 1.0f), bw = std::clamp(bw, 0.0f, 1.0f - bv);
-  const glm::vec3 bary(1.0f - bv - bw, bv, bw);
+  fiber_ = fiber_at(layer_id, face, world);
+  return false;
+}
+
+std::optional<Fiber> SceneView::fiber_at(int layer_id, int face, const glm::vec3& world) const {
+  const auto b = barycentric(layer_id, face, world);
+  if (!b) return std::nullopt;
+  const glm::vec3 bary = *b;
   Fiber fb;
   fb.from = layer_id == 0 ? "base" : "cover";
   fb.base_face = face;
@@ -321,8 +367,86 @@ bool SceneView::on_pick(int layer_id, int face, const glm::vec3& world) {
     on_base.local = own.local;
     fb.points = {on_base, own};
   }
-  fiber_ = fb;
-  return false;
+  return fb;
+}
+
+bool SceneView::on_hover(int vertex, int layer_id, int face, const glm::vec3& world) {
+  const std::optional<Hover> before = hover_;
+  const bool had_fiber = hover_fiber_.has_value();
+  hover_.reset();
+  hover_fiber_.reset();
+  const CoverStage& cs = scene_->cover();
+  if (vertex >= 0 && vertex < base().num_vertices()) {
+    Hover h;
+    h.kind = "singularity";
+    h.layer = 0;
+    h.vertex = vertex;
+    h.k = cs.safe.k[vertex];
+    hover_ = h;
+  } else if (const auto bary = barycentric(layer_id, face, world)) {
+    Hover h;
+    h.kind = "point";
+    h.layer = layer_id;
+    h.face = face;
+    if (layer_id == 0) {
+      const int e = nearest_edge(face, *bary);
+      const float to_edge = std::min({bary->x, bary->y, bary->z});
+      const bool shown = (show_essential && cs.cut.layer_gap[e] != 0) || (show_cut_graph && !cs.cut.in_tree[e]);
+      if (step < 0 && to_edge < 0.2f && (shown || tool == SceneTool::edit_cut)) {
+        h.kind = "edge";
+        h.edge = e;
+        for (int i = 0; i < 3; ++i)
+          if (base().edge(SurfaceMesh::halfedge(face, i)) == e) h.gap = cs.cut.crossing_layer_gap(base(), SurfaceMesh::halfedge(face, i));
+      }
+      if (tool == SceneTool::edit_cut) {
+        try {
+          const CutGraphEdit edit = cut_graph_edit_at(base(), cs.cut, face, e);
+          apply_cut_graph_edit(base(), cs.cut, cs.safe.k, edit);  // refusals say why before the click
+          h.click = edit.kind == CutGraphEditKind::replace_edge_by_two ? "click: replace this edge by the face's other two"
+                                                                       : "click: join the face's two essential edges over this one";
+        } catch (const Error& err) {
+          h.click = err.what();
+        }
+      }
+    }
+    hover_ = h;
+    if (tool == SceneTool::fibers && !fiber_) hover_fiber_ = fiber_at(layer_id, face, world);
+  }
+  auto same = [](const std::optional<Hover>& a, const std::optional<Hover>& b) {
+    if (a.has_value() != b.has_value()) return false;
+    return !a || (a->kind == b->kind && a->layer == b->layer && a->vertex == b->vertex && a->edge == b->edge &&
+                  a->face == b->face && a->click == b->click);
+  };
+  return !same(before, hover_) || had_fiber || hover_fiber_.has_value();
+}
+
+std::string SceneView::hover_text() const {
+  if (!hover_) return "";
+  const Hover& h = *hover_;
+  const int N = scene_->params().N;
+  char buf[256];
+  if (h.kind == "singularity") {
+    const int g = std::gcd(std::abs(h.k), N);
+    std::string reduced;
+    if (g > 1) reduced = " (" + std::string(h.k > 0 ? "+" : "-") + std::to_string(std::abs(h.k) / g) + (N / g == 1 ? "" : "/" + std::to_string(N / g)) + ")";
+    std::snprintf(buf, sizeof buf, "vertex %d: index %+d/%d%s; over it %d cover point%s, each joining %d sheet%s", h.vertex,
+                  h.k, N, reduced.c_str(), g, g == 1 ? "" : "s", N / g, N / g == 1 ? "" : "s");
+    return buf;
+  }
+  if (h.kind != "edge" && h.click.empty()) return "";
+  std::string out;
+  if (h.kind == "edge") {
+    const int t = base().tail(base().edge_halfedge(h.edge)), w = base().head(base().edge_halfedge(h.edge));
+    if (h.gap == 0) {
+      std::snprintf(buf, sizeof buf, "cut-graph edge %d-%d: gap 0 (not essential)", t, w);
+    } else {
+      std::snprintf(buf, sizeof buf, "essential edge %d-%d: gap %d (layer l here meets layer l%+d across)", t, w, h.gap,
+                    h.gap);
+    }
+    out = buf;
+  }
+  if (!h.click.empty()) out += (out.empty() ? "" : "\n") + h.click;
+  return out;
 }
 
 void SceneView::overlay_base(OverlayBatch& b) const {
@@ -433,9 +557,9 @@ void SceneView::draw_overlay(OverlayPass& pass, const FrameView& view) const {
     }
   }
   // The fiber: points, and on cover points an arrow along the direction they carry.
-  if (fiber_) {
-    const glm::vec4 mark(0.95f, 0.95f, 0.95f, 1.0f);
-    for (const auto& p : fiber_->points) {
+  if (const std::optional<Fiber>& shown = fiber_ ? fiber_ : hover_fiber_) {
+    const glm::vec4 mark(0.95f, 0.95f, 0.95f, fiber_ ? 1.0f : 0.8f);
+    for (const auto& p : shown->points) {
       OverlayBatch& tb = p.layer < 0 ? base_batch : layer_batches[p.layer];
       tb.points.push_back({p.local, mark, 12});
       if (p.layer >= 0 && p.direction >= 0) {
@@ -512,6 +636,14 @@ json SceneView::state() const {
       {"stepName", step_name()},
       {"fiber", fiber},
       {"pending", pending_ ? json(*pending_) : json(nullptr)},
+      {"hover", hover_ ? json{{"kind", hover_->kind}, {"layer", hover_->layer}, {"vertex", hover_->vertex}, {"k", hover_->k},
+                              {"edge", hover_->edge}, {"face", hover_->face}, {"gap", hover_->gap}, {"click", hover_->click},
+                              {"text", hover_text()}}
+                       : json(nullptr)},
+      {"hoverFiberCount", hover_fiber_ && hover_fiber_->from == "base" ? int(hover_fiber_->points.size()) : 0},
+      {"tool", tool_name(tool)},
+      {"cutEdits", static_cast<int>(p.cut_edits.size())},
+      {"essentialEdges", static_cast<int>(essential_cut_graph_edges(cs.cut).size())},
       {"error", error_},
       {"editMs", edit_ms_},
       {"uploadMs", upload_ms_},

@@ -47,7 +47,22 @@ struct Fiber {
 };
 
 // What the user is doing with base clicks.
-enum class SceneTool { fibers, place_pair, remove_pair, merge, split };
+enum class SceneTool { fibers, place_pair, remove_pair, merge, split, edit_cut };
+
+// What is under the mouse (no button pressed): a singularity glyph, an essential (or, when
+// shown, any) cut-graph edge of the base, or a point of a surface (its fiber is shown live
+// while no clicked fiber is pinned).
+struct Hover {
+  std::string kind;  // "singularity" | "edge" | "point"
+  int layer = -1;    // layer id (0 = base, 1 + l = cover layer l)
+  int vertex = -1, k = 0;         // singularity: its vertex and index numerator
+  int edge = -1, face = -1, gap = 0;  // edge: the base edge, the face the pointer is on, the gap out of it
+  std::string click;  // with the cut-graph tool: what a click here would do, or why it cannot
+};
+
+// The bridge's names of the tools ("fibers", "placePair", ..., "editCut").
+const char* tool_name(SceneTool t);
+std::optional<SceneTool> tool_from_name(const std::string& name);
 
 class SceneView {
  public:
@@ -87,6 +102,13 @@ class SceneView {
   bool on_pick(int layer_id, int face, const glm::vec3& p);
   const std::optional<Fiber>& fiber() const { return fiber_; }
   void clear_fiber() { fiber_.reset(); }
+  // The pointer rests on a singularity glyph (`vertex` >= 0) or on (layer_id, face) at world
+  // point `p` (face < 0: on nothing). Returns whether what is shown changed.
+  bool on_hover(int vertex, int layer_id, int face, const glm::vec3& p);
+  const std::optional<Hover>& hover() const { return hover_; }
+  void clear_hover() { hover_.reset(), hover_fiber_.reset(); }
+  // One line for the hover tooltip ("" for none).
+  std::string hover_text() const;
   std::optional<int> pending_vertex() const { return pending_; }
 
   // Dragging a singularity: start when a glyph is under the pointer (`vertex`), preview the
@@ -127,6 +149,10 @@ class SceneView {
   const SurfaceMesh& base() const { return scene_->cover().safe.mesh; }
   glm::vec3 base_position(int v) const;
   void add_fiber_points_for_vertex(Fiber& fb, int v) const;
+  // The fiber through world point `p` of (layer_id, face); nullopt for an unknown layer/face.
+  std::optional<Fiber> fiber_at(int layer_id, int face, const glm::vec3& p) const;
+  std::optional<glm::vec3> barycentric(int layer_id, int face, const glm::vec3& p) const;
+  int nearest_edge(int face, const glm::vec3& bary) const;  // base edge of `face` nearest the point
   void overlay_base(OverlayBatch& b) const;
   void overlay_steps(OverlayBatch& b) const;
 
@@ -148,7 +174,9 @@ class SceneView {
   mutable ConstructionSteps steps_;
   mutable std::vector<int> growth_rank_;  // per base face: its position in the growth order
 
-  std::optional<Fiber> fiber_;
+  std::optional<Fiber> fiber_;        // pinned by a click
+  std::optional<Fiber> hover_fiber_;  // under the mouse, drawn while none is pinned
+  std::optional<Hover> hover_;
   std::optional<int> pending_;  // first vertex of a two-click tool
   int drag_from_ = -1, drag_to_ = -1;
 };

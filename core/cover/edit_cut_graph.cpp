@@ -83,12 +83,28 @@ CutGraph replace_two_by_third(const SurfaceMesh& mesh, const CutGraph& cut, cons
   return apply(mesh, cut, k, face, -ga);
 }
 
+CutGraph apply_cut_graph_edit(const SurfaceMesh& mesh, const CutGraph& cut, const std::vector<int>& k,
+                              const CutGraphEdit& edit) {
+  return edit.kind == CutGraphEditKind::replace_edge_by_two ? replace_edge_by_two(mesh, cut, k, edit.edge, edit.face)
+                                                            : replace_two_by_third(mesh, cut, k, edit.face, edit.edge);
+}
+
+CutGraphEdit cut_graph_edit_at(const SurfaceMesh& mesh, const CutGraph& cut, int face, int edge) {
+  check_face(mesh, face);
+  const int h = side_halfedge(mesh, edge, face);
+  if (h < 0) throw CoverError("edge " + to_string(edge) + " is not an edge of face " + to_string(face));
+  if (cut.layer_gap[edge] != 0) return {CutGraphEditKind::replace_edge_by_two, edge, face};
+  const bool others = cut.layer_gap[mesh.edge(SurfaceMesh::next(h))] != 0 && cut.layer_gap[mesh.edge(SurfaceMesh::prev(h))] != 0;
+  if (others) return {CutGraphEditKind::replace_two_by_third, edge, face};
+  throw CoverError("nothing to edit here: click next to an essential cut-graph edge to move it across the face, "
+                   "or next to the free edge of a face whose other two edges are essential");
+}
+
 CoverTopology topology_of(const CoverReport& report) { return {report.chi_cover, report.components_genus}; }
 
 CutGraph checked_edit(const SurfaceMesh& mesh, const RosyField& field, const std::vector<int>& k,
                       const CutGraph& cut, CutGraphEditKind kind, int edge, int face, const CoverTopology& before) {
-  CutGraph out = kind == CutGraphEditKind::replace_edge_by_two ? replace_edge_by_two(mesh, cut, k, edge, face)
-                                                               : replace_two_by_third(mesh, cut, k, face, edge);
+  CutGraph out = apply_cut_graph_edit(mesh, cut, k, {kind, edge, face});
   const CoverTopology after = topology_of(verify_cover(mesh, field, build_cover(mesh, out, k)));
   if (!(after == before))
     throw InternalError("a cut-graph edit changed the cover's topology (chi " + to_string(before.chi) + " -> " +

@@ -12,12 +12,24 @@
 // the essential cut graph stays inside the cut graph; the growth order is not changed.
 // `checked_edit` rebuilds and verifies the cover after the edit and throws InternalError if
 // its chi, components or genus per component changed (paper property 7: they cannot).
+// An edit is also data (CutGraphEdit): a scene stores its edits and replays them in order on
+// the grown cut graph, so a saved scene reopens with the same essential cut graph.
 #include <vector>
 
 #include "core/cover/cut_graph.h"
 #include "core/cover/verify_cover.h"
 
 namespace bcs {
+
+enum class CutGraphEditKind { replace_edge_by_two, replace_two_by_third };
+
+// One edit: for replace_two_by_third `edge` is the third edge (the one that becomes essential).
+struct CutGraphEdit {
+  CutGraphEditKind kind = CutGraphEditKind::replace_edge_by_two;
+  int edge = -1;
+  int face = -1;
+  bool operator==(const CutGraphEdit&) const = default;
+};
 
 CutGraph replace_edge_by_two(const SurfaceMesh& mesh, const CutGraph& cut, const std::vector<int>& k, int edge,
                              int face);
@@ -35,7 +47,15 @@ struct CoverTopology {
 };
 CoverTopology topology_of(const CoverReport& report);
 
-enum class CutGraphEditKind { replace_edge_by_two, replace_two_by_third };
+// Applies one edit (throws as the two operations above).
+CutGraph apply_cut_graph_edit(const SurfaceMesh& mesh, const CutGraph& cut, const std::vector<int>& k,
+                              const CutGraphEdit& edit);
+
+// The edit a click on `face` next to its edge `edge` asks for: replace_edge_by_two when `edge`
+// is essential, replace_two_by_third when it is not and the face's other two edges are (with
+// the same gap). Otherwise CoverError saying what to click instead.
+CutGraphEdit cut_graph_edit_at(const SurfaceMesh& mesh, const CutGraph& cut, int face, int edge);
+
 // Applies the edit (kind, edge, face as above: for replace_two_by_third `edge` is the third
 // edge), rebuilds and verifies the cover, and compares its topology with `before`.
 CutGraph checked_edit(const SurfaceMesh& mesh, const RosyField& field, const std::vector<int>& k,

@@ -94,7 +94,7 @@ SceneParams default_scene_params() {
 }
 
 CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k, int seed,
-                                std::int64_t memory_limit_mb) {
+                                std::int64_t memory_limit_mb, const std::vector<CutGraphEdit>& cut_edits) {
   CoverStage st;
   const auto ts = std::chrono::steady_clock::now();
   st.safe = split_singular_edges(base, field, k);
@@ -104,6 +104,14 @@ CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field,
   st.safe_ms = ms_since(ts);
   const auto t0 = std::chrono::steady_clock::now();
   st.cut = grow_cut_graph(st.safe.mesh, mt, st.safe.k, seed);
+  for (size_t i = 0; i < cut_edits.size(); ++i) {
+    try {
+      st.cut = apply_cut_graph_edit(st.safe.mesh, st.cut, st.safe.k, cut_edits[i]);
+    } catch (const CoverError& e) {
+      throw CoverError("cut-graph edit " + std::to_string(i + 1) + " of " + std::to_string(cut_edits.size()) +
+                       " does not fit this scene: " + e.what());
+    }
+  }
   st.cover = build_cover(st.safe.mesh, st.cut, st.safe.k);
   st.build_ms = ms_since(t0);
   const auto t1 = std::chrono::steady_clock::now();
@@ -128,7 +136,8 @@ void Scene::commit(SceneParams next, const std::string* sample_bytes, bool recor
   std::shared_ptr<FieldStage> field = field_;
   if (field_changed) field = make_field_stage(*mesh, next);
   std::shared_ptr<CoverStage> cover = cover_;
-  if (field_changed || next.seed_face != params_.seed_face || !cover) {
+  const bool cut_changed = next.cut_edits != params_.cut_edits;
+  if (field_changed || next.seed_face != params_.seed_face || cut_changed || !cover) {
     const long long faces = static_cast<long long>(next.N) * field->mesh.num_faces();
     if (faces > kMaxSceneCoverFaces)
       throw CoverError("the " + std::to_string(next.N) + "-fold cover would have " + std::to_string(faces) +
@@ -137,7 +146,12 @@ void Scene::commit(SceneParams next, const std::string* sample_bytes, bool recor
     cover = std::make_shared<CoverStage>(
         build_verified_cover(field->mesh, field->field, field->analysis.k,
                              next.seed_face < field->mesh.num_faces() ? next.seed_face : -1,  // stale after refining
-                             /*memory_limit_mb=*/1536));
+                             /*memory_limit_mb=*/1536, next.cut_edits));
+    // Paper property 7: editing the cut graph cannot change the cover's topology.
+    if (cover_ && !field_changed && next.seed_face == params_.seed_face && cut_changed &&
+        !(topology_of(cover->report) == topology_of(cover_->report)))
+      throw InternalError("a cut-graph edit changed the cover's topology (chi " + std::to_string(cover_->report.chi_cover) +
+                          " -> " + std::to_string(cover->report.chi_cover) + "): this is a bug");
   }
   // Everything computed: now change the scene (nothing below throws).
   if (record_undo) {
@@ -158,6 +172,12 @@ void Scene::apply(SceneParams next, const std::string* sample_bytes) { commit(st
 void Scene::edit(const std::function<void(SceneParams&)>& change) {
   SceneParams next = params_;
   change(next);
+  // Cut edits name edges of the cover's base and act on the grown cut graph: a new field or
+  // seed leaves them stale, unless the change set new ones itself.
+  const bool stale = !same_mesh(next.mesh, params_.mesh) || next.N != params_.N || next.field_mode != params_.field_mode ||
+                     next.singularities != params_.singularities || next.holonomy != params_.holonomy ||
+                     next.seed_face != params_.seed_face;
+  if (stale && next.cut_edits == params_.cut_edits) next.cut_edits.clear();
   commit(std::move(next), nullptr, true);
 }
 
@@ -209,6 +229,16 @@ void Scene::set_holonomy(int generator, std::optional<int> k) {
 void Scene::set_seed_face(int face) {
   if (face < -1 || face >= field_->mesh.num_faces()) throw CoverError("seed face " + std::to_string(face) + " does not exist");
   edit([&](SceneParams& p) { p.seed_face = face; });
+}
+
+void Scene::edit_cut_graph(const CutGraphEdit& e) {
+  edit([&](SceneParams& p) { p.cut_edits.push_back(e); });
+}
+void Scene::edit_cut_graph_at(int face, int edge) {
+  edit_cut_graph(cut_graph_edit_at(cover_->safe.mesh, cover_->cut, face, edge));
+}
+void Scene::clear_cut_edits() {
+  edit([](SceneParams& p) { p.cut_edits.clear(); });
 }
 
 bool Scene::undo() {

@@ -15,6 +15,7 @@
 #include "core/cover/branched_cover.h"
 #include "core/cover/cover_memory.h"
 #include "core/cover/cut_graph.h"
+#include "core/cover/edit_cut_graph.h"
 #include "core/cover/safe_base.h"
 #include "core/cover/verify_cover.h"
 #include "core/field/field_analysis.h"
@@ -81,6 +82,12 @@ class Scene {
   void split_singularity(int v, int part, int to);
   void set_holonomy(int generator, std::optional<int> k);
   void set_seed_face(int face);
+  // Cut-graph edits (ids of cover().safe.mesh): the cover is rebuilt and must keep its
+  // topology (InternalError otherwise). `edit_cut_graph_at` picks the edit a click next to
+  // `edge` of `face` asks for (cut_graph_edit_at).
+  void edit_cut_graph(const CutGraphEdit& e);
+  void edit_cut_graph_at(int face, int edge);
+  void clear_cut_edits();
 
   bool can_undo() const { return !undo_.empty(); }
   bool can_redo() const { return !redo_.empty(); }
@@ -100,9 +107,11 @@ class Scene {
 };
 
 // The stages of a mesh + field, as the CLI and the scene both build them: safe base, the
-// memory check (CoverError above `memory_limit_mb`), cut graph, cover, verification (throws
-// CoverError unless every check holds).
+// memory check (CoverError above `memory_limit_mb`), cut graph (then `cut_edits` applied in
+// order; CoverError for one that does not fit), cover, verification (throws CoverError unless
+// every check holds).
 CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k,
-                                int seed_face = -1, std::int64_t memory_limit_mb = kDefaultCoverMemoryLimitMB);
+                                int seed_face = -1, std::int64_t memory_limit_mb = kDefaultCoverMemoryLimitMB,
+                                const std::vector<CutGraphEdit>& cut_edits = {});
 
 }  // namespace bcs

@@ -23,6 +23,10 @@ std::string scene_to_json(const SceneParams& p, bool include_mesh_data) {
   for (const auto& h : p.holonomy) hol.push_back(h ? json(*h) : json(nullptr));
   j["field"] = {{"mode", p.field_mode}, {"singularities", sing}, {"holonomy", hol}};
   j["seed_face"] = p.seed_face;
+  json edits = json::array();
+  for (const auto& e : p.cut_edits)
+    edits.push_back({e.kind == CutGraphEditKind::replace_edge_by_two ? "edge_by_two" : "two_by_third", e.edge, e.face});
+  j["cut_edits"] = edits;
   json tr = json::array();
   for (const auto& t : p.layer_transforms) tr.push_back({{"t", t.translate}, {"r", t.rotate_deg}, {"s", t.scale}});
   j["layers"] = {{"mode", p.layers}, {"explode", p.explode}, {"transforms", tr}};
@@ -78,6 +82,19 @@ SceneParams scene_from_json(const std::string& text) {
       else throw Error("scene: field.holonomy entries must be integers or null");
     }
   if (j.contains("seed_face")) p.seed_face = get<int>(j, "seed_face", "scene");
+  if (j.contains("cut_edits")) {
+    const json edits = j.at("cut_edits");
+    if (!edits.is_array()) throw Error("scene: cut_edits must be an array of [kind, edge, face]");
+    for (const auto& e : edits) {
+      if (!e.is_array() || e.size() != 3 || !e[0].is_string() || !e[1].is_number_integer() || !e[2].is_number_integer())
+        throw Error("scene: cut_edits entries must be [\"edge_by_two\" or \"two_by_third\", edge, face]");
+      const std::string kind = e[0].get<std::string>();
+      if (kind != "edge_by_two" && kind != "two_by_third")
+        throw Error("scene: cut_edits kind must be edge_by_two or two_by_third, got \"" + kind + "\"");
+      p.cut_edits.push_back({kind == "edge_by_two" ? CutGraphEditKind::replace_edge_by_two : CutGraphEditKind::replace_two_by_third,
+                             e[1].get<int>(), e[2].get<int>()});
+    }
+  }
   if (j.contains("layers")) {
     const json l = j.at("layers");
     if (l.contains("mode")) p.layers = get<std::string>(l, "mode", "layers");

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cover/edit_cut_graph.h"
 #include "core/field/singularity_edits.h"
 #include "core/mesh/triangle_soup.h"
 
@@ -36,6 +37,10 @@ struct SceneParams {
   SingularitySet singularities;           // prescribed mode (vertex ids of the mesh as read)
   std::vector<std::optional<int>> holonomy;  // per generator; empty entry = smoothest choice
   int seed_face = -1;                     // -1: automatic (farthest from singularities)
+  // Cut-graph edits, replayed in order on the grown cut graph; ids of the cover's base (the
+  // field's mesh with singular edges split). A change of field or seed makes them stale:
+  // Scene::edit drops them then.
+  std::vector<CutGraphEdit> cut_edits;
   std::string layers = "colocated";       // "colocated" | "stacked"
   double explode = 0;                     // 0 = colocated .. 1 = fully separated
   std::vector<LayerTransform> layer_transforms;  // per layer (missing = identity)

@@ -81,6 +81,8 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
     setSurfaceMode: (mode, options = {}) => call('setSurfaceMode', { mode, ...options }),
     setLayers: (layers) => call('setLayers', { layers }),
     pick: (x, y, focus = false) => call('pick', { x, y, focus }),
+    // What is under (x, y), like pick but with no effect (no fiber, no tool, no camera).
+    hitTest: (x, y) => call('hitTest', { x, y }),
     setBackground: (rgb) => call('setBackground', { color: rgb }),
     setSurfaceColor: (rgb) => call('setSurfaceColor', { color: rgb }),
     setCamera: (camera) => call('setCamera', camera),

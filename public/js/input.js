@@ -18,7 +18,7 @@ export function forwardInput(canvas, app) {
     app.pointer(0, e.pointerId, kind(e), ...at(e), button(e), e.shiftKey);
     e.preventDefault();
   });
-  canvas.addEventListener('pointermove', (e) => app.pointer(1, e.pointerId, kind(e), ...at(e), 0, e.shiftKey));
+  canvas.addEventListener('pointermove', (e) => app.pointer(1, e.pointerId, kind(e), ...at(e), e.buttons, e.shiftKey));
   canvas.addEventListener('pointerup', (e) => app.pointer(2, e.pointerId, kind(e), ...at(e), button(e), e.shiftKey));
   canvas.addEventListener('pointercancel', (e) => app.pointer(3, e.pointerId, kind(e), ...at(e), 0, false));
   canvas.addEventListener('pointerleave', (e) => {

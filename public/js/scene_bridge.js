@@ -65,6 +65,10 @@ export function sceneMethods(call, getApp, waitFrames) {
     resetLayerTransforms: () => call('resetLayerTransforms'),
     setStep: (step) => call('setStep', { step }),
     setTool: (tool) => call('setTool', { tool }),
+    // Cut-graph edits: the click form (face + the edge beside the click) or an explicit kind.
+    editCutGraph: (face, edge, kind) => call('editCutGraph', kind === undefined ? { face, edge } : { face, edge, kind }),
+    clearCutEdits: () => call('clearCutEdits'),
+    cutGraph: () => call('cutGraph'),
     clearFiber: () => call('clearFiber'),
     // What a click at canvas CSS pixel (x, y) highlights: state().scene.fiber.
     pickFiber: (x, y) => { call('pick', { x, y }); return call('sceneState').fiber; },

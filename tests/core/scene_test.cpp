@@ -5,6 +5,7 @@
 #include "core/scene/scene.h"
 
 #include <fstream>
+#include <optional>
 #include <sstream>
 
 using namespace bcs;
@@ -105,4 +106,79 @@ TEST(Scene, BinaryMeshFileSurvivesTheSceneJson) {
   EXPECT_EQ(base64_encode("a"), "YQ==");
   EXPECT_THROW(base64_decode("YQ="), Error);
   EXPECT_THROW(base64_decode("Y*=="), Error);
+}
+
+namespace {
+// An essential edge whose replacement by the other two edges of one of its faces is allowed
+// (no singular vertex of that face loses its last essential edge).
+std::optional<CutGraphEdit> allowed_edge_by_two(const Scene& s) {
+  const SurfaceMesh& m = s.cover().safe.mesh;
+  for (int e : essential_cut_graph_edges(s.cover().cut)) {
+    for (int h : {m.edge_halfedge(e), m.twin(m.edge_halfedge(e))}) {
+      const CutGraphEdit edit{CutGraphEditKind::replace_edge_by_two, e, SurfaceMesh::face_of(h)};
+      try {
+        apply_cut_graph_edit(m, s.cover().cut, s.cover().safe.k, edit);
+        return edit;
+      } catch (const CoverError&) {
+      }
+    }
+  }
+  return std::nullopt;
+}
+}  // namespace
+
+TEST(Scene, CutGraphEditsKeepTheTopologyUndoAndSurviveTheJson) {
+  Scene s;
+  s.set_n(3);
+  s.add_pair(10, 500);
+  const auto essential_before = essential_cut_graph_edges(s.cover().cut);
+  const CoverTopology topology = topology_of(s.cover().report);
+  const auto edit = allowed_edge_by_two(s);
+  ASSERT_TRUE(edit.has_value());
+  s.edit_cut_graph(*edit);
+  EXPECT_EQ(s.params().cut_edits.size(), 1u);
+  EXPECT_EQ(s.cover().cut.layer_gap[edit->edge], 0);  // the edge left the essential cut graph
+  EXPECT_NE(essential_cut_graph_edges(s.cover().cut), essential_before);
+  EXPECT_TRUE(topology_of(s.cover().report) == topology);
+  EXPECT_TRUE(s.cover().report.ok());
+
+  // The click form: next to the (now free) edge, whose face's other two edges carry the same gap.
+  s.edit_cut_graph_at(edit->face, edit->edge);
+  EXPECT_EQ(s.params().cut_edits.back().kind, CutGraphEditKind::replace_two_by_third);
+  EXPECT_EQ(essential_cut_graph_edges(s.cover().cut), essential_before);
+  EXPECT_TRUE(topology_of(s.cover().report) == topology);
+
+  // A saved scene reopens with the same cut graph.
+  s.undo();
+  const std::string json = scene_to_json(s.params());
+  EXPECT_NE(json.find("\"cut_edits\":[[\"edge_by_two\""), std::string::npos) << json;
+  Scene t(scene_from_json(json));
+  EXPECT_EQ(t.cover().cut.layer_gap, s.cover().cut.layer_gap);
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(essential_cut_graph_edges(s.cover().cut), essential_before);
+
+  // A click where nothing fits, and an edit that does not fit, are refused and change nothing.
+  const int rev = s.revision();
+  const SurfaceMesh& m = s.cover().safe.mesh;  // valid until the next successful edit
+  int free_face = -1, free_edge = -1;
+  for (int f = 0; f < m.num_faces() && free_face < 0; ++f) {
+    int essential = 0;
+    for (int i = 0; i < 3; ++i) essential += s.cover().cut.layer_gap[m.edge(SurfaceMesh::halfedge(f, i))] != 0;
+    if (essential == 0) free_face = f, free_edge = m.edge(SurfaceMesh::halfedge(f, 0));
+  }
+  ASSERT_GE(free_face, 0);
+  EXPECT_THROW(s.edit_cut_graph_at(free_face, free_edge), CoverError);
+  EXPECT_THROW(s.edit_cut_graph({CutGraphEditKind::replace_edge_by_two, free_edge, free_face}), CoverError);
+  EXPECT_EQ(s.revision(), rev);
+  EXPECT_THROW(scene_from_json(R"({"schema":1,"mesh":{"kind":"primitive","name":"torus","faces":1200},"N":2,"field":{"mode":"smoothest","singularities":[]},"cut_edits":[["sideways",1,2]]})"),
+               Error);
+
+  // A field edit drops the edits (they named edges of the old cut graph).
+  s.edit_cut_graph(*allowed_edge_by_two(s));
+  const SurfaceMesh& read = s.mesh().base;  // the mesh stage outlives cover edits
+  int to = -1;
+  for (int h : read.outgoing_halfedges(10))
+    if (k_at(s.params().singularities, read.head(h)) == 0) to = read.head(h);
+  s.move_singularity(10, to);
+  EXPECT_TRUE(s.params().cut_edits.empty());
 }
