@@ -18,7 +18,7 @@
 #include "core/cover/cut_graph.h"
 #include "core/cover/safe_base.h"
 #include "core/cover/verify_cover.h"
-#include "core/scene/scene.h"
+#include "core/scene/scene_stages.h"
 #include "core/field/holonomy.h"
 #include "core/field/rosy_file.h"
 #include "core/field/transport.h"

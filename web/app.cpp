@@ -266,6 +266,10 @@ void App::tick(double time_ms) {
 void App::draw_frame(double time_s) {
   const CanvasSize& s = gl_.size();
   input_.viewport_height = s.css_height;
+  if (scene_.busy()) {  // a heavy edit: a few milliseconds of it per frame
+    scene_.advance();
+    request_frames(scene_.busy() ? 1 : 2);
+  }
   if (hover_at_ && scene_.visible()) update_hover();  // before the UI, which shows its tooltip
   // UI first: its edits (a checkbox, a new mesh) show in this very frame.
   const bool more_input = ui_.new_frame(s.css_width, s.css_height, s.pixel_ratio, time_s);

@@ -13,17 +13,8 @@
 namespace bcs::web {
 
 namespace {
-// A heavy edit waits one frame, so the frame showing "working..." reaches the screen first.
-std::function<void()> g_deferred;
-std::string g_working;
 double g_play_last = -1;
 bool g_playing = false;
-
-void defer(App& app, const std::string& what, std::function<void()> fn) {
-  g_working = what;
-  g_deferred = std::move(fn);
-  app.request_frames(3);
-}
 
 void surface_section(App& app, SceneView& sv) {
   const SceneParams& p = sv.scene().params();
@@ -35,18 +26,7 @@ void surface_section(App& app, SceneView& sv) {
     for (const char* n : names)
       if (ImGui::Selectable(n, p.mesh.kind == "primitive" && p.mesh.name == n)) {
         const std::string name = n;
-        defer(app, "building the " + name + "...", [&app, &sv, name] {
-          if (sv.run([&](Scene& s) {
-                s.edit([&](SceneParams& q) {
-                  q.mesh = {"primitive", name, faces, nullptr};
-                  q.singularities.clear();
-                  q.holonomy.clear();
-                  q.field_mode = "smoothest";
-                  q.seed_face = -1;
-                });
-              }))
-            app.reset_camera();
-        });
+        sv.start([&](Scene& s) { s.set_mesh({"primitive", name, faces, nullptr}); }, [ap = &app] { ap->reset_camera(); });
       }
     ImGui::EndCombo();
   }
@@ -71,10 +51,10 @@ void field_section(App& app, SceneView& sv) {
   ImGui::PopItemWidth();
   if ((slider_done || N != p.N) && !ImGui::IsAnyItemActive() && N != p.N) {
     const int target = N;
-    defer(app, "building the " + std::to_string(target) + "-fold cover...", [&sv, target] { sv.run([&](Scene& s) { s.set_n(target); }); });
+    sv.start([&](Scene& s) { s.set_n(target); });
   }
   ImGui::PopItemWidth();
-  if (ImGui::Button("Smoothest field")) defer(app, "solving for the smoothest field...", [&sv] { sv.run([](Scene& s) { s.set_field_mode("smoothest"); }); });
+  if (ImGui::Button("Smoothest field")) sv.start([](Scene& s) { s.set_field_mode("smoothest"); });
   note_ui_item("Smoothest field");
   ImGui::SameLine();
   if (ImGui::Button("Designed")) sv.run([](Scene& s) { s.set_field_mode("prescribed"); });
@@ -236,29 +216,29 @@ void construction_section(App& app, SceneView& sv, double time_s) {
 
 void draw_design_panel(App& app) {
   SceneView& sv = app.scene();
-  if (g_deferred && g_working.empty()) {
-    auto fn = std::move(g_deferred);
-    g_deferred = nullptr;
-    fn();
-  }
   const ImVec2 size = ImGui::GetIO().DisplaySize;
   ImGui::SetNextWindowPos(ImVec2(8, size.y - 8), ImGuiCond_FirstUseEver, ImVec2(0, 1));
   ImGui::SetNextWindowSizeConstraints(ImVec2(260, 0), ImVec2(360, size.y * 0.7f));
   ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   note_ui_item("Scene");
-  if (!g_working.empty()) {
-    ImGui::TextColored(ImVec4(0.8f, 0.4f, 0, 1), "working: %s", g_working.c_str());
-    g_working.clear();  // the deferred edit runs next frame, after this one is shown
+  if (const SceneJob* job = sv.job()) {
+    ImGui::TextColored(ImVec4(0.8f, 0.4f, 0, 1), "working: %s", job->stage().c_str());
+    ImGui::ProgressBar(static_cast<float>(job->progress()), ImVec2(200, 0));
+    note_ui_item("progress");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("cancel")) sv.cancel_job();
   }
   if (!sv.last_error().empty()) {
     ImGui::PushTextWrapPos(330);
     ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", sv.last_error().c_str());
     ImGui::PopTextWrapPos();
   }
+  ImGui::BeginDisabled(sv.busy());  // one edit at a time; the view stays live meanwhile
   if (ImGui::CollapsingHeader("Surface")) surface_section(app, sv);
   if (ImGui::CollapsingHeader("Field", ImGuiTreeNodeFlags_DefaultOpen)) field_section(app, sv);
   if (ImGui::CollapsingHeader("Layers")) layers_section(app, sv);
   if (ImGui::CollapsingHeader("Cut graph and construction")) construction_section(app, sv, ImGui::GetTime());
+  ImGui::EndDisabled();
   ImGui::End();
 }
 

@@ -29,6 +29,20 @@ json edit(App& a, SceneView& sv, const std::function<void(Scene&)>& fn) {
   return sv.state();
 }
 
+// With {"staged": true} in the arguments the edit runs as a job over the next frames instead
+// (state().scene.job while it runs, lastJob when it ended); bad arguments still throw now.
+json edit(App& a, SceneView& sv, const std::function<void(Scene&)>& fn, const json& args, std::function<void()> on_done = {}) {
+  if (args.value("staged", false)) {
+    if (!sv.start(fn, std::move(on_done))) throw Error(sv.last_error());
+    a.request_frames(2);
+    return sv.state();
+  }
+  edit(a, sv, fn);
+  if (on_done) on_done();
+  return sv.state();
+}
+
+
 std::array<double, 3> triple(const json& v, const char* what) {
   if (!v.is_array() || v.size() != 3) throw Error(std::string(what) + " must be an array of 3 numbers");
   return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
@@ -50,9 +64,9 @@ const std::map<std::string, SceneCommand>& table() {
       {"sceneState", [](App&, SceneView& sv, const json&) { return sv.state(); }},
       {"setN", [](App& a, SceneView& sv, const json& args) {
          const int N = args.at("N").get<int>();
-         return edit(a, sv, [&](Scene& s) { s.set_n(N); });
+         return edit(a, sv, [&](Scene& s) { s.set_n(N); }, args);
        }},
-      {"smoothest", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.set_field_mode("smoothest"); }); }},
+      {"smoothest", [](App& a, SceneView& sv, const json& args) { return edit(a, sv, [](Scene& s) { s.set_field_mode("smoothest"); }, args); }},
       {"prescribed", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.set_field_mode("prescribed"); }); }},
       {"addPair", [](App& a, SceneView& sv, const json& args) {
          const int p = args.at("plus").get<int>(), m = args.at("minus").get<int>();
@@ -83,22 +97,14 @@ const std::map<std::string, SceneCommand>& table() {
          const int f = args.at("face").get<int>();
          return edit(a, sv, [&](Scene& s) { s.set_seed_face(f); });
        }},
-      {"undo", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.undo(); }); }},
-      {"redo", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.redo(); }); }},
+      {"undo", [](App& a, SceneView& sv, const json& args) { return edit(a, sv, [](Scene& s) { s.undo(); }, args); }},
+      {"redo", [](App& a, SceneView& sv, const json& args) { return edit(a, sv, [](Scene& s) { s.redo(); }, args); }},
+      {"cancelJob", [](App& a, SceneView& sv, const json&) { sv.cancel_job(); a.request_frames(2); return sv.state(); }},
       {"setScenePrimitive", [](App& a, SceneView& sv, const json& args) {
          const std::string name = args.at("name").get<std::string>();
          const int faces = args.value("faces", 1200);
-         json out = edit(a, sv, [&](Scene& s) {
-           s.edit([&](SceneParams& p) {
-             p.mesh = {"primitive", name, faces, nullptr};
-             p.singularities.clear();
-             p.holonomy.clear();
-             p.field_mode = "smoothest";
-             p.seed_face = -1;
-           });
-         });
-         a.reset_camera();
-         return out;
+         return edit(a, sv, [&](Scene& s) { s.set_mesh({"primitive", name, faces, nullptr}); }, args,
+                     [ap = &a] { ap->reset_camera(); });
        }},
       {"setArrangement", [](App& a, SceneView& sv, const json& args) {
          const std::string m = args.at("arrangement").get<std::string>();
@@ -287,7 +293,7 @@ bool scene_pointer(App& app, int phase, int kind, float x, float y, int button) 
   else if (phase == 1 && kind == 0 && button == 0 && !sv.dragging()) app.request_hover(x, y);
   if (sv.step >= 0) return false;
   if (phase == 0) {
-    if (button != 0 || ImGui::GetIO().WantCaptureMouse || !sv.show_glyphs) return false;
+    if (button != 0 || ImGui::GetIO().WantCaptureMouse || !sv.show_glyphs || sv.busy()) return false;
     const int v = singularity_under(app, x, y);
     if (v < 0) return false;
     app.end_hover();
@@ -331,23 +337,27 @@ std::string result_json(const std::function<json()>& fn) {
   }
 }
 
-// kind "sample" or "file": the mesh's bytes; the field starts as the smoothest one.
-std::string scene_load_mesh(const std::string& kind, const std::string& name, const std::string& bytes) {
+// kind "sample" or "file": the mesh's bytes; the field starts as the smoothest one. `staged`:
+// read, factorise and solve over the next frames (state().scene.job); else at once.
+std::string scene_load_mesh(const std::string& kind, const std::string& name, const std::string& bytes, bool staged) {
   return result_json([&] {
     if (kind != "sample" && kind != "file") throw Error("mesh kind must be sample or file, got '" + kind + "'");
     App& a = *app();
     SceneView& sv = a.scene();
-    SceneParams p = sv.scene().params();
-    p.mesh = {kind, name, 0, kind == "file" ? std::make_shared<const std::string>(bytes) : nullptr};
-    p.singularities.clear();
-    p.holonomy.clear();
-    p.field_mode = "smoothest";
-    p.seed_face = -1;
-    p.layer_transforms.clear();
-    if (!sv.run([&](Scene& s) { s.apply(p, &bytes); }, false)) throw Error(sv.last_error());
-    sv.set_visible(true);
-    sv.sync_gpu();
-    a.reset_camera();
+    MeshSource src{kind, name, 0, kind == "file" ? std::make_shared<const std::string>(bytes) : nullptr};
+    auto apply = [&](Scene& s) { s.set_mesh(src, &bytes); };
+    auto shown = [ap = &a] {
+      ap->scene().set_visible(true);
+      ap->scene().sync_gpu();
+      ap->reset_camera();
+    };
+    if (staged) {
+      if (!sv.start(apply, shown)) throw Error(sv.last_error());
+      a.request_frames(2);
+      return sv.state();
+    }
+    if (!sv.run(apply, false)) throw Error(sv.last_error());
+    shown();
     return sv.state();
   });
 }

@@ -2,8 +2,9 @@
 // The scene's ImGui windows: "Topology" (always shown with the scene: the core report's
 // numbers, the Riemann-Hurwitz equation filled in, every check), and "Scene" (surface,
 // field design, layers, construction steps). They edit the scene through SceneView::run, so
-// a failed edit shows the core's message and keeps the scene. Heavy edits (N, surface) are
-// run one frame after the click, so "working..." is on screen while they run.
+// a failed edit shows the core's message and keeps the scene. Heavy edits (N, surface,
+// smoothest field) run as a SceneJob a few milliseconds per frame, with a progress bar and a
+// cancel button; the panel is disabled meanwhile, the view stays live.
 #include <string>
 
 #include "core/cover/verify_cover.h"

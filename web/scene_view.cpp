@@ -7,6 +7,7 @@
 #include <numeric>
 #include <cstdio>
 #include <set>
+#include <utility>
 
 #include <glm/gtc/matrix_transform.hpp>
 
@@ -56,6 +57,7 @@ std::optional<SceneTool> tool_from_name(const std::string& name) {
 SceneView::SceneView(Reporter report_error) : report_(std::move(report_error)), scene_(std::make_unique<Scene>()) {}
 
 bool SceneView::run(const std::function<void(Scene&)>& edit, bool report) {
+  cancel_job();
   const auto t0 = Clock::now();
   try {
     edit(*scene_);
@@ -66,6 +68,59 @@ bool SceneView::run(const std::function<void(Scene&)>& edit, bool report) {
     error_ = e.what();
     if (report && report_) report_(error_);
     return false;
+  }
+}
+
+bool SceneView::start(const std::function<void(Scene&)>& edit, std::function<void()> on_done) {
+  cancel_job();
+  try {
+    job_ = scene_->stage(edit);
+  } catch (const std::exception& e) {
+    error_ = e.what();
+    last_job_ = {0, 0, 0, false, error_, {}};
+    if (report_) report_(error_);
+    return false;
+  }
+  error_.clear();
+  job_figures_ = {};
+  on_done_ = std::move(on_done);
+  if (!job_) {  // nothing to compute
+    last_job_ = {};
+    if (on_done_) std::exchange(on_done_, nullptr)();
+  }
+  return true;
+}
+
+void SceneView::advance() {
+  // Steps run while the frame has spent under this much on them; one step is never split.
+  constexpr double kFrameBudgetMs = 8;
+  if (!job_) return;
+  const auto t0 = Clock::now();
+  try {
+    do {
+      const auto ts = Clock::now();
+      std::string stage = job_->stage();
+      job_->step();
+      const double ms = ms_since(ts);
+      job_figures_.step_ms.emplace_back(std::move(stage), ms);
+      ++job_figures_.steps;
+      job_figures_.total_ms += ms;
+      job_figures_.longest_step_ms = std::max(job_figures_.longest_step_ms, ms);
+    } while (!job_->done() && ms_since(t0) < kFrameBudgetMs);
+    if (!job_->done()) return;
+    scene_->finish(*job_);
+    job_.reset();
+    edit_ms_ = job_figures_.total_ms;
+    last_job_ = job_figures_;
+    if (on_done_) std::exchange(on_done_, nullptr)();
+  } catch (const std::exception& e) {
+    job_.reset();
+    on_done_ = nullptr;
+    error_ = e.what();
+    last_job_ = job_figures_;
+    last_job_.ok = false;
+    last_job_.error = error_;
+    if (report_) report_(error_);
   }
 }
 
@@ -644,6 +699,10 @@ json SceneView::state() const {
       {"tool", tool_name(tool)},
       {"cutEdits", static_cast<int>(p.cut_edits.size())},
       {"essentialEdges", static_cast<int>(essential_cut_graph_edges(cs.cut).size())},
+      {"job", job_ ? json{{"stage", job_->stage()}, {"progress", job_->progress()}, {"steps", job_figures_.steps}} : json(nullptr)},
+      {"lastJob", {{"ok", last_job_.ok}, {"error", last_job_.error}, {"steps", last_job_.steps},
+                   {"longestStepMs", last_job_.longest_step_ms}, {"totalMs", last_job_.total_ms},
+                   {"stepMs", last_job_.step_ms}}},
       {"error", error_},
       {"editMs", edit_ms_},
       {"uploadMs", upload_ms_},

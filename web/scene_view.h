@@ -78,6 +78,16 @@ class SceneView {
   // Returns whether it succeeded.
   bool run(const std::function<void(Scene&)>& edit, bool report = true);
   const std::string& last_error() const { return error_; }
+
+  // Heavy edits in steps (core/scene/scene.h's SceneJob): `edit` is staged now (bad arguments
+  // fail at once, reported, false), then each frame the app calls advance(), which runs steps
+  // for a few milliseconds (at least one), commits when the job is done and calls `on_done`.
+  // A direct run() drops a job in flight.
+  bool start(const std::function<void(Scene&)>& edit, std::function<void()> on_done = {});
+  bool busy() const { return job_ != nullptr; }
+  void advance();
+  void cancel_job() { job_.reset(), on_done_ = nullptr; }
+  const SceneJob* job() const { return job_.get(); }
   double last_edit_ms() const { return edit_ms_; }
   double last_upload_ms() const { return upload_ms_; }
 
@@ -158,6 +168,15 @@ class SceneView {
 
   Reporter report_;
   std::unique_ptr<Scene> scene_;
+  std::unique_ptr<SceneJob> job_;
+  std::function<void()> on_done_;
+  struct JobFigures {
+    int steps = 0;
+    double longest_step_ms = 0, total_ms = 0;
+    bool ok = true;
+    std::string error;
+    std::vector<std::pair<std::string, double>> step_ms;  // each step: its stage and time
+  } job_figures_, last_job_;
   bool visible_ = false;
   std::string error_;
   double edit_ms_ = 0, upload_ms_ = 0;

@@ -1,5 +1,6 @@
 #include "core/cover/verify_cover.h"
 
+#include <numbers>
 #include <numeric>
 #include <string>
 
@@ -76,7 +77,8 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
 
   // Base quantities: the matching the cover must follow and the indices the formulas use.
   const FaceFrames base_frames = face_frames(base);
-  const EdgeMatching base_matching = principal_matching(base, edge_transport(base, base_frames), field);
+  const std::vector<double> base_transport = edge_transport(base, base_frames);
+  const EdgeMatching base_matching = principal_matching(base, base_transport, field);
   const std::vector<int> k = vertex_index_k(base, base_matching, angle_defects(base));
 
   const int ncf = cover.num_faces(), ncv = cover.num_vertices(), nch = cover.num_halfedges();
@@ -235,17 +237,38 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
   std::vector<int> lifted;
   try {
     RosyField lifted_field{1, std::vector<double>(ncf)};
-    std::vector<double> transport;
-    {
+    std::vector<double> transport, defects;
+    // The construction puts every cover vertex at its base vertex, and the covering map
+    // (checked above) puts corner i of each cover face over corner i of its base face: then
+    // each cover face is its base face exactly, and its frame, the transport across its edges
+    // and its corner angles are the base's, looked up instead of recomputed (the same
+    // functions of the same coordinates). A cover whose vertices were moved is measured from
+    // its own geometry.
+    bool colocated = true;
+    for (int p = 0; p < ncv && colocated; ++p) colocated = cover.position(p) == base.position(base_vertex[p]);
+    if (colocated) {
+      for (int cf = 0; cf < ncf; ++cf)
+        lifted_field.angle[cf] =
+            tangent_angle(base_frames, base_face[cf], rosy_direction(base_frames, field, base_face[cf], direction[cf]));
+      const auto base_halfedge = [&](int H) { return 3 * base_face[SurfaceMesh::face_of(H)] + SurfaceMesh::corner_of(H); };
+      transport.resize(cover.num_edges());
+      for (int e = 0; e < cover.num_edges(); ++e)
+        transport[e] = crossing_transport(base, base_transport, base_halfedge(cover.edge_halfedge(e)));
+      std::vector<double> base_corner(base.num_halfedges());
+      for (int h = 0; h < base.num_halfedges(); ++h) base_corner[h] = corner_angle(base, h);
+      defects.assign(ncv, 2 * std::numbers::pi);
+      for (int H = 0; H < nch; ++H) defects[cover.tail(H)] -= base_corner[base_halfedge(H)];
+    } else {
       const FaceFrames frames = face_frames(cover);
       for (int cf = 0; cf < ncf; ++cf)
         lifted_field.angle[cf] =
             tangent_angle(frames, cf, rosy_direction(base_frames, field, base_face[cf], direction[cf]));
       transport = edge_transport(cover, frames);
+      defects = angle_defects(cover);
     }
     const EdgeMatching m = principal_matching(cover, transport, lifted_field);
     transport = {};
-    lifted = vertex_index_k(cover, m, angle_defects(cover));  // checks sum = chi(B)
+    lifted = vertex_index_k(cover, m, defects);  // checks sum = chi(B)
     r.lifted_indices = true;
   } catch (const Error& e) {
     fail.add(std::string("the lifted field on the cover cannot be measured: ") + e.what());

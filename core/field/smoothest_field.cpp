@@ -10,15 +10,28 @@
 
 namespace bcs {
 
-RosyField smoothest_field(const SurfaceMesh& mesh, const FaceFrames& frames, const std::vector<double>& transport,
-                          int N, SmoothestFieldStats* stats) {
+namespace {
+using C = std::complex<double>;
+constexpr double kShift = 1e-8;
+constexpr int kBlock = 4;
+}  // namespace
+
+struct SmoothestFieldSolver::Impl {
+  Eigen::SparseMatrix<C> A;
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>> solver;
+  Eigen::VectorXd area, sqrt_area;
+  Eigen::MatrixXcd X;
+};
+
+SmoothestFieldSolver::SmoothestFieldSolver(const SurfaceMesh& mesh, const std::vector<double>& transport, int N)
+    : impl_(std::make_unique<Impl>()), N_(N) {
   check_rosy_n(N);
-  using C = std::complex<double>;
   const int nf = mesh.num_faces();
-  std::vector<double> area(nf);
+  Impl& m = *impl_;
+  m.area.resize(nf);
   double total = 0;
-  for (int f = 0; f < nf; ++f) total += area[f] = face_area(mesh, f);
-  for (auto& a : area) a *= nf / total;  // mean 1: keeps the shift well scaled
+  for (int f = 0; f < nf; ++f) total += m.area[f] = face_area(mesh, f);
+  m.area *= nf / total;  // mean 1: keeps the shift well scaled
 
   std::vector<Eigen::Triplet<C>> t;
   t.reserve(4 * mesh.num_edges());
@@ -33,45 +46,58 @@ RosyField smoothest_field(const SurfaceMesh& mesh, const FaceFrames& frames, con
     t.emplace_back(g, f, -rho);
     t.emplace_back(f, g, -std::conj(rho));
   }
-  const double shift = 1e-8;
-  for (int f = 0; f < nf; ++f) t.emplace_back(f, f, C(diag[f] + shift * area[f], 0));
-  Eigen::SparseMatrix<C> A(nf, nf);
-  A.setFromTriplets(t.begin(), t.end());
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>> solver(A);
-  if (solver.info() != Eigen::Success) throw InternalError("connection Laplacian factorisation failed");
-
+  for (int f = 0; f < nf; ++f) t.emplace_back(f, f, C(diag[f] + kShift * m.area[f], 0));
+  m.A.resize(nf, nf);
+  m.A.setFromTriplets(t.begin(), t.end());
+  m.solver.compute(m.A);
+  if (m.solver.info() != Eigen::Success) throw InternalError("connection Laplacian factorisation failed");
+  m.sqrt_area = m.area.cwiseSqrt();
   // Plain inverse iteration converges like lambda1/lambda2, close to 1 on surfaces with
   // near-degenerate optima (tori, symmetric shapes). Subspace iteration on a block of vectors
   // with a Rayleigh-Ritz step converges like lambda1/lambda(b+1) instead.
-  constexpr int b = 4;
-  Eigen::MatrixXcd X(nf, b);
-  for (int j = 0; j < b; ++j)
-    for (int f = 0; f < nf; ++f) X(f, j) = std::polar(1.0, 0.37 * f * (j + 1) + 0.11 * j);
-  const Eigen::VectorXd sqrt_area = Eigen::Map<const Eigen::VectorXd>(area.data(), nf).cwiseSqrt();
-  int it = 0;
-  double lambda = 0, prev = -1;
-  for (; it < 25; ++it) {
-    Eigen::MatrixXcd MX = Eigen::Map<const Eigen::VectorXd>(area.data(), nf).asDiagonal() * X;
-    X = solver.solve(MX);
-    // M-orthonormalise (QR of M^1/2 X), then Rayleigh-Ritz in the block.
-    Eigen::MatrixXcd Y = sqrt_area.asDiagonal() * X;
-    Eigen::HouseholderQR<Eigen::MatrixXcd> qr(Y);
-    Y = qr.householderQ() * Eigen::MatrixXcd::Identity(nf, b);
-    X = sqrt_area.cwiseInverse().asDiagonal() * Y;
-    const Eigen::MatrixXcd AX = A * X;
-    const Eigen::MatrixXcd small = X.adjoint() * AX;
-    Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (small + small.adjoint()));
-    X = X * es.eigenvectors();
-    lambda = es.eigenvalues()[0] - shift;
-    if (prev >= 0 && std::abs(prev - lambda) <= 1e-4 * std::abs(lambda)) break;  // energy stable to 1e-4
-    prev = lambda;
-  }
-  const Eigen::VectorXcd x = X.col(0);
-  if (stats) *stats = {it + 1, lambda};
-  RosyField field{N, std::vector<double>(nf)};
-  for (int f = 0; f < nf; ++f) field.angle[f] = std::arg(x[f]) / N;
-  (void)frames;
+  m.X.resize(nf, kBlock);
+  for (int j = 0; j < kBlock; ++j)
+    for (int f = 0; f < nf; ++f) m.X(f, j) = std::polar(1.0, 0.37 * f * (j + 1) + 0.11 * j);
+}
+
+SmoothestFieldSolver::~SmoothestFieldSolver() = default;
+
+bool SmoothestFieldSolver::iterate() {
+  if (done_) return true;
+  Impl& m = *impl_;
+  const Eigen::Index nf = m.X.rows();
+  m.X = m.solver.solve(m.area.asDiagonal() * m.X);
+  // M-orthonormalise (QR of M^1/2 X), then Rayleigh-Ritz in the block.
+  Eigen::MatrixXcd Y = m.sqrt_area.asDiagonal() * m.X;
+  Eigen::HouseholderQR<Eigen::MatrixXcd> qr(Y);
+  Y = qr.householderQ() * Eigen::MatrixXcd::Identity(nf, kBlock);
+  m.X = m.sqrt_area.cwiseInverse().asDiagonal() * Y;
+  const Eigen::MatrixXcd AX = m.A * m.X;
+  const Eigen::MatrixXcd small = m.X.adjoint() * AX;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (small + small.adjoint()));
+  m.X = m.X * es.eigenvectors();
+  lambda_ = es.eigenvalues()[0] - kShift;
+  ++iterations_;
+  done_ = (prev_ >= 0 && std::abs(prev_ - lambda_) <= 1e-4 * std::abs(lambda_)) || iterations_ >= kMaxIterations;
+  prev_ = lambda_;
+  return done_;
+}
+
+RosyField SmoothestFieldSolver::field() const {
+  const Eigen::Index nf = impl_->X.rows();
+  RosyField field{N_, std::vector<double>(nf)};
+  for (Eigen::Index f = 0; f < nf; ++f) field.angle[f] = std::arg(impl_->X(f, 0)) / N_;
   return field;
+}
+
+RosyField smoothest_field(const SurfaceMesh& mesh, const FaceFrames& frames, const std::vector<double>& transport,
+                          int N, SmoothestFieldStats* stats) {
+  (void)frames;
+  SmoothestFieldSolver solver(mesh, transport, N);
+  while (!solver.iterate()) {
+  }
+  if (stats) *stats = solver.stats();
+  return solver.field();
 }
 
 }  // namespace bcs

@@ -4,6 +4,12 @@
 // |z_g - exp(i N transport) z_f|^2 subject to sum area_f |z_f|^2 = 1, i.e. the smallest
 // eigenvector of the face connection Laplacian, by inverse iteration on one sparse complex
 // LDLT factorisation. Singularities fall wherever the optimum puts them.
+//
+// SmoothestFieldSolver does the same in steps (the constructor factorises, each iterate() is
+// one block iteration), so an interactive caller can show progress between them;
+// smoothest_field() runs it to the end.
+#include <memory>
+
 #include "core/field/rosy_field.h"
 
 namespace bcs {
@@ -11,6 +17,27 @@ namespace bcs {
 struct SmoothestFieldStats {
   int iterations = 0;
   double eigenvalue = 0;  // Rayleigh quotient of the result
+};
+
+class SmoothestFieldSolver {
+ public:
+  static constexpr int kMaxIterations = 25;
+  // Throws FieldError for a bad N, InternalError if the factorisation fails.
+  SmoothestFieldSolver(const SurfaceMesh& mesh, const std::vector<double>& transport, int N);
+  ~SmoothestFieldSolver();
+  // One block iteration; returns true once converged (energy stable to 1e-4) or out of iterations.
+  bool iterate();
+  bool converged() const { return done_; }
+  RosyField field() const;  // of the current iterate
+  SmoothestFieldStats stats() const { return {iterations_, lambda_}; }
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+  int N_;
+  int iterations_ = 0;
+  double lambda_ = 0, prev_ = -1;
+  bool done_ = false;
 };
 
 RosyField smoothest_field(const SurfaceMesh& mesh, const FaceFrames& frames, const std::vector<double>& transport,

@@ -1,18 +1,9 @@
-#include "core/common/stopwatch.h"
 #include "core/scene/scene.h"
 
-#include <chrono>
 #include <queue>
-#include <span>
 
 #include "core/common/error.h"
-#include "core/cover/cover_memory.h"
-#include "core/field/designed_field.h"
-#include "core/field/smoothest_field.h"
-#include "core/field/transport.h"
-#include "core/mesh/mesh_io.h"
 #include "core/mesh/primitives.h"
-#include "core/mesh/require_closed_manifold.h"
 
 namespace bcs {
 
@@ -21,47 +12,6 @@ namespace {
 bool same_mesh(const MeshSource& a, const MeshSource& b) {
   return a.kind == b.kind && a.name == b.name && (a.kind != "primitive" || a.faces == b.faces) &&
          (a.kind != "file" || a.data == b.data || (a.data && b.data && *a.data == *b.data));
-}
-
-MeshFormat format_of(const std::string& name) { return mesh_format_from_path(name); }
-
-std::shared_ptr<MeshStage> load_mesh_stage(const MeshSource& src, const std::string* sample_bytes) {
-  auto st = std::make_shared<MeshStage>();
-  if (src.kind == "primitive") {
-    st->soup = make_primitive(src.name, src.faces);
-  } else {
-    const std::string* bytes = src.data ? src.data.get() : sample_bytes;
-    if (!bytes) throw Error("the sample mesh \"" + src.name + "\" was not provided to the scene");
-    const auto* p = reinterpret_cast<const std::uint8_t*>(bytes->data());
-    LoadOptions load;  // glTF is welded by the reader itself
-    st->soup = read_mesh_from_memory(std::span<const std::uint8_t>(p, bytes->size()), format_of(src.name), src.name, load);
-  }
-  st->base = require_closed_manifold(st->soup);
-  st->generators = homology_generators(st->base).dual_loops;
-  st->solver = std::make_unique<PrescribedFieldSolver>(st->base, st->generators);
-  return st;
-}
-
-std::shared_ptr<FieldStage> make_field_stage(const MeshStage& m, const SceneParams& p) {
-  auto st = std::make_shared<FieldStage>();
-  if (p.field_mode == "smoothest") {
-    const FaceFrames& fr = m.solver->frames();
-    st->field = smoothest_field(m.base, fr, m.solver->transport(), p.N);
-    st->mesh = m.base;
-    st->generators = m.generators;
-  } else {
-    std::vector<std::optional<int>> hol = p.holonomy;
-    hol.resize(m.generators.size());
-    DesignedField d = design_field(m.base, m.generators, *m.solver, p.N, p.singularities, hol);
-    st->mesh = std::move(d.mesh);
-    st->generators = std::move(d.generators);
-    st->field = std::move(d.field);
-    st->faces_added = d.faces_added;
-    st->analysis = std::move(d.analysis);
-    return st;
-  }
-  st->analysis = analyze_field(st->mesh, m.solver->transport(), m.solver->angle_defects(), st->field, st->generators);
-  return st;
 }
 
 // Two vertices far apart (graph distance) for the default +- pair.
@@ -93,81 +43,173 @@ SceneParams default_scene_params() {
   return p;
 }
 
-CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k, int seed,
-                                std::int64_t memory_limit_mb, const std::vector<CutGraphEdit>& cut_edits) {
-  CoverStage st;
-  const auto ts = std::chrono::steady_clock::now();
-  st.safe = split_singular_edges(base, field, k);
-  check_cover_memory(field.N, st.safe.mesh.num_faces(), memory_limit_mb);
-  const FaceFrames fr = face_frames(st.safe.mesh);
-  const EdgeMatching mt = principal_matching(st.safe.mesh, edge_transport(st.safe.mesh, fr), st.safe.field);
-  st.safe_ms = ms_since(ts);
-  const auto t0 = std::chrono::steady_clock::now();
-  st.cut = grow_cut_graph(st.safe.mesh, mt, st.safe.k, seed);
-  for (size_t i = 0; i < cut_edits.size(); ++i) {
-    try {
-      st.cut = apply_cut_graph_edit(st.safe.mesh, st.cut, st.safe.k, cut_edits[i]);
-    } catch (const CoverError& e) {
-      throw CoverError("cut-graph edit " + std::to_string(i + 1) + " of " + std::to_string(cut_edits.size()) +
-                       " does not fit this scene: " + e.what());
-    }
-  }
-  st.cover = build_cover(st.safe.mesh, st.cut, st.safe.k);
-  st.build_ms = ms_since(t0);
-  const auto t1 = std::chrono::steady_clock::now();
-  st.report = verify_cover(st.safe.mesh, st.safe.field, st.cover);
-  st.verify_ms = ms_since(t1);
-  return st;
+void SceneJob::advance_to_field() {
+  step_ = field_changed_ ? Step::field : cover_needed_ ? Step::safe_base : Step::done;
 }
 
-Scene::Scene(SceneParams params, const std::string* sample_bytes) { commit(std::move(params), sample_bytes, false); }
+void SceneJob::step() {
+  switch (step_) {
+    case Step::read_mesh:
+      mesh_ = read_mesh_stage(next_.mesh, nullptr);  // prepare() put a sample's bytes in next_.mesh.data
+      step_ = Step::factorise;
+      break;
+    case Step::factorise:
+      factorise_mesh_stage(*mesh_);
+      advance_to_field();
+      break;
+    case Step::field:
+      if (next_.field_mode == "smoothest") {
+        smoothest_ = std::make_unique<SmoothestFieldSolver>(mesh_->base, mesh_->solver->transport(), next_.N);
+        step_ = Step::smoothest;
+      } else {
+        field_ = designed_field_stage(*mesh_, next_);
+        step_ = Step::safe_base;
+      }
+      break;
+    case Step::smoothest:
+      if (smoothest_->iterate()) {
+        field_ = smoothest_field_stage(*mesh_, smoothest_->field());
+        smoothest_.reset();
+        step_ = Step::safe_base;
+      }
+      break;
+    case Step::safe_base: {
+      const long long faces = static_cast<long long>(next_.N) * field_->mesh.num_faces();
+      if (faces > kMaxSceneCoverFaces)
+        throw CoverError("the " + std::to_string(next_.N) + "-fold cover would have " + std::to_string(faces) +
+                         " triangles (the app builds up to " + std::to_string(kMaxSceneCoverFaces) +
+                         "): lower N or use a coarser mesh; bcs cover builds larger ones");
+      build_ = std::make_unique<CoverBuild>();
+      cover_safe_base_step(*build_, field_->mesh, field_->field, field_->analysis.k, /*memory_limit_mb=*/1536);
+      step_ = Step::stitch;
+      break;
+    }
+    case Step::stitch:
+      // A seed from before a refinement may not exist any more: grow from the automatic one.
+      cover_stitch_step(*build_, next_.seed_face < field_->mesh.num_faces() ? next_.seed_face : -1, next_.cut_edits);
+      step_ = Step::verify;
+      break;
+    case Step::verify:
+      cover_verify_step(*build_);
+      // Paper property 7: editing the cut graph cannot change the cover's topology.
+      if (cut_only_ && old_cover_ && !(topology_of(build_->stage.report) == topology_of(old_cover_->report)))
+        throw InternalError("a cut-graph edit changed the cover's topology (chi " + std::to_string(old_cover_->report.chi_cover) +
+                            " -> " + std::to_string(build_->stage.report.chi_cover) + "): this is a bug");
+      cover_ = std::make_shared<CoverStage>(std::move(build_->stage));
+      build_.reset();
+      step_ = Step::done;
+      break;
+    case Step::done:
+      break;
+  }
+  ++steps_run_;
+  // Smoothest iterations are counted as their maximum; the estimate only ever shrinks.
+  if (step_ == Step::done) steps_total_ = steps_run_;
+}
 
-void Scene::commit(SceneParams next, const std::string* sample_bytes, bool record_undo) {
+std::string SceneJob::stage() const {
+  switch (step_) {
+    case Step::read_mesh: return "reading the mesh";
+    case Step::factorise: return "factorising the surface's Laplacian";
+    case Step::field: return next_.field_mode == "smoothest" ? "factorising the connection Laplacian" : "solving for the field";
+    case Step::smoothest:
+      return "smoothest field: iteration " + std::to_string(smoothest_->stats().iterations + 1) + " (at most " +
+             std::to_string(SmoothestFieldSolver::kMaxIterations) + ")";
+    case Step::safe_base: return "splitting singular edges, matching";
+    case Step::stitch: return "growing the cut graph, stitching " + std::to_string(next_.N) + " layers";
+    case Step::verify: return "verifying the cover";
+    case Step::done: return "done";
+  }
+  return "";
+}
+
+double SceneJob::progress() const {
+  return done() ? 1.0 : std::min(0.99, static_cast<double>(steps_run_) / steps_total_);
+}
+
+std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, const std::string* sample_bytes, History history) const {
   check_rosy_n(next.N);
   if (next.field_mode != "prescribed" && next.field_mode != "smoothest")
     throw Error("field mode must be prescribed or smoothest");
   if (next.mesh.kind == "sample" && !next.mesh.data && sample_bytes)
     next.mesh.data = std::make_shared<const std::string>(*sample_bytes);  // kept for undo, not serialised
-  std::shared_ptr<MeshStage> mesh = mesh_;
-  const bool mesh_changed = !mesh || !same_mesh(next.mesh, params_.mesh);
-  if (mesh_changed) mesh = load_mesh_stage(next.mesh, sample_bytes);
-  const bool field_changed = mesh_changed || next.N != params_.N || next.field_mode != params_.field_mode ||
-                             next.singularities != params_.singularities || next.holonomy != params_.holonomy;
-  std::shared_ptr<FieldStage> field = field_;
-  if (field_changed) field = make_field_stage(*mesh, next);
-  std::shared_ptr<CoverStage> cover = cover_;
+  auto job = std::make_unique<SceneJob>();
+  job->history_ = history;
+  job->base_revision_ = revision_;
+  job->mesh_ = mesh_;
+  job->field_ = field_;
+  job->cover_ = cover_;
+  job->old_cover_ = cover_;
+  job->mesh_changed_ = !mesh_ || !same_mesh(next.mesh, params_.mesh);
+  job->field_changed_ = job->mesh_changed_ || next.N != params_.N || next.field_mode != params_.field_mode ||
+                        next.singularities != params_.singularities || next.holonomy != params_.holonomy;
   const bool cut_changed = next.cut_edits != params_.cut_edits;
-  if (field_changed || next.seed_face != params_.seed_face || cut_changed || !cover) {
-    const long long faces = static_cast<long long>(next.N) * field->mesh.num_faces();
-    if (faces > kMaxSceneCoverFaces)
-      throw CoverError("the " + std::to_string(next.N) + "-fold cover would have " + std::to_string(faces) +
-                       " triangles (the app builds up to " + std::to_string(kMaxSceneCoverFaces) +
-                       "): lower N or use a coarser mesh; bcs cover builds larger ones");
-    cover = std::make_shared<CoverStage>(
-        build_verified_cover(field->mesh, field->field, field->analysis.k,
-                             next.seed_face < field->mesh.num_faces() ? next.seed_face : -1,  // stale after refining
-                             /*memory_limit_mb=*/1536, next.cut_edits));
-    // Paper property 7: editing the cut graph cannot change the cover's topology.
-    if (cover_ && !field_changed && next.seed_face == params_.seed_face && cut_changed &&
-        !(topology_of(cover->report) == topology_of(cover_->report)))
-      throw InternalError("a cut-graph edit changed the cover's topology (chi " + std::to_string(cover_->report.chi_cover) +
-                          " -> " + std::to_string(cover->report.chi_cover) + "): this is a bug");
-  }
-  // Everything computed: now change the scene (nothing below throws).
-  if (record_undo) {
-    undo_.push_back(params_);
-    redo_.clear();
-  }
-  params_ = std::move(next);
-  mesh_ = std::move(mesh);
-  field_ = std::move(field);
-  cover_ = std::move(cover);
-  ++revision_;
-  if (mesh_changed) ++mesh_revision_;
-  if (field_changed) ++field_revision_;
+  job->cover_needed_ = job->field_changed_ || next.seed_face != params_.seed_face || cut_changed || !cover_;
+  job->cut_only_ = !job->field_changed_ && next.seed_face == params_.seed_face && cut_changed;
+  job->next_ = std::move(next);
+  if (job->mesh_changed_) job->step_ = SceneJob::Step::read_mesh;
+  else job->advance_to_field();
+  // Steps: mesh 2, field 1 (+ iterations for the smoothest), cover 3.
+  job->steps_total_ = std::max(1, (job->mesh_changed_ ? 2 : 0) +
+                                      (job->field_changed_ ? 1 + (job->next_.field_mode == "smoothest" ? SmoothestFieldSolver::kMaxIterations : 0) : 0) +
+                                      (job->cover_needed_ ? 3 : 0));
+  return job;
 }
 
-void Scene::apply(SceneParams next, const std::string* sample_bytes) { commit(std::move(next), sample_bytes, true); }
+void Scene::finish(SceneJob& job) {
+  while (!job.done()) job.step();
+  if (job.base_revision_ != revision_)
+    throw Error("the scene changed while this edit was being computed: make the edit again");
+  // Everything computed: now change the scene (nothing below throws).
+  switch (job.history_) {
+    case History::record:
+      undo_.push_back(params_);
+      redo_.clear();
+      break;
+    case History::undo:
+      redo_.push_back(params_);
+      undo_.pop_back();
+      break;
+    case History::redo:
+      undo_.push_back(params_);
+      redo_.pop_back();
+      break;
+    case History::none: break;
+  }
+  params_ = std::move(job.next_);
+  mesh_ = std::move(job.mesh_);
+  field_ = std::move(job.field_);
+  cover_ = std::move(job.cover_);
+  ++revision_;
+  if (job.mesh_changed_) ++mesh_revision_;
+  if (job.field_changed_) ++field_revision_;
+}
+
+void Scene::commit(SceneParams next, const std::string* sample_bytes, History history) {
+  std::unique_ptr<SceneJob> job = prepare(std::move(next), sample_bytes, history);
+  if (capture_) {
+    *capture_ = std::move(job);
+    return;
+  }
+  finish(*job);
+}
+
+std::unique_ptr<SceneJob> Scene::stage(const std::function<void(Scene&)>& edit) {
+  std::unique_ptr<SceneJob> job;
+  capture_ = &job;
+  try {
+    edit(*this);
+  } catch (...) {
+    capture_ = nullptr;
+    throw;
+  }
+  capture_ = nullptr;
+  return job;
+}
+
+Scene::Scene(SceneParams params, const std::string* sample_bytes) { commit(std::move(params), sample_bytes, History::none); }
+
+void Scene::apply(SceneParams next, const std::string* sample_bytes) { commit(std::move(next), sample_bytes, History::record); }
 
 void Scene::edit(const std::function<void(SceneParams&)>& change) {
   SceneParams next = params_;
@@ -178,7 +220,19 @@ void Scene::edit(const std::function<void(SceneParams&)>& change) {
                      next.singularities != params_.singularities || next.holonomy != params_.holonomy ||
                      next.seed_face != params_.seed_face;
   if (stale && next.cut_edits == params_.cut_edits) next.cut_edits.clear();
-  commit(std::move(next), nullptr, true);
+  commit(std::move(next), nullptr, History::record);
+}
+
+void Scene::set_mesh(MeshSource source, const std::string* bytes) {
+  SceneParams next = params_;
+  next.mesh = std::move(source);
+  next.singularities.clear();
+  next.holonomy.clear();
+  next.field_mode = "smoothest";
+  next.seed_face = -1;
+  next.cut_edits.clear();
+  next.layer_transforms.clear();
+  commit(std::move(next), bytes, History::record);
 }
 
 void Scene::set_n(int N, std::string* what_changed) {
@@ -243,21 +297,13 @@ void Scene::clear_cut_edits() {
 
 bool Scene::undo() {
   if (undo_.empty()) return false;
-  SceneParams prev = undo_.back();
-  SceneParams cur = params_;
-  commit(std::move(prev), nullptr, false);
-  undo_.pop_back();
-  redo_.push_back(std::move(cur));
+  commit(undo_.back(), nullptr, History::undo);
   return true;
 }
 
 bool Scene::redo() {
   if (redo_.empty()) return false;
-  SceneParams next = redo_.back();
-  SceneParams cur = params_;
-  commit(std::move(next), nullptr, false);
-  redo_.pop_back();
-  undo_.push_back(std::move(cur));
+  commit(redo_.back(), nullptr, History::redo);
   return true;
 }
 

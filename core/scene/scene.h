@@ -12,44 +12,45 @@
 #include <string>
 #include <vector>
 
-#include "core/cover/branched_cover.h"
-#include "core/cover/cover_memory.h"
-#include "core/cover/cut_graph.h"
-#include "core/cover/edit_cut_graph.h"
-#include "core/cover/safe_base.h"
-#include "core/cover/verify_cover.h"
-#include "core/field/field_analysis.h"
-#include "core/field/prescribed_field.h"
-#include "core/mesh/homology.h"
+#include "core/field/smoothest_field.h"
 #include "core/scene/scene_params.h"
+#include "core/scene/scene_stages.h"
 
 namespace bcs {
 
-struct MeshStage {
-  TriangleSoup soup;
-  SurfaceMesh base;
-  std::vector<DualLoop> generators;
-  std::unique_ptr<PrescribedFieldSolver> solver;  // factorised once per mesh
-};
-
-struct FieldStage {
-  SurfaceMesh mesh;                  // the base the field lives on (refined if needed)
-  std::vector<DualLoop> generators;  // on `mesh`
-  RosyField field;
-  FieldAnalysis analysis;            // measured from `field`
-  int faces_added = 0;
-};
-
-struct CoverStage {
-  SafeBase safe;       // the base the cover maps onto (singular edges split)
-  CutGraph cut;
-  BranchedCover cover;
-  CoverReport report;  // verified: build throws unless every check holds
-  double safe_ms = 0, build_ms = 0, verify_ms = 0;
-};
-
 // Largest cover a scene builds (faces); above it the edit is refused with the figure.
 constexpr long long kMaxSceneCoverFaces = 4'000'000;
+
+// One scene change, computed in steps (read the mesh, factorise, solve the field, one
+// smoothest-field iteration each, safe base, stitch, verify), so the app can run a few per
+// frame and show progress. Scene::stage makes one; Scene::finish commits it. A step that
+// throws leaves the scene as it was (drop the job).
+class SceneJob {
+ public:
+  bool done() const { return step_ == Step::done; }
+  void step();
+  // What the next step computes ("reading the mesh", ..., "verifying the cover").
+  std::string stage() const;
+  double progress() const;  // 0 .. 1
+  int steps_run() const { return steps_run_; }
+
+ private:
+  friend class Scene;
+  enum class Step { read_mesh, factorise, field, smoothest, safe_base, stitch, verify, done };
+  enum class History { none, record, undo, redo };
+  void advance_to_field();
+  SceneParams next_;
+  History history_ = History::none;
+  int base_revision_ = 0;
+  bool mesh_changed_ = false, field_changed_ = false, cover_needed_ = false, cut_only_ = false;
+  std::shared_ptr<MeshStage> mesh_;
+  std::shared_ptr<FieldStage> field_;
+  std::shared_ptr<CoverStage> cover_, old_cover_;
+  std::unique_ptr<SmoothestFieldSolver> smoothest_;
+  std::unique_ptr<CoverBuild> build_;
+  Step step_ = Step::done;
+  int steps_run_ = 0, steps_total_ = 1;
+};
 
 SceneParams default_scene_params();
 
@@ -67,10 +68,22 @@ class Scene {
   int mesh_revision() const { return mesh_revision_; }
   int field_revision() const { return field_revision_; }
 
+  // Runs `edit` (any of the edit methods below, or several) as a job instead of at once: its
+  // arguments are checked now (throws as the method would), its stages are computed when the
+  // job is stepped, and finish() commits it. nullptr when the edit changes nothing. Throws
+  // Error from finish() if the scene changed since (that job is then stale).
+  std::unique_ptr<SceneJob> stage(const std::function<void(Scene&)>& edit);
+  void finish(SceneJob& job);
+
   // Replace all parameters (a scene file or URL). Throws Error and keeps the current scene.
   void apply(SceneParams next, const std::string* sample_bytes = nullptr);
   // Change some parameters: `change` edits a copy; then as apply.
   void edit(const std::function<void(SceneParams&)>& change);
+
+  // A new surface (a primitive, a sample with its bytes, a user's file): the field starts as
+  // the smoothest one (no singularities, holonomies, seed, cut edits or layer transforms
+  // carried over: they belong to the old surface).
+  void set_mesh(MeshSource source, const std::string* bytes = nullptr);
 
   // Field edits (vertex ids of the mesh as read).
   void set_n(int N, std::string* what_changed = nullptr);
@@ -95,8 +108,9 @@ class Scene {
   bool redo();
 
  private:
-  struct Stages;
-  void commit(SceneParams next, const std::string* sample_bytes, bool record_undo);
+  using History = SceneJob::History;
+  void commit(SceneParams next, const std::string* sample_bytes, History history);
+  std::unique_ptr<SceneJob> prepare(SceneParams next, const std::string* sample_bytes, History history) const;
 
   SceneParams params_;
   std::shared_ptr<MeshStage> mesh_;
@@ -104,14 +118,7 @@ class Scene {
   std::shared_ptr<CoverStage> cover_;
   std::vector<SceneParams> undo_, redo_;
   int revision_ = 0, mesh_revision_ = 0, field_revision_ = 0;
+  std::unique_ptr<SceneJob>* capture_ = nullptr;  // set while stage() runs an edit
 };
-
-// The stages of a mesh + field, as the CLI and the scene both build them: safe base, the
-// memory check (CoverError above `memory_limit_mb`), cut graph (then `cut_edits` applied in
-// order; CoverError for one that does not fit), cover, verification (throws CoverError unless
-// every check holds).
-CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k,
-                                int seed_face = -1, std::int64_t memory_limit_mb = kDefaultCoverMemoryLimitMB,
-                                const std::vector<CutGraphEdit>& cut_edits = {});
 
 }  // namespace bcs

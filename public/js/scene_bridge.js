@@ -34,6 +34,22 @@ export function sceneMethods(call, getApp, waitFrames) {
     await new Promise((resolve) => requestAnimationFrame(() => resolve()));
     try { return await fn(); } finally { if (status) status.hidden = true; }
   };
+  // Waits, a frame at a time, for a staged edit (state().scene.job) to end, showing its stage
+  // on the page; resolves with state().scene, or rejects with the edit's one-line error.
+  const untilJobDone = async () => {
+    const status = typeof document !== 'undefined' && document.getElementById('status');
+    for (;;) {
+      const s = call('sceneState');
+      if (!s.job) {
+        if (status) status.hidden = true;
+        if (!s.lastJob.ok) throw new Error(s.lastJob.error);
+        return s;
+      }
+      if (status) { status.textContent = `working: ${s.job.stage} (${Math.round(100 * s.job.progress)}%)`; status.hidden = false; }
+      await waitFrames(1);
+    }
+  };
+  const staged = (name, args = {}) => { call(name, { ...args, staged: true }); return untilJobDone(); };
   const loadSceneJson = async (text) => {
     let parsed = null;
     try { parsed = JSON.parse(text); } catch { /* the core says what is wrong */ }
@@ -77,8 +93,20 @@ export function sceneMethods(call, getApp, waitFrames) {
     timings: () => call('timings'),
     sceneJson: (includeMesh = true) => call('sceneJson', { includeMesh }),
     loadSceneJson,
-    loadSample: (name) => working(`opening ${name}`, async () => result(getApp().sceneLoadMesh('sample', name, await fetchSample(name)))),
-    loadMeshFile: (name, bytes) => working(`opening ${name}`, async () => result(getApp().sceneLoadMesh('file', name, bytes))),
+    // Heavy edits in steps over the next frames (the page stays live, state().scene.job shows
+    // the progress); each resolves with state().scene or rejects with the one-line error.
+    setNStaged: (N) => staged('setN', { N }),
+    smoothestStaged: () => staged('smoothest'),
+    setScenePrimitiveStaged: (name, faces) => staged('setScenePrimitive', faces === undefined ? { name } : { name, faces }),
+    cancelJob: () => call('cancelJob'),
+    loadSample: (name) => working(`opening ${name}`, async () => {
+      result(getApp().sceneLoadMesh('sample', name, await fetchSample(name), true));
+      return untilJobDone();
+    }),
+    loadMeshFile: (name, bytes) => working(`opening ${name}`, async () => {
+      result(getApp().sceneLoadMesh('file', name, bytes, true));
+      return untilJobDone();
+    }),
     // The page's address with ?scene= (base64url of the scene JSON; meshes by reference).
     sceneUrl: (base = (typeof location !== 'undefined' ? location.href : 'http://localhost/')) => {
       const text = call('sceneJson', { includeMesh: false });

@@ -7,22 +7,18 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import path from 'node:path';
-import { launch, openPage, waitForReady, waitFrames, canvasPixels, countPixels, artifactsDir } from './harness.mjs';
+import { launch, openScenePage, bridgeAsync, waitFrames, canvasPixels, countPixels, artifactsDir } from './harness.mjs';
 
 let env, tab, page, initial;
 const W = 900, H = 600;
 
 const scene = () => page.evaluate(() => window.bcs.sceneState());
-const run = (name, ...args) => page.evaluate(async ([n, a]) => {
-  try { return { value: await window.bcs[n](...a) }; } catch (e) { return { error: e.message }; }
-}, [name, args]);
+const run = (name, ...args) => bridgeAsync(page, name, ...args);
 
 before(async () => {
   env = await launch();
-  tab = await openPage(env, { viewport: { width: W, height: H } });
+  tab = await openScenePage(env, { width: W, height: H });
   page = tab.page;
-  await waitForReady(page);
-  await page.evaluate(() => window.bcs.sceneReady);
   initial = await page.evaluate(() => window.bcs.sceneJson(false));
 });
 

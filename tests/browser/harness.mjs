@@ -72,6 +72,19 @@ export const bridge = (page, name, ...args) => page.evaluate(([n, a]) => {
   try { return { value: window.bcs[n](...a) }; } catch (e) { return { error: e.message }; }
 }, [name, args]);
 
+// As bridge, awaiting the method's promise (staged edits, sample loading).
+export const bridgeAsync = (page, name, ...args) => page.evaluate(async ([n, a]) => {
+  try { return { value: await window.bcs[n](...a) }; } catch (e) { return { error: e.message }; }
+}, [name, args]);
+
+// A page showing the default scene (the bridge ready, the scene shown).
+export async function openScenePage(env, viewport = { width: 900, height: 600 }) {
+  const tab = await openPage(env, { viewport });
+  await waitForReady(tab.page);
+  await tab.page.evaluate(() => window.bcs.sceneReady);
+  return tab;
+}
+
 // The canvas as the user sees it: { width, height, data (RGBA), at(x, y) -> [r, g, b, a] },
 // in CSS pixels when deviceScaleFactor is 1. `file` (optional) also saves the PNG.
 export async function canvasPixels(page, file) {

@@ -4,11 +4,15 @@
 //     glFinish included; no frame is drawn, so SwiftShader's raster is excluded). Median of 9.
 //  2. Frame time of the 4-fold cover of a ~20k-face torus (80k triangles), shaded and dual
 //     depth peeled with 4 passes, and the ratio (20 frames after 5 warm-up, 1280x720).
-// Usage: node tests/browser/scene_bench.mjs [dragFaces] [frameFaces]
+//  3. Staged heavy edits (what the panel's surface and N choices run): a 40k-face torus with
+//     its smoothest field, then N = 12 on it: steps, longest step (the longest the page
+//     stops answering), total time, frames drawn meanwhile.
+// Usage: node tests/browser/scene_bench.mjs [dragFaces] [frameFaces] [stagedFaces]
 import { launch, openPage, waitForReady, waitFrames } from './harness.mjs';
 
 const dragFaces = Number(process.argv[2] ?? 10000);
 const frameFaces = Number(process.argv[3] ?? 20000);
+const stagedFaces = Number(process.argv[4] ?? 40000);
 const env = await launch();
 const tab = await openPage(env, { viewport: { width: 1280, height: 720 } });
 const { page } = tab;
@@ -56,6 +60,18 @@ try {
   const peeled = await time('peeling', { peels: 4, opacity: 0.5 });
   console.log(`frame: 4-fold cover of a ${s.scene.baseAsRead.F}-face torus (${s.scene.cover.F} triangles), ${s.canvas.width}x${s.canvas.height}, ${s.gl.renderer}`);
   console.log(`  shaded ${shaded.toFixed(1)} ms/frame, peeled (4 passes) ${peeled.toFixed(1)} ms/frame, ratio ${(peeled / shaded).toFixed(2)}`);
+  for (const [what, edit] of [[`${stagedFaces}-face torus, smoothest field`, ['setScenePrimitiveStaged', 'torus', stagedFaces]],
+                              ['N = 12 on it', ['setNStaged', 12]]]) {
+    const r = await page.evaluate(async ([name, ...args]) => {
+      const b = window.bcs;
+      const f0 = b.state().frames, t0 = performance.now();
+      const s = await b[name](...args);
+      return { ms: performance.now() - t0, frames: b.state().frames - f0, job: s.lastJob, coverF: s.cover.F };
+    }, edit);
+    console.log(`staged: ${what} (${r.coverF} cover faces): ${r.job.steps} steps, longest ${r.job.longestStepMs.toFixed(1)} ms, ` +
+                `compute ${r.job.totalMs.toFixed(0)} ms, wall ${r.ms.toFixed(0)} ms, ${r.frames} frames drawn meanwhile`);
+    console.log('  ' + r.job.stepMs.map(([stage, ms]) => `${stage}: ${ms.toFixed(0)}`).join('; '));
+  }
   if (tab.problems.length) console.log('console problems:', tab.problems);
 } finally {
   await tab.close();

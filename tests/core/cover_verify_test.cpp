@@ -68,6 +68,25 @@ TEST(CoverVerify, TheBuiltCoverPasses) {
   }
 }
 
+// The colocated cover's lifted indices come from the base's geometry (each cover face is its
+// base face); a cover whose vertices moved is measured from its own: both must agree.
+TEST(CoverVerify, MovedCoverVerticesAreMeasuredFromTheirOwnGeometry) {
+  const Fixture x = make(4);
+  const CoverReport colocated = verify_cover(x.base, x.field, x.cover);
+  std::vector<Vec3> moved = x.cover.mesh.positions();
+  for (auto& p : moved) p *= 1.0 + 1e-9;  // the same shape, other coordinates
+  const SurfaceMesh m = SurfaceMesh::from_gluing(moved, x.cover.mesh.triangles(), [&] {
+    std::vector<int> twin(x.cover.mesh.num_halfedges());
+    for (int h = 0; h < x.cover.mesh.num_halfedges(); ++h) twin[h] = x.cover.mesh.twin(h);
+    return twin;
+  }());
+  const CoverReport own = check(x, m);
+  ASSERT_TRUE(own.ok());
+  ASSERT_EQ(own.ramification.size(), colocated.ramification.size());
+  for (size_t i = 0; i < own.ramification.size(); ++i)
+    EXPECT_EQ(own.ramification[i].lifted_index, colocated.ramification[i].lifted_index);
+}
+
 TEST(CoverVerify, AWrongDirectionIsRejected) {
   Fixture x = make(4);
   std::vector<int> dir = cover_face_directions(x.cover);

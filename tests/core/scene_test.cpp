@@ -5,6 +5,7 @@
 #include "core/scene/scene.h"
 
 #include <fstream>
+#include <algorithm>
 #include <optional>
 #include <sstream>
 
@@ -181,4 +182,58 @@ TEST(Scene, CutGraphEditsKeepTheTopologyUndoAndSurviveTheJson) {
     if (k_at(s.params().singularities, read.head(h)) == 0) to = read.head(h);
   s.move_singularity(10, to);
   EXPECT_TRUE(s.params().cut_edits.empty());
+}
+
+TEST(SceneJob, StagedEditsRunInStepsAndCommitLikeTheDirectOnes) {
+  Scene direct, staged;
+  direct.set_field_mode("smoothest");
+  std::unique_ptr<SceneJob> job = staged.stage([](Scene& s) { s.set_field_mode("smoothest"); });
+  ASSERT_TRUE(job);
+  EXPECT_EQ(staged.params().field_mode, "prescribed");  // nothing committed yet
+  double last = -1;
+  std::vector<std::string> stages;
+  while (!job->done()) {
+    EXPECT_GE(job->progress(), last);
+    last = job->progress();
+    stages.push_back(job->stage());
+    job->step();
+  }
+  EXPECT_EQ(job->progress(), 1.0);
+  // A factorisation, at least two smoothest iterations, then the three cover steps.
+  EXPECT_GE(job->steps_run(), 1 + 2 + 3);
+  EXPECT_NE(std::find_if(stages.begin(), stages.end(), [](const std::string& s) { return s.find("iteration 2") != std::string::npos; }),
+            stages.end());
+  EXPECT_EQ(stages.back(), "verifying the cover");
+  staged.finish(*job);
+  EXPECT_EQ(staged.params().field_mode, "smoothest");
+  EXPECT_EQ(staged.field().field.angle, direct.field().field.angle);
+  EXPECT_EQ(staged.cover().report.chi_cover, direct.cover().report.chi_cover);
+  ASSERT_TRUE(staged.can_undo());
+
+  // Undo staged too: the history moves only when the job is finished.
+  job = staged.stage([](Scene& s) { s.undo(); });
+  ASSERT_TRUE(job);
+  EXPECT_TRUE(staged.can_undo());
+  staged.finish(*job);
+  EXPECT_FALSE(staged.can_undo());
+  EXPECT_TRUE(staged.can_redo());
+  EXPECT_EQ(staged.params().field_mode, "prescribed");
+  EXPECT_EQ(staged.stage([](Scene& s) { s.undo(); }), nullptr);  // nothing to undo: no job
+}
+
+TEST(SceneJob, BadArgumentsFailAtOnceFailedStepsAndStaleJobsKeepTheScene) {
+  Scene s;
+  EXPECT_THROW(s.stage([](Scene& sc) { sc.set_holonomy(9, 1); }), FieldError);
+  const int rev = s.revision();
+  // Indices that do not sum to N chi: the field step throws, the scene stays.
+  std::unique_ptr<SceneJob> bad = s.stage([](Scene& sc) { sc.edit([](SceneParams& p) { p.singularities = {{0, 1}}; }); });
+  ASSERT_TRUE(bad);
+  EXPECT_THROW(s.finish(*bad), FieldError);
+  EXPECT_EQ(s.revision(), rev);
+  // A job made stale by an edit committed meanwhile is refused when finished.
+  std::unique_ptr<SceneJob> stale = s.stage([](Scene& sc) { sc.set_n(3); });
+  stale->step();
+  s.set_n(4);
+  EXPECT_THROW(s.finish(*stale), Error);
+  EXPECT_EQ(s.params().N, 4);
 }
