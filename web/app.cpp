@@ -270,6 +270,7 @@ void App::draw_frame(double time_s) {
     scene_.advance();
     request_frames(scene_.busy() ? 1 : 2);
   }
+  if (scene_.dragging() && scene_.update_drag()) request_frames(2);  // the singularity follows the pointer
   if (hover_at_ && scene_.visible()) update_hover();  // before the UI, which shows its tooltip
   // UI first: its edits (a checkbox, a new mesh) show in this very frame.
   const bool more_input = ui_.new_frame(s.css_width, s.css_height, s.pixel_ratio, time_s);

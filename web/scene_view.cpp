@@ -297,11 +297,33 @@ std::vector<std::pair<int, glm::vec3>> SceneView::singularity_positions() const 
   return out;
 }
 
+void SceneView::begin_drag(int vertex) {
+  drag_from_ = drag_to_ = drag_at_ = vertex;
+  drag_live_ = true;
+  drag_revision_ = scene_->revision();
+  scene_->begin_gesture();
+}
+
+bool SceneView::update_drag() {
+  if (!dragging() || !drag_live_ || drag_to_ < 0 || drag_to_ == drag_at_) return false;
+  const int from = drag_at_, to = drag_to_;
+  const auto t0 = Clock::now();
+  // A refused target (another singularity there) leaves it where it is, silently: the
+  // pointer moves on. Only the release reports.
+  if (!run([&](Scene& s) { s.move_singularity(from, to); }, false)) return false;
+  drag_at_ = to;
+  sync_gpu();
+  if (ms_since(t0) > kLiveDragMs) drag_live_ = false;
+  return true;
+}
+
 bool SceneView::end_drag() {
-  const int from = drag_from_, to = drag_to_;
-  drag_from_ = drag_to_ = -1;
-  if (from < 0 || to < 0 || from == to) return false;
-  return run([&](Scene& s) { s.move_singularity(from, to); });
+  const int from = drag_from_, at = drag_at_, to = drag_to_;
+  drag_from_ = drag_to_ = drag_at_ = -1;
+  if (from < 0) return false;
+  if (to >= 0 && to != at) run([&](Scene& s) { s.move_singularity(at, to); });
+  scene_->end_gesture();
+  return scene_->revision() != drag_revision_;
 }
 
 void SceneView::add_fiber_points_for_vertex(Fiber& fb, int v) const {
@@ -535,11 +557,11 @@ void SceneView::overlay_base(OverlayBatch& b) const {
   if (show_glyphs)
     for (const auto& s : fs.analysis.singularities) {
       glm::vec4 colour = sign_colour(s.k);
-      if (drag_from_ == s.vertex) colour.w = 0.35f;
+      if (drag_at_ == s.vertex && drag_to_ != drag_at_) colour.w = 0.35f;  // the move waits for the release
       b.points.push_back({gl(fm.position(s.vertex)), colour, order_size(s.k)});
     }
-  if (drag_from_ >= 0 && drag_to_ >= 0 && drag_to_ < fm.num_vertices())
-    b.points.push_back({gl(fm.position(drag_to_)), sign_colour(k_at(scene_->params().singularities, drag_from_)), 14});
+  if (dragging() && drag_to_ >= 0 && drag_to_ != drag_at_ && drag_to_ < fm.num_vertices())
+    b.points.push_back({gl(fm.position(drag_to_)), sign_colour(k_at(scene_->params().singularities, drag_at_)), 14});
   if (pending_ && *pending_ < fm.num_vertices())
     b.points.push_back({gl(fm.position(*pending_)), {0.94f, 0.89f, 0.26f, 1.0f}, 14});
 }

@@ -121,14 +121,19 @@ class SceneView {
   std::string hover_text() const;
   std::optional<int> pending_vertex() const { return pending_; }
 
-  // Dragging a singularity: start when a glyph is under the pointer (`vertex`), preview the
-  // target while moving, commit one move_singularity on release.
-  void begin_drag(int vertex) { drag_from_ = vertex, drag_to_ = vertex; }
+  // Dragging a singularity: start when a glyph is under the pointer (`vertex`); while the
+  // pointer moves the singularity follows it live (update_drag, once per frame: re-solve,
+  // rebuild, upload) as long as one such move takes under kLiveDragMs, else the target is
+  // previewed and the move made on release. The whole drag is one undo step; a cancelled
+  // drag puts the singularity back.
+  static constexpr double kLiveDragMs = 80;
+  void begin_drag(int vertex);
   bool dragging() const { return drag_from_ >= 0; }
   int drag_source() const { return drag_from_; }
   int drag_target() const { return drag_to_; }
   void drag_to(int vertex) { drag_to_ = vertex; }
-  bool end_drag();  // returns whether the scene changed
+  bool update_drag();  // returns whether the scene changed
+  bool end_drag();     // returns whether the scene changed over the whole drag
   // Singular vertices of the base with their world positions (for hit tests).
   std::vector<std::pair<int, glm::vec3>> singularity_positions() const;
   int nearest_vertex(int base_face, const glm::vec3& world) const;
@@ -198,6 +203,9 @@ class SceneView {
   std::optional<Hover> hover_;
   std::optional<int> pending_;  // first vertex of a two-click tool
   int drag_from_ = -1, drag_to_ = -1;
+  int drag_at_ = -1;        // where the dragged singularity is now
+  bool drag_live_ = true;
+  int drag_revision_ = 0;   // the scene's revision when the drag began
 };
 
 }  // namespace bcs::web

@@ -163,7 +163,7 @@ void Scene::finish(SceneJob& job) {
   // Everything computed: now change the scene (nothing below throws).
   switch (job.history_) {
     case History::record:
-      undo_.push_back(params_);
+      if (!gesture_) undo_.push_back(params_);  // a gesture records its start when it ends
       redo_.clear();
       break;
     case History::undo:
@@ -295,13 +295,26 @@ void Scene::clear_cut_edits() {
   edit([](SceneParams& p) { p.cut_edits.clear(); });
 }
 
+void Scene::begin_gesture() { gesture_ = Gesture{params_, revision_}; }
+
+void Scene::end_gesture() {
+  if (!gesture_) return;
+  if (gesture_->revision != revision_) {
+    undo_.push_back(std::move(gesture_->before));
+    redo_.clear();
+  }
+  gesture_.reset();
+}
+
 bool Scene::undo() {
+  end_gesture();
   if (undo_.empty()) return false;
   commit(undo_.back(), nullptr, History::undo);
   return true;
 }
 
 bool Scene::redo() {
+  end_gesture();
   if (redo_.empty()) return false;
   commit(redo_.back(), nullptr, History::redo);
   return true;

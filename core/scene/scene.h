@@ -102,6 +102,12 @@ class Scene {
   void edit_cut_graph_at(int face, int edge);
   void clear_cut_edits();
 
+  // A continuous edit (dragging a singularity): the edits made between begin_gesture() and
+  // end_gesture() are shown as they happen but make one undo step (none if nothing changed).
+  void begin_gesture();
+  void end_gesture();
+  bool in_gesture() const { return gesture_.has_value(); }
+
   bool can_undo() const { return !undo_.empty(); }
   bool can_redo() const { return !redo_.empty(); }
   bool undo();
@@ -119,6 +125,11 @@ class Scene {
   std::vector<SceneParams> undo_, redo_;
   int revision_ = 0, mesh_revision_ = 0, field_revision_ = 0;
   std::unique_ptr<SceneJob>* capture_ = nullptr;  // set while stage() runs an edit
+  struct Gesture {
+    SceneParams before;
+    int revision = 0;
+  };
+  std::optional<Gesture> gesture_;
 };
 
 }  // namespace bcs

@@ -181,7 +181,7 @@ test('clicking a base point lights up exactly N preimages, a singular vertex gcd
   assert.equal(cf.points.find((p) => p.layer === -1).face, far.f, 'over the same base face');
 });
 
-test('dragging a singularity with the real mouse moves it and keeps Poincare-Hopf', async () => {
+test('dragging a singularity with the real mouse moves it live, keeps Poincare-Hopf, undoes in one step', async () => {
   await fresh();
   await run('setPanelsVisible', false);
   await run('resetCamera');
@@ -200,6 +200,11 @@ test('dragging a singularity with the real mouse moves it and keeps Poincare-Hop
   await page.mouse.move(start.x, start.y);
   await page.mouse.down();
   for (let i = 1; i <= 6; ++i) await page.mouse.move(start.x + 5 * i, start.y + 3 * i);
+  await waitFrames(page, 2);
+  const during = await scene();
+  assert.notDeepEqual(during.singularities, s0.singularities, 'the singularity follows the pointer while the button is down');
+  assert.equal(during.poincareHopf.sumK, during.poincareHopf.Nchi);
+  assert.equal(during.cover.checks.liftedIndices, true, 'the cover shown during the drag is verified');
   await page.mouse.up();
   await waitFrames(page, 2);
   const s1 = await scene();
@@ -212,7 +217,7 @@ test('dragging a singularity with the real mouse moves it and keeps Poincare-Hop
   assert.equal(s1.cover.genus, 2, 'the same topology: still a genus-2 cover');
   assert.equal(s1.canUndo, true);
   await run('undo');
-  assert.deepEqual((await scene()).singularities, s0.singularities);
+  assert.deepEqual((await scene()).singularities, s0.singularities, 'the whole drag was one undo step');
 });
 
 test('undo and redo through the bridge and with Ctrl-Z / Ctrl-Y', async () => {

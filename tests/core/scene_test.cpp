@@ -237,3 +237,28 @@ TEST(SceneJob, BadArgumentsFailAtOnceFailedStepsAndStaleJobsKeepTheScene) {
   EXPECT_THROW(s.finish(*stale), Error);
   EXPECT_EQ(s.params().N, 4);
 }
+
+TEST(Scene, AGestureIsOneUndoStep) {
+  Scene s;
+  const auto start = s.params().singularities;
+  const SurfaceMesh& m = s.mesh().base;
+  int v = start[0].vertex;
+  s.begin_gesture();
+  for (int i = 0; i < 3; ++i) {  // three moves along a path of neighbours
+    int to = -1;
+    for (int h : m.outgoing_halfedges(v))
+      if (k_at(s.params().singularities, m.head(h)) == 0 && m.head(h) != start[0].vertex) to = m.head(h);
+    s.move_singularity(v, to);
+    v = to;
+  }
+  s.end_gesture();
+  EXPECT_NE(s.params().singularities, start);
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.params().singularities, start);
+  EXPECT_FALSE(s.can_undo());
+  // A gesture that changes nothing leaves no step.
+  s.begin_gesture();
+  s.end_gesture();
+  EXPECT_FALSE(s.can_undo());
+  EXPECT_TRUE(s.can_redo());
+}
