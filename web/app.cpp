@@ -12,6 +12,7 @@
 #include "web/builtin_meshes.h"
 #include "web/page_hooks.h"
 #include "web/palette.h"
+#include "web/panel_layout.h"
 #include "web/scene_commands.h"
 #include "web/scene_panels.h"
 #include "web/ui_items.h"
@@ -275,8 +276,10 @@ void App::draw_frame(double time_s) {
   // UI first: its edits (a checkbox, a new mesh) show in this very frame.
   const bool more_input = ui_.new_frame(s.css_width, s.css_height, s.pixel_ratio, time_s);
   clear_ui_items();
+  update_panel_layout(s.css_width);
   if (options_.show_panels) {
-    apply(draw_view_panel(options_, facts(), mesh_faces_, peel_.supported()));
+    const MeshFacts shell = facts();
+    apply(draw_view_panel(options_, scene_.visible() ? nullptr : &shell, mesh_faces_, peel_.supported()));
     draw_lic_controls(lic_.settings());
     if (scene_.visible()) draw_scene_panels(*this);
   }

@@ -1,4 +1,5 @@
 // The "Scene" window: surface, field design, layers, cut graph and construction steps.
+#include <algorithm>
 #include <functional>
 #include <string>
 
@@ -6,6 +7,7 @@
 #include "core/mesh/primitives.h"
 #include "web/app.h"
 #include "web/palette.h"
+#include "web/panel_layout.h"
 #include "web/scene_panels.h"
 #include "web/scene_view.h"
 #include "web/ui_items.h"
@@ -217,10 +219,17 @@ void construction_section(App& app, SceneView& sv, double time_s) {
 void draw_design_panel(App& app) {
   SceneView& sv = app.scene();
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(8, size.y - 8), ImGuiCond_FirstUseEver, ImVec2(0, 1));
-  ImGui::SetNextWindowSizeConstraints(ImVec2(260, 0), ImVec2(360, size.y * 0.7f));
-  ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  const PanelLayout& layout = panel_layout();
+  ImGui::SetNextWindowPos(ImVec2(8, size.y - 8), layout.cond, ImVec2(0, 1));
+  ImGui::SetNextWindowCollapsed(layout.compact, layout.cond);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(260.0f, size.x - 16), 0), ImVec2(std::min(360.0f, size.x - 16), size.y * 0.7f));
+  const bool open = ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   note_ui_item("Scene");
+  note_ui_window("Scene");
+  if (!open) {
+    ImGui::End();
+    return;
+  }
   if (const SceneJob* job = sv.job()) {
     ImGui::TextColored(ImVec4(0.8f, 0.4f, 0, 1), "working: %s", job->stage().c_str());
     ImGui::ProgressBar(static_cast<float>(job->progress()), ImVec2(200, 0));

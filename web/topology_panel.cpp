@@ -2,6 +2,7 @@
 #include <sstream>
 
 #include "imgui.h"
+#include "web/panel_layout.h"
 #include "web/scene_panels.h"
 #include "web/scene_view.h"
 #include "web/ui_items.h"
@@ -32,14 +33,8 @@ void check_row(const char* name, bool ok) {
 }
 }  // namespace
 
-void draw_topology_panel(const SceneView& view) {
-  const Scene& s = view.scene();
-  const CoverReport& r = s.cover().report;
-  const SurfaceMesh& b = s.cover().safe.mesh;
-  const ImVec2 size = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(size.x - 8, 8), ImGuiCond_FirstUseEver, ImVec2(1, 0));
-  ImGui::Begin("Topology", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
-  note_ui_item("Topology");
+namespace {
+void topology_details(const Scene& s, const CoverReport& r, const SurfaceMesh& b) {
   if (ImGui::BeginTable("counts", 5, ImGuiTableFlags_SizingFixedFit)) {
     for (const char* h : {"", "V", "E", "F", "chi"}) {
       ImGui::TableNextColumn();
@@ -84,6 +79,47 @@ void draw_topology_panel(const SceneView& view) {
   ImGui::Separator();
   ImGui::Text("Poincare-Hopf: sum k = %lld = N chi = %d  %s", fa.sum_k, r.N * s.mesh().base.euler_characteristic(),
               fa.poincare_hopf ? "ok" : "FAILS");
+}
+
+// Two lines for a small screen: both Euler characteristics and the cover's shape, then
+// Riemann-Hurwitz with its numbers and whether every check holds.
+void topology_summary(const CoverReport& r, const SurfaceMesh& b) {
+  std::string genus;
+  for (size_t i = 0; i < r.components_genus.size(); ++i) genus += (i ? "," : "") + std::to_string(r.components_genus[i]);
+  ImGui::Text("chi(S) %d, N %d: chi(B) %d, %d comp., genus %s", b.euler_characteristic(), r.N, r.chi_cover, r.components,
+              genus.c_str());
+  bool preimages = true;
+  for (const auto& rc : r.ramification) preimages = preimages && rc.preimages == rc.expected_preimages;
+  const bool all = r.closed && r.manifold && r.orientable && r.covering_map && r.riemann_hurwitz_holds && preimages &&
+                   r.lifted_indices;
+  ImGui::Text("RH %s", riemann_hurwitz_line(r).c_str());
+  ImGui::SameLine();
+  check_row(all ? "all checks" : "a check", all);
+}
+}  // namespace
+
+void draw_topology_panel(const SceneView& view) {
+  const Scene& s = view.scene();
+  const CoverReport& r = s.cover().report;
+  const SurfaceMesh& b = s.cover().safe.mesh;
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  const PanelLayout& layout = panel_layout();
+  // Compact: under the folded View title, the width of the canvas.
+  if (layout.compact) ImGui::SetNextWindowPos(ImVec2(8, 36), layout.cond);
+  else ImGui::SetNextWindowPos(ImVec2(size.x - 8, 8), layout.cond, ImVec2(1, 0));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(size.x - 16, size.y - 16));
+  ImGui::Begin("Topology", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  note_ui_item("Topology");
+  note_ui_window("Topology");
+  if (layout.compact) {
+    topology_summary(r, b);
+    if (ImGui::TreeNode("details")) {
+      topology_details(s, r, b);
+      ImGui::TreePop();
+    }
+  } else {
+    topology_details(s, r, b);
+  }
   ImGui::End();
 }
 

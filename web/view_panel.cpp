@@ -2,35 +2,39 @@
 
 #include "imgui.h"
 #include "web/builtin_meshes.h"
+#include "web/panel_layout.h"
 #include "web/ui_items.h"
 
 namespace bcs::web {
 
-ViewPanelEdits draw_view_panel(ViewOptions& o, const MeshFacts& mesh, int requested_faces,
+ViewPanelEdits draw_view_panel(ViewOptions& o, const MeshFacts* mesh, int requested_faces,
                                bool peeling_supported) {
   ViewPanelEdits edits;
-  ImGui::SetNextWindowPos(ImVec2(8, 8), ImGuiCond_FirstUseEver);
-  // On a phone the panel would hide the surface: it starts folded there.
-  ImGui::SetNextWindowCollapsed(ImGui::GetIO().DisplaySize.x < 480, ImGuiCond_FirstUseEver);
+  const PanelLayout& layout = panel_layout();
+  ImGui::SetNextWindowPos(ImVec2(8, 8), layout.cond);
+  ImGui::SetNextWindowCollapsed(layout.compact, layout.cond);
   ImGui::SetNextWindowSizeConstraints(ImVec2(200, 0), ImVec2(300, 10000));
   const bool open = ImGui::Begin("View", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   note_ui_item("View");
+  note_ui_window("View");
   if (!open) {
     ImGui::End();
     return edits;
   }
   ImGui::PushItemWidth(130);
-  if (ImGui::BeginCombo("Mesh", mesh.name.c_str())) {
-    for (const auto& name : builtin_mesh_names())
-      if (ImGui::Selectable(name.c_str(), name == mesh.name)) edits.mesh = name;
-    ImGui::EndCombo();
+  if (mesh) {
+    if (ImGui::BeginCombo("Mesh", mesh->name.c_str())) {
+      for (const auto& name : builtin_mesh_names())
+        if (ImGui::Selectable(name.c_str(), name == mesh->name)) edits.mesh = name;
+      ImGui::EndCombo();
+    }
+    note_ui_item("Mesh");
+    static int faces = 0;
+    if (!ImGui::IsAnyItemActive()) faces = requested_faces;
+    ImGui::SliderInt("Faces", &faces, 32, 20000, "%d", ImGuiSliderFlags_Logarithmic);
+    if (ImGui::IsItemDeactivatedAfterEdit()) edits.faces = faces;
+    note_ui_item("Faces");
   }
-  note_ui_item("Mesh");
-  static int faces = 0;
-  if (!ImGui::IsAnyItemActive()) faces = requested_faces;
-  ImGui::SliderInt("Faces", &faces, 32, 20000, "%d", ImGuiSliderFlags_Logarithmic);
-  if (ImGui::IsItemDeactivatedAfterEdit()) edits.faces = faces;
-  note_ui_item("Faces");
   ImGui::Checkbox("Wireframe", &o.wireframe);
   note_ui_item("Wireframe");
   ImGui::SameLine();
@@ -68,9 +72,11 @@ ViewPanelEdits draw_view_panel(ViewOptions& o, const MeshFacts& mesh, int reques
   ImGui::PopItemWidth();
   if (ImGui::Button("Reset view (R)")) edits.reset_camera = true;
   note_ui_item("Reset view");
-  ImGui::Separator();
-  ImGui::Text("V %d   E %d   F %d", mesh.vertices, mesh.edges, mesh.faces);
-  ImGui::Text("chi = V - E + F = %d", mesh.euler_characteristic);
+  if (mesh) {
+    ImGui::Separator();
+    ImGui::Text("V %d   E %d   F %d", mesh->vertices, mesh->edges, mesh->faces);
+    ImGui::Text("chi = V - E + F = %d", mesh->euler_characteristic);
+  }
   ImGui::End();
   return edits;
 }

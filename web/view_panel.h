@@ -22,8 +22,9 @@ struct ViewPanelEdits {
 };
 
 // `peeling_supported`: whether this browser can run dual depth peeling (else the panel says
-// that translucency falls back to sorted blending).
-ViewPanelEdits draw_view_panel(ViewOptions& options, const MeshFacts& mesh, int requested_faces,
+// that translucency falls back to sorted blending). `mesh` is the shell's surface: null while
+// the scene is shown (its surface is chosen, and counted, in the Scene and Topology windows).
+ViewPanelEdits draw_view_panel(ViewOptions& options, const MeshFacts* mesh, int requested_faces,
                                bool peeling_supported);
 
 }  // namespace bcs::web
