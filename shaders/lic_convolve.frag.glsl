@@ -10,12 +10,18 @@
 // and the nearest is followed: an N-RoSy gives continuous streamlines. All N directions are
 // shown: N even has N/2 line families (j and j + N/2 are one line), N odd has N; up to
 // u_max_families evenly spread families are averaged (a crosshatch for N = 4).
+// A streamline ends where the surface under it changes: another sheet (layer), or a jump in
+// depth (a silhouette of the same sheet over a farther part of it), so streaks never smear
+// across an occlusion boundary.
 // Output R: LIC intensity in [0, 1] (0.5 = mean), contrast-stretched by u_contrast.
 precision highp float;
 precision highp int;
 
 uniform sampler2D u_basis;  // lic_gbuffer.frag.glsl target 0 (nearest)
 uniform sampler2D u_noise;  // target 1 (linear: smooth noise between pixel centres)
+uniform sampler2D u_depth;  // the G-buffer's depth (nearest)
+uniform vec2 u_proj_z;      // the projection's [2][2] and [3][2]: window depth -> view distance
+uniform float u_depth_jump; // relative change of view distance per step that ends a streamline
 uniform int u_steps;
 uniform float u_step;       // pixels
 uniform float u_period;     // sawtooth period along the streamline, pixels
@@ -58,14 +64,22 @@ vec2 nearest_direction(vec2 a, vec2 b, vec2 prev, float n) {
   return safe_normalize(cos(angle) * a + sin(angle) * b);
 }
 
+// Distance from the eye along the view axis at pixel px.
+float view_distance(ivec2 px) {
+  float ndc = 2.0 * texelFetch(u_depth, px, 0).r - 1.0;
+  return u_proj_z.y / (ndc + u_proj_z.x);
+}
+
 float kernel(float arc, float half_length) {
   float hann = 0.5 + 0.5 * cos(3.14159265 * arc / half_length);
   return hann * (0.1 + fract(arc / u_period + u_phase));
 }
 
 // Adds the weighted noise along one half of the streamline (sgn = +1 downstream, -1 upstream).
-void trace(vec2 x, vec2 dir, float n, float sgn, vec2 texel, float half_length, inout float sum, inout float wsum) {
+void trace(vec2 x, vec2 dir, float n, float sgn, vec2 texel, float half_length, float sheet, inout float sum,
+           inout float wsum) {
   vec2 prev = dir;
+  float z = view_distance(ivec2(floor(x)));
   for (int i = 1; i <= u_steps; ++i) {
     vec2 a, b;
     if (!frame_at(x, a, b)) return;
@@ -73,6 +87,12 @@ void trace(vec2 x, vec2 dir, float n, float sgn, vec2 texel, float half_length, 
     if (d == vec2(0.0)) return;
     x += sgn * u_step * d;
     prev = d;
+    ivec2 px = ivec2(floor(x));
+    if (any(lessThan(px, ivec2(0))) || any(greaterThanEqual(px, textureSize(u_noise, 0)))) return;
+    if (abs(texelFetch(u_noise, px, 0).b - sheet) > 0.5 / 255.0) return;
+    float z_next = view_distance(px);
+    if (abs(z_next - z) > u_depth_jump * z) return;
+    z = z_next;
     vec4 s = texture(u_noise, x * texel);
     if (s.a < 0.5) return;
     float w = kernel(sgn * float(i) * u_step, half_length);
@@ -102,8 +122,8 @@ void main() {
     float w0 = kernel(0.0, half_length);
     float sum = w0 * here.r, wsum = w0;
     if (dir != vec2(0.0)) {
-      trace(x0, dir, n, 1.0, texel, half_length, sum, wsum);
-      trace(x0, dir, n, -1.0, texel, half_length, sum, wsum);
+      trace(x0, dir, n, 1.0, texel, half_length, here.b, sum, wsum);
+      trace(x0, dir, n, -1.0, texel, half_length, here.b, sum, wsum);
     }
     total += sum / wsum;
   }

@@ -2,7 +2,7 @@
 // LIC, pass 1 (G-buffer) fragment stage. Target 0 (RGBA8): the screen-space images of the
 // field frame, P(u).xy and P(w).xy, scaled together so the larger has length 1 (their ratio
 // and the angle between them are what the streamlines need), stored as 0.5 + 0.5 x.
-// Target 1 (RGBA8): R the noise, G = N / 255, A = 1 (covered). The noise is value noise of
+// Target 1 (RGBA8): R the noise, G = N / 255, B the sheet (u_sheet), A = 1 (covered). The noise is value noise of
 // the object-space position, so it sticks to the surface when the camera turns; its cell
 // (u_noise_freq) is about 1.5 pixels at the surface's distance.
 precision highp float;
@@ -12,6 +12,7 @@ uniform mat4 u_proj;
 uniform vec2 u_viewport;     // framebuffer pixels
 uniform float u_noise_freq;  // noise cells per object-space unit
 uniform float u_n;           // the field's N (at most 255 is stored)
+uniform float u_sheet;       // which drawn layer this is, k / 255: streamlines stay on one
 
 in vec3 v_pos_view;
 in vec3 v_u_view;
@@ -56,5 +57,5 @@ void main() {
   vec2 b = screen_direction(v_pos_view, v_w_view);
   float m = max(max(length(a), length(b)), 1e-20);
   o_basis = 0.5 + 0.5 * vec4(a / m, b / m);
-  o_noise = vec4(value_noise(v_pos_object * u_noise_freq), min(u_n, 255.0) / 255.0, 0.0, 1.0);
+  o_noise = vec4(value_noise(v_pos_object * u_noise_freq), min(u_n, 255.0) / 255.0, u_sheet, 1.0);
 }

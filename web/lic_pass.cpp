@@ -59,8 +59,10 @@ void LicPass::draw(const std::vector<LicLayer>& layers, const FrameView& view, c
   gbuffer_.use();
   gbuffer_.set("u_proj", view.proj);
   gbuffer_.set("u_viewport", glm::vec2(view.width, view.height));
-  for (const auto& layer : layers) {
+  for (size_t i = 0; i < layers.size(); ++i) {
+    const LicLayer& layer = layers[i];
     gbuffer_.set("u_model_view", view.view * layer.model);
+    gbuffer_.set("u_sheet", static_cast<float>(i % 255 + 1) / 255.0f);
     if (layer.mesh) {
       gbuffer_.set("u_noise_freq", noise_frequency(layer.mesh->bounds(), layer.model, view));
       gbuffer_.set("u_n", static_cast<float>(layer.mesh->N()));
@@ -82,8 +84,15 @@ void LicPass::draw(const std::vector<LicLayer>& layers, const FrameView& view, c
   glBindTexture(GL_TEXTURE_2D, basis_.id());
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, noise_.id());
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_2D, depth_.id());
   convolve_.set("u_basis", 0);
   convolve_.set("u_noise", 1);
+  convolve_.set("u_depth", 2);
+  convolve_.set("u_proj_z", glm::vec2(view.proj[2][2], view.proj[3][2]));
+  // A surface seen at 1 degree from edge-on changes its distance by ~5% per pixel: anything
+  // steeper is taken for a jump to another part of the surface.
+  convolve_.set("u_depth_jump", 0.05f * view.pixel_ratio);
   const float step = view.pixel_ratio;  // one CSS pixel
   convolve_.set("u_steps", std::max(1, static_cast<int>(std::lround(params.half_length))));
   convolve_.set("u_step", step);
@@ -98,6 +107,8 @@ void LicPass::draw(const std::vector<LicLayer>& layers, const FrameView& view, c
   glEnable(GL_DEPTH_TEST);
   glDepthMask(GL_TRUE);
   composite_.use();
+  glActiveTexture(GL_TEXTURE2);
+  glBindTexture(GL_TEXTURE_2D, 0);
   glActiveTexture(GL_TEXTURE1);
   glBindTexture(GL_TEXTURE_2D, 0);
   glActiveTexture(GL_TEXTURE0);
