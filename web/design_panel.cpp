@@ -186,6 +186,8 @@ void construction_section(App& app, SceneView& sv, double time_s) {
   ImGui::Checkbox("loops", &sv.show_generators);
   ImGui::SameLine();
   ImGui::Checkbox("glyphs", &sv.show_glyphs);
+  ImGui::Checkbox("directions", &sv.show_directions);
+  note_ui_item("directions");
   const int last = sv.num_steps() - 1;
   int step = sv.step < 0 ? last + 1 : sv.step;
   ImGui::PushItemWidth(160);

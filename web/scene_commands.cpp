@@ -194,6 +194,20 @@ const std::map<std::string, SceneCommand>& table() {
          return json{{"essential", essential}, {"cutEdges", cut_graph_edges(m, cs.cut).size()},
                      {"edits", sv.scene().params().cut_edits.size()}};
        }},
+      {"setSceneOverlay", [](App& a, SceneView& sv, const json& args) {
+         // Any of cutGraph, essential, loops, glyphs, directions: booleans.
+         const std::map<std::string, bool*> flags = {{"cutGraph", &sv.show_cut_graph}, {"essential", &sv.show_essential},
+                                                     {"loops", &sv.show_generators}, {"glyphs", &sv.show_glyphs},
+                                                     {"directions", &sv.show_directions}};
+         for (const auto& [key, value] : args.items()) {
+           const auto it = flags.find(key);
+           if (it == flags.end()) throw Error("overlay '" + key + "' is unknown: use cutGraph, essential, loops, glyphs or directions");
+           if (!value.is_boolean()) throw Error("overlay " + key + " must be true or false");
+           *it->second = value.get<bool>();
+         }
+         a.request_frames(2);
+         return sv.state();
+       }},
       {"clearFiber", [](App& a, SceneView& sv, const json&) { sv.clear_fiber(); a.request_frames(2); return sv.state(); }},
       {"sceneJson", [](App& a, SceneView&, const json& args) {
          return json(scene_json_with_view(a, args.value("includeMesh", true)));

@@ -592,6 +592,37 @@ void SceneView::overlay_steps(OverlayBatch& b) const {
     for (int e : steps_.essential_edges) edge_line(e, {0.80f, 0.10f, 0.45f, 1.0f});
 }
 
+int SceneView::direction_face_stride() const {
+  return std::max(1, (base().num_faces() + kMaxDirectionFaces - 1) / kMaxDirectionFaces);
+}
+
+void SceneView::overlay_directions(OverlayBatch& base_batch, std::vector<OverlayBatch>& layer_batches) const {
+  const SurfaceMesh& bm = base();
+  const CoverStage& cs = scene_->cover();
+  const BranchedCover& c = cs.cover;
+  const float len = 0.35f * static_cast<float>(mean_edge_length(bm));
+  const int stride = direction_face_stride();
+  const bool cover_built = step < 0 || step > kGrowthChunks + 3;
+  const bool base_shown = arrangement != Arrangement::cover_only || !cover_built;
+  const bool cover_shown = arrangement != Arrangement::base_only && cover_built;
+  const glm::vec4 ink(0.12f, 0.12f, 0.14f, 1.0f);
+  for (int f = 0; f < bm.num_faces(); f += stride) {
+    const glm::vec3 centre = gl(face_centroid(bm, f));
+    if (base_shown)
+      for (int j = 0; j < c.N; ++j) {
+        base_batch.lines.push_back({centre, ink, 1});
+        base_batch.lines.push_back({centre + len * gl(rosy_direction(frames_, cs.safe.field, f, j)), ink, 1});
+      }
+    if (cover_shown)
+      for (int l = 0; l < c.N; ++l) {
+        const glm::vec3 tip = centre + len * gl(rosy_direction(frames_, cs.safe.field, f, c.direction(c.cover_face(l, f))));
+        layer_batches[l].lines.push_back({centre, ink, 1});
+        layer_batches[l].lines.push_back({tip, ink, 1});
+        layer_batches[l].points.push_back({tip, ink, 3});  // the head: a lifted field has one direction
+      }
+  }
+}
+
 void SceneView::draw_overlay(OverlayPass& pass, const FrameView& view) const {
   if (!base_gpu_) return;
   std::vector<OverlayBatch> batches;
@@ -633,6 +664,7 @@ void SceneView::draw_overlay(OverlayPass& pass, const FrameView& view) const {
       }
     }
   }
+  if (show_directions) overlay_directions(base_batch, layer_batches);
   // The fiber: points, and on cover points an arrow along the direction they carry.
   if (const std::optional<Fiber>& shown = fiber_ ? fiber_ : hover_fiber_) {
     const glm::vec4 mark(0.95f, 0.95f, 0.95f, fiber_ ? 1.0f : 0.8f);
@@ -719,6 +751,8 @@ json SceneView::state() const {
                        : json(nullptr)},
       {"hoverFiberCount", hover_fiber_ && hover_fiber_->from == "base" ? int(hover_fiber_->points.size()) : 0},
       {"tool", tool_name(tool)},
+      {"overlay", {{"cutGraph", show_cut_graph}, {"essential", show_essential}, {"loops", show_generators},
+                   {"glyphs", show_glyphs}, {"directions", show_directions}, {"directionStride", direction_face_stride()}}},
       {"cutEdits", static_cast<int>(p.cut_edits.size())},
       {"essentialEdges", static_cast<int>(essential_cut_graph_edges(cs.cut).size())},
       {"job", job_ ? json{{"stage", job_->stage()}, {"progress", job_->progress()}, {"steps", job_figures_.steps}} : json(nullptr)},

@@ -100,6 +100,11 @@ class SceneView {
   Arrangement arrangement = Arrangement::side_by_side;
   SceneTool tool = SceneTool::fibers;
   bool show_cut_graph = false, show_essential = true, show_generators = true, show_glyphs = true;
+  // Per-face direction glyphs: the N directions from base face centroids, the one direction
+  // each cover face carries on the layers; on a subset of faces when there are many.
+  bool show_directions = false;
+  static constexpr int kMaxDirectionFaces = 600;  // faces with glyphs: more would be a blur
+  int direction_face_stride() const;  // every how many faces a glyph is drawn
 
   std::vector<SurfaceLayer> layers(bool translucent, float opacity, int picked_layer, int picked_face) const;
   BoundingSphere bounds() const;
@@ -170,6 +175,7 @@ class SceneView {
   int nearest_edge(int face, const glm::vec3& bary) const;  // base edge of `face` nearest the point
   void overlay_base(OverlayBatch& b) const;
   void overlay_steps(OverlayBatch& b) const;
+  void overlay_directions(OverlayBatch& base_batch, std::vector<OverlayBatch>& layer_batches) const;
 
   Reporter report_;
   std::unique_ptr<Scene> scene_;

@@ -86,6 +86,8 @@ export function sceneMethods(call, getApp, waitFrames) {
     clearCutEdits: () => call('clearCutEdits'),
     cutGraph: () => call('cutGraph'),
     clearFiber: () => call('clearFiber'),
+    // Overlay toggles: {cutGraph, essential, loops, glyphs, directions} (any of them).
+    setSceneOverlay: (flags) => call('setSceneOverlay', flags),
     // What a click at canvas CSS pixel (x, y) highlights: state().scene.fiber.
     pickFiber: (x, y) => { call('pick', { x, y }); return call('sceneState').fiber; },
     baseVertexWorld: (vertex) => call('baseVertexWorld', { vertex }),

@@ -10,7 +10,7 @@ import fs from 'node:fs';
 import os from 'node:os';
 import path from 'node:path';
 import { execFileSync } from 'node:child_process';
-import { launch, openPage, waitForReady, waitFrames, canvasPixels, artifactsDir, root } from './harness.mjs';
+import { launch, openPage, waitForReady, waitFrames, canvasPixels, countPixels, artifactsDir, root } from './harness.mjs';
 
 let env, tab, page, initial;
 const W = 900, H = 600;
@@ -367,6 +367,27 @@ test('placing a +- pair by clicking two base points (real clicks) adds two singu
   assert.equal(s1.poincareHopf.sumK, s1.poincareHopf.Nchi);
   assert.equal(s1.cover.genus, 3, 'four first-order singularities of a 2-field on a torus: genus 3');
   assert.deepEqual((await page.evaluate(() => window.bcs.state())).camera.target, cam0.target, 'placing does not move the camera');
+});
+
+test('per-face direction glyphs on the base and on the cover layers', async () => {
+  await fresh();
+  await run('setN', 3);
+  await run('resetCamera');
+  await waitFrames(page, 2);
+  const st = await page.evaluate(() => window.bcs.state());
+  const ink = (img, half) => countPixels(img, { x: half ? Math.floor(img.width / 2) : 0, y: 0, w: Math.floor(img.width / 2), h: img.height },
+                                         ([r, g, b]) => r < 60 && g < 60 && b < 70);
+  const plain = await canvasPixels(page);
+  const s1 = (await run('setSceneOverlay', { directions: true })).value;
+  assert.equal(s1.overlay.directions, true);
+  await waitFrames(page, 2);
+  const glyphs = await canvasPixels(page, path.join(artifactsDir, 'scene_directions.png'));
+  assert.ok(ink(glyphs, false) > ink(plain, false) + 300, `strokes on the base (${ink(plain, false)} -> ${ink(glyphs, false)} dark pixels)`);
+  assert.ok(ink(glyphs, true) > ink(plain, true) + 200, `strokes on the cover (${ink(plain, true)} -> ${ink(glyphs, true)} dark pixels)`);
+  assert.equal(st.scene.overlay.directionStride, Math.ceil(st.scene.base.F / 600), 'glyphs on every face up to 600 of them');
+  const bad = await run('setSceneOverlay', { arrows: true });
+  assert.match(bad.error, /overlay 'arrows' is unknown/);
+  await run('setSceneOverlay', { directions: false });
 });
 
 test('a layer transform moves that layer only and rebuilds nothing', async () => {
