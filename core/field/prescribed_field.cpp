@@ -1,9 +1,9 @@
 #include "core/field/prescribed_field.h"
 
 #include <Eigen/Dense>
-#include <Eigen/SparseCholesky>
 #include <cmath>
 #include <numbers>
+#include <optional>
 #include <queue>
 #include <set>
 #include <string>
@@ -56,7 +56,8 @@ struct PrescribedFieldSolver::Impl {
   std::vector<double> transport, defects;
   std::vector<double> loop_transport;               // sum of transport along each loop
   Eigen::SparseMatrix<double> Av, Ag;               // constraint rows (vertex 0 dropped) x edges
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<double>> laplacian;  // Av Av^T
+  std::optional<SteppedLDLT<double>> laplacian;     // Av Av^T
+  bool ready = false;                                // laplacian factorised and the Schur complement built
   Eigen::MatrixXd Z;                                 // L^-1 C, C = Av Ag^T
   Eigen::MatrixXd CtAg;                              // C^T (dense, for the Schur right-hand side)
   Eigen::LDLT<Eigen::MatrixXd> schur;                // G - C^T L^-1 C
@@ -65,7 +66,7 @@ struct PrescribedFieldSolver::Impl {
   explicit Impl(const SurfaceMesh& m) : mesh(m) {}
 };
 
-PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vector<DualLoop> generators)
+PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vector<DualLoop> generators, Factorise when)
     : impl_(std::make_unique<Impl>(mesh)) {
   Impl& I = *impl_;
   for (int h = 0; h < mesh.num_halfedges(); ++h)
@@ -93,18 +94,6 @@ PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vecto
   I.Av.setFromTriplets(tv.begin(), tv.end());
   I.Ag.resize(ng, ne);
   I.Ag.setFromTriplets(tg.begin(), tg.end());
-  const Eigen::SparseMatrix<double> L = I.Av * I.Av.transpose();
-  I.laplacian.compute(L);
-  if (I.laplacian.info() != Eigen::Success)
-    throw MeshError("mesh is not connected: fields need one connected surface; add --largest-component");
-  if (ng > 0) {
-    const Eigen::MatrixXd C = Eigen::MatrixXd(I.Av * I.Ag.transpose());
-    I.Z = I.laplacian.solve(C);
-    I.CtAg = C.transpose();
-    const Eigen::MatrixXd G = Eigen::MatrixXd(I.Ag * I.Ag.transpose());
-    I.schur.compute(G - I.CtAg * I.Z);
-  }
-
   // Dual spanning tree (BFS from face 0) for integrating rotations into angles.
   std::vector<char> seen(mesh.num_faces(), 0);
   I.tree_order.reserve(mesh.num_faces());
@@ -126,7 +115,26 @@ PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vecto
   }
   if (static_cast<int>(I.tree_order.size()) != mesh.num_faces())
     throw MeshError("mesh is not connected: fields need one connected surface; add --largest-component");
+  I.laplacian.emplace(I.Av * I.Av.transpose());  // connected: positive definite with vertex 0 dropped
+  if (when == Factorise::now) prepare(1e30);
 }
+
+bool PrescribedFieldSolver::prepare(double budget_ms) {
+  Impl& I = *impl_;
+  if (I.ready) return true;
+  if (!I.laplacian->step(budget_ms)) return false;
+  if (!I.loops.empty()) {
+    const Eigen::MatrixXd C = Eigen::MatrixXd(I.Av * I.Ag.transpose());
+    I.Z = I.laplacian->solve(C);
+    I.CtAg = C.transpose();
+    const Eigen::MatrixXd G = Eigen::MatrixXd(I.Ag * I.Ag.transpose());
+    I.schur.compute(G - I.CtAg * I.Z);
+  }
+  I.ready = true;
+  return true;
+}
+
+double PrescribedFieldSolver::prepare_progress() const { return impl_->ready ? 1.0 : impl_->laplacian->progress(); }
 
 PrescribedFieldSolver::~PrescribedFieldSolver() = default;
 
@@ -152,7 +160,8 @@ PrescribedField PrescribedFieldSolver::solve(int N, const std::vector<Singularit
   Eigen::VectorXd bv(mesh.num_vertices() - 1);
   for (int v = 1; v < mesh.num_vertices(); ++v) bv[v - 1] = sector * k[v] - I.defects[v];
 
-  const Eigen::VectorXd y0 = I.laplacian.solve(bv);  // the vertex-only (smoothest-holonomy) solution
+  if (!I.ready) throw InternalError("PrescribedFieldSolver::solve before prepare() finished the factorisation");
+  const Eigen::VectorXd y0 = I.laplacian->solve(bv);  // the vertex-only (smoothest-holonomy) solution
   Eigen::VectorXd yg = Eigen::VectorXd::Zero(ng), yv = y0;
   std::vector<int> s(ng, 0);
   if (ng > 0) {

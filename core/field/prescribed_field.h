@@ -17,6 +17,7 @@
 #include "core/field/matching.h"
 #include "core/field/rosy_field.h"
 #include "core/field/singularities.h"
+#include "core/linalg/stepped_ldlt.h"
 #include "core/mesh/homology.h"
 
 namespace bcs {
@@ -32,8 +33,12 @@ struct PrescribedField {
 class PrescribedFieldSolver {
  public:
   // `generators`: closed dual loops (homology.h), 2g of them for a closed genus-g mesh. The mesh must be closed, connected, and outlive
-  // the solver. Throws MeshError for an open or disconnected mesh.
-  PrescribedFieldSolver(const SurfaceMesh& mesh, std::vector<DualLoop> generators);
+  // the solver. Throws MeshError for an open or disconnected mesh. With Factorise::in_steps
+  // the factorisation is left to prepare(), which must have returned true before solve().
+  PrescribedFieldSolver(const SurfaceMesh& mesh, std::vector<DualLoop> generators, Factorise when = Factorise::now);
+  // Factorises for about budget_ms more (then the generators' Schur complement); true when ready.
+  bool prepare(double budget_ms);
+  double prepare_progress() const;
   ~PrescribedFieldSolver();
   PrescribedFieldSolver(const PrescribedFieldSolver&) = delete;
   PrescribedFieldSolver& operator=(const PrescribedFieldSolver&) = delete;

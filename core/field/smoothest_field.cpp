@@ -1,8 +1,8 @@
 #include "core/field/smoothest_field.h"
 
 #include <Eigen/Dense>
-#include <Eigen/SparseCholesky>
 #include <cmath>
+#include <optional>
 #include <complex>
 
 #include "core/common/error.h"
@@ -18,12 +18,13 @@ constexpr int kBlock = 4;
 
 struct SmoothestFieldSolver::Impl {
   Eigen::SparseMatrix<C> A;
-  Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>> solver;
+  std::optional<SteppedLDLT<C>> solver;
   Eigen::VectorXd area, sqrt_area;
   Eigen::MatrixXcd X;
 };
 
-SmoothestFieldSolver::SmoothestFieldSolver(const SurfaceMesh& mesh, const std::vector<double>& transport, int N)
+SmoothestFieldSolver::SmoothestFieldSolver(const SurfaceMesh& mesh, const std::vector<double>& transport, int N,
+                                           Factorise when)
     : impl_(std::make_unique<Impl>()), N_(N) {
   check_rosy_n(N);
   const int nf = mesh.num_faces();
@@ -49,8 +50,8 @@ SmoothestFieldSolver::SmoothestFieldSolver(const SurfaceMesh& mesh, const std::v
   for (int f = 0; f < nf; ++f) t.emplace_back(f, f, C(diag[f] + kShift * m.area[f], 0));
   m.A.resize(nf, nf);
   m.A.setFromTriplets(t.begin(), t.end());
-  m.solver.compute(m.A);
-  if (m.solver.info() != Eigen::Success) throw InternalError("connection Laplacian factorisation failed");
+  m.solver.emplace(m.A);
+  if (when == Factorise::now) m.solver->factorise();
   m.sqrt_area = m.area.cwiseSqrt();
   // Plain inverse iteration converges like lambda1/lambda2, close to 1 on surfaces with
   // near-degenerate optima (tori, symmetric shapes). Subspace iteration on a block of vectors
@@ -62,11 +63,15 @@ SmoothestFieldSolver::SmoothestFieldSolver(const SurfaceMesh& mesh, const std::v
 
 SmoothestFieldSolver::~SmoothestFieldSolver() = default;
 
+bool SmoothestFieldSolver::prepare(double budget_ms) { return impl_->solver->done() || impl_->solver->step(budget_ms); }
+double SmoothestFieldSolver::prepare_progress() const { return impl_->solver->progress(); }
+
 bool SmoothestFieldSolver::iterate() {
   if (done_) return true;
   Impl& m = *impl_;
+  if (!m.solver->done()) m.solver->factorise();
   const Eigen::Index nf = m.X.rows();
-  m.X = m.solver.solve(m.area.asDiagonal() * m.X);
+  m.X = m.solver->solve(Eigen::MatrixXcd(m.area.asDiagonal() * m.X));
   // M-orthonormalise (QR of M^1/2 X), then Rayleigh-Ritz in the block.
   Eigen::MatrixXcd Y = m.sqrt_area.asDiagonal() * m.X;
   Eigen::HouseholderQR<Eigen::MatrixXcd> qr(Y);

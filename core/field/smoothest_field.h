@@ -5,12 +5,13 @@
 // eigenvector of the face connection Laplacian, by inverse iteration on one sparse complex
 // LDLT factorisation. Singularities fall wherever the optimum puts them.
 //
-// SmoothestFieldSolver does the same in steps (the constructor factorises, each iterate() is
-// one block iteration), so an interactive caller can show progress between them;
-// smoothest_field() runs it to the end.
+// SmoothestFieldSolver does the same in steps (prepare() factorises a few milliseconds at a
+// time when built with Factorise::in_steps, each iterate() is one block iteration), so an
+// interactive caller can show progress between them; smoothest_field() runs it to the end.
 #include <memory>
 
 #include "core/field/rosy_field.h"
+#include "core/linalg/stepped_ldlt.h"
 
 namespace bcs {
 
@@ -23,9 +24,14 @@ class SmoothestFieldSolver {
  public:
   static constexpr int kMaxIterations = 25;
   // Throws FieldError for a bad N, InternalError if the factorisation fails.
-  SmoothestFieldSolver(const SurfaceMesh& mesh, const std::vector<double>& transport, int N);
+  SmoothestFieldSolver(const SurfaceMesh& mesh, const std::vector<double>& transport, int N,
+                       Factorise when = Factorise::now);
   ~SmoothestFieldSolver();
-  // One block iteration; returns true once converged (energy stable to 1e-4) or out of iterations.
+  // Factorises for about budget_ms more; true once factorised.
+  bool prepare(double budget_ms);
+  double prepare_progress() const;
+  // One block iteration (factorising first if needed); returns true once converged (energy
+  // stable to 1e-4) or out of iterations.
   bool iterate();
   bool converged() const { return done_; }
   RosyField field() const;  // of the current iterate

@@ -54,17 +54,20 @@ void SceneJob::step() {
       step_ = Step::factorise;
       break;
     case Step::factorise:
-      factorise_mesh_stage(*mesh_);
-      advance_to_field();
+      if (factorise_mesh_stage(*mesh_, kStepBudgetMs)) advance_to_field();
       break;
     case Step::field:
       if (next_.field_mode == "smoothest") {
-        smoothest_ = std::make_unique<SmoothestFieldSolver>(mesh_->base, mesh_->solver->transport(), next_.N);
-        step_ = Step::smoothest;
+        smoothest_ = std::make_unique<SmoothestFieldSolver>(mesh_->base, mesh_->solver->transport(), next_.N,
+                                                            Factorise::in_steps);
+        step_ = Step::smoothest_factorise;
       } else {
         field_ = designed_field_stage(*mesh_, next_);
         step_ = Step::safe_base;
       }
+      break;
+    case Step::smoothest_factorise:
+      if (smoothest_->prepare(kStepBudgetMs)) step_ = Step::smoothest;
       break;
     case Step::smoothest:
       if (smoothest_->iterate()) {
@@ -107,11 +110,17 @@ void SceneJob::step() {
   if (step_ == Step::done) steps_total_ = steps_run_;
 }
 
+namespace {
+std::string percent(double progress) { return " (" + std::to_string(static_cast<int>(100 * progress)) + "%)"; }
+}  // namespace
+
 std::string SceneJob::stage() const {
   switch (step_) {
     case Step::read_mesh: return "reading the mesh";
-    case Step::factorise: return "factorising the surface's Laplacian";
-    case Step::field: return next_.field_mode == "smoothest" ? "factorising the connection Laplacian" : "solving for the field";
+    case Step::factorise:
+      return "factorising the surface's Laplacian" + percent(mesh_->solver ? mesh_->solver->prepare_progress() : 0.0);
+    case Step::field: return next_.field_mode == "smoothest" ? "setting up the connection Laplacian" : "solving for the field";
+    case Step::smoothest_factorise: return "factorising the connection Laplacian" + percent(smoothest_->prepare_progress());
     case Step::smoothest:
       return "smoothest field: iteration " + std::to_string(smoothest_->stats().iterations + 1) + " (at most " +
              std::to_string(SmoothestFieldSolver::kMaxIterations) + ")";
@@ -149,9 +158,10 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, const std::string* sa
   job->next_ = std::move(next);
   if (job->mesh_changed_) job->step_ = SceneJob::Step::read_mesh;
   else job->advance_to_field();
-  // Steps: mesh 2, field 1 (+ iterations for the smoothest), cover 3.
-  job->steps_total_ = std::max(1, (job->mesh_changed_ ? 2 : 0) +
-                                      (job->field_changed_ ? 1 + (job->next_.field_mode == "smoothest" ? SmoothestFieldSolver::kMaxIterations : 0) : 0) +
+  // Steps, estimated: mesh 1 + factorisation, field 1 (+ factorisation and iterations for the
+  // smoothest), cover 3. Factorisations count as 10 steps; the estimate only ever shrinks.
+  const int smoothest = job->next_.field_mode == "smoothest" ? 10 + SmoothestFieldSolver::kMaxIterations : 0;
+  job->steps_total_ = std::max(1, (job->mesh_changed_ ? 11 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
                                       (job->cover_needed_ ? 3 : 0));
   return job;
 }

@@ -36,7 +36,8 @@ class SceneJob {
 
  private:
   friend class Scene;
-  enum class Step { read_mesh, factorise, field, smoothest, safe_base, stitch, verify, done };
+  enum class Step { read_mesh, factorise, field, smoothest_factorise, smoothest, safe_base, stitch, verify, done };
+  static constexpr double kStepBudgetMs = 30;  // what a factorisation step computes for
   enum class History { none, record, undo, redo };
   void advance_to_field();
   SceneParams next_;

@@ -31,7 +31,10 @@ std::shared_ptr<MeshStage> read_mesh_stage(const MeshSource& src, const std::str
   return st;
 }
 
-void factorise_mesh_stage(MeshStage& m) { m.solver = std::make_unique<PrescribedFieldSolver>(m.base, m.generators); }
+bool factorise_mesh_stage(MeshStage& m, double budget_ms) {
+  if (!m.solver) m.solver = std::make_unique<PrescribedFieldSolver>(m.base, m.generators, Factorise::in_steps);
+  return m.solver->prepare(budget_ms);
+}
 
 std::shared_ptr<FieldStage> designed_field_stage(const MeshStage& m, const SceneParams& p) {
   auto st = std::make_shared<FieldStage>();

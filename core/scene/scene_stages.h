@@ -45,9 +45,10 @@ struct CoverStage {
 };
 
 // Mesh: read and validate (`sample_bytes` for kind "sample" without data; throws Error with
-// the reader's or validator's line), then factorise (the field solver).
+// the reader's or validator's line), then factorise the field solver for about budget_ms
+// per call (true once ready).
 std::shared_ptr<MeshStage> read_mesh_stage(const MeshSource& src, const std::string* sample_bytes);
-void factorise_mesh_stage(MeshStage& m);
+bool factorise_mesh_stage(MeshStage& m, double budget_ms);
 
 // Field of "prescribed" mode in one step (a back-substitution on the factorised solver).
 std::shared_ptr<FieldStage> designed_field_stage(const MeshStage& m, const SceneParams& p);

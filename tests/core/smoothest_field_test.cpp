@@ -1,6 +1,9 @@
 #include <gtest/gtest.h>
 
+#include <complex>
 #include <random>
+
+#include <Eigen/Dense>
 
 #include "core/field/field_analysis.h"
 #include "core/field/matching.h"
@@ -44,4 +47,30 @@ TEST(SmoothestField, SmootherThanRandomAndThanPerturbed) {
   long long sum = 0;
   for (int x : vertex_index_k(m, principal_matching(m, t, f), angle_defects(m))) sum += x;
   EXPECT_EQ(sum, 0);
+}
+
+// The solver must find the smallest eigenvalue of A x = lambda M x (A the connection
+// Laplacian, M the face areas), not just some low one: compared with a dense solve.
+TEST(SmoothestField, FindsTheSmallestEigenvalue) {
+  using C = std::complex<double>;
+  const SurfaceMesh m = SurfaceMesh::from_soup(make_torus(600));
+  const FaceFrames fr = face_frames(m);
+  const auto t = edge_transport(m, fr);
+  const int nf = m.num_faces(), N = 4;
+  Eigen::VectorXd area(nf);
+  for (int f = 0; f < nf; ++f) area[f] = face_area(m, f);
+  area *= nf / area.sum();
+  Eigen::MatrixXcd A = Eigen::MatrixXcd::Zero(nf, nf);
+  for (int e = 0; e < m.num_edges(); ++e) {
+    const int h = m.edge_halfedge(e), f = SurfaceMesh::face_of(h), g = SurfaceMesh::face_of(m.twin(h));
+    const C rho = std::polar(1.0, N * t[e]);
+    A(f, f) += 1, A(g, g) += 1, A(g, f) -= rho, A(f, g) -= std::conj(rho);
+  }
+  // Symmetric form M^-1/2 A M^-1/2, same eigenvalues.
+  const Eigen::VectorXd s = area.cwiseSqrt().cwiseInverse();
+  const Eigen::MatrixXcd S = s.asDiagonal() * A * s.asDiagonal();
+  const double smallest = Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd>(S, Eigen::EigenvaluesOnly).eigenvalues()[0];
+  SmoothestFieldStats stats;
+  smoothest_field(m, fr, t, N, &stats);
+  EXPECT_NEAR(stats.eigenvalue, smallest, 1e-3 * smallest) << "the solver stopped at another eigenvalue";
 }

@@ -1,0 +1,189 @@
+#include "core/linalg/stepped_ldlt.h"
+
+#include <chrono>
+#include <cmath>
+
+#include <Eigen/OrderingMethods>
+
+#include "core/common/error.h"
+#include "core/common/stopwatch.h"
+
+namespace bcs {
+
+namespace {
+inline double conj_of(double x) { return x; }
+inline std::complex<double> conj_of(const std::complex<double>& x) { return std::conj(x); }
+inline double real_of(double x) { return x; }
+inline double real_of(const std::complex<double>& x) { return x.real(); }
+constexpr int kRowsBetweenClockReads = 256;
+}  // namespace
+
+template <class Scalar>
+SteppedLDLT<Scalar>::SteppedLDLT(Matrix A) : A_(std::move(A)), n_(static_cast<int>(A_.rows())) {
+  if (A_.rows() != A_.cols()) throw InternalError("SteppedLDLT needs a square matrix");
+}
+
+template <class Scalar>
+void SteppedLDLT<Scalar>::analyse() {
+  // Fill-reducing ordering on the full pattern, then C = P A P^T with its upper part stored.
+  Eigen::AMDOrdering<int> amd;
+  amd(A_, Pinv_);
+  P_ = Pinv_.inverse();
+  Matrix C(n_, n_);
+  C.template selfadjointView<Eigen::Upper>() = A_.template selfadjointView<Eigen::Lower>().twistedBy(P_);
+  A_ = std::move(C);
+  A_.makeCompressed();
+  // Elimination tree and the number of entries in each column of L.
+  parent_.assign(n_, -1);
+  Lnz_.assign(n_, 0);
+  flag_.assign(n_, -1);
+  row_work_.assign(n_ + 1, 0);
+  for (int k = 0; k < n_; ++k) {
+    flag_[k] = k;
+    row_work_[k + 1] = row_work_[k] + 1;
+    for (typename Matrix::InnerIterator it(A_, k); it; ++it) {
+      int i = static_cast<int>(it.row());
+      if (i >= k) continue;
+      for (; flag_[i] != k; i = parent_[i]) {
+        if (parent_[i] == -1) parent_[i] = k;
+        ++Lnz_[i];
+        ++row_work_[k + 1];
+        flag_[i] = k;
+      }
+    }
+  }
+  Lp_.assign(n_ + 1, 0);
+  for (int k = 0; k < n_; ++k) Lp_[k + 1] = Lp_[k] + Lnz_[k];
+  Li_.assign(Lp_[n_], 0);
+  Lx_.assign(Lp_[n_], Scalar(0));
+  D_.assign(n_, 0.0);
+  Y_.assign(n_, Scalar(0));
+  pattern_.assign(n_, 0);
+  std::fill(Lnz_.begin(), Lnz_.end(), 0);
+  std::fill(flag_.begin(), flag_.end(), -1);
+  analysed_ = true;
+}
+
+template <class Scalar>
+void SteppedLDLT<Scalar>::factorise_row(int k) {
+  // Row k of L by a sparse triangular solve with the rows above (their pattern is the
+  // reach of column k of A in the elimination tree).
+  Y_[k] = Scalar(0);
+  int top = n_;
+  flag_[k] = k;
+  double diagonal_scale = 0;
+  for (typename Matrix::InnerIterator it(A_, k); it; ++it) {
+    int i = static_cast<int>(it.row());
+    if (i > k) continue;
+    Y_[i] += it.value();
+    diagonal_scale = std::max(diagonal_scale, std::abs(it.value()));
+    int len = 0;
+    for (; flag_[i] != k; i = parent_[i]) {
+      pattern_[len++] = i;
+      flag_[i] = k;
+    }
+    while (len > 0) pattern_[--top] = pattern_[--len];
+  }
+  double d = real_of(Y_[k]);
+  Y_[k] = Scalar(0);
+  for (; top < n_; ++top) {
+    const int i = pattern_[top];
+    const Scalar yi = Y_[i];
+    Y_[i] = Scalar(0);
+    const int p2 = Lp_[i] + Lnz_[i];
+    for (int p = Lp_[i]; p < p2; ++p) Y_[Li_[p]] -= Lx_[p] * yi;
+    const Scalar l_ki = yi / D_[i];  // conj(L(k, i))
+    d -= real_of(conj_of(yi) * l_ki);
+    Li_[p2] = k;
+    Lx_[p2] = conj_of(l_ki);
+    ++Lnz_[i];
+  }
+  if (!(d > 1e-14 * std::max(diagonal_scale, 1e-300)))
+    throw InternalError("sparse LDLT: pivot " + std::to_string(k) + " is not positive (" + std::to_string(d) +
+                        "): the matrix is singular or not positive definite");
+  D_[k] = d;
+}
+
+template <class Scalar>
+double SteppedLDLT<Scalar>::progress() const {
+  if (!analysed_) return 0.0;
+  return 0.1 + 0.9 * static_cast<double>(row_work_[row_]) / static_cast<double>(std::max<long long>(row_work_[n_], 1));
+}
+
+template <class Scalar>
+bool SteppedLDLT<Scalar>::step(double budget_ms) {
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!analysed_) {
+    analyse();
+    if (ms_since(t0) >= budget_ms && n_ > 0) return false;
+  }
+  while (row_ < n_) {
+    const int end = std::min(n_, row_ + kRowsBetweenClockReads);
+    for (; row_ < end; ++row_) factorise_row(row_);
+    if (ms_since(t0) >= budget_ms) break;
+  }
+  if (row_ == n_) {  // the work arrays are not needed for solving
+    std::vector<Scalar>().swap(Y_);
+    std::vector<int>().swap(pattern_);
+    std::vector<int>().swap(flag_);
+  }
+  return row_ == n_;
+}
+
+template <class Scalar>
+typename SteppedLDLT<Scalar>::Dense SteppedLDLT<Scalar>::solve(const Dense& b) const {
+  if (!done()) throw InternalError("SteppedLDLT::solve before the factorisation finished");
+  if (b.rows() != n_) throw InternalError("SteppedLDLT::solve: right-hand side of the wrong size");
+  if (b.cols() == 1) return solve(Eigen::Matrix<Scalar, Eigen::Dynamic, 1>(b.col(0)));
+  // All right-hand sides together, row-major, so each entry of L is read once per pass.
+  using Rows = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  Rows x = P_ * b;
+  const Eigen::Index m = x.cols();
+  Scalar* v = x.data();
+  for (int j = 0; j < n_; ++j) {  // L z = b
+    const Scalar* xj = v + j * m;
+    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
+      Scalar* xr = v + static_cast<Eigen::Index>(Li_[p]) * m;
+      const Scalar l = Lx_[p];
+      for (Eigen::Index c = 0; c < m; ++c) xr[c] -= l * xj[c];
+    }
+  }
+  for (int j = 0; j < n_; ++j)
+    for (Eigen::Index c = 0; c < m; ++c) v[j * m + c] /= D_[j];
+  for (int j = n_ - 1; j >= 0; --j) {  // L^H x = z / D
+    Scalar* xj = v + j * m;
+    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
+      const Scalar* xr = v + static_cast<Eigen::Index>(Li_[p]) * m;
+      const Scalar l = conj_of(Lx_[p]);
+      for (Eigen::Index c = 0; c < m; ++c) xj[c] -= l * xr[c];
+    }
+  }
+  return Pinv_ * Dense(x);
+}
+
+template <class Scalar>
+Eigen::Matrix<Scalar, Eigen::Dynamic, 1> SteppedLDLT<Scalar>::solve(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& b) const {
+  if (!done()) throw InternalError("SteppedLDLT::solve before the factorisation finished");
+  if (b.rows() != n_) throw InternalError("SteppedLDLT::solve: right-hand side of the wrong size");
+  // One right-hand side: the same passes as above without the inner loop over columns.
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> x = P_ * b;
+  Scalar* v = x.data();
+  const int* Li = Li_.data();
+  const Scalar* Lx = Lx_.data();
+  for (int j = 0; j < n_; ++j) {
+    const Scalar xj = v[j];
+    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) v[Li[p]] -= Lx[p] * xj;
+  }
+  for (int j = 0; j < n_; ++j) v[j] /= D_[j];
+  for (int j = n_ - 1; j >= 0; --j) {
+    Scalar acc = v[j];
+    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) acc -= conj_of(Lx[p]) * v[Li[p]];
+    v[j] = acc;
+  }
+  return Pinv_ * x;
+}
+
+template class SteppedLDLT<double>;
+template class SteppedLDLT<std::complex<double>>;
+
+}  // namespace bcs

@@ -1,0 +1,60 @@
+#pragma once
+// Sparse LDL^H factorisation of a symmetric (real) or Hermitian (complex) positive definite
+// matrix that can be computed in steps, so an interactive caller can factorise a large
+// matrix a few milliseconds at a time and show progress in between. The method is the
+// classic up-looking one (T. Davis, "Algorithm 849: a concise sparse Cholesky
+// factorization package", 2005): an AMD fill-reducing ordering (Eigen's), the elimination
+// tree and column counts, then one row of L per numeric step. The result does not depend on
+// how the work was split.
+//
+// Usage: construct (stores the matrix), call step(budget_ms) until it returns true, then
+// solve. solve() before that throws InternalError; so does a non-positive pivot (the matrix
+// was not positive definite: a bug in the caller's assembly, or a singular system).
+#include <complex>
+#include <vector>
+
+#include <Eigen/Dense>
+#include <Eigen/Sparse>
+
+namespace bcs {
+
+// For the solvers built on it: factorise in the constructor, or leave it to prepare() steps.
+enum class Factorise { now, in_steps };
+
+template <class Scalar>
+class SteppedLDLT {
+ public:
+  using Matrix = Eigen::SparseMatrix<Scalar>;
+  using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+
+  explicit SteppedLDLT(Matrix A);
+  // Runs the next part of the work for about budget_ms (at least one unit: the ordering and
+  // symbolic analysis are one unit, then rows of L in blocks). Returns true once factorised.
+  bool step(double budget_ms);
+  bool done() const { return row_ == n_ && analysed_; }
+  // Share of the work done, the analysis counted as a tenth; rows weighted by their entries.
+  double progress() const;
+  void factorise() { while (!step(1e30)) {} }
+
+  Dense solve(const Dense& b) const;  // one column per right-hand side
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> solve(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& b) const;
+  long long nonzeros() const { return analysed_ ? static_cast<long long>(Lp_[n_]) : 0; }
+
+ private:
+  void analyse();
+  void factorise_row(int k);
+
+  Matrix A_;  // the input, then (after analyse) P A P^T, upper part used
+  int n_ = 0, row_ = 0;
+  bool analysed_ = false;
+  Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P_, Pinv_;
+  std::vector<int> parent_, Lp_, Li_, Lnz_, flag_, pattern_;
+  std::vector<long long> row_work_;  // prefix sums of the entries per row of L (+1 for D)
+  std::vector<Scalar> Lx_, Y_;
+  std::vector<double> D_;
+};
+
+extern template class SteppedLDLT<double>;
+extern template class SteppedLDLT<std::complex<double>>;
+
+}  // namespace bcs

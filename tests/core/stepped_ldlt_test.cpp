@@ -1,0 +1,87 @@
+#include <gtest/gtest.h>
+
+#include <complex>
+#include <random>
+
+#include <Eigen/SparseCholesky>
+
+#include "core/common/error.h"
+#include "core/field/face_frames.h"
+#include "core/field/transport.h"
+#include "core/linalg/stepped_ldlt.h"
+#include "core/mesh/primitives.h"
+
+using namespace bcs;
+using C = std::complex<double>;
+
+namespace {
+// The face connection Laplacian of a torus (Hermitian positive definite with the shift).
+Eigen::SparseMatrix<C> connection_laplacian(int faces, int N) {
+  const SurfaceMesh m = SurfaceMesh::from_soup(make_primitive("torus", faces));
+  const std::vector<double> tr = edge_transport(m, face_frames(m));
+  std::vector<Eigen::Triplet<C>> t;
+  std::vector<double> diag(m.num_faces(), 0.0);
+  for (int e = 0; e < m.num_edges(); ++e) {
+    const int h = m.edge_halfedge(e), f = SurfaceMesh::face_of(h), g = SurfaceMesh::face_of(m.twin(h));
+    const C rho = std::polar(1.0, N * tr[e]);
+    diag[f] += 1, diag[g] += 1;
+    t.emplace_back(g, f, -rho);
+    t.emplace_back(f, g, -std::conj(rho));
+  }
+  for (int f = 0; f < m.num_faces(); ++f) t.emplace_back(f, f, C(diag[f] + 1e-6, 0));
+  Eigen::SparseMatrix<C> A(m.num_faces(), m.num_faces());
+  A.setFromTriplets(t.begin(), t.end());
+  return A;
+}
+}  // namespace
+
+TEST(SteppedLDLT, ComplexSolvesMatchEigenWhateverTheSteps) {
+  const Eigen::SparseMatrix<C> A = connection_laplacian(2000, 4);
+  Eigen::MatrixXcd b = Eigen::MatrixXcd::Random(A.rows(), 3);
+  Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>> ref(A);
+  const Eigen::MatrixXcd want = ref.solve(b);
+
+  SteppedLDLT<C> whole(A);
+  whole.factorise();
+  const Eigen::MatrixXcd got = whole.solve(b);
+  EXPECT_LT((got - want).norm() / want.norm(), 1e-9);
+  EXPECT_LT((A * got - b).norm() / b.norm(), 1e-9);
+
+  SteppedLDLT<C> stepped(A);
+  EXPECT_THROW(stepped.solve(b), InternalError);
+  int steps = 0;
+  double last = -1;
+  while (!stepped.step(0.0)) {  // the smallest steps: one block of rows each
+    EXPECT_GE(stepped.progress(), last);
+    last = stepped.progress();
+    ++steps;
+  }
+  EXPECT_GT(steps, 3);
+  EXPECT_EQ(stepped.solve(b), got);  // bit for bit: the split does not change the arithmetic
+  EXPECT_EQ(stepped.nonzeros(), whole.nonzeros());
+}
+
+TEST(SteppedLDLT, RealSolveAndARefusedIndefiniteMatrix) {
+  std::mt19937 rng(3);
+  const int n = 300;
+  std::vector<Eigen::Triplet<double>> t;
+  std::uniform_int_distribution<int> pick(0, n - 1);
+  std::vector<double> diag(n, 1.0);
+  for (int i = 0; i < 3 * n; ++i) {
+    const int a = pick(rng), b = pick(rng);
+    if (a == b) continue;
+    t.emplace_back(a, b, -1.0), t.emplace_back(b, a, -1.0);
+    diag[a] += 1, diag[b] += 1;
+  }
+  for (int i = 0; i < n; ++i) t.emplace_back(i, i, diag[i]);
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  const Eigen::VectorXd b = Eigen::VectorXd::Random(n);
+  SteppedLDLT<double> s(A);
+  s.factorise();
+  EXPECT_LT((A * s.solve(b) - b).norm() / b.norm(), 1e-10);
+
+  A.coeffRef(7, 7) = -5;  // no longer positive definite
+  SteppedLDLT<double> bad(A);
+  EXPECT_THROW(bad.factorise(), InternalError);
+}
