@@ -3,7 +3,6 @@
 #include "web/scene_view.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -14,7 +13,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/common/error.h"
-#include "core/common/stopwatch.h"
 #include "core/cover/edit_cut_graph.h"
 #include "core/cover/cover_layout.h"
 #include "core/field/rosy_field.h"
@@ -24,11 +22,7 @@
 
 namespace bcs::web {
 
-using nlohmann::json;
 using namespace scene_detail;
-namespace {
-using Clock = std::chrono::steady_clock;
-}  // namespace
 
 void SceneView::overlay_base(OverlayBatch& b) const {
   const FieldStage& fs = scene_->field();

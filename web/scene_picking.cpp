@@ -2,7 +2,6 @@
 #include "web/scene_view.h"
 
 #include <algorithm>
-#include <chrono>
 #include <cmath>
 #include <cstdio>
 #include <exception>
@@ -13,7 +12,6 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/common/error.h"
-#include "core/common/stopwatch.h"
 #include "core/cover/edit_cut_graph.h"
 #include "core/cover/cover_layout.h"
 #include "core/field/rosy_field.h"
@@ -23,11 +21,7 @@
 
 namespace bcs::web {
 
-using nlohmann::json;
 using namespace scene_detail;
-namespace {
-using Clock = std::chrono::steady_clock;
-}  // namespace
 
 void SceneView::add_fiber_points_for_vertex(Fiber& fb, int v) const {
   // Each lift of v is drawn on one layer holding it (the first met walking v's fan).
