@@ -62,24 +62,66 @@ bool check_sizes(const SurfaceMesh& base, const RosyField& field, const SurfaceM
 
 }  // namespace
 
-CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const SurfaceMesh& cover,
-                        const std::vector<int>& base_face, const std::vector<int>& direction,
-                        const std::vector<int>& base_vertex) {
+struct CoverCheck::Impl {
+  const SurfaceMesh& base;
+  const RosyField& field;
+  const SurfaceMesh& cover;
+  std::vector<int> own_base_face, own_direction;  // when made from a BranchedCover
+  const std::vector<int>* base_face;
+  const std::vector<int>* direction;
+  const std::vector<int>* base_vertex;
   CoverReport r;
+  Failures fail{r.failures};
+  bool structure_ok = false;  // the lifted indices are measured only on a sound surface
+  // From the structure half, for the lifted one.
+  FaceFrames base_frames;
+  std::vector<double> base_transport;
+  std::vector<int> k, preimages;
+
+  Impl(const SurfaceMesh& b, const RosyField& f, const SurfaceMesh& c) : base(b), field(f), cover(c) {}
+};
+
+CoverCheck::CoverCheck(const SurfaceMesh& base, const RosyField& field, const SurfaceMesh& cover,
+                       const std::vector<int>& base_face, const std::vector<int>& direction,
+                       const std::vector<int>& base_vertex)
+    : impl_(std::make_unique<Impl>(base, field, cover)) {
+  impl_->base_face = &base_face;
+  impl_->direction = &direction;
+  impl_->base_vertex = &base_vertex;
+}
+
+CoverCheck::CoverCheck(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover)
+    : impl_(std::make_unique<Impl>(base, field, cover.mesh)) {
+  impl_->own_base_face = cover_face_base_faces(cover);
+  impl_->own_direction = cover_face_directions(cover);
+  impl_->base_face = &impl_->own_base_face;
+  impl_->direction = &impl_->own_direction;
+  impl_->base_vertex = &cover.base_vertex;
+}
+
+CoverCheck::~CoverCheck() = default;
+
+void CoverCheck::check_structure() {
+  Impl& I = *impl_;
+  CoverReport& r = I.r;
+  Failures& fail = I.fail;
+  const SurfaceMesh &base = I.base, &cover = I.cover;
+  const RosyField& field = I.field;
+  const std::vector<int>&base_face = *I.base_face, &direction = *I.direction, &base_vertex = *I.base_vertex;
   const int N = field.N;
   r.N = N;
   r.chi_base = base.euler_characteristic();
   r.faces = cover.num_faces();
   r.vertices = cover.num_vertices();
   r.edges = cover.num_edges();
-  Failures fail{r.failures};
-  if (!check_sizes(base, field, cover, base_face, direction, base_vertex, fail)) return r;
+  if (!check_sizes(base, field, cover, base_face, direction, base_vertex, fail)) return;
 
   // Base quantities: the matching the cover must follow and the indices the formulas use.
-  const FaceFrames base_frames = face_frames(base);
-  const std::vector<double> base_transport = edge_transport(base, base_frames);
-  const EdgeMatching base_matching = principal_matching(base, base_transport, field);
-  const std::vector<int> k = vertex_index_k(base, base_matching, angle_defects(base));
+  I.base_frames = face_frames(base);
+  I.base_transport = edge_transport(base, I.base_frames);
+  const EdgeMatching base_matching = principal_matching(base, I.base_transport, field);
+  I.k = vertex_index_k(base, base_matching, angle_defects(base));
+  const std::vector<int>& k = I.k;
 
   const int ncf = cover.num_faces(), ncv = cover.num_vertices(), nch = cover.num_halfedges();
   // Closed and orientable: every halfedge glued to one that runs the other way.
@@ -97,7 +139,7 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
       r.orientable = false;
     }
   }
-  if (!r.closed || !r.orientable) return r;
+  if (!r.closed || !r.orientable) return;
 
   // Covering map, face for face, with orientation and matched directions.
   r.covering_map = true;
@@ -140,7 +182,7 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
       }
     }
   }
-  if (!r.covering_map) return r;
+  if (!r.covering_map) return;
 
   // Manifold vertex links: the corners of each cover vertex form exactly one fan.
   r.manifold = true;
@@ -165,7 +207,7 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
       r.manifold = false;
     }
   }
-  if (!r.manifold) return r;
+  if (!r.manifold) return;
 
   // Topology: chi, components through glued edges, genus of each.
   r.chi_cover = cover.euler_characteristic();
@@ -188,7 +230,8 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
   }
 
   // Preimages and corner counts per base vertex.
-  std::vector<int> preimages(base.num_vertices(), 0);
+  std::vector<int>& preimages = I.preimages;
+  preimages.assign(base.num_vertices(), 0);
   for (int p = 0; p < ncv; ++p) ++preimages[base_vertex[p]];
   std::vector<int> valence(base.num_vertices(), 0);
   for (int h = 0; h < base.num_halfedges(); ++h) ++valence[base.tail(h)];
@@ -233,6 +276,22 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
     }
   }
 
+  I.structure_ok = true;
+}
+
+void CoverCheck::check_lifted() {
+  Impl& I = *impl_;
+  if (!I.structure_ok) return;
+  CoverReport& r = I.r;
+  Failures& fail = I.fail;
+  const SurfaceMesh &base = I.base, &cover = I.cover;
+  const RosyField& field = I.field;
+  const std::vector<int>&base_face = *I.base_face, &direction = *I.direction, &base_vertex = *I.base_vertex;
+  const FaceFrames& base_frames = I.base_frames;
+  const std::vector<double>& base_transport = I.base_transport;
+  const std::vector<int>&k = I.k, &preimages = I.preimages;
+  const int N = field.N;
+  const int ncf = cover.num_faces(), ncv = cover.num_vertices(), nch = cover.num_halfedges();
   // Lifted index: the N = 1 field the cover carries, measured on the cover itself.
   std::vector<int> lifted;
   try {
@@ -306,15 +365,31 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
     r.ramification.push_back(std::move(c));
   }
   if (fail.count > 20) r.failures.push_back("... and " + to_string(fail.count - 20) + " more failures");
-  return r;
 }
 
-CoverReport verify_cover(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover) {
-  CoverReport r = check_cover(base, field, cover.mesh, cover_face_base_faces(cover), cover_face_directions(cover),
-                              cover.base_vertex);
+CoverReport CoverCheck::take_report() { return std::move(impl_->r); }
+
+CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const SurfaceMesh& cover,
+                        const std::vector<int>& base_face, const std::vector<int>& direction,
+                        const std::vector<int>& base_vertex) {
+  CoverCheck c(base, field, cover, base_face, direction, base_vertex);
+  c.check_structure();
+  c.check_lifted();
+  return c.take_report();
+}
+
+void throw_unless_verified(const CoverReport& r) {
   if (!r.ok())
     throw CoverError("the cover failed verification: " + r.failures.front() +
                      (r.failures.size() > 1 ? " (" + to_string(r.failures.size()) + " failures in all)" : ""));
+}
+
+CoverReport verify_cover(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover) {
+  CoverCheck c(base, field, cover);
+  c.check_structure();
+  c.check_lifted();
+  CoverReport r = c.take_report();
+  throw_unless_verified(r);
   return r;
 }
 

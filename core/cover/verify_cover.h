@@ -16,6 +16,7 @@
 //    has, at every cover vertex over v, the index (k_v - N)/gcd(k_v, N) + 1 (0 over regular
 //    vertices), measured with principal matching on the cover (Poincare-Hopf on the cover is
 //    checked with it).
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -59,6 +60,28 @@ struct CoverReport {
 CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const SurfaceMesh& cover,
                         const std::vector<int>& base_face, const std::vector<int>& direction,
                         const std::vector<int>& base_vertex);
+
+// check_cover in its two halves, for callers that show progress between them: the structure
+// (sizes, closed, orientable, covering map, manifold, topology, preimages, Riemann-Hurwitz),
+// then the lifted indices (skipped when the structure failed). The arrays given must outlive
+// the check; made from a BranchedCover it keeps its own.
+class CoverCheck {
+ public:
+  CoverCheck(const SurfaceMesh& base, const RosyField& field, const SurfaceMesh& cover,
+             const std::vector<int>& base_face, const std::vector<int>& direction, const std::vector<int>& base_vertex);
+  CoverCheck(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover);
+  ~CoverCheck();
+  void check_structure();
+  void check_lifted();
+  CoverReport take_report();
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
+
+// Throws CoverError (the first failure, how many in all) unless the report is ok.
+void throw_unless_verified(const CoverReport& r);
 
 // check_cover on a built cover; throws CoverError (first failure, how many in all) unless ok.
 CoverReport verify_cover(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover);

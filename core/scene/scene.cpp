@@ -93,7 +93,11 @@ void SceneJob::step() {
       step_ = Step::verify;
       break;
     case Step::verify:
-      cover_verify_step(*build_);
+      cover_verify_structure_step(*build_);
+      step_ = Step::verify_lifted;
+      break;
+    case Step::verify_lifted:
+      cover_verify_lifted_step(*build_);
       // Paper property 7: editing the cut graph cannot change the cover's topology.
       if (cut_only_ && old_cover_ && !(topology_of(build_->stage.report) == topology_of(old_cover_->report)))
         throw InternalError("a cut-graph edit changed the cover's topology (chi " + std::to_string(old_cover_->report.chi_cover) +
@@ -126,7 +130,8 @@ std::string SceneJob::stage() const {
              std::to_string(SmoothestFieldSolver::kMaxIterations) + ")";
     case Step::safe_base: return "splitting singular edges, matching";
     case Step::stitch: return "growing the cut graph, stitching " + std::to_string(next_.N) + " layers";
-    case Step::verify: return "verifying the cover";
+    case Step::verify: return "verifying the cover: closed, manifold, Riemann-Hurwitz";
+    case Step::verify_lifted: return "verifying the cover: lifted indices";
     case Step::done: return "done";
   }
   return "";
@@ -159,10 +164,10 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, const std::string* sa
   if (job->mesh_changed_) job->step_ = SceneJob::Step::read_mesh;
   else job->advance_to_field();
   // Steps, estimated: mesh 1 + factorisation, field 1 (+ factorisation and iterations for the
-  // smoothest), cover 3. Factorisations count as 10 steps; the estimate only ever shrinks.
+  // smoothest), cover 4. Factorisations count as 10 steps; the estimate only ever shrinks.
   const int smoothest = job->next_.field_mode == "smoothest" ? 10 + SmoothestFieldSolver::kMaxIterations : 0;
   job->steps_total_ = std::max(1, (job->mesh_changed_ ? 11 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
-                                      (job->cover_needed_ ? 3 : 0));
+                                      (job->cover_needed_ ? 4 : 0));
   return job;
 }
 

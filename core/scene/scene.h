@@ -21,9 +21,9 @@ namespace bcs {
 // Largest cover a scene builds (faces); above it the edit is refused with the figure.
 constexpr long long kMaxSceneCoverFaces = 4'000'000;
 
-// One scene change, computed in steps (read the mesh, factorise, solve the field, one
-// smoothest-field iteration each, safe base, stitch, verify), so the app can run a few per
-// frame and show progress. Scene::stage makes one; Scene::finish commits it. A step that
+// One scene change, computed in steps (read the mesh, factorise ~30 ms at a time, solve the
+// field, one smoothest-field iteration each, safe base, stitch, verify in two halves), so the
+// app can run a few per frame and show progress. Scene::stage makes one; Scene::finish commits it. A step that
 // throws leaves the scene as it was (drop the job).
 class SceneJob {
  public:
@@ -36,7 +36,7 @@ class SceneJob {
 
  private:
   friend class Scene;
-  enum class Step { read_mesh, factorise, field, smoothest_factorise, smoothest, safe_base, stitch, verify, done };
+  enum class Step { read_mesh, factorise, field, smoothest_factorise, smoothest, safe_base, stitch, verify, verify_lifted, done };
   static constexpr double kStepBudgetMs = 30;  // what a factorisation step computes for
   enum class History { none, record, undo, redo };
   void advance_to_field();

@@ -85,10 +85,20 @@ void cover_stitch_step(CoverBuild& b, int seed_face, const std::vector<CutGraphE
   st.build_ms = ms_since(t0);
 }
 
-void cover_verify_step(CoverBuild& b) {
+void cover_verify_structure_step(CoverBuild& b) {
   const auto t0 = std::chrono::steady_clock::now();
-  b.stage.report = verify_cover(b.stage.safe.mesh, b.stage.safe.field, b.stage.cover);
+  b.check = std::make_unique<CoverCheck>(b.stage.safe.mesh, b.stage.safe.field, b.stage.cover);
+  b.check->check_structure();
   b.stage.verify_ms = ms_since(t0);
+}
+
+void cover_verify_lifted_step(CoverBuild& b) {
+  const auto t0 = std::chrono::steady_clock::now();
+  b.check->check_lifted();
+  b.stage.report = b.check->take_report();
+  b.check.reset();
+  b.stage.verify_ms += ms_since(t0);
+  throw_unless_verified(b.stage.report);
 }
 
 CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k, int seed,
@@ -96,7 +106,8 @@ CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field,
   CoverBuild b;
   cover_safe_base_step(b, base, field, k, memory_limit_mb);
   cover_stitch_step(b, seed, cut_edits);
-  cover_verify_step(b);
+  cover_verify_structure_step(b);
+  cover_verify_lifted_step(b);
   return std::move(b.stage);
 }
 

@@ -55,19 +55,22 @@ std::shared_ptr<FieldStage> designed_field_stage(const MeshStage& m, const Scene
 // Field of "smoothest" mode from its converged solver.
 std::shared_ptr<FieldStage> smoothest_field_stage(const MeshStage& m, const RosyField& field);
 
-// Cover in three steps on one CoverBuild: safe base (with the memory check: CoverError above
+// Cover in four steps on one CoverBuild: safe base (with the memory check: CoverError above
 // `memory_limit_mb`) and matching; cut graph (then `cut_edits` in order; CoverError for one
 // that does not fit) and stitching; verification (CoverError unless every check holds).
 struct CoverBuild {
   CoverStage stage;
   EdgeMatching matching;
+  std::unique_ptr<CoverCheck> check;  // between the two halves of the verification
 };
 void cover_safe_base_step(CoverBuild& b, const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k,
                           std::int64_t memory_limit_mb);
 void cover_stitch_step(CoverBuild& b, int seed_face, const std::vector<CutGraphEdit>& cut_edits);
-void cover_verify_step(CoverBuild& b);
+// Verification in two halves (the structure, then the lifted indices); the second throws.
+void cover_verify_structure_step(CoverBuild& b);
+void cover_verify_lifted_step(CoverBuild& b);
 
-// The three steps at once, as the CLI and the scene both build a cover.
+// The steps at once, as the CLI builds a cover.
 CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k,
                                 int seed_face = -1, std::int64_t memory_limit_mb = kDefaultCoverMemoryLimitMB,
                                 const std::vector<CutGraphEdit>& cut_edits = {});

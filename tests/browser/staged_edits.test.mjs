@@ -60,7 +60,7 @@ test('a 40k-face surface with its smoothest field is built over many frames, wit
   assert.equal(s1.fieldMode, 'smoothest');
   for (const [name, ok] of Object.entries(s1.cover.checks)) assert.equal(ok, true, `check ${name}`);
   assert.equal(s1.lastJob.ok, true);
-  assert.ok(s1.lastJob.steps >= 7, `read, factorise, field, iterations, three cover steps (${s1.lastJob.steps})`);
+  assert.ok(s1.lastJob.steps >= 8, `read, factorise, field, iterations, four cover steps (${s1.lastJob.steps})`);
   assert.equal(s1.canUndo, true);
   // Undo brings back the default scene (staged undo goes through the same path).
   await run('undo');

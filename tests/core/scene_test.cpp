@@ -199,11 +199,11 @@ TEST(SceneJob, StagedEditsRunInStepsAndCommitLikeTheDirectOnes) {
     job->step();
   }
   EXPECT_EQ(job->progress(), 1.0);
-  // A factorisation, at least two smoothest iterations, then the three cover steps.
-  EXPECT_GE(job->steps_run(), 1 + 2 + 3);
+  // A factorisation, at least two smoothest iterations, then the four cover steps.
+  EXPECT_GE(job->steps_run(), 1 + 2 + 4);
   EXPECT_NE(std::find_if(stages.begin(), stages.end(), [](const std::string& s) { return s.find("iteration 2") != std::string::npos; }),
             stages.end());
-  EXPECT_EQ(stages.back(), "verifying the cover");
+  EXPECT_EQ(stages.back(), "verifying the cover: lifted indices");
   staged.finish(*job);
   EXPECT_EQ(staged.params().field_mode, "smoothest");
   EXPECT_EQ(staged.field().field.angle, direct.field().field.angle);
