@@ -146,8 +146,9 @@ void App::update_hover() {
     return;
   }
   const int vertex = scene_.show_glyphs ? singularity_under(*this, at.x, at.y) : -1;
-  const std::optional<PickResult> hit = vertex >= 0 ? std::nullopt : surface_hit(at.x, at.y);
-  if (scene_.on_hover(vertex, hit ? hit->hit.layer : -1, hit ? hit->hit.face : -1, hit ? hit->point : glm::vec3(0.0f)))
+  const int lift = scene_.show_glyphs && vertex < 0 ? ramification_under(*this, at.x, at.y) : -1;
+  const std::optional<PickResult> hit = vertex >= 0 || lift >= 0 ? std::nullopt : surface_hit(at.x, at.y);
+  if (scene_.on_hover(vertex, hit ? hit->hit.layer : -1, hit ? hit->hit.face : -1, hit ? hit->point : glm::vec3(0.0f), lift))
     request_frames(2);
 }
 

@@ -283,17 +283,22 @@ void apply_scene_json(App& app, const std::string& text, const std::string* samp
   app.request_frames(3);
 }
 
-int singularity_under(App& app, float x, float y) {
-  SceneView& sv = app.scene();
+namespace {
+// The id of the glyph nearest (x, y) within 10 CSS pixels, or -1.
+int glyph_under(App& app, const std::vector<std::pair<int, glm::vec3>>& glyphs, float x, float y) {
   int best = -1;
   float best_d = 10;
-  for (const auto& [v, world] : sv.singularity_positions()) {
+  for (const auto& [id, world] : glyphs) {
     const glm::vec3 s = app.project(world);
     const float d = std::hypot(s.x - x, s.y - y);
-    if (s.z <= 1 && d <= best_d) best = v, best_d = d;
+    if (s.z <= 1 && d <= best_d) best = id, best_d = d;
   }
   return best;
 }
+}  // namespace
+
+int singularity_under(App& app, float x, float y) { return glyph_under(app, app.scene().singularity_positions(), x, y); }
+int ramification_under(App& app, float x, float y) { return glyph_under(app, app.scene().ramification_positions(), x, y); }
 
 bool scene_pointer(App& app, int phase, int kind, float x, float y, int button) {
   // A press on a singularity glyph drags it (one move_singularity on release); a press that

@@ -19,6 +19,8 @@ std::optional<nlohmann::json> scene_command(App& app, const std::string& name, c
 bool scene_pointer(App& app, int phase, int kind, float x, float y, int button);
 // The singular vertex whose glyph is within 10 CSS pixels of (x, y), or -1.
 int singularity_under(App& app, float x, float y);
+// The cover vertex whose ramification glyph is within 10 CSS pixels of (x, y), or -1.
+int ramification_under(App& app, float x, float y);
 // mods: 1 ctrl, 2 shift, 4 alt, 8 meta. Returns true when used.
 bool scene_key(App& app, const std::string& key, int mods);
 

@@ -138,13 +138,8 @@ void SceneView::draw_overlay(OverlayPass& pass, const FrameView& view) const {
   if (cover_built && arrangement != Arrangement::base_only) {
     // Ramification points: each lift on one layer holding it.
     if (show_glyphs && step < 0)
-      for (const auto& r : c.ramification) {
-        if (r.preimages == c.N) continue;
-        Fiber tmp;
-        add_fiber_points_for_vertex(tmp, r.base_vertex);
-        for (const auto& p : tmp.points)
-          layer_batches[p.layer].points.push_back({p.local, sign_colour(r.k), order_size(r.k)});
-      }
+      for (const auto& g : ramification_glyphs())
+        layer_batches[g.layer].points.push_back({g.local, sign_colour(g.k), order_size(g.k)});
     // Stitching: essential edges on every layer, stitched ones green.
     if (step > kGrowthChunks + 3) {
       ensure_steps();

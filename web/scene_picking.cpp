@@ -144,13 +144,27 @@ std::optional<Fiber> SceneView::fiber_at(int layer_id, int face, const glm::vec3
   return fb;
 }
 
-bool SceneView::on_hover(int vertex, int layer_id, int face, const glm::vec3& world) {
+bool SceneView::on_hover(int vertex, int layer_id, int face, const glm::vec3& world, int cover_vertex) {
   const std::optional<Hover> before = hover_;
   const bool had_fiber = hover_fiber_.has_value();
   hover_.reset();
   hover_fiber_.reset();
   const CoverStage& cs = scene_->cover();
-  if (vertex >= 0 && vertex < base().num_vertices()) {
+  if (cover_vertex >= 0) {
+    // The measured lifted index of that cover vertex, from the verification report.
+    for (const auto& r : cs.report.ramification)
+      for (size_t i = 0; i < r.cover_vertices.size(); ++i)
+        if (r.cover_vertices[i] == cover_vertex) {
+          Hover h;
+          h.kind = "ramification";
+          h.vertex = r.base_vertex;
+          h.k = r.k;
+          h.cover_vertex = cover_vertex;
+          h.e = r.e;
+          h.lifted = i < r.lifted_index.size() ? r.lifted_index[i] : r.expected_lifted_index;
+          hover_ = h;
+        }
+  } else if (vertex >= 0 && vertex < base().num_vertices()) {
     Hover h;
     h.kind = "singularity";
     h.layer = 0;
@@ -189,7 +203,7 @@ bool SceneView::on_hover(int vertex, int layer_id, int face, const glm::vec3& wo
   auto same = [](const std::optional<Hover>& a, const std::optional<Hover>& b) {
     if (a.has_value() != b.has_value()) return false;
     return !a || (a->kind == b->kind && a->layer == b->layer && a->vertex == b->vertex && a->edge == b->edge &&
-                  a->face == b->face && a->click == b->click);
+                  a->face == b->face && a->click == b->click && a->cover_vertex == b->cover_vertex);
   };
   return !same(before, hover_) || had_fiber || hover_fiber_.has_value();
 }
@@ -205,6 +219,12 @@ std::string SceneView::hover_text() const {
     if (g > 1) reduced = " (" + std::string(h.k > 0 ? "+" : "-") + std::to_string(std::abs(h.k) / g) + (N / g == 1 ? "" : "/" + std::to_string(N / g)) + ")";
     std::snprintf(buf, sizeof buf, "vertex %d: index %+d/%d%s; over it %d cover point%s, each joining %d sheet%s", h.vertex,
                   h.k, N, reduced.c_str(), g, g == 1 ? "" : "s", N / g, N / g == 1 ? "" : "s");
+    return buf;
+  }
+  if (h.kind == "ramification") {
+    std::snprintf(buf, sizeof buf,
+                  "cover vertex %d over vertex %d (index %+d/%d): %d sheets meet, cone angle %d x 2pi; lifted index %d",
+                  h.cover_vertex, h.vertex, h.k, N, h.e, h.e, h.lifted);
     return buf;
   }
   if (h.kind != "edge" && h.click.empty()) return "";

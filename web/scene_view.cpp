@@ -312,6 +312,26 @@ bool SceneView::update_drag() {
   return true;
 }
 
+std::vector<SceneView::RamificationGlyph> SceneView::ramification_glyphs() const {
+  std::vector<RamificationGlyph> out;
+  const BranchedCover& c = scene_->cover().cover;
+  for (const auto& r : c.ramification) {
+    if (r.preimages == c.N) continue;
+    Fiber lifts;
+    add_fiber_points_for_vertex(lifts, r.base_vertex);
+    for (const auto& p : lifts.points) out.push_back({p.cover_vertex, p.layer, r.k, p.local});
+  }
+  return out;
+}
+
+std::vector<std::pair<int, glm::vec3>> SceneView::ramification_positions() const {
+  std::vector<std::pair<int, glm::vec3>> out;
+  if (step >= 0 || arrangement == Arrangement::base_only) return out;
+  for (const auto& g : ramification_glyphs())
+    out.push_back({g.cover_vertex, glm::vec3(model(1 + g.layer) * glm::vec4(g.local, 1.0f))});
+  return out;
+}
+
 bool SceneView::end_drag() {
   const int from = drag_from_, at = drag_at_, to = drag_to_;
   drag_from_ = drag_to_ = drag_at_ = -1;
@@ -382,6 +402,7 @@ json SceneView::state() const {
       {"fiber", fiber},
       {"pending", pending_ ? json(*pending_) : json(nullptr)},
       {"hover", hover_ ? json{{"kind", hover_->kind}, {"layer", hover_->layer}, {"vertex", hover_->vertex}, {"k", hover_->k},
+                              {"coverVertex", hover_->cover_vertex}, {"e", hover_->e}, {"lifted", hover_->lifted},
                               {"edge", hover_->edge}, {"face", hover_->face}, {"gap", hover_->gap}, {"click", hover_->click},
                               {"text", hover_text()}}
                        : json(nullptr)},

@@ -53,9 +53,10 @@ enum class SceneTool { fibers, place_pair, remove_pair, merge, split, edit_cut }
 // shown, any) cut-graph edge of the base, or a point of a surface (its fiber is shown live
 // while no clicked fiber is pinned).
 struct Hover {
-  std::string kind;  // "singularity" | "edge" | "point"
+  std::string kind;  // "singularity" | "ramification" | "edge" | "point"
   int layer = -1;    // layer id (0 = base, 1 + l = cover layer l)
-  int vertex = -1, k = 0;         // singularity: its vertex and index numerator
+  int vertex = -1, k = 0;         // singularity (or the base vertex under a ramification point): vertex, index numerator
+  int cover_vertex = -1, e = 1, lifted = 0;  // ramification point: its cover vertex, sheets meeting there, lifted index
   int edge = -1, face = -1, gap = 0;  // edge: the base edge, the face the pointer is on, the gap out of it
   std::string click;  // with the cut-graph tool: what a click here would do, or why it cannot
 };
@@ -119,7 +120,7 @@ class SceneView {
   void clear_fiber() { fiber_.reset(); }
   // The pointer rests on a singularity glyph (`vertex` >= 0) or on (layer_id, face) at world
   // point `p` (face < 0: on nothing). Returns whether what is shown changed.
-  bool on_hover(int vertex, int layer_id, int face, const glm::vec3& p);
+  bool on_hover(int vertex, int layer_id, int face, const glm::vec3& p, int cover_vertex = -1);
   const std::optional<Hover>& hover() const { return hover_; }
   void clear_hover() { hover_.reset(), hover_fiber_.reset(); }
   // One line for the hover tooltip ("" for none).
@@ -141,6 +142,15 @@ class SceneView {
   bool end_drag();     // returns whether the scene changed over the whole drag
   // Singular vertices of the base with their world positions (for hit tests).
   std::vector<std::pair<int, glm::vec3>> singularity_positions() const;
+  // Ramification points drawn on the cover: cover vertex and world position (none while the
+  // cover is hidden or a construction step is shown).
+  std::vector<std::pair<int, glm::vec3>> ramification_positions() const;
+  struct RamificationGlyph {
+    int cover_vertex = -1, layer = 0, k = 0;
+    glm::vec3 local{0.0f};  // model space of its layer
+  };
+  // Each lift of each ramified vertex, on one layer holding it.
+  std::vector<RamificationGlyph> ramification_glyphs() const;
   int nearest_vertex(int base_face, const glm::vec3& world) const;
 
   // The layer layout drawn: the scene's (layers, explode, layer_transforms), edited live by

@@ -158,7 +158,7 @@ test('a click where no edit fits says why and keeps the cut graph', async () => 
   assert.deepEqual((await run('cutGraph')).value.essential, before.essential);
 });
 
-test('hovering a singularity shows its index, hovering a base point its N preimages', async () => {
+test("hovering shows a singularity's index, a ramification point's lifted index, a base point's N preimages", async () => {
   await fresh();
   await run('setN', 4);
   await run('resetCamera');
@@ -194,6 +194,26 @@ test('hovering a singularity shows its index, hovering a base point its N preima
   rect.h = Math.min(rect.h, plain.height - rect.y);
   const dark = (img) => countPixels(img, rect, ([r, g2, b]) => r + g2 + b < 300);
   assert.ok(dark(tipped) - dark(plain) > 40, `a tooltip appeared beside the pointer (${dark(plain)} -> ${dark(tipped)} dark pixels)`);
+
+  // A ramification point on the cover: its measured lifted index and how many sheets meet.
+  let lift = null;
+  for (const sing of s.singularities) {
+    // Its lifts sit at the singular vertex on the cover layers: project it there.
+    const q = await page.evaluate((v) => {
+      const b = window.bcs, w = b.baseVertexWorld(v), c0 = b.faceWorld(0, 0), c1 = b.faceWorld(0, 1);
+      return b.project(w.map((x, i) => x + c1[i] - c0[i]));  // the base-to-cover offset of layer 0
+    }, sing.vertex);
+    if (q.depth >= 1) continue;
+    await page.mouse.move(box.x + q.x, box.y + q.y);
+    await waitFrames(page, 3);
+    const h = (await scene()).hover;
+    if (h?.kind === 'ramification' && h.vertex === sing.vertex) { lift = { sing, h }; break; }
+  }
+  assert.ok(lift, 'a ramification glyph under the mouse');
+  const gk = g(lift.sing.k, 4);
+  assert.equal(lift.h.e, 4 / gk, 'N / gcd(k, N) sheets meet there');
+  assert.equal(lift.h.lifted, (lift.sing.k - 4) / gk + 1, 'the lifted index the verification measured');
+  assert.match(lift.h.text, new RegExp(`${4 / gk} sheets meet, cone angle ${4 / gk} x 2pi; lifted index ${lift.h.lifted}`));
 
   // A base point away from the glyphs: N = 4 preimages light up while hovering, none pinned.
   const far = await page.evaluate(() => {
