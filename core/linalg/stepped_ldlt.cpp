@@ -15,7 +15,7 @@ inline double conj_of(double x) { return x; }
 inline std::complex<double> conj_of(const std::complex<double>& x) { return std::conj(x); }
 inline double real_of(double x) { return x; }
 inline double real_of(const std::complex<double>& x) { return x.real(); }
-constexpr int kRowsBetweenClockReads = 256;
+constexpr long long kEntriesBetweenClockReads = 2048;
 }  // namespace
 
 template <class Scalar>
@@ -117,10 +117,17 @@ bool SteppedLDLT<Scalar>::step(double budget_ms) {
     analyse();
     if (ms_since(t0) >= budget_ms && n_ > 0) return false;
   }
+  // The clock is read after every few thousand entries of L: late rows (the separators) are
+  // dense, so a fixed number of rows could overrun the budget many times over.
+  long long since_clock = 0;
   while (row_ < n_) {
-    const int end = std::min(n_, row_ + kRowsBetweenClockReads);
-    for (; row_ < end; ++row_) factorise_row(row_);
-    if (ms_since(t0) >= budget_ms) break;
+    factorise_row(row_);
+    since_clock += row_work_[row_ + 1] - row_work_[row_];
+    ++row_;
+    if (since_clock >= kEntriesBetweenClockReads) {
+      since_clock = 0;
+      if (ms_since(t0) >= budget_ms) break;
+    }
   }
   if (row_ == n_) {  // the work arrays are not needed for solving
     std::vector<Scalar>().swap(Y_);

@@ -50,7 +50,15 @@ void SceneJob::advance_to_field() {
 void SceneJob::step() {
   switch (step_) {
     case Step::read_mesh:
-      mesh_ = read_mesh_stage(next_.mesh, nullptr);  // prepare() put a sample's bytes in next_.mesh.data
+      mesh_ = read_soup_stage(next_.mesh, nullptr);  // prepare() put a sample's bytes in next_.mesh.data
+      step_ = Step::validate_mesh;
+      break;
+    case Step::validate_mesh:
+      validate_mesh_stage(*mesh_);
+      step_ = Step::generators;
+      break;
+    case Step::generators:
+      generators_mesh_stage(*mesh_);
       step_ = Step::factorise;
       break;
     case Step::factorise:
@@ -121,6 +129,8 @@ std::string percent(double progress) { return " (" + std::to_string(static_cast<
 std::string SceneJob::stage() const {
   switch (step_) {
     case Step::read_mesh: return "reading the mesh";
+    case Step::validate_mesh: return "checking the mesh: closed, manifold, orientable";
+    case Step::generators: return "finding the homology generators";
     case Step::factorise:
       return "factorising the surface's Laplacian" + percent(mesh_->solver ? mesh_->solver->prepare_progress() : 0.0);
     case Step::field: return next_.field_mode == "smoothest" ? "setting up the connection Laplacian" : "solving for the field";
@@ -163,10 +173,10 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, const std::string* sa
   job->next_ = std::move(next);
   if (job->mesh_changed_) job->step_ = SceneJob::Step::read_mesh;
   else job->advance_to_field();
-  // Steps, estimated: mesh 1 + factorisation, field 1 (+ factorisation and iterations for the
+  // Steps, estimated: mesh 3 + factorisation, field 1 (+ factorisation and iterations for the
   // smoothest), cover 4. Factorisations count as 10 steps; the estimate only ever shrinks.
   const int smoothest = job->next_.field_mode == "smoothest" ? 10 + SmoothestFieldSolver::kMaxIterations : 0;
-  job->steps_total_ = std::max(1, (job->mesh_changed_ ? 11 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
+  job->steps_total_ = std::max(1, (job->mesh_changed_ ? 13 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
                                       (job->cover_needed_ ? 4 : 0));
   return job;
 }

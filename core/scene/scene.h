@@ -36,7 +36,7 @@ class SceneJob {
 
  private:
   friend class Scene;
-  enum class Step { read_mesh, factorise, field, smoothest_factorise, smoothest, safe_base, stitch, verify, verify_lifted, done };
+  enum class Step { read_mesh, validate_mesh, generators, factorise, field, smoothest_factorise, smoothest, safe_base, stitch, verify, verify_lifted, done };
   static constexpr double kStepBudgetMs = 30;  // what a factorisation step computes for
   enum class History { none, record, undo, redo };
   void advance_to_field();

@@ -14,7 +14,7 @@
 
 namespace bcs {
 
-std::shared_ptr<MeshStage> read_mesh_stage(const MeshSource& src, const std::string* sample_bytes) {
+std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src, const std::string* sample_bytes) {
   auto st = std::make_shared<MeshStage>();
   if (src.kind == "primitive") {
     st->soup = make_primitive(src.name, src.faces);
@@ -26,10 +26,12 @@ std::shared_ptr<MeshStage> read_mesh_stage(const MeshSource& src, const std::str
     st->soup = read_mesh_from_memory(std::span<const std::uint8_t>(p, bytes->size()), mesh_format_from_path(src.name),
                                      src.name, load);
   }
-  st->base = require_closed_manifold(st->soup);
-  st->generators = homology_generators(st->base).dual_loops;
   return st;
 }
+
+void validate_mesh_stage(MeshStage& m) { m.base = require_closed_manifold(m.soup); }
+
+void generators_mesh_stage(MeshStage& m) { m.generators = homology_generators(m.base).dual_loops; }
 
 bool factorise_mesh_stage(MeshStage& m, double budget_ms) {
   if (!m.solver) m.solver = std::make_unique<PrescribedFieldSolver>(m.base, m.generators, Factorise::in_steps);

@@ -44,10 +44,13 @@ struct CoverStage {
   double safe_ms = 0, build_ms = 0, verify_ms = 0;
 };
 
-// Mesh: read and validate (`sample_bytes` for kind "sample" without data; throws Error with
-// the reader's or validator's line), then factorise the field solver for about budget_ms
-// per call (true once ready).
-std::shared_ptr<MeshStage> read_mesh_stage(const MeshSource& src, const std::string* sample_bytes);
+// Mesh in steps: read the file (`sample_bytes` for kind "sample" without data; throws Error
+// with the reader's line), validate it into a closed manifold (the validator's line), find
+// the homology generators, then factorise the field solver for about budget_ms per call
+// (true once ready).
+std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src, const std::string* sample_bytes);
+void validate_mesh_stage(MeshStage& m);
+void generators_mesh_stage(MeshStage& m);
 bool factorise_mesh_stage(MeshStage& m, double budget_ms);
 
 // Field of "prescribed" mode in one step (a back-substitution on the factorised solver).
