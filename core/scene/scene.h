@@ -21,22 +21,27 @@ namespace bcs {
 // Largest cover a scene builds (faces); above it the edit is refused with the figure.
 constexpr long long kMaxSceneCoverFaces = 4'000'000;
 
-// One scene change, computed in steps (read the mesh, factorise ~30 ms at a time, solve the
-// field, one smoothest-field iteration each, safe base, stitch, verify in two halves), so the
-// app can run a few per frame and show progress. Scene::stage makes one; Scene::finish commits it. A step that
-// throws leaves the scene as it was (drop the job).
+// One scene change, computed in steps (read, validate, generators, factorise ~30 ms at a
+// time, solve the field, one smoothest-field iteration each, safe base, stitch, verify in two
+// halves), so the app can run a few per frame and show progress. Scene::stage makes one;
+// Scene::finish commits it. A step that throws leaves the scene as it was (drop the job).
 class SceneJob {
  public:
   bool done() const { return step_ == Step::done; }
   void step();
-  // What the next step computes ("reading the mesh", ..., "verifying the cover").
+  // What the next step computes ("reading the mesh", ..., "verifying the cover: lifted indices").
   std::string stage() const;
   double progress() const;  // 0 .. 1
   int steps_run() const { return steps_run_; }
 
  private:
   friend class Scene;
-  enum class Step { read_mesh, validate_mesh, generators, factorise, field, smoothest_factorise, smoothest, safe_base, stitch, verify, verify_lifted, done };
+  enum class Step {
+    read_mesh, validate_mesh, generators, factorise,       // mesh
+    field, smoothest_factorise, smoothest,                 // field
+    safe_base, stitch, verify, verify_lifted,              // cover
+    done
+  };
   static constexpr double kStepBudgetMs = 30;  // what a factorisation step computes for
   enum class History { none, record, undo, redo };
   void advance_to_field();
