@@ -24,6 +24,12 @@ namespace {
 using nlohmann::json;
 using Command = std::function<json(App&, const json&)>;
 
+// {layer, face, point} of a pick, or null.
+json pick_json(const std::optional<PickResult>& r) {
+  if (!r) return json(nullptr);
+  return json{{"layer", r->hit.layer}, {"face", r->hit.face}, {"point", {r->point.x, r->point.y, r->point.z}}};
+}
+
 glm::vec3 vec3_arg(const json& a, const char* key) {
   const auto& v = a.at(key);
   if (!v.is_array() || v.size() != 3) throw Error(std::string("'") + key + "' must be an array of 3 numbers");
@@ -89,16 +95,10 @@ const std::map<std::string, Command>& commands() {
        }},
       {"pick",
        [](App& a, const json& args) {
-         const auto r = a.pick(args.at("x").get<float>(), args.at("y").get<float>(), args.value("focus", false));
-         if (!r) return json(nullptr);
-         return json{{"layer", r->hit.layer}, {"face", r->hit.face}, {"point", {r->point.x, r->point.y, r->point.z}}};
+         return pick_json(a.pick(args.at("x").get<float>(), args.at("y").get<float>(), args.value("focus", false)));
        }},
       {"hitTest",
-       [](App& a, const json& args) {
-         const auto r = a.surface_hit(args.at("x").get<float>(), args.at("y").get<float>());
-         if (!r) return json(nullptr);
-         return json{{"layer", r->hit.layer}, {"face", r->hit.face}, {"point", {r->point.x, r->point.y, r->point.z}}};
-       }},
+       [](App& a, const json& args) { return pick_json(a.surface_hit(args.at("x").get<float>(), args.at("y").get<float>())); }},
       {"setBackground",
        [](App& a, const json& args) {
          a.options().background = vec3_arg(args, "color");

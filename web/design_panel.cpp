@@ -38,7 +38,7 @@ void surface_section(App& app, SceneView& sv) {
   ImGui::TextDisabled("Samples and your own files: the panel beside the view.");
 }
 
-void field_section(App& app, SceneView& sv) {
+void field_section(SceneView& sv) {
   const SceneParams& p = sv.scene().params();
   static int N = 2;
   if (!ImGui::IsAnyItemActive()) N = p.N;
@@ -81,7 +81,7 @@ void field_section(App& app, SceneView& sv) {
   ImGui::RadioButton("merge", &tool, 3);
   ImGui::SameLine();
   ImGui::RadioButton("split", &tool, 4);
-  if (tool != static_cast<int>(sv.tool)) sv.tool = static_cast<SceneTool>(tool);
+  if (tool != static_cast<int>(sv.tool)) sv.set_tool(static_cast<SceneTool>(tool));
   if (sv.tool != SceneTool::fibers && sv.tool != SceneTool::edit_cut)
     ImGui::TextDisabled(sv.pending_vertex() ? "now click the second vertex" : "click the first vertex");
   ImGui::TextDisabled("Drag a singularity glyph to move it.");
@@ -162,10 +162,7 @@ void layers_section(App& app, SceneView& sv) {
 
 void cut_edit_section(SceneView& sv) {
   bool editing = sv.tool == SceneTool::edit_cut;
-  if (ImGui::Checkbox("click edits the cut graph", &editing)) {
-    sv.tool = editing ? SceneTool::edit_cut : SceneTool::fibers;
-    if (editing) sv.show_essential = true;
-  }
+  if (ImGui::Checkbox("click edits the cut graph", &editing)) sv.set_tool(editing ? SceneTool::edit_cut : SceneTool::fibers);
   note_ui_item("click edits the cut graph");
   if (editing) ImGui::TextDisabled("Click beside a magenta edge to move it across its face,\nor beside the free edge of a face with two.");
   const Scene& s = sv.scene();
@@ -246,7 +243,7 @@ void draw_design_panel(App& app) {
   }
   ImGui::BeginDisabled(sv.busy());  // one edit at a time; the view stays live meanwhile
   if (ImGui::CollapsingHeader("Surface")) surface_section(app, sv);
-  if (ImGui::CollapsingHeader("Field", ImGuiTreeNodeFlags_DefaultOpen)) field_section(app, sv);
+  if (ImGui::CollapsingHeader("Field", ImGuiTreeNodeFlags_DefaultOpen)) field_section(sv);
   if (ImGui::CollapsingHeader("Layers")) layers_section(app, sv);
   if (ImGui::CollapsingHeader("Cut graph and construction")) construction_section(app, sv, ImGui::GetTime());
   ImGui::EndDisabled();

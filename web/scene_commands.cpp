@@ -37,8 +37,9 @@ json edit(App& a, SceneView& sv, const std::function<void(Scene&)>& fn, const js
     a.request_frames(2);
     return sv.state();
   }
-  edit(a, sv, fn);
-  if (on_done) on_done();
+  json out = edit(a, sv, fn);
+  if (!on_done) return out;
+  on_done();
   return sv.state();
 }
 
@@ -165,8 +166,7 @@ const std::map<std::string, SceneCommand>& table() {
          const std::string t = args.at("tool").get<std::string>();
          const std::optional<SceneTool> tool = tool_from_name(t);
          if (!tool) throw Error("tool '" + t + "' is unknown: use fibers, placePair, removePair, merge, split or editCut");
-         sv.tool = *tool;
-         if (sv.tool == SceneTool::edit_cut) sv.show_essential = true;  // what the clicks edit
+         sv.set_tool(*tool);
          a.request_frames(2);
          return sv.state();
        }},
@@ -199,12 +199,11 @@ const std::map<std::string, SceneCommand>& table() {
          const std::map<std::string, bool*> flags = {{"cutGraph", &sv.show_cut_graph}, {"essential", &sv.show_essential},
                                                      {"loops", &sv.show_generators}, {"glyphs", &sv.show_glyphs},
                                                      {"directions", &sv.show_directions}};
-         for (const auto& [key, value] : args.items()) {
-           const auto it = flags.find(key);
-           if (it == flags.end()) throw Error("overlay '" + key + "' is unknown: use cutGraph, essential, loops, glyphs or directions");
+         for (const auto& [key, value] : args.items()) {  // all checked before any is changed
+           if (!flags.count(key)) throw Error("overlay '" + key + "' is unknown: use cutGraph, essential, loops, glyphs or directions");
            if (!value.is_boolean()) throw Error("overlay " + key + " must be true or false");
-           *it->second = value.get<bool>();
          }
+         for (const auto& [key, value] : args.items()) *flags.at(key) = value.get<bool>();
          a.request_frames(2);
          return sv.state();
        }},
@@ -364,20 +363,11 @@ std::string scene_load_mesh(const std::string& kind, const std::string& name, co
     App& a = *app();
     SceneView& sv = a.scene();
     MeshSource src{kind, name, 0, kind == "file" ? std::make_shared<const std::string>(bytes) : nullptr};
-    auto apply = [&](Scene& s) { s.set_mesh(src, &bytes); };
-    auto shown = [ap = &a] {
+    return edit(a, sv, [&](Scene& s) { s.set_mesh(src, &bytes); }, json{{"staged", staged}}, [ap = &a] {
       ap->scene().set_visible(true);
       ap->scene().sync_gpu();
       ap->reset_camera();
-    };
-    if (staged) {
-      if (!sv.start(apply, shown)) throw Error(sv.last_error());
-      a.request_frames(2);
-      return sv.state();
-    }
-    if (!sv.run(apply, false)) throw Error(sv.last_error());
-    shown();
-    return sv.state();
+    });
   });
 }
 

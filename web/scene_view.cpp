@@ -66,13 +66,19 @@ bool SceneView::run(const std::function<void(Scene&)>& edit, bool report) {
   }
 }
 
+void SceneView::set_tool(SceneTool t) {
+  tool = t;
+  pending_.reset();
+  if (t == SceneTool::edit_cut) show_essential = true;
+}
+
 bool SceneView::start(const std::function<void(Scene&)>& edit, std::function<void()> on_done) {
   cancel_job();
   try {
     job_ = scene_->stage(edit);
   } catch (const std::exception& e) {
     error_ = e.what();
-    last_job_ = {0, 0, 0, false, error_, {}};
+    last_job_ = {false, error_, {}};
     if (report_) report_(error_);
     return false;
   }
@@ -84,6 +90,18 @@ bool SceneView::start(const std::function<void(Scene&)>& edit, std::function<voi
     if (on_done_) std::exchange(on_done_, nullptr)();
   }
   return true;
+}
+
+double SceneView::JobFigures::total_ms() const {
+  double t = 0;
+  for (const auto& s : step_ms) t += s.second;
+  return t;
+}
+
+double SceneView::JobFigures::longest_step_ms() const {
+  double t = 0;
+  for (const auto& s : step_ms) t = std::max(t, s.second);
+  return t;
 }
 
 void SceneView::advance() {
@@ -98,14 +116,11 @@ void SceneView::advance() {
       job_->step();
       const double ms = ms_since(ts);
       job_figures_.step_ms.emplace_back(std::move(stage), ms);
-      ++job_figures_.steps;
-      job_figures_.total_ms += ms;
-      job_figures_.longest_step_ms = std::max(job_figures_.longest_step_ms, ms);
     } while (!job_->done() && ms_since(t0) < kFrameBudgetMs);
     if (!job_->done()) return;
     scene_->finish(*job_);
     job_.reset();
-    edit_ms_ = job_figures_.total_ms;
+    edit_ms_ = job_figures_.total_ms();
     last_job_ = job_figures_;
     if (on_done_) std::exchange(on_done_, nullptr)();
   } catch (const std::exception& e) {
@@ -412,9 +427,9 @@ json SceneView::state() const {
                    {"glyphs", show_glyphs}, {"directions", show_directions}, {"directionStride", direction_face_stride()}}},
       {"cutEdits", static_cast<int>(p.cut_edits.size())},
       {"essentialEdges", static_cast<int>(essential_cut_graph_edges(cs.cut).size())},
-      {"job", job_ ? json{{"stage", job_->stage()}, {"progress", job_->progress()}, {"steps", job_figures_.steps}} : json(nullptr)},
-      {"lastJob", {{"ok", last_job_.ok}, {"error", last_job_.error}, {"steps", last_job_.steps},
-                   {"longestStepMs", last_job_.longest_step_ms}, {"totalMs", last_job_.total_ms},
+      {"job", job_ ? json{{"stage", job_->stage()}, {"progress", job_->progress()}, {"steps", job_figures_.step_ms.size()}} : json(nullptr)},
+      {"lastJob", {{"ok", last_job_.ok}, {"error", last_job_.error}, {"steps", last_job_.step_ms.size()},
+                   {"longestStepMs", last_job_.longest_step_ms()}, {"totalMs", last_job_.total_ms()},
                    {"stepMs", last_job_.step_ms}}},
       {"error", error_},
       {"editMs", edit_ms_},

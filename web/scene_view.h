@@ -100,6 +100,8 @@ class SceneView {
 
   Arrangement arrangement = Arrangement::side_by_side;
   SceneTool tool = SceneTool::fibers;
+  // Chooses the click tool; the cut-graph tool also shows the essential cut graph it edits.
+  void set_tool(SceneTool t);
   bool show_cut_graph = false, show_essential = true, show_generators = true, show_glyphs = true;
   // Per-face direction glyphs: the N directions from base face centroids, the one direction
   // each cover face carries on the layers; on a subset of faces when there are many.
@@ -191,12 +193,12 @@ class SceneView {
   std::unique_ptr<Scene> scene_;
   std::unique_ptr<SceneJob> job_;
   std::function<void()> on_done_;
-  struct JobFigures {
-    int steps = 0;
-    double longest_step_ms = 0, total_ms = 0;
+  struct JobFigures {  // steps, total and longest are read off step_ms
     bool ok = true;
     std::string error;
     std::vector<std::pair<std::string, double>> step_ms;  // each step: its stage and time
+    double total_ms() const;
+    double longest_step_ms() const;
   } job_figures_, last_job_;
   bool visible_ = false;
   std::string error_;

@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <limits>
 #include <numbers>
 #include <optional>
 #include <queue>
@@ -116,7 +117,7 @@ PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vecto
   if (static_cast<int>(I.tree_order.size()) != mesh.num_faces())
     throw MeshError("mesh is not connected: fields need one connected surface; add --largest-component");
   I.laplacian.emplace(I.Av * I.Av.transpose());  // connected: positive definite with vertex 0 dropped
-  if (when == Factorise::now) prepare(1e30);
+  if (when == Factorise::now) prepare(std::numeric_limits<double>::infinity());
 }
 
 bool PrescribedFieldSolver::prepare(double budget_ms) {
@@ -147,6 +148,7 @@ const std::vector<double>& PrescribedFieldSolver::angle_defects() const { return
 PrescribedField PrescribedFieldSolver::solve(int N, const std::vector<Singularity>& sing,
                                              const std::vector<std::optional<int>>& holonomy) const {
   const Impl& I = *impl_;
+  if (!I.ready) throw InternalError("PrescribedFieldSolver::solve before prepare() finished the factorisation");
   const SurfaceMesh& mesh = I.mesh;
   check_singularity_request(N, mesh.num_vertices(), mesh.euler_characteristic(), sing);
   const int ng = num_generators();
@@ -160,7 +162,6 @@ PrescribedField PrescribedFieldSolver::solve(int N, const std::vector<Singularit
   Eigen::VectorXd bv(mesh.num_vertices() - 1);
   for (int v = 1; v < mesh.num_vertices(); ++v) bv[v - 1] = sector * k[v] - I.defects[v];
 
-  if (!I.ready) throw InternalError("PrescribedFieldSolver::solve before prepare() finished the factorisation");
   const Eigen::VectorXd y0 = I.laplacian->solve(bv);  // the vertex-only (smoothest-holonomy) solution
   Eigen::VectorXd yg = Eigen::VectorXd::Zero(ng), yv = y0;
   std::vector<int> s(ng, 0);

@@ -33,7 +33,6 @@ class SmoothestFieldSolver {
   // One block iteration (factorising first if needed); returns true once converged (energy
   // stable to 1e-4) or out of iterations.
   bool iterate();
-  bool converged() const { return done_; }
   RosyField field() const;  // of the current iterate
   SmoothestFieldStats stats() const { return {iterations_, lambda_}; }
 

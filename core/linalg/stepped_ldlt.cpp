@@ -2,6 +2,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <limits>
 
 #include <Eigen/OrderingMethods>
 
@@ -11,10 +12,6 @@
 namespace bcs {
 
 namespace {
-inline double conj_of(double x) { return x; }
-inline std::complex<double> conj_of(const std::complex<double>& x) { return std::conj(x); }
-inline double real_of(double x) { return x; }
-inline double real_of(const std::complex<double>& x) { return x.real(); }
 constexpr long long kEntriesBetweenClockReads = 2048;
 }  // namespace
 
@@ -84,7 +81,7 @@ void SteppedLDLT<Scalar>::factorise_row(int k) {
     }
     while (len > 0) pattern_[--top] = pattern_[--len];
   }
-  double d = real_of(Y_[k]);
+  double d = Eigen::numext::real(Y_[k]);
   Y_[k] = Scalar(0);
   for (; top < n_; ++top) {
     const int i = pattern_[top];
@@ -93,9 +90,9 @@ void SteppedLDLT<Scalar>::factorise_row(int k) {
     const int p2 = Lp_[i] + Lnz_[i];
     for (int p = Lp_[i]; p < p2; ++p) Y_[Li_[p]] -= Lx_[p] * yi;
     const Scalar l_ki = yi / D_[i];  // conj(L(k, i))
-    d -= real_of(conj_of(yi) * l_ki);
+    d -= Eigen::numext::real(Eigen::numext::conj(yi) * l_ki);
     Li_[p2] = k;
-    Lx_[p2] = conj_of(l_ki);
+    Lx_[p2] = Eigen::numext::conj(l_ki);
     ++Lnz_[i];
   }
   if (!(d > 1e-14 * std::max(diagonal_scale, 1e-300)))
@@ -161,7 +158,7 @@ typename SteppedLDLT<Scalar>::Dense SteppedLDLT<Scalar>::solve(const Dense& b) c
     Scalar* xj = v + j * m;
     for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
       const Scalar* xr = v + static_cast<Eigen::Index>(Li_[p]) * m;
-      const Scalar l = conj_of(Lx_[p]);
+      const Scalar l = Eigen::numext::conj(Lx_[p]);
       for (Eigen::Index c = 0; c < m; ++c) xj[c] -= l * xr[c];
     }
   }
@@ -184,7 +181,7 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> SteppedLDLT<Scalar>::solve(const Eigen:
   for (int j = 0; j < n_; ++j) v[j] /= D_[j];
   for (int j = n_ - 1; j >= 0; --j) {
     Scalar acc = v[j];
-    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) acc -= conj_of(Lx[p]) * v[Li[p]];
+    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) acc -= Eigen::numext::conj(Lx[p]) * v[Li[p]];
     v[j] = acc;
   }
   return Pinv_ * x;

@@ -11,6 +11,7 @@
 // solve. solve() before that throws InternalError; so does a non-positive pivot (the matrix
 // was not positive definite: a bug in the caller's assembly, or a singular system).
 #include <complex>
+#include <limits>
 #include <vector>
 
 #include <Eigen/Dense>
@@ -34,7 +35,7 @@ class SteppedLDLT {
   bool done() const { return row_ == n_ && analysed_; }
   // Share of the work done, the analysis counted as a tenth; rows weighted by their entries.
   double progress() const;
-  void factorise() { while (!step(1e30)) {} }
+  void factorise() { step(std::numeric_limits<double>::infinity()); }
 
   Dense solve(const Dense& b) const;  // one column per right-hand side
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> solve(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& b) const;

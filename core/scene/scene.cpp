@@ -107,8 +107,8 @@ void SceneJob::step() {
     case Step::verify_lifted:
       cover_verify_lifted_step(*build_);
       // Paper property 7: editing the cut graph cannot change the cover's topology.
-      if (cut_only_ && old_cover_ && !(topology_of(build_->stage.report) == topology_of(old_cover_->report)))
-        throw InternalError("a cut-graph edit changed the cover's topology (chi " + std::to_string(old_cover_->report.chi_cover) +
+      if (cut_only_ && cover_ && !(topology_of(build_->stage.report) == topology_of(cover_->report)))
+        throw InternalError("a cut-graph edit changed the cover's topology (chi " + std::to_string(cover_->report.chi_cover) +
                             " -> " + std::to_string(build_->stage.report.chi_cover) + "): this is a bug");
       cover_ = std::make_shared<CoverStage>(std::move(build_->stage));
       build_.reset();
@@ -118,7 +118,6 @@ void SceneJob::step() {
       break;
   }
   ++steps_run_;
-  // Smoothest iterations are counted as their maximum; the estimate only ever shrinks.
   if (step_ == Step::done) steps_total_ = steps_run_;
 }
 
@@ -163,7 +162,6 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, const std::string* sa
   job->mesh_ = mesh_;
   job->field_ = field_;
   job->cover_ = cover_;
-  job->old_cover_ = cover_;
   job->mesh_changed_ = !mesh_ || !same_mesh(next.mesh, params_.mesh);
   job->field_changed_ = job->mesh_changed_ || next.N != params_.N || next.field_mode != params_.field_mode ||
                         next.singularities != params_.singularities || next.holonomy != params_.holonomy;
@@ -173,8 +171,9 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, const std::string* sa
   job->next_ = std::move(next);
   if (job->mesh_changed_) job->step_ = SceneJob::Step::read_mesh;
   else job->advance_to_field();
-  // Steps, estimated: mesh 3 + factorisation, field 1 (+ factorisation and iterations for the
-  // smoothest), cover 4. Factorisations count as 10 steps; the estimate only ever shrinks.
+  // Steps, estimated for progress(): mesh 3 + factorisation, field 1 (+ factorisation and the
+  // most iterations for the smoothest), cover 4; a factorisation counts as 10 steps. A job
+  // that runs longer than the estimate shows 99% until it is done.
   const int smoothest = job->next_.field_mode == "smoothest" ? 10 + SmoothestFieldSolver::kMaxIterations : 0;
   job->steps_total_ = std::max(1, (job->mesh_changed_ ? 13 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
                                       (job->cover_needed_ ? 4 : 0));

@@ -51,7 +51,7 @@ class SceneJob {
   bool mesh_changed_ = false, field_changed_ = false, cover_needed_ = false, cut_only_ = false;
   std::shared_ptr<MeshStage> mesh_;
   std::shared_ptr<FieldStage> field_;
-  std::shared_ptr<CoverStage> cover_, old_cover_;
+  std::shared_ptr<CoverStage> cover_;  // the scene's until the last verify step replaces it
   std::unique_ptr<SmoothestFieldSolver> smoothest_;
   std::unique_ptr<CoverBuild> build_;
   Step step_ = Step::done;
@@ -112,7 +112,6 @@ class Scene {
   // end_gesture() are shown as they happen but make one undo step (none if nothing changed).
   void begin_gesture();
   void end_gesture();
-  bool in_gesture() const { return gesture_.has_value(); }
 
   bool can_undo() const { return !undo_.empty(); }
   bool can_redo() const { return !redo_.empty(); }
