@@ -12,6 +12,7 @@
 #include "core/cover/edit_cut_graph.h"
 #include "core/field/singularity_edits.h"
 #include "core/mesh/triangle_soup.h"
+#include "core/realize/layer_transform.h"
 
 namespace bcs {
 
@@ -22,12 +23,6 @@ struct MeshSource {
   // The file's bytes: serialised for "file"; for "sample" only kept in memory (for undo), since
   // the app can fetch the sample again by name.
   std::shared_ptr<const std::string> data;
-};
-
-struct LayerTransform {
-  std::array<double, 3> translate{0, 0, 0};
-  std::array<double, 3> rotate_deg{0, 0, 0};  // about x, y, z, applied in that order
-  double scale = 1;
 };
 
 struct SceneParams {
