@@ -28,8 +28,8 @@
 #include "core/field/singularities.h"
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
-#include "core/mesh/mesh_io.h"
-#include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/io/mesh_io.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 
 namespace {
 std::atomic<long long> g_current{0}, g_peak{0};

@@ -7,7 +7,7 @@
 #include <string>
 #include <unistd.h>
 
-#include "core/mesh/mesh_io.h"
+#include "core/mesh/io/mesh_io.h"
 #include "core/mesh/primitives.h"
 #include "core/mesh/surface_mesh.h"
 

@@ -5,8 +5,8 @@
 
 #include "core/mesh/homology.h"
 #include "core/mesh/primitives.h"
-#include "core/mesh/require_closed_manifold.h"
-#include "core/mesh/validate.h"
+#include "core/mesh/repair/require_closed_manifold.h"
+#include "core/mesh/repair/validate.h"
 
 namespace {
 

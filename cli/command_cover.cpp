@@ -5,12 +5,12 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/common/stopwatch.h"
 #include "cli/commands.h"
 #include "cli/cover_report_json.h"
 #include "cli/field_input.h"
 #include "cli/mesh_input.h"
 #include "core/common/error.h"
+#include "core/common/stopwatch.h"
 #include "core/cover/branched_cover.h"
 #include "core/cover/cover_layout.h"
 #include "core/cover/cover_map_file.h"
@@ -18,12 +18,12 @@
 #include "core/cover/cut_graph.h"
 #include "core/cover/safe_base.h"
 #include "core/cover/verify_cover.h"
-#include "core/scene/scene_stages.h"
 #include "core/field/holonomy.h"
 #include "core/field/rosy_file.h"
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
-#include "core/mesh/mesh_io.h"
+#include "core/mesh/io/mesh_io.h"
+#include "core/scene/scene_stages.h"
 
 namespace bcs::cli {
 

@@ -5,14 +5,14 @@
 #include <fstream>
 #include <nlohmann/json.hpp>
 
-#include "core/common/stopwatch.h"
 #include "cli/commands.h"
 #include "cli/field_input.h"
 #include "cli/mesh_input.h"
 #include "core/common/error.h"
+#include "core/common/stopwatch.h"
 #include "core/field/field_analysis.h"
 #include "core/field/rosy_file.h"
-#include "core/mesh/mesh_io.h"
+#include "core/mesh/io/mesh_io.h"
 
 namespace bcs::cli {
 

@@ -6,9 +6,9 @@
 #include "cli/commands.h"
 #include "cli/mesh_input.h"
 #include "core/common/error.h"
-#include "core/mesh/mesh_io.h"
-#include "core/mesh/validate.h"
-#include "core/mesh/validation_report_format.h"
+#include "core/mesh/io/mesh_io.h"
+#include "core/mesh/repair/validate.h"
+#include "core/mesh/repair/validation_report_format.h"
 
 namespace bcs::cli {
 

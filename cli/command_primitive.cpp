@@ -4,9 +4,9 @@
 #include "cli/args.h"
 #include "cli/commands.h"
 #include "core/common/error.h"
-#include "core/mesh/mesh_io.h"
+#include "core/mesh/io/mesh_io.h"
 #include "core/mesh/primitives.h"
-#include "core/mesh/validate.h"
+#include "core/mesh/repair/validate.h"
 
 namespace bcs::cli {
 

@@ -10,8 +10,8 @@
 #include "core/cover/cover_map_file.h"
 #include "core/cover/verify_cover.h"
 #include "core/field/rosy_file.h"
-#include "core/mesh/mesh_io.h"
-#include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/io/mesh_io.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 
 namespace bcs::cli {
 

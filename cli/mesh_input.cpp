@@ -1,8 +1,8 @@
 #include "cli/mesh_input.h"
 
 #include "core/common/error.h"
-#include "core/mesh/mesh_io.h"
-#include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/io/mesh_io.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 
 namespace bcs::cli {
 

@@ -2,13 +2,13 @@
 // Reading a mesh for any `bcs` command, with the repair options they all share
 // (--weld, --weld-tolerance, --orient, --fill-holes, --remove-degenerate, --drop-unused,
 // --largest-component, --repair-all). One parser, one help text, one order of repairs
-// (core/mesh/repair.h), so `info`, `field` and `cover` behave alike.
+// (core/mesh/repair/repair.h), so `info`, `field` and `cover` behave alike.
 #include <set>
 #include <string>
 #include <vector>
 
 #include "cli/args.h"
-#include "core/mesh/repair.h"
+#include "core/mesh/repair/repair.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/mesh/triangle_soup.h"
 

@@ -11,7 +11,7 @@
 
 #include "core/common/error.h"
 #include "core/cover/edit_cut_graph.h"
-#include "core/mesh/mesh_io.h"
+#include "core/mesh/io/mesh_io.h"
 #include "core/scene/scene_params.h"
 #include "web/app.h"
 

@@ -5,7 +5,7 @@
 #include <sstream>
 
 #include "core/common/error.h"
-#include "core/mesh/text_scanner.h"
+#include "core/mesh/io/text_scanner.h"
 
 namespace bcs {
 

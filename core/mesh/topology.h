@@ -1,7 +1,7 @@
 #pragma once
 // Topology of a SurfaceMesh (edge-manifold, consistently oriented by construction): face
 // components, boundary loops, Euler characteristic and genus. For arbitrary soups (before a
-// SurfaceMesh can be built) see validate.h.
+// SurfaceMesh can be built) see repair/validate.h.
 #include <vector>
 
 #include "core/mesh/surface_mesh.h"

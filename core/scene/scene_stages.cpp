@@ -8,9 +8,9 @@
 #include "core/field/designed_field.h"
 #include "core/field/face_frames.h"
 #include "core/field/transport.h"
-#include "core/mesh/mesh_io.h"
+#include "core/mesh/io/mesh_io.h"
 #include "core/mesh/primitives.h"
-#include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 
 namespace bcs {
 

@@ -11,7 +11,7 @@
 #include <vector>
 
 #include "core/common/error.h"
-#include "core/mesh/mesh_io.h"
+#include "core/mesh/io/mesh_io.h"
 #include "core/mesh/primitives.h"
 #include "tests/core/io_test_files.h"
 

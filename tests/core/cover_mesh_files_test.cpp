@@ -5,7 +5,7 @@
 
 #include <numeric>
 
-#include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 #include "tests/core/cover_test_support.h"
 
 using namespace bcs;

@@ -17,7 +17,7 @@
 #include "core/field/singularities.h"
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
-#include "core/mesh/mesh_io.h"
+#include "core/mesh/io/mesh_io.h"
 
 namespace bcs_test {
 

@@ -8,10 +8,10 @@
 
 #include "core/common/error.h"
 #include "core/mesh/homology.h"
-#include "core/mesh/mesh_io.h"
-#include "core/mesh/repair.h"
-#include "core/mesh/require_closed_manifold.h"
-#include "core/mesh/validate.h"
+#include "core/mesh/io/mesh_io.h"
+#include "core/mesh/repair/repair.h"
+#include "core/mesh/repair/require_closed_manifold.h"
+#include "core/mesh/repair/validate.h"
 #include "tests/core/homology_checks.h"
 
 using namespace bcs;

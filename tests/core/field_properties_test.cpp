@@ -19,9 +19,9 @@
 #include "core/field/smoothest_field.h"
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
-#include "core/mesh/mesh_io.h"
+#include "core/mesh/io/mesh_io.h"
 #include "core/mesh/primitives.h"
-#include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 
 using namespace bcs;
 

@@ -11,11 +11,11 @@
 #include <vector>
 
 #include "core/common/error.h"
-#include "core/mesh/mesh_io.h"
+#include "core/mesh/io/mesh_io.h"
 #include "core/mesh/primitives.h"
-#include "tests/core/io_test_files.h"
+#include "core/mesh/repair/weld.h"
 #include "core/mesh/surface_mesh.h"
-#include "core/mesh/weld.h"
+#include "tests/core/io_test_files.h"
 
 using namespace bcs;
 using bcs::test::file_bytes;

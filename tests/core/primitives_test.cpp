@@ -8,9 +8,9 @@
 
 #include "core/common/error.h"
 #include "core/mesh/geometry.h"
-#include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/repair/require_closed_manifold.h"
+#include "core/mesh/repair/validate.h"
 #include "core/mesh/signed_volume.h"
-#include "core/mesh/validate.h"
 
 using namespace bcs;
 

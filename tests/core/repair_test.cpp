@@ -1,4 +1,4 @@
-#include "core/mesh/repair.h"
+#include "core/mesh/repair/repair.h"
 
 #include <gtest/gtest.h>
 
@@ -7,9 +7,9 @@
 
 
 #include "core/mesh/primitives.h"
-#include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/repair/require_closed_manifold.h"
+#include "core/mesh/repair/validate.h"
 #include "core/mesh/signed_volume.h"
-#include "core/mesh/validate.h"
 #include "tests/core/soup_builders.h"
 
 using namespace bcs;

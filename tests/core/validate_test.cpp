@@ -1,11 +1,11 @@
-#include "core/mesh/validate.h"
+#include "core/mesh/repair/validate.h"
 
 #include <gtest/gtest.h>
 
 #include <limits>
 
 #include "core/mesh/primitives.h"
-#include "core/mesh/validation_report_format.h"
+#include "core/mesh/repair/validation_report_format.h"
 #include "tests/core/soup_builders.h"
 
 using namespace bcs;

@@ -2,7 +2,7 @@
 // (covers up to 1.1M triangles), each verified and read back from its OBJ + map files.
 #include <gtest/gtest.h>
 
-#include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 #include "tests/core/cover_test_support.h"
 
 using namespace bcs;

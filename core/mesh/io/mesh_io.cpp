@@ -1,5 +1,5 @@
 // Reading: file or memory buffer -> the parser of its format -> optional welding.
-#include "core/mesh/mesh_io.h"
+#include "core/mesh/io/mesh_io.h"
 
 #include <algorithm>
 #include <cctype>
@@ -10,8 +10,8 @@
 #include <memory>
 #include <string_view>
 
-#include "core/mesh/mesh_readers.h"
-#include "core/mesh/weld.h"
+#include "core/mesh/io/mesh_readers.h"
+#include "core/mesh/repair/weld.h"
 
 namespace bcs {
 

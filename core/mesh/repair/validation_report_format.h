@@ -7,7 +7,7 @@
 
 #include <nlohmann/json.hpp>
 
-#include "core/mesh/validate.h"
+#include "core/mesh/repair/validate.h"
 
 namespace bcs {
 

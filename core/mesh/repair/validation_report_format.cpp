@@ -1,4 +1,4 @@
-#include "core/mesh/validation_report_format.h"
+#include "core/mesh/repair/validation_report_format.h"
 
 #include <sstream>
 

@@ -1,4 +1,4 @@
-#include "core/mesh/repair.h"
+#include "core/mesh/repair/repair.h"
 
 namespace bcs {
 

@@ -4,7 +4,8 @@
 // it did, for the report. Vertex ids are kept except by the two renumbering repairs
 // (drop_unused_vertices, keep_largest_component), which say so; vertices a repair adds
 // (hole centres) are appended. Face ids shift only where faces are removed.
-// Welding is a load option (LoadOptions::weld in mesh_io.h, weld_vertices in weld.h).
+// Welding is a load option (LoadOptions::weld in core/mesh/io/mesh_io.h; weld_vertices in
+// weld.h).
 #include <string>
 #include <vector>
 

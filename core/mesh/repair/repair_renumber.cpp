@@ -1,7 +1,7 @@
 // The two repairs that renumber vertices: dropping unused ones, keeping one component.
 #include <algorithm>
 
-#include "core/mesh/repair.h"
+#include "core/mesh/repair/repair.h"
 #include "core/mesh/soup_edges.h"
 
 namespace bcs {

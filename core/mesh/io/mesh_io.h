@@ -28,9 +28,9 @@ enum class MeshFormat { obj, off, ply, gltf, glb };
 MeshFormat mesh_format_from_path(const std::string& path);
 
 struct LoadOptions {
-  // Merge vertices closer than weld_tolerance * bounding-box diagonal (see weld.h). glTF input
-  // is always welded (it splits vertices at seams) unless keep_gltf_seams; other formats only
-  // when `weld` is set (--weld).
+  // Merge vertices closer than weld_tolerance * bounding-box diagonal (see
+  // core/mesh/repair/weld.h). glTF input is always welded (it splits vertices at seams) unless
+  // keep_gltf_seams; other formats only when `weld` is set (--weld).
   bool weld = false;
   double weld_tolerance = 1e-6;
   bool keep_gltf_seams = false;  // glTF vertices as stored (for inspecting a file)

@@ -3,8 +3,8 @@
 #include <cstring>
 #include <string>
 
-#include "core/mesh/mesh_io.h"
-#include "core/mesh/mesh_writers.h"
+#include "core/mesh/io/mesh_io.h"
+#include "core/mesh/io/mesh_writers.h"
 
 namespace bcs {
 

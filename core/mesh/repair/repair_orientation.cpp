@@ -1,6 +1,6 @@
 #include <deque>
 
-#include "core/mesh/repair.h"
+#include "core/mesh/repair/repair.h"
 #include "core/mesh/soup_edges.h"
 
 namespace bcs {

@@ -1,4 +1,4 @@
-#include "core/mesh/require_closed_manifold.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 
 #include "core/common/error.h"
 #include "core/common/plural.h"

@@ -12,7 +12,7 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh/mesh_readers.h"
+#include "core/mesh/io/mesh_readers.h"
 
 namespace bcs::detail {
 

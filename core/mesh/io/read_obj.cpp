@@ -8,8 +8,8 @@
 #include <string>
 #include <vector>
 
-#include "core/mesh/mesh_readers.h"
-#include "core/mesh/text_scanner.h"
+#include "core/mesh/io/mesh_readers.h"
+#include "core/mesh/io/text_scanner.h"
 
 namespace bcs::detail {
 

@@ -4,8 +4,8 @@
 #include <cstdio>
 #include <string>
 
-#include "core/mesh/mesh_io.h"
-#include "core/mesh/mesh_writers.h"
+#include "core/mesh/io/mesh_io.h"
+#include "core/mesh/io/mesh_writers.h"
 
 namespace bcs {
 

@@ -1,4 +1,4 @@
-#include "core/mesh/validate.h"
+#include "core/mesh/repair/validate.h"
 
 #include <algorithm>
 #include <cmath>

@@ -6,9 +6,9 @@
 //   mesh has 1 boundary loop (56 edges): branched covers need a closed surface; add --fill-holes
 #include <string>
 
+#include "core/mesh/repair/validate.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/mesh/triangle_soup.h"
-#include "core/mesh/validate.h"
 
 namespace bcs {
 

@@ -1,9 +1,9 @@
 #include <algorithm>
 #include <set>
 
-#include "core/mesh/repair.h"
+#include "core/mesh/repair/repair.h"
+#include "core/mesh/repair/validate.h"
 #include "core/mesh/soup_edges.h"
-#include "core/mesh/validate.h"
 
 namespace bcs {
 

@@ -9,8 +9,8 @@
 #include <string>
 
 #include "core/common/error.h"
-#include "core/mesh/mesh_io.h"
-#include "core/mesh/mesh_writers.h"
+#include "core/mesh/io/mesh_io.h"
+#include "core/mesh/io/mesh_writers.h"
 
 namespace bcs {
 

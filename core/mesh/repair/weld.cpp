@@ -1,4 +1,4 @@
-#include "core/mesh/weld.h"
+#include "core/mesh/repair/weld.h"
 
 #include <algorithm>
 #include <cmath>

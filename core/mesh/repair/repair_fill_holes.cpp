@@ -1,7 +1,7 @@
 #include <map>
 
 #include "core/common/plural.h"
-#include "core/mesh/repair.h"
+#include "core/mesh/repair/repair.h"
 #include "core/mesh/soup_edges.h"
 
 namespace bcs {
