@@ -1,14 +1,13 @@
 // Figure for the cover issue: an N = 4 cover of a ~40k-face mesh rebuilt after moving one
-// singularity (field re-solve by back-substitution + indices + safe splits + cut graph +
-// stitching + connectivity), goal <= 33 ms native; verification of the rebuilt cover apart.
+// singularity (field re-solve by back-substitution + indices + safe splits and their matching
+// + cut graph + stitching + connectivity), goal <= 33 ms native; verification of the rebuilt
+// cover apart.
 #include <benchmark/benchmark.h>
 
 #include <cstdio>
 #include <memory>
 
-#include "core/cover/branched_cover.h"
-#include "core/cover/cut_graph.h"
-#include "core/cover/safe_base.h"
+#include "core/cover/verified_cover.h"
 #include "core/cover/verify_cover.h"
 #include "core/field/prescribed_field.h"
 #include "core/field/singularities.h"
@@ -40,14 +39,16 @@ Scene& scene() {
   return s;
 }
 
-BranchedCover rebuild(const Scene& s, const std::vector<Singularity>& sing) {
+// The cover steps the app runs after the edit (core/cover/verified_cover.h), up to the
+// verification, which is timed apart.
+VerifiedCover rebuild(const Scene& s, const std::vector<Singularity>& sing) {
   const RosyField field = s.solver->solve(4, sing).field;
   const EdgeMatching mt = principal_matching(s.mesh, s.solver->transport(), field);
-  const std::vector<int> k = vertex_index_k(s.mesh, mt, s.solver->angle_defects());
-  const SafeBase safe = split_singular_edges(s.mesh, field, k);
-  if (safe.edges_split == 0) return build_cover(s.mesh, grow_cut_graph(s.mesh, mt, k), k);
-  const EdgeMatching smt = principal_matching(safe.mesh, edge_transport(safe.mesh, face_frames(safe.mesh)), safe.field);
-  return build_cover(safe.mesh, grow_cut_graph(safe.mesh, smt, safe.k), safe.k);
+  CoverBuild b;
+  cover_safe_base_step(b, s.mesh, field, vertex_index_k(s.mesh, mt, s.solver->angle_defects()),
+                       kDefaultCoverMemoryLimitMB);
+  cover_stitch_step(b, -1, {});
+  return std::move(b.result);
 }
 
 void BM_MoveOneSingularityAndRebuild(benchmark::State& state) {
@@ -59,8 +60,8 @@ void BM_MoveOneSingularityAndRebuild(benchmark::State& state) {
     const int v = sing[0].vertex;
     sing[0].vertex = s.mesh.head(s.mesh.vertex_halfedge(v));
     if (++step % 2 == 0) sing[0].vertex = v;
-    const BranchedCover cover = rebuild(s, sing);
-    faces = cover.mesh.num_faces();
+    const VerifiedCover built = rebuild(s, sing);
+    faces = built.cover.mesh.num_faces();
   }
   state.counters["cover_faces"] = faces;
 }
@@ -68,12 +69,9 @@ BENCHMARK(BM_MoveOneSingularityAndRebuild)->Unit(benchmark::kMillisecond)->MinTi
 
 void BM_VerifyRebuiltCover(benchmark::State& state) {
   Scene& s = scene();
-  const RosyField field = s.solver->solve(4, s.singularities).field;
-  const EdgeMatching mt = principal_matching(s.mesh, s.solver->transport(), field);
-  const std::vector<int> k = vertex_index_k(s.mesh, mt, s.solver->angle_defects());
-  const BranchedCover cover = build_cover(s.mesh, grow_cut_graph(s.mesh, mt, k), k);
+  const VerifiedCover built = rebuild(s, s.singularities);
   int genus = -1;
-  for (auto _ : state) genus = verify_cover(s.mesh, field, cover).genus.value_or(-1);
+  for (auto _ : state) genus = verify_cover(built.safe.mesh, built.safe.field, built.cover).genus.value_or(-1);
   state.counters["genus"] = genus;
 }
 BENCHMARK(BM_VerifyRebuiltCover)->Unit(benchmark::kMillisecond)->MinTime(1.0);

@@ -17,13 +17,13 @@
 #include "core/cover/cover_memory.h"
 #include "core/cover/cut_graph.h"
 #include "core/cover/safe_base.h"
+#include "core/cover/verified_cover.h"
 #include "core/cover/verify_cover.h"
 #include "core/field/holonomy.h"
 #include "core/field/rosy_file.h"
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
 #include "core/mesh/io/mesh_io.h"
-#include "core/scene/scene_stages.h"
 
 namespace bcs::cli {
 
@@ -118,12 +118,12 @@ int run_cover(const std::vector<std::string>& argv) {
   const int seed = args.int_value("seed", -1);
   const double check_ms = ms_since(t_safe);
   // Safe base, memory check, cut graph, cover and verification (throws with the numbers).
-  const CoverStage stage = build_verified_cover(in.mesh, in.field, k0, seed, max_memory);
-  const SafeBase& safe = stage.safe;
-  const CutGraph& cut = stage.cut;
-  const BranchedCover& cover = stage.cover;
-  const CoverReport& report = stage.report;
-  const double safe_ms = check_ms + stage.safe_ms, build_ms = stage.build_ms, verify_ms = stage.verify_ms;
+  const VerifiedCover built = build_verified_cover(in.mesh, in.field, k0, seed, max_memory);
+  const SafeBase& safe = built.safe;
+  const CutGraph& cut = built.cut;
+  const BranchedCover& cover = built.cover;
+  const CoverReport& report = built.report;
+  const double safe_ms = check_ms + built.safe_ms, build_ms = built.build_ms, verify_ms = built.verify_ms;
 
   const auto t_out = std::chrono::steady_clock::now();
   TriangleSoup soup = cover.mesh.to_soup();

@@ -182,7 +182,7 @@ const std::map<std::string, SceneCommand>& table() {
       {"cutGraph", [](App&, SceneView& sv, const json&) {
          // The essential cut graph: per edge its ends, its two faces and the gap crossing from
          // the first face (of the edge's canonical halfedge) to the second.
-         const CoverStage& cs = sv.scene().cover();
+         const VerifiedCover& cs = sv.scene().cover();
          const SurfaceMesh& m = cs.safe.mesh;
          json essential = json::array();
          for (int e : essential_cut_graph_edges(cs.cut)) {

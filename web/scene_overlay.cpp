@@ -96,7 +96,7 @@ int SceneView::direction_face_stride() const {
 
 void SceneView::overlay_directions(OverlayBatch& base_batch, std::vector<OverlayBatch>& layer_batches) const {
   const SurfaceMesh& bm = base();
-  const CoverStage& cs = scene_->cover();
+  const VerifiedCover& cs = scene_->cover();
   const BranchedCover& c = cs.cover;
   const float len = 0.35f * static_cast<float>(mean_edge_length(bm));
   const int stride = direction_face_stride();

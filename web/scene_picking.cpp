@@ -149,7 +149,7 @@ bool SceneView::on_hover(int vertex, int layer_id, int face, const glm::vec3& wo
   const bool had_fiber = hover_fiber_.has_value();
   hover_.reset();
   hover_fiber_.reset();
-  const CoverStage& cs = scene_->cover();
+  const VerifiedCover& cs = scene_->cover();
   if (cover_vertex >= 0) {
     // The measured lifted index of that cover vertex, from the verification report.
     for (const auto& r : cs.report.ramification)

@@ -153,7 +153,7 @@ void SceneView::sync_gpu() {
   }
   if (uploaded_revision_ == scene_->revision() && base_gpu_) return;
   // Layout-only revisions keep the buffers: compare what the buffers were built from.
-  const CoverStage* now = &scene_->cover();
+  const VerifiedCover* now = &scene_->cover();
   uploaded_revision_ = scene_->revision();
   if (built_from_ == now && base_gpu_) return;
   built_from_ = now;
@@ -177,7 +177,7 @@ void SceneView::show_lic_fields(LicView& lic) {
   if (!base_gpu_ || lic_generation_ == gpu_generation_) return;
   lic_generation_ = gpu_generation_;
   lic.clear_fields();
-  const CoverStage& st = scene_->cover();
+  const VerifiedCover& st = scene_->cover();
   const BranchedCover& c = st.cover;
   lic.show_field(base_gpu_.get(), base(), rosy_vectors(frames_, st.safe.field), c.N);
   for (int l = 0; l < c.N && l < static_cast<int>(layer_gpu_.size()); ++l) {
@@ -358,7 +358,7 @@ bool SceneView::end_drag() {
 
 json SceneView::state() const {
   const Scene& s = *scene_;
-  const CoverStage& cs = s.cover();
+  const VerifiedCover& cs = s.cover();
   const CoverReport& r = cs.report;
   const SurfaceMesh& b = base();
   json sing = json::array();

@@ -206,7 +206,7 @@ class SceneView {
 
   int uploaded_revision_ = -1;
   int gpu_generation_ = 0, lic_generation_ = -1;  // buffers rebuilt / fields handed to LIC
-  const CoverStage* built_from_ = nullptr;  // the cover stage the buffers show
+  const VerifiedCover* built_from_ = nullptr;  // the cover stage the buffers show
   int layout_revision_ = -1;  // scene revision `layout` was read from
   mutable int steps_revision_ = -1;
   std::unique_ptr<GpuMesh> base_gpu_;

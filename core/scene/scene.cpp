@@ -107,10 +107,10 @@ void SceneJob::step() {
     case Step::verify_lifted:
       cover_verify_lifted_step(*build_);
       // Paper property 7: editing the cut graph cannot change the cover's topology.
-      if (cut_only_ && cover_ && !(topology_of(build_->stage.report) == topology_of(cover_->report)))
+      if (cut_only_ && cover_ && !(topology_of(build_->result.report) == topology_of(cover_->report)))
         throw InternalError("a cut-graph edit changed the cover's topology (chi " + std::to_string(cover_->report.chi_cover) +
-                            " -> " + std::to_string(build_->stage.report.chi_cover) + "): this is a bug");
-      cover_ = std::make_shared<CoverStage>(std::move(build_->stage));
+                            " -> " + std::to_string(build_->result.report.chi_cover) + "): this is a bug");
+      cover_ = std::make_shared<VerifiedCover>(std::move(build_->result));
       build_.reset();
       step_ = Step::done;
       break;

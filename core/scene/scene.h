@@ -12,6 +12,7 @@
 #include <string>
 #include <vector>
 
+#include "core/cover/verified_cover.h"
 #include "core/field/smoothest_field.h"
 #include "core/scene/scene_params.h"
 #include "core/scene/scene_stages.h"
@@ -51,7 +52,7 @@ class SceneJob {
   bool mesh_changed_ = false, field_changed_ = false, cover_needed_ = false, cut_only_ = false;
   std::shared_ptr<MeshStage> mesh_;
   std::shared_ptr<FieldStage> field_;
-  std::shared_ptr<CoverStage> cover_;  // the scene's until the last verify step replaces it
+  std::shared_ptr<VerifiedCover> cover_;  // the scene's until the last verify step replaces it
   std::unique_ptr<SmoothestFieldSolver> smoothest_;
   std::unique_ptr<CoverBuild> build_;
   Step step_ = Step::done;
@@ -68,7 +69,7 @@ class Scene {
   const SceneParams& params() const { return params_; }
   const MeshStage& mesh() const { return *mesh_; }
   const FieldStage& field() const { return *field_; }
-  const CoverStage& cover() const { return *cover_; }
+  const VerifiedCover& cover() const { return *cover_; }
   // Increments on every successful change; `*_revision` say which stages changed.
   int revision() const { return revision_; }
   int mesh_revision() const { return mesh_revision_; }
@@ -126,7 +127,7 @@ class Scene {
   SceneParams params_;
   std::shared_ptr<MeshStage> mesh_;
   std::shared_ptr<FieldStage> field_;
-  std::shared_ptr<CoverStage> cover_;
+  std::shared_ptr<VerifiedCover> cover_;
   std::vector<SceneParams> undo_, redo_;
   int revision_ = 0, mesh_revision_ = 0, field_revision_ = 0;
   std::unique_ptr<SceneJob>* capture_ = nullptr;  // set while stage() runs an edit

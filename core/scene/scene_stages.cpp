@@ -1,13 +1,9 @@
 #include "core/scene/scene_stages.h"
 
-#include <chrono>
 #include <span>
 
 #include "core/common/error.h"
-#include "core/common/stopwatch.h"
 #include "core/field/designed_field.h"
-#include "core/field/face_frames.h"
-#include "core/field/transport.h"
 #include "core/mesh/io/mesh_io.h"
 #include "core/mesh/primitives.h"
 #include "core/mesh/repair/require_closed_manifold.h"
@@ -58,59 +54,6 @@ std::shared_ptr<FieldStage> smoothest_field_stage(const MeshStage& m, const Rosy
   st->generators = m.generators;
   st->analysis = analyze_field(st->mesh, m.solver->transport(), m.solver->angle_defects(), st->field, st->generators);
   return st;
-}
-
-void cover_safe_base_step(CoverBuild& b, const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k,
-                          std::int64_t memory_limit_mb) {
-  const auto t0 = std::chrono::steady_clock::now();
-  CoverStage& st = b.stage;
-  st.safe = split_singular_edges(base, field, k);
-  check_cover_memory(field.N, st.safe.mesh.num_faces(), memory_limit_mb);
-  const FaceFrames fr = face_frames(st.safe.mesh);
-  b.matching = principal_matching(st.safe.mesh, edge_transport(st.safe.mesh, fr), st.safe.field);
-  st.safe_ms = ms_since(t0);
-}
-
-void cover_stitch_step(CoverBuild& b, int seed_face, const std::vector<CutGraphEdit>& cut_edits) {
-  const auto t0 = std::chrono::steady_clock::now();
-  CoverStage& st = b.stage;
-  st.cut = grow_cut_graph(st.safe.mesh, b.matching, st.safe.k, seed_face);
-  for (size_t i = 0; i < cut_edits.size(); ++i) {
-    try {
-      st.cut = apply_cut_graph_edit(st.safe.mesh, st.cut, st.safe.k, cut_edits[i]);
-    } catch (const CoverError& e) {
-      throw CoverError("cut-graph edit " + std::to_string(i + 1) + " of " + std::to_string(cut_edits.size()) +
-                       " does not fit this scene: " + e.what());
-    }
-  }
-  st.cover = build_cover(st.safe.mesh, st.cut, st.safe.k);
-  st.build_ms = ms_since(t0);
-}
-
-void cover_verify_structure_step(CoverBuild& b) {
-  const auto t0 = std::chrono::steady_clock::now();
-  b.check = std::make_unique<CoverCheck>(b.stage.safe.mesh, b.stage.safe.field, b.stage.cover);
-  b.check->check_structure();
-  b.stage.verify_ms = ms_since(t0);
-}
-
-void cover_verify_lifted_step(CoverBuild& b) {
-  const auto t0 = std::chrono::steady_clock::now();
-  b.check->check_lifted();
-  b.stage.report = b.check->take_report();
-  b.check.reset();
-  b.stage.verify_ms += ms_since(t0);
-  throw_unless_verified(b.stage.report);
-}
-
-CoverStage build_verified_cover(const SurfaceMesh& base, const RosyField& field, const std::vector<int>& k, int seed,
-                                std::int64_t memory_limit_mb, const std::vector<CutGraphEdit>& cut_edits) {
-  CoverBuild b;
-  cover_safe_base_step(b, base, field, k, memory_limit_mb);
-  cover_stitch_step(b, seed, cut_edits);
-  cover_verify_structure_step(b);
-  cover_verify_lifted_step(b);
-  return std::move(b.stage);
 }
 
 }  // namespace bcs

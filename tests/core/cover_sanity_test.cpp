@@ -7,12 +7,11 @@
 #include <optional>
 #include <random>
 
-#include "core/cover/branched_cover.h"
-#include "core/cover/cut_graph.h"
 #include "core/cover/safe_base.h"
+#include "core/cover/verified_cover.h"
 #include "core/cover/verify_cover.h"
-#include "core/field/matching.h"
 #include "core/field/designed_field.h"
+#include "core/field/matching.h"
 #include "core/field/singularities.h"
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
@@ -43,12 +42,9 @@ CoverReport cover_of(const SurfaceMesh& m, int N, const std::vector<int>& ks, un
   const EdgeMatching mt = principal_matching(d.mesh, edge_transport(d.mesh, face_frames(d.mesh)), d.field);
   const std::vector<int> k = vertex_index_k(d.mesh, mt, angle_defects(d.mesh));
   EXPECT_EQ(static_cast<int>(singularities(k).size()), static_cast<int>(ks.size()));
-  const SafeBase safe = split_singular_edges(d.mesh, d.field, k);
-  EXPECT_TRUE(singular_edges(safe.mesh, safe.k).empty());
-  const EdgeMatching smt = principal_matching(safe.mesh, edge_transport(safe.mesh, face_frames(safe.mesh)), safe.field);
-  const CutGraph cut = grow_cut_graph(safe.mesh, smt, safe.k);
-  const BranchedCover cover = build_cover(safe.mesh, cut, safe.k);
-  return verify_cover(safe.mesh, safe.field, cover);
+  const VerifiedCover built = build_verified_cover(d.mesh, d.field, k);
+  EXPECT_TRUE(singular_edges(built.safe.mesh, built.safe.k).empty());
+  return built.report;
 }
 
 std::vector<int> repeat(int n, int k) { return std::vector<int>(n, k); }

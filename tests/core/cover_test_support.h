@@ -8,10 +8,8 @@
 #include <random>
 #include <span>
 
-#include "core/cover/branched_cover.h"
 #include "core/cover/cover_map_file.h"
-#include "core/cover/cut_graph.h"
-#include "core/cover/safe_base.h"
+#include "core/cover/verified_cover.h"
 #include "core/cover/verify_cover.h"
 #include "core/field/face_frames.h"
 #include "core/field/singularities.h"
@@ -34,10 +32,10 @@ inline bcs::RosyField random_rosy_field(int num_faces, int N, unsigned seed) {
 inline bcs::CoverReport cover_round_trip(const bcs::SurfaceMesh& mesh, const bcs::RosyField& field) {
   using namespace bcs;
   const EdgeMatching mt = principal_matching(mesh, edge_transport(mesh, face_frames(mesh)), field);
-  const SafeBase safe = split_singular_edges(mesh, field, vertex_index_k(mesh, mt, angle_defects(mesh)));
-  const EdgeMatching smt = principal_matching(safe.mesh, edge_transport(safe.mesh, face_frames(safe.mesh)), safe.field);
-  const BranchedCover cover = build_cover(safe.mesh, grow_cut_graph(safe.mesh, smt, safe.k), safe.k);
-  const CoverReport r = verify_cover(safe.mesh, safe.field, cover);
+  const VerifiedCover built = build_verified_cover(mesh, field, vertex_index_k(mesh, mt, angle_defects(mesh)));
+  const SafeBase& safe = built.safe;
+  const BranchedCover& cover = built.cover;
+  const CoverReport& r = built.report;
   const std::string obj = obj_string(cover.mesh.to_soup());
   const auto bytes = std::span(reinterpret_cast<const std::uint8_t*>(obj.data()), obj.size());
   const SurfaceMesh read = SurfaceMesh::from_soup(read_mesh_from_memory(bytes, MeshFormat::obj, "cover.obj"));

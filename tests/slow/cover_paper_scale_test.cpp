@@ -6,9 +6,7 @@
 #include <numeric>
 #include <random>
 
-#include "core/cover/branched_cover.h"
-#include "core/cover/cut_graph.h"
-#include "core/cover/safe_base.h"
+#include "core/cover/verified_cover.h"
 #include "core/cover/verify_cover.h"
 #include "core/field/designed_field.h"
 #include "core/field/singularities.h"
@@ -36,10 +34,9 @@ CoverReport paper_case(const SurfaceMesh& m, int N, int positive, int negative, 
   std::vector<Singularity> req;
   for (int i = 0; i < positive + negative; ++i) req.push_back({verts[i], i < positive ? 1 : -1});
   const DesignedField d = design_field(m, gens, solver, N, req, {});
-  const SafeBase safe = split_singular_edges(d.mesh, d.field, indices_of(d.mesh, d.field));
-  const EdgeMatching mt = principal_matching(safe.mesh, edge_transport(safe.mesh, face_frames(safe.mesh)), safe.field);
-  const BranchedCover cover = build_cover(safe.mesh, grow_cut_graph(safe.mesh, mt, safe.k), safe.k);
-  const CoverReport r = verify_cover(safe.mesh, safe.field, cover);
+  const VerifiedCover built = build_verified_cover(d.mesh, d.field, indices_of(d.mesh, d.field));
+  const SafeBase& safe = built.safe;
+  const CoverReport& r = built.report;
   int singular = 0;
   for (int k : safe.k) singular += k != 0;
   EXPECT_EQ(singular, positive + negative);
