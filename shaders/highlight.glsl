@@ -1,4 +1,5 @@
-// The picked face (web/pick_pass.h) drawn in a highlight colour, so a click shows what it hit.
+// The picked face (web/render/pick_pass.h) drawn in a highlight colour, so a click shows what
+// it hit.
 uniform int u_highlight_face;  // -1: none on this layer
 uniform vec3 u_highlight_colour;  // linear RGB
 

@@ -1,6 +1,6 @@
 #version 300 es
 // LIC, pass 1 (G-buffer) vertex stage: the surface with its per-face field frame (u, w = n x u,
-// web/lic_mesh.h) in view space, and the object-space position the noise is attached to.
+// web/render/lic_mesh.h) in view space, and the object-space position the noise is attached to.
 layout(location = 0) in vec3 a_position;
 layout(location = 2) in vec3 a_u;
 layout(location = 3) in vec3 a_w;

@@ -1,5 +1,5 @@
 #version 300 es
-// Lines and point glyphs drawn over the surfaces (web/overlay_pass.h): singularities,
+// Lines and point glyphs drawn over the surfaces (web/render/overlay_pass.h): singularities,
 // ramification points, cut graphs, generator loops, fibers. Pulled a little towards the eye
 // so glyphs on a surface are not hidden by the surface they sit on.
 layout(location = 0) in vec3 a_position;

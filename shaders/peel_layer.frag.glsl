@@ -2,7 +2,7 @@
 // Dual depth peeling, one peel: the fragments at the nearest and farthest depth left at each
 // pixel are shaded; the nearest is composited front-to-back into o_front, the farthest goes
 // to o_back (blended back-to-front afterwards); fragments strictly between store their depth
-// for the next peel. All outputs use MAX blending (web/peel_pass.cpp). Colours are linear.
+// for the next peel. All outputs use MAX blending (web/render/peel_pass.cpp). Colours are linear.
 precision highp float;
 precision highp int;
 #include "lighting.glsl"

@@ -1,6 +1,6 @@
 #version 300 es
 // Surface vertex stage shared by every surface pass (shade, peel, pick).
-// Vertices are expanded per face corner (web/gpu_mesh.h): gl_VertexID / 3 is the face id and
+// Vertices are expanded per face corner (web/render/gpu_mesh.h): gl_VertexID / 3 is the face id and
 // gl_VertexID % 3 the corner, so the barycentric wireframe and face picking need no extra data.
 layout(location = 0) in vec3 a_position;
 layout(location = 1) in vec3 a_normal;

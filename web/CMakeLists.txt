@@ -6,7 +6,7 @@ if(NOT EXISTS "${imgui_dir}/imgui.cpp")
 endif()
 
 # Dear ImGui 1.86 from Debian's source package: the library and its OpenGL ES 3 renderer.
-# The platform side (input, display size, time) is ours: web/imgui_platform.cpp.
+# The platform side (input, display size, time) is ours: web/platform/imgui_layer.cpp.
 add_library(bcs_imgui STATIC
   "${imgui_dir}/imgui.cpp" "${imgui_dir}/imgui_draw.cpp" "${imgui_dir}/imgui_tables.cpp"
   "${imgui_dir}/imgui_widgets.cpp" "${imgui_dir}/backends/imgui_impl_opengl3.cpp")
@@ -21,8 +21,8 @@ set(shader_cpp "${CMAKE_CURRENT_BINARY_DIR}/shader_sources_embedded.cpp")
 add_custom_command(
   OUTPUT "${shader_cpp}"
   COMMAND "${CMAKE_COMMAND}" -DOUT=${shader_cpp} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake"
-  DEPENDS ${shader_files} "${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/render/embed_shaders.cmake"
+  DEPENDS ${shader_files} "${CMAKE_CURRENT_SOURCE_DIR}/render/embed_shaders.cmake"
   COMMENT "Embedding shaders/*.glsl" VERBATIM)
 
 file(GLOB_RECURSE web_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")

@@ -1,6 +1,7 @@
-// Forwards the canvas's pointer, wheel and key events to the app (web/input_router.h decides
-// what goes to the camera and what to the ImGui panels). Keys are only seen while the canvas
-// has focus (it takes focus when pressed), so the rest of the page keeps its keyboard.
+// Forwards the canvas's pointer, wheel and key events to the app
+// (web/platform/input_router.h decides what goes to the camera and what to the ImGui panels).
+// Keys are only seen while the canvas has focus (it takes focus when pressed), so the rest of
+// the page keeps its keyboard.
 const BUTTON_TO_IMGUI = [0, 2, 1, 3, 4];  // DOM: left, middle, right -> ImGui: left, right, middle
 const KIND = { mouse: 0, touch: 1, pen: 2 };
 

@@ -1,5 +1,5 @@
-// Line integral convolution of the field (web/lic_pass.h) in headless Chromium: the streaks
-// follow the field where it is known (parallels / meridians of the icosphere: the LIC image's
+// Line integral convolution of the field (web/render/lic_pass.h) in headless Chromium: the
+// streaks follow the field where it is known (parallels / meridians of the icosphere: the LIC image's
 // gradient structure is across the field, never along it), an N = 4 field shows both line
 // families, the pattern moves downstream as the kernel's phase advances (and upstream for
 // the opposite phase step, so opposite flows look different), frames differ over time while
@@ -121,7 +121,7 @@ test('an N-RoSy shows all its directions: N = 2 one line family, N = 4 a crossha
 
 test('the pattern moves downstream as the phase advances, upstream when it goes back', async (t) => {
   const { lic } = (await state(page));
-  const period = lic.length / 2;  // CSS pixels (web/lic_view.cpp)
+  const period = lic.length / 2;  // CSS pixels (web/scene/lic_view.cpp)
   const a = await licImage({ field: 'parallels', N: 1, phase: 0 });
   const ahead = await licImage({ field: 'parallels', N: 1, phase: 0.4 });
   const back = await licImage({ field: 'parallels', N: 1, phase: -0.4 });

@@ -1,0 +1,119 @@
+#pragma once
+// The running app: the current surface, the view, the camera, the render passes and the
+// ImGui layer. One instance lives for the page (web/platform/main.cpp); the bridge
+// (web/platform/bridge.cpp) and the input router reach it through app().
+// Frames are drawn on demand: an edit or input calls request_frames, and the browser's
+// animation callback (tick) draws only while frames are pending, so an idle page costs
+// nothing (laptops on battery, many embedded instances in one lesson page).
+#include <memory>
+#include <optional>
+#include <vector>
+#include <string>
+
+#include <glm/glm.hpp>
+#include <nlohmann/json.hpp>
+
+#include "core/mesh/surface_mesh.h"
+#include "web/platform/gl_context.h"
+#include "web/platform/imgui_layer.h"
+#include "web/platform/input_router.h"
+#include "web/render/blend_pass.h"
+#include "web/render/camera.h"
+#include "web/render/gpu_mesh.h"
+#include "web/render/opaque_pass.h"
+#include "web/render/peel_pass.h"
+#include "web/render/pick_pass.h"
+#include "web/scene/lic_view.h"
+#include "web/scene/scene_view.h"
+#include "web/ui/view_options.h"
+#include "web/ui/view_panel.h"
+
+namespace bcs::web {
+
+// One drawn copy of the current surface. With no specs the surface is drawn once in the
+// surface colour; several specs (a stand-in for the cover's sheets until covers are drawn)
+// are placed by translate + uniform scale and coloured from the palette unless given.
+struct LayerSpec {
+  glm::vec3 translate{0.0f};
+  float scale = 1.0f;
+  std::optional<glm::vec3> colour;  // sRGB
+  float opacity = 1.0f;             // times ViewOptions::opacity
+};
+
+struct PickResult {
+  PickHit hit;
+  glm::vec3 point{0.0f};  // world position of the picked point on the face
+};
+
+class App {
+ public:
+  explicit App(const char* canvas_selector);  // throws bcs::Error without WebGL2
+
+  void tick(double time_ms);  // one browser animation frame
+
+  // Facts for the bridge: mesh name, V, E, F, chi, frames, camera, canvas, renderer.
+  nlohmann::json state() const;
+  // Replaces the surface by a built-in one; on error (thrown) the scene is unchanged.
+  void set_mesh(const std::string& name, int target_faces);
+  void reset_camera();
+  // Replaces the drawn layers (empty: the surface once).
+  void set_layers(std::vector<LayerSpec> layers);
+  // What is under canvas CSS pixel (x, y); with `focus` the camera then orbits around it.
+  std::optional<PickResult> pick(float x, float y, bool focus);
+  // What is under (x, y), with no effect on the scene or camera.
+  std::optional<PickResult> surface_hit(float x, float y);
+  // The mouse rests at (x, y) with no button pressed: the scene's hover is updated on the
+  // next frame (one pick per frame however fast it moves); end_hover when it leaves.
+  void request_hover(float x, float y);
+  void end_hover();
+  // Canvas CSS pixel position of a world point (y down), and its depth in [0,1] (>1 behind).
+  glm::vec3 project(const glm::vec3& world) const;
+  void request_frames(int n);
+  // Shows `message` on the page and keeps it as state().error.
+  void report_error(const std::string& message);
+
+  ViewOptions& options() { return options_; }
+  OrbitCamera& camera() { return camera_; }
+  InputRouter& input() { return input_; }
+  SceneView& scene() { return scene_; }
+  LicView& lic() { return lic_; }
+
+ private:
+  void draw_frame(double time_s);
+  void update_hover();
+  void apply(const ViewPanelEdits& edits);
+  MeshFacts facts() const;
+  FrameView frame_view() const;
+  BoundingSphere scene_bounds() const;  // of every drawn layer
+  std::vector<SurfaceLayer> surface_layers() const;
+
+  GlContext gl_;
+  ImGuiLayer ui_;
+  OpaquePass opaque_;
+  PeelPass peel_;
+  BlendPass blend_;
+  PickPass pick_;
+  OverlayPass overlay_;
+  SceneView scene_{[this](const std::string& m) { report_error(m); }};  // drawn when visible
+  LicView lic_;  // line integral convolution of the field (replaces the surface pass when on)
+  std::vector<LayerSpec> layer_specs_;
+  std::optional<PickResult> picked_;
+  std::optional<glm::vec2> hover_at_;
+  ViewOptions options_;
+  OrbitCamera camera_;
+  InputRouter input_;
+
+  std::string mesh_name_;
+  int mesh_faces_ = 0;  // the requested resolution
+  SurfaceMesh mesh_;
+  std::unique_ptr<GpuMesh> gpu_mesh_;
+
+  int frames_ = 0;
+  int pending_frames_ = 0;
+  std::string last_error_;
+};
+
+App* app();  // nullptr until web/platform/main.cpp created it (or when creating it failed)
+void set_app(std::unique_ptr<App> a);
+
+}  // namespace bcs::web

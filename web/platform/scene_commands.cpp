@@ -1,0 +1,400 @@
+#include "web/platform/scene_commands.h"
+
+#include <emscripten/bind.h>
+#include <emscripten/val.h>
+
+#include <cmath>
+#include <functional>
+#include <map>
+
+#include <imgui.h>
+
+#include "core/common/error.h"
+#include "core/cover/edit_cut_graph.h"
+#include "core/mesh/io/mesh_io.h"
+#include "core/scene/scene_params.h"
+#include "web/platform/app.h"
+
+namespace bcs::web {
+
+namespace {
+using nlohmann::json;
+using SceneCommand = std::function<json(App&, SceneView&, const json&)>;
+
+// Runs an edit; a failure throws its message for the bridge to report (once).
+json edit(App& a, SceneView& sv, const std::function<void(Scene&)>& fn) {
+  if (!sv.run(fn, false)) throw Error(sv.last_error());
+  if (sv.visible()) sv.sync_gpu();  // the upload is part of the edit (timings)
+  a.request_frames(3);
+  return sv.state();
+}
+
+// With {"staged": true} in the arguments the edit runs as a job over the next frames instead
+// (state().scene.job while it runs, lastJob when it ended); bad arguments still throw now.
+json edit(App& a, SceneView& sv, const std::function<void(Scene&)>& fn, const json& args, std::function<void()> on_done = {}) {
+  if (args.value("staged", false)) {
+    if (!sv.start(fn, std::move(on_done))) throw Error(sv.last_error());
+    a.request_frames(2);
+    return sv.state();
+  }
+  json out = edit(a, sv, fn);
+  if (!on_done) return out;
+  on_done();
+  return sv.state();
+}
+
+
+std::array<double, 3> triple(const json& v, const char* what) {
+  if (!v.is_array() || v.size() != 3) throw Error(std::string(what) + " must be an array of 3 numbers");
+  return {v[0].get<double>(), v[1].get<double>(), v[2].get<double>()};
+}
+
+json camera_json(const OrbitCamera& c) {
+  return {{"yaw", c.yaw}, {"pitch", c.pitch}, {"distance", c.distance}, {"target", {c.target.x, c.target.y, c.target.z}}};
+}
+
+const std::map<std::string, SceneCommand>& table() {
+  static const std::map<std::string, SceneCommand> t = {
+      {"showScene",
+       [](App& a, SceneView& sv, const json& args) {
+         sv.set_visible(args.value("on", true));
+         sv.sync_gpu();
+         a.reset_camera();
+         return sv.state();
+       }},
+      {"sceneState", [](App&, SceneView& sv, const json&) { return sv.state(); }},
+      {"setN", [](App& a, SceneView& sv, const json& args) {
+         const int N = args.at("N").get<int>();
+         return edit(a, sv, [&](Scene& s) { s.set_n(N); }, args);
+       }},
+      {"smoothest", [](App& a, SceneView& sv, const json& args) { return edit(a, sv, [](Scene& s) { s.set_field_mode("smoothest"); }, args); }},
+      {"prescribed", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.set_field_mode("prescribed"); }); }},
+      {"addPair", [](App& a, SceneView& sv, const json& args) {
+         const int p = args.at("plus").get<int>(), m = args.at("minus").get<int>();
+         return edit(a, sv, [&](Scene& s) { s.add_pair(p, m); });
+       }},
+      {"moveSingularity", [](App& a, SceneView& sv, const json& args) {
+         const int f = args.at("from").get<int>(), t = args.at("to").get<int>();
+         return edit(a, sv, [&](Scene& s) { s.move_singularity(f, t); });
+       }},
+      {"removePair", [](App& a, SceneView& sv, const json& args) {
+         const int x = args.at("a").get<int>(), y = args.at("b").get<int>();
+         return edit(a, sv, [&](Scene& s) { s.remove_pair(x, y); });
+       }},
+      {"mergeSingularities", [](App& a, SceneView& sv, const json& args) {
+         const int x = args.at("a").get<int>(), y = args.at("b").get<int>();
+         return edit(a, sv, [&](Scene& s) { s.merge_singularities(x, y); });
+       }},
+      {"splitSingularity", [](App& a, SceneView& sv, const json& args) {
+         const int v = args.at("v").get<int>(), part = args.at("part").get<int>(), to = args.at("to").get<int>();
+         return edit(a, sv, [&](Scene& s) { s.split_singularity(v, part, to); });
+       }},
+      {"setHolonomy", [](App& a, SceneView& sv, const json& args) {
+         const int i = args.at("i").get<int>();
+         const std::optional<int> k = args.contains("k") && !args["k"].is_null() ? std::optional<int>(args["k"].get<int>()) : std::nullopt;
+         return edit(a, sv, [&](Scene& s) { s.set_holonomy(i, k); });
+       }},
+      {"setSeedFace", [](App& a, SceneView& sv, const json& args) {
+         const int f = args.at("face").get<int>();
+         return edit(a, sv, [&](Scene& s) { s.set_seed_face(f); });
+       }},
+      {"undo", [](App& a, SceneView& sv, const json& args) { return edit(a, sv, [](Scene& s) { s.undo(); }, args); }},
+      {"redo", [](App& a, SceneView& sv, const json& args) { return edit(a, sv, [](Scene& s) { s.redo(); }, args); }},
+      {"cancelJob", [](App& a, SceneView& sv, const json&) { sv.cancel_job(); a.request_frames(2); return sv.state(); }},
+      {"setScenePrimitive", [](App& a, SceneView& sv, const json& args) {
+         const std::string name = args.at("name").get<std::string>();
+         const int faces = args.value("faces", 1200);
+         return edit(a, sv, [&](Scene& s) { s.set_mesh({"primitive", name, faces, nullptr}); }, args,
+                     [ap = &a] { ap->reset_camera(); });
+       }},
+      {"setArrangement", [](App& a, SceneView& sv, const json& args) {
+         const std::string m = args.at("arrangement").get<std::string>();
+         if (m == "side-by-side") sv.arrangement = Arrangement::side_by_side;
+         else if (m == "overlaid") sv.arrangement = Arrangement::overlaid;
+         else if (m == "base") sv.arrangement = Arrangement::base_only;
+         else if (m == "cover") sv.arrangement = Arrangement::cover_only;
+         else throw Error("arrangement '" + m + "' is unknown: use side-by-side, overlaid, base or cover");
+         a.reset_camera();
+         return sv.state();
+       }},
+      {"setSceneLayers", [](App& a, SceneView& sv, const json& args) {
+         sv.sync_gpu();
+         if (args.contains("layers")) {
+           const std::string l = args["layers"].get<std::string>();
+           if (l != "colocated" && l != "stacked") throw Error("layers must be colocated or stacked, got '" + l + "'");
+           sv.layout.layers = l;
+         }
+         if (args.contains("explode")) sv.layout.explode = std::clamp(args["explode"].get<double>(), 0.0, 4.0);
+         sv.commit_layout();
+         a.reset_camera();
+         return sv.state();
+       }},
+      {"setLayerTransform", [](App& a, SceneView& sv, const json& args) {
+         sv.sync_gpu();
+         const int l = args.at("layer").get<int>();
+         if (l < 0 || l >= sv.scene().params().N)
+           throw Error("layer " + std::to_string(l) + " does not exist (the cover has " + std::to_string(sv.scene().params().N) + ")");
+         if (static_cast<int>(sv.layout.transforms.size()) <= l) sv.layout.transforms.resize(l + 1);
+         LayerTransform& t = sv.layout.transforms[l];
+         if (args.contains("translate")) t.translate = triple(args["translate"], "translate");
+         if (args.contains("rotate")) t.rotate_deg = triple(args["rotate"], "rotate");
+         if (args.contains("scale")) {
+           t.scale = args["scale"].get<double>();
+           if (!(t.scale > 0)) throw Error("layer scale must be positive");
+         }
+         sv.commit_layout();
+         a.request_frames(2);
+         return sv.state();
+       }},
+      {"resetLayerTransforms", [](App& a, SceneView& sv, const json&) {
+         sv.sync_gpu();
+         sv.layout.transforms.clear();
+         sv.layout.explode = 0;
+         sv.commit_layout();
+         a.reset_camera();
+         return sv.state();
+       }},
+      {"setStep", [](App& a, SceneView& sv, const json& args) {
+         const int s = args.at("step").get<int>();
+         if (s < -1 || s >= sv.num_steps())
+           throw Error("step " + std::to_string(s) + " does not exist: use -1 (the cover) or 0.." + std::to_string(sv.num_steps() - 1));
+         sv.step = s;
+         a.request_frames(2);
+         return sv.state();
+       }},
+      {"setTool", [](App& a, SceneView& sv, const json& args) {
+         const std::string t = args.at("tool").get<std::string>();
+         const std::optional<SceneTool> tool = tool_from_name(t);
+         if (!tool) throw Error("tool '" + t + "' is unknown: use fibers, placePair, removePair, merge, split or editCut");
+         sv.set_tool(*tool);
+         a.request_frames(2);
+         return sv.state();
+       }},
+      {"editCutGraph", [](App& a, SceneView& sv, const json& args) {
+         const int face = args.at("face").get<int>(), e = args.at("edge").get<int>();
+         if (!args.contains("kind")) return edit(a, sv, [&](Scene& s) { s.edit_cut_graph_at(face, e); });
+         const std::string kind = args["kind"].get<std::string>();
+         if (kind != "edgeByTwo" && kind != "twoByThird") throw Error("cut-graph edit kind must be edgeByTwo or twoByThird");
+         const CutGraphEdit ce{kind == "edgeByTwo" ? CutGraphEditKind::replace_edge_by_two : CutGraphEditKind::replace_two_by_third, e, face};
+         return edit(a, sv, [&](Scene& s) { s.edit_cut_graph(ce); });
+       }},
+      {"clearCutEdits", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.clear_cut_edits(); }); }},
+      {"cutGraph", [](App&, SceneView& sv, const json&) {
+         // The essential cut graph: per edge its ends, its two faces and the gap crossing from
+         // the first face (of the edge's canonical halfedge) to the second.
+         const VerifiedCover& cs = sv.scene().cover();
+         const SurfaceMesh& m = cs.safe.mesh;
+         json essential = json::array();
+         for (int e : essential_cut_graph_edges(cs.cut)) {
+           const int h = m.edge_halfedge(e);
+           essential.push_back({{"edge", e}, {"vertices", {m.tail(h), m.head(h)}},
+                                {"faces", {SurfaceMesh::face_of(h), SurfaceMesh::face_of(m.twin(h))}},
+                                {"gap", cs.cut.crossing_layer_gap(m, h)}});
+         }
+         return json{{"essential", essential}, {"cutEdges", cut_graph_edges(m, cs.cut).size()},
+                     {"edits", sv.scene().params().cut_edits.size()}};
+       }},
+      {"setSceneOverlay", [](App& a, SceneView& sv, const json& args) {
+         // Any of cutGraph, essential, loops, glyphs, directions: booleans.
+         const std::map<std::string, bool*> flags = {{"cutGraph", &sv.show_cut_graph}, {"essential", &sv.show_essential},
+                                                     {"loops", &sv.show_generators}, {"glyphs", &sv.show_glyphs},
+                                                     {"directions", &sv.show_directions}};
+         for (const auto& [key, value] : args.items()) {  // all checked before any is changed
+           if (!flags.count(key)) throw Error("overlay '" + key + "' is unknown: use cutGraph, essential, loops, glyphs or directions");
+           if (!value.is_boolean()) throw Error("overlay " + key + " must be true or false");
+         }
+         for (const auto& [key, value] : args.items()) *flags.at(key) = value.get<bool>();
+         a.request_frames(2);
+         return sv.state();
+       }},
+      {"clearFiber", [](App& a, SceneView& sv, const json&) { sv.clear_fiber(); a.request_frames(2); return sv.state(); }},
+      {"sceneJson", [](App& a, SceneView&, const json& args) {
+         return json(scene_json_with_view(a, args.value("includeMesh", true)));
+       }},
+      {"loadSceneJson", [](App& a, SceneView& sv, const json& args) {
+         apply_scene_json(a, args.at("json").get<std::string>(), nullptr);
+         return sv.state();
+       }},
+      {"baseVertexWorld", [](App&, SceneView& sv, const json& args) {
+         const int v = args.at("vertex").get<int>();
+         const SurfaceMesh& b = sv.scene().cover().safe.mesh;
+         if (v < 0 || v >= b.num_vertices()) throw Error("vertex " + std::to_string(v) + " does not exist");
+         const Vec3& p = b.position(v);
+         const glm::vec3 w = glm::vec3(sv.model(0) * glm::vec4(p.x(), p.y(), p.z(), 1.0f));
+         return json{w.x, w.y, w.z};
+       }},
+      {"baseFaceWorld", [](App&, SceneView& sv, const json& args) {
+         const auto tri = sv.world_triangle(args.value("layer", 0), args.at("face").get<int>());
+         if (!tri) throw Error("no such face");
+         const glm::vec3 c = ((*tri)[0] + (*tri)[1] + (*tri)[2]) / 3.0f;
+         return json{c.x, c.y, c.z};
+       }},
+      {"coverObj", [](App&, SceneView& sv, const json&) { return json(obj_string(sv.cover_soup())); }},
+      {"timings", [](App&, SceneView& sv, const json&) {
+         return json{{"editMs", sv.last_edit_ms()}, {"uploadMs", sv.last_upload_ms()},
+                     {"buildMs", sv.scene().cover().build_ms}, {"verifyMs", sv.scene().cover().verify_ms}};
+       }},
+  };
+  return t;
+}
+}  // namespace
+
+std::optional<json> scene_command(App& app, const std::string& name, const json& args) {
+  const auto it = table().find(name);
+  if (it == table().end()) return std::nullopt;
+  return it->second(app, app.scene(), args);
+}
+
+std::string scene_json_with_view(App& app, bool include_mesh_data) {
+  SceneParams p = app.scene().scene().params();
+  SceneView& sv = app.scene();
+  p.layers = sv.layout.layers;
+  p.explode = sv.layout.explode;
+  p.layer_transforms = sv.layout.transforms;
+  json view = {{"camera", camera_json(app.camera())}};
+  view["arrangement"] = sv.state()["arrangement"];
+  p.view_json = view.dump();
+  return scene_to_json(p, include_mesh_data);
+}
+
+void apply_scene_json(App& app, const std::string& text, const std::string* sample_bytes) {
+  SceneParams p = scene_from_json(text);  // throws with the bad key
+  SceneView& sv = app.scene();
+  if (!sv.run([&](Scene& s) { s.apply(p, sample_bytes); }, false)) throw Error(sv.last_error());
+  sv.set_visible(true);
+  sv.sync_gpu();
+  app.reset_camera();
+  if (!p.view_json.empty()) {
+    const json v = json::parse(p.view_json, nullptr, false);
+    if (v.is_object()) {
+      if (v.contains("arrangement")) scene_command(app, "setArrangement", {{"arrangement", v["arrangement"]}});
+      if (v.contains("camera") && v["camera"].is_object()) {
+        const json& c = v["camera"];
+        OrbitCamera& cam = app.camera();
+        cam.yaw = c.value("yaw", cam.yaw);
+        cam.pitch = c.value("pitch", cam.pitch);
+        cam.distance = c.value("distance", cam.distance);
+        if (c.contains("target") && c["target"].is_array() && c["target"].size() == 3)
+          cam.target = {c["target"][0].get<float>(), c["target"][1].get<float>(), c["target"][2].get<float>()};
+      }
+    }
+  }
+  app.request_frames(3);
+}
+
+namespace {
+// The id of the glyph nearest (x, y) within 10 CSS pixels, or -1.
+int glyph_under(App& app, const std::vector<std::pair<int, glm::vec3>>& glyphs, float x, float y) {
+  int best = -1;
+  float best_d = 10;
+  for (const auto& [id, world] : glyphs) {
+    const glm::vec3 s = app.project(world);
+    const float d = std::hypot(s.x - x, s.y - y);
+    if (s.z <= 1 && d <= best_d) best = id, best_d = d;
+  }
+  return best;
+}
+}  // namespace
+
+int singularity_under(App& app, float x, float y) { return glyph_under(app, app.scene().singularity_positions(), x, y); }
+int ramification_under(App& app, float x, float y) { return glyph_under(app, app.scene().ramification_positions(), x, y); }
+
+bool scene_pointer(App& app, int phase, int kind, float x, float y, int button) {
+  // A press on a singularity glyph drags it (one move_singularity on release); a press that
+  // does not move more than a few pixels is a click on the glyph: its fiber. A mouse moving
+  // with no button pressed (`button` is then the pressed-buttons mask) hovers.
+  static glm::vec2 press{0.0f};
+  static bool moved = false;
+  SceneView& sv = app.scene();
+  if (!sv.visible()) return false;
+  if (phase == 4) app.end_hover();
+  else if (phase == 1 && kind == 0 && button == 0 && !sv.dragging()) app.request_hover(x, y);
+  if (sv.step >= 0) return false;
+  if (phase == 0) {
+    if (button != 0 || ImGui::GetIO().WantCaptureMouse || !sv.show_glyphs || sv.busy()) return false;
+    const int v = singularity_under(app, x, y);
+    if (v < 0) return false;
+    app.end_hover();
+    sv.begin_drag(v);
+    press = {x, y};
+    moved = false;
+    return true;
+  }
+  if (!sv.dragging()) return false;
+  if (phase == 1) {
+    moved = moved || glm::length(glm::vec2(x, y) - press) > 3;
+    if (moved)
+      if (const auto r = app.pick(x, y, false); r && r->hit.layer == 0) sv.drag_to(sv.nearest_vertex(r->hit.face, r->point));
+    return true;
+  }
+  if (phase != 2 || !moved) sv.drag_to(sv.drag_source());  // cancelled, or a click
+  if (sv.end_drag()) sv.sync_gpu();
+  if (phase == 2 && !moved) app.pick(x, y, false);
+  return true;
+}
+
+bool scene_key(App& app, const std::string& key, int mods) {
+  SceneView& sv = app.scene();
+  if (!sv.visible() || !(mods & (1 | 8))) return false;
+  const bool shift = mods & 2;
+  if ((key == "z" || key == "Z") && !shift) return sv.run([](Scene& s) { s.undo(); });
+  if (key == "y" || key == "Y" || ((key == "z" || key == "Z") && shift)) return sv.run([](Scene& s) { s.redo(); });
+  return false;
+}
+
+namespace {
+// Embind entry points taking or giving bytes (a JS Uint8Array arrives as std::string bytes).
+std::string result_json(const std::function<json()>& fn) {
+  App* a = app();
+  try {
+    if (!a) throw Error("the 3D view did not start (see the message above the canvas)");
+    return json{{"ok", true}, {"value", fn()}}.dump();
+  } catch (const std::exception& e) {
+    if (a) a->report_error(e.what());
+    return json{{"ok", false}, {"error", e.what()}}.dump();
+  }
+}
+
+// kind "sample" or "file": the mesh's bytes; the field starts as the smoothest one. `staged`:
+// read, factorise and solve over the next frames (state().scene.job); else at once.
+std::string scene_load_mesh(const std::string& kind, const std::string& name, const std::string& bytes, bool staged) {
+  return result_json([&] {
+    if (kind != "sample" && kind != "file") throw Error("mesh kind must be sample or file, got '" + kind + "'");
+    App& a = *app();
+    SceneView& sv = a.scene();
+    MeshSource src{kind, name, 0, kind == "file" ? std::make_shared<const std::string>(bytes) : nullptr};
+    return edit(a, sv, [&](Scene& s) { s.set_mesh(src, &bytes); }, json{{"staged", staged}}, [ap = &a] {
+      ap->scene().set_visible(true);
+      ap->scene().sync_gpu();
+      ap->reset_camera();
+    });
+  });
+}
+
+std::string scene_apply_json(const std::string& text, const std::string& sample_bytes) {
+  return result_json([&] {
+    apply_scene_json(*app(), text, sample_bytes.empty() ? nullptr : &sample_bytes);
+    return app()->scene().state();
+  });
+}
+
+std::vector<std::uint8_t> g_export;  // kept alive until the next export (JS copies it at once)
+emscripten::val scene_cover_glb() {
+  g_export.clear();
+  App* a = app();
+  try {
+    if (a) g_export = glb_bytes(a->scene().cover_soup(), a->scene().cover_face_colours());
+  } catch (const std::exception& e) {
+    a->report_error(e.what());
+  }
+  return emscripten::val(emscripten::typed_memory_view(g_export.size(), g_export.data()));
+}
+}  // namespace
+
+}  // namespace bcs::web
+
+EMSCRIPTEN_BINDINGS(bcs_scene) {
+  emscripten::function("sceneLoadMesh", &bcs::web::scene_load_mesh);
+  emscripten::function("sceneApplyJson", &bcs::web::scene_apply_json);
+  emscripten::function("sceneCoverGlb", &bcs::web::scene_cover_glb);
+}

@@ -1,0 +1,23 @@
+#include "web/render/bounding_sphere.h"
+
+#include <algorithm>
+
+namespace bcs::web {
+
+BoundingSphere bounding_sphere(const SurfaceMesh& mesh) {
+  BoundingSphere b;
+  if (mesh.num_vertices() == 0) return b;
+  Vec3 lo = mesh.position(0), hi = lo;
+  for (const auto& p : mesh.positions()) {
+    lo = lo.cwiseMin(p);
+    hi = hi.cwiseMax(p);
+  }
+  const Vec3 c = 0.5 * (lo + hi);
+  double r = 0;
+  for (const auto& p : mesh.positions()) r = std::max(r, (p - c).norm());
+  b.centre = glm::vec3(c.x(), c.y(), c.z());
+  b.radius = r > 0 ? static_cast<float>(r) : 1.0f;
+  return b;
+}
+
+}  // namespace bcs::web

@@ -1,0 +1,17 @@
+#pragma once
+// A sphere enclosing a surface, in the surface's coordinates: what the camera frames and its
+// near and far planes enclose. Pure math (GLM and core), no GL.
+#include <glm/glm.hpp>
+
+#include "core/mesh/surface_mesh.h"
+
+namespace bcs::web {
+
+struct BoundingSphere {
+  glm::vec3 centre{0.0f};
+  float radius = 1.0f;
+};
+
+BoundingSphere bounding_sphere(const SurfaceMesh& mesh);  // box centre, farthest vertex
+
+}  // namespace bcs::web

@@ -1,0 +1,266 @@
+// The "Scene" window: surface, field design, layers, cut graph and construction steps.
+#include <algorithm>
+#include <functional>
+#include <string>
+
+#include "core/mesh/primitives.h"
+#include "imgui.h"
+#include "web/platform/app.h"
+#include "web/platform/ui_items.h"
+#include "web/render/palette.h"
+#include "web/scene/scene_view.h"
+#include "web/ui/panel_layout.h"
+#include "web/ui/scene_panels.h"
+
+namespace bcs::web {
+
+namespace {
+double g_play_last = -1;
+bool g_playing = false;
+
+void surface_section(App& app, SceneView& sv) {
+  const SceneParams& p = sv.scene().params();
+  static const char* names[] = {"icosphere", "torus", "genus2", "genus3", "genus4", "genus5", "genus6", "genus7", "genus8"};
+  static int faces = 1200;
+  const std::string current = p.mesh.kind == "primitive" ? p.mesh.name : p.mesh.kind + ": " + p.mesh.name;
+  ImGui::PushItemWidth(140);
+  if (ImGui::BeginCombo("Surface", current.c_str())) {
+    for (const char* n : names)
+      if (ImGui::Selectable(n, p.mesh.kind == "primitive" && p.mesh.name == n)) {
+        const std::string name = n;
+        sv.start([&](Scene& s) { s.set_mesh({"primitive", name, faces, nullptr}); }, [ap = &app] { ap->reset_camera(); });
+      }
+    ImGui::EndCombo();
+  }
+  note_ui_item("Surface");
+  ImGui::SliderInt("Surface faces", &faces, 200, 20000, "%d", ImGuiSliderFlags_Logarithmic);
+  ImGui::PopItemWidth();
+  ImGui::TextDisabled("Samples and your own files: the panel beside the view.");
+}
+
+void field_section(SceneView& sv) {
+  const SceneParams& p = sv.scene().params();
+  static int N = 2;
+  if (!ImGui::IsAnyItemActive()) N = p.N;
+  ImGui::PushItemWidth(140);
+  ImGui::SliderInt("N", &N, 1, 100);
+  note_ui_item("N");
+  const bool slider_done = ImGui::IsItemDeactivatedAfterEdit();
+  ImGui::SameLine();
+  static int typed = 0;
+  ImGui::PushItemWidth(70);
+  if (ImGui::InputInt("##Ntyped", &typed, 0, 0, ImGuiInputTextFlags_EnterReturnsTrue) && typed > 0) N = typed, typed = 0;
+  ImGui::PopItemWidth();
+  if ((slider_done || N != p.N) && !ImGui::IsAnyItemActive() && N != p.N) {
+    const int target = N;
+    sv.start([&](Scene& s) { s.set_n(target); });
+  }
+  ImGui::PopItemWidth();
+  if (ImGui::Button("Smoothest field")) sv.start([](Scene& s) { s.set_field_mode("smoothest"); });
+  note_ui_item("Smoothest field");
+  ImGui::SameLine();
+  if (ImGui::Button("Designed")) sv.run([](Scene& s) { s.set_field_mode("prescribed"); });
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!sv.scene().can_undo());
+  if (ImGui::Button("Undo")) sv.run([](Scene& s) { s.undo(); });
+  note_ui_item("Undo");
+  ImGui::EndDisabled();
+  ImGui::SameLine();
+  ImGui::BeginDisabled(!sv.scene().can_redo());
+  if (ImGui::Button("Redo")) sv.run([](Scene& s) { s.redo(); });
+  note_ui_item("Redo");
+  ImGui::EndDisabled();
+
+  int tool = static_cast<int>(sv.tool);
+  ImGui::TextUnformatted("Click on the base to:");
+  ImGui::RadioButton("see fibers", &tool, 0);
+  ImGui::SameLine();
+  ImGui::RadioButton("place +- pair", &tool, 1);
+  ImGui::RadioButton("remove pair", &tool, 2);
+  ImGui::SameLine();
+  ImGui::RadioButton("merge", &tool, 3);
+  ImGui::SameLine();
+  ImGui::RadioButton("split", &tool, 4);
+  if (tool != static_cast<int>(sv.tool)) sv.set_tool(static_cast<SceneTool>(tool));
+  if (sv.tool != SceneTool::fibers && sv.tool != SceneTool::edit_cut)
+    ImGui::TextDisabled(sv.pending_vertex() ? "now click the second vertex" : "click the first vertex");
+  ImGui::TextDisabled("Drag a singularity glyph to move it.");
+
+  const auto& fa = sv.scene().field().analysis;
+  for (const auto& s : fa.singularities) {
+    ImGui::BulletText("vertex %d: k = %d (index %+.3g)", s.vertex, s.k, double(s.k) / p.N);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("index %d/%d", s.k, p.N);
+  }
+  ImGui::Text("Poincare-Hopf: sum k = %lld, N chi = %d", fa.sum_k, p.N * sv.scene().mesh().base.euler_characteristic());
+  // Generator holonomies: they decide whether the cover is connected.
+  for (size_t i = 0; i < fa.holonomy.size(); ++i) {
+    ImGui::PushID(static_cast<int>(i));
+    const bool fixed = i < p.holonomy.size() && p.holonomy[i].has_value();
+    ImGui::TextColored(ImVec4(layer_colour(int(i) + 2).x, layer_colour(int(i) + 2).y, layer_colour(int(i) + 2).z, 1),
+                       "loop %zu: holonomy %d%s", i, fa.holonomy[i], fixed ? "" : " (smoothest)");
+    ImGui::SameLine();
+    const int h = fa.holonomy[i];
+    if (ImGui::SmallButton("-")) sv.run([&](Scene& s) { s.set_holonomy(int(i), (h - 1 + p.N) % p.N); });
+    ImGui::SameLine();
+    if (ImGui::SmallButton("+")) sv.run([&](Scene& s) { s.set_holonomy(int(i), (h + 1) % p.N); });
+    ImGui::SameLine();
+    if (ImGui::SmallButton("auto")) sv.run([&](Scene& s) { s.set_holonomy(int(i), std::nullopt); });
+    ImGui::PopID();
+  }
+}
+
+void layers_section(App& app, SceneView& sv) {
+  int arr = static_cast<int>(sv.arrangement);
+  ImGui::PushItemWidth(140);
+  if (ImGui::Combo("Show", &arr, "base | cover\0overlaid\0base only\0cover only\0")) {
+    sv.arrangement = static_cast<Arrangement>(arr);
+    app.reset_camera();
+  }
+  int stacked = sv.layout.layers == "stacked";
+  bool changed = ImGui::RadioButton("colocated", &stacked, 0);
+  ImGui::SameLine();
+  changed = ImGui::RadioButton("stacked", &stacked, 1) || changed;
+  if (changed) {
+    sv.layout.layers = stacked ? "stacked" : "colocated";
+    sv.commit_layout();
+    app.reset_camera();
+  }
+  float explode = static_cast<float>(sv.layout.explode);
+  if (ImGui::SliderFloat("explode", &explode, 0, 2)) sv.layout.explode = explode;
+  if (ImGui::IsItemDeactivatedAfterEdit()) sv.commit_layout(), app.reset_camera();
+  const int N = sv.scene().params().N;
+  if (ImGui::TreeNode("Layer transforms")) {
+    for (int l = 0; l < std::min(N, 16); ++l) {
+      ImGui::PushID(l);
+      const glm::vec3 c = layer_colour(l);
+      ImGui::TextColored(ImVec4(c.x, c.y, c.z, 1), "layer %d", l);
+      if (static_cast<int>(sv.layout.transforms.size()) <= l) sv.layout.transforms.resize(l + 1);
+      LayerTransform& t = sv.layout.transforms[l];
+      float tr[3] = {float(t.translate[0]), float(t.translate[1]), float(t.translate[2])};
+      float rot[3] = {float(t.rotate_deg[0]), float(t.rotate_deg[1]), float(t.rotate_deg[2])};
+      float sc = float(t.scale);
+      bool done = false;
+      if (ImGui::SliderFloat3("move", tr, -3, 3)) t.translate = {tr[0], tr[1], tr[2]};
+      done |= ImGui::IsItemDeactivatedAfterEdit();
+      if (ImGui::SliderFloat3("turn", rot, -180, 180)) t.rotate_deg = {rot[0], rot[1], rot[2]};
+      done |= ImGui::IsItemDeactivatedAfterEdit();
+      if (ImGui::SliderFloat("scale", &sc, 0.2f, 3)) t.scale = sc;
+      done |= ImGui::IsItemDeactivatedAfterEdit();
+      if (done) sv.commit_layout();
+      ImGui::PopID();
+    }
+    ImGui::TreePop();
+  }
+  if (ImGui::Button("Reset layers")) {
+    sv.layout.transforms.clear();
+    sv.layout.explode = 0;
+    sv.commit_layout();
+    app.reset_camera();
+  }
+  ImGui::PopItemWidth();
+}
+
+void cut_edit_section(SceneView& sv) {
+  bool editing = sv.tool == SceneTool::edit_cut;
+  if (ImGui::Checkbox("click edits the cut graph", &editing)) sv.set_tool(editing ? SceneTool::edit_cut : SceneTool::fibers);
+  note_ui_item("click edits the cut graph");
+  if (editing) ImGui::TextDisabled("Click beside a magenta edge to move it across its face,\nor beside the free edge of a face with two.");
+  const Scene& s = sv.scene();
+  const int edits = static_cast<int>(s.params().cut_edits.size());
+  ImGui::Text("%d edit%s; cover chi %d, %d component%s (unchanged by edits)", edits, edits == 1 ? "" : "s",
+              s.cover().report.chi_cover, s.cover().report.components, s.cover().report.components == 1 ? "" : "s");
+  ImGui::BeginDisabled(edits == 0);
+  if (ImGui::SmallButton("undo all cut edits")) sv.run([](Scene& sc) { sc.clear_cut_edits(); });
+  ImGui::EndDisabled();
+}
+
+void construction_section(App& app, SceneView& sv, double time_s) {
+  cut_edit_section(sv);
+  ImGui::Checkbox("cut graph", &sv.show_cut_graph);
+  ImGui::SameLine();
+  ImGui::Checkbox("essential", &sv.show_essential);
+  ImGui::SameLine();
+  ImGui::Checkbox("loops", &sv.show_generators);
+  ImGui::SameLine();
+  ImGui::Checkbox("glyphs", &sv.show_glyphs);
+  ImGui::Checkbox("directions", &sv.show_directions);
+  note_ui_item("directions");
+  const int last = sv.num_steps() - 1;
+  int step = sv.step < 0 ? last + 1 : sv.step;
+  ImGui::PushItemWidth(160);
+  if (ImGui::SliderInt("step", &step, 0, last + 1, "")) sv.step = step > last ? -1 : step;
+  ImGui::PopItemWidth();
+  ImGui::TextUnformatted(sv.step_name().c_str());
+  if (ImGui::Button("<")) sv.step = sv.step < 0 ? last : std::max(0, sv.step - 1);
+  ImGui::SameLine();
+  if (ImGui::Button(g_playing ? "pause" : "play")) {
+    g_playing = !g_playing;
+    if (g_playing && sv.step < 0) sv.step = 0;
+  }
+  ImGui::SameLine();
+  if (ImGui::Button(">")) sv.step = sv.step < 0 ? -1 : (sv.step >= last ? -1 : sv.step + 1);
+  ImGui::SameLine();
+  if (ImGui::Button("cover")) sv.step = -1, g_playing = false;
+  if (g_playing) {
+    if (g_play_last < 0) g_play_last = time_s;
+    if (time_s - g_play_last > 0.6) {
+      g_play_last = time_s;
+      sv.step = sv.step < 0 || sv.step >= last ? -1 : sv.step + 1;
+      if (sv.step < 0) g_playing = false;
+    }
+    app.request_frames(2);
+  } else {
+    g_play_last = -1;
+  }
+}
+}  // namespace
+
+void draw_scene_panel(App& app) {
+  SceneView& sv = app.scene();
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  const PanelLayout& layout = panel_layout();
+  ImGui::SetNextWindowPos(ImVec2(8, size.y - 8), layout.cond, ImVec2(0, 1));
+  ImGui::SetNextWindowCollapsed(layout.compact, layout.cond);
+  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(260.0f, size.x - 16), 0), ImVec2(std::min(360.0f, size.x - 16), size.y * 0.7f));
+  const bool open = ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  note_ui_item("Scene");
+  note_ui_window("Scene");
+  if (!open) {
+    ImGui::End();
+    return;
+  }
+  if (const SceneJob* job = sv.job()) {
+    ImGui::TextColored(ImVec4(0.8f, 0.4f, 0, 1), "working: %s", job->stage().c_str());
+    ImGui::ProgressBar(static_cast<float>(job->progress()), ImVec2(200, 0));
+    note_ui_item("progress");
+    ImGui::SameLine();
+    if (ImGui::SmallButton("cancel")) sv.cancel_job();
+  }
+  if (!sv.last_error().empty()) {
+    ImGui::PushTextWrapPos(330);
+    ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", sv.last_error().c_str());
+    ImGui::PopTextWrapPos();
+  }
+  ImGui::BeginDisabled(sv.busy());  // one edit at a time; the view stays live meanwhile
+  if (ImGui::CollapsingHeader("Surface")) surface_section(app, sv);
+  if (ImGui::CollapsingHeader("Field", ImGuiTreeNodeFlags_DefaultOpen)) field_section(sv);
+  if (ImGui::CollapsingHeader("Layers")) layers_section(app, sv);
+  if (ImGui::CollapsingHeader("Cut graph and construction")) construction_section(app, sv, ImGui::GetTime());
+  ImGui::EndDisabled();
+  ImGui::End();
+}
+
+void draw_hover_tooltip(const SceneView& sv) {
+  const std::string text = sv.hover_text();
+  if (text.empty()) return;
+  ImGui::BeginTooltip();
+  ImGui::TextUnformatted(text.c_str());
+  ImGui::EndTooltip();
+}
+
+void draw_scene_panels(App& app) {
+  draw_topology_panel(app.scene());
+  draw_scene_panel(app);
+}
+
+}  // namespace bcs::web

@@ -1,0 +1,126 @@
+#include <map>
+#include <sstream>
+
+#include "imgui.h"
+#include "web/platform/ui_items.h"
+#include "web/scene/scene_view.h"
+#include "web/ui/panel_layout.h"
+#include "web/ui/scene_panels.h"
+
+namespace bcs::web {
+
+std::string riemann_hurwitz_line(const CoverReport& r) {
+  // Terms N - gcd(k, N) grouped by value: "2*(2-1)" for two first-order singularities.
+  std::map<int, int> groups;  // gcd -> count
+  for (const auto& rc : r.ramification)
+    if (rc.expected_preimages != r.N) ++groups[rc.expected_preimages];
+  std::ostringstream s;
+  s << r.riemann_hurwitz_lhs << " = " << r.N << "*" << r.chi_base;
+  bool first = true;
+  for (const auto& [g, count] : groups) {
+    s << (first ? " - " : " - ");
+    if (count > 1) s << count << "*";
+    s << "(" << r.N << "-" << g << ")";
+    first = false;
+  }
+  if (groups.empty()) s << " - 0";
+  return s.str();
+}
+
+namespace {
+void check_row(const char* name, bool ok) {
+  ImGui::TextColored(ok ? ImVec4(0.0f, 0.55f, 0.35f, 1) : ImVec4(0.8f, 0.2f, 0.1f, 1), "%s %s", ok ? "ok " : "FAIL", name);
+}
+}  // namespace
+
+namespace {
+void topology_details(const Scene& s, const CoverReport& r, const SurfaceMesh& b) {
+  if (ImGui::BeginTable("counts", 5, ImGuiTableFlags_SizingFixedFit)) {
+    for (const char* h : {"", "V", "E", "F", "chi"}) {
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(h);
+    }
+    const int rows[2][4] = {{b.num_vertices(), b.num_edges(), b.num_faces(), b.euler_characteristic()},
+                            {r.vertices, r.edges, r.faces, r.chi_cover}};
+    const char* names[2] = {"base S", "cover B"};
+    for (int i = 0; i < 2; ++i) {
+      ImGui::TableNextColumn();
+      ImGui::TextUnformatted(names[i]);
+      for (int j = 0; j < 4; ++j) {
+        ImGui::TableNextColumn();
+        ImGui::Text("%d", rows[i][j]);
+      }
+    }
+    ImGui::EndTable();
+  }
+  ImGui::Text("N = %d sheets", r.N);
+  std::string genus;
+  for (size_t i = 0; i < r.components_genus.size(); ++i) genus += (i ? ", " : "") + std::to_string(r.components_genus[i]);
+  ImGui::Text("cover: %d component%s, genus %s", r.components, r.components == 1 ? "" : "s", genus.c_str());
+  ImGui::Separator();
+  ImGui::TextUnformatted("Riemann-Hurwitz:");
+  ImGui::TextUnformatted("chi(B) = N chi(S) - sum (N - gcd(k, N))");
+  ImGui::Text("%s  %s", riemann_hurwitz_line(r).c_str(), r.riemann_hurwitz_holds ? "holds" : "FAILS");
+  ImGui::Separator();
+  bool preimages = true;
+  for (const auto& rc : r.ramification) preimages = preimages && rc.preimages == rc.expected_preimages;
+  check_row("closed", r.closed);
+  ImGui::SameLine();
+  check_row("manifold", r.manifold);
+  ImGui::SameLine();
+  check_row("orientable", r.orientable);
+  check_row("covering map", r.covering_map);
+  ImGui::SameLine();
+  check_row("Riemann-Hurwitz", r.riemann_hurwitz_holds);
+  check_row("preimages gcd(k,N)", preimages);
+  ImGui::SameLine();
+  check_row("lifted indices", r.lifted_indices);
+  const auto& fa = s.field().analysis;
+  ImGui::Separator();
+  ImGui::Text("Poincare-Hopf: sum k = %lld = N chi = %d  %s", fa.sum_k, r.N * s.mesh().base.euler_characteristic(),
+              fa.poincare_hopf ? "ok" : "FAILS");
+}
+
+// Two lines for a small screen: both Euler characteristics and the cover's shape, then
+// Riemann-Hurwitz with its numbers and whether every check holds.
+void topology_summary(const CoverReport& r, const SurfaceMesh& b) {
+  std::string genus;
+  for (size_t i = 0; i < r.components_genus.size(); ++i) genus += (i ? "," : "") + std::to_string(r.components_genus[i]);
+  ImGui::Text("chi(S) %d, N %d: chi(B) %d, %d comp., genus %s", b.euler_characteristic(), r.N, r.chi_cover, r.components,
+              genus.c_str());
+  bool preimages = true;
+  for (const auto& rc : r.ramification) preimages = preimages && rc.preimages == rc.expected_preimages;
+  const bool all = r.closed && r.manifold && r.orientable && r.covering_map && r.riemann_hurwitz_holds && preimages &&
+                   r.lifted_indices;
+  ImGui::Text("RH %s", riemann_hurwitz_line(r).c_str());
+  ImGui::SameLine();
+  check_row(all ? "all checks" : "a check", all);
+}
+}  // namespace
+
+void draw_topology_panel(const SceneView& view) {
+  const Scene& s = view.scene();
+  const CoverReport& r = s.cover().report;
+  const SurfaceMesh& b = s.cover().safe.mesh;
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  const PanelLayout& layout = panel_layout();
+  // Compact: under the folded View title, the width of the canvas.
+  if (layout.compact) ImGui::SetNextWindowPos(ImVec2(8, 36), layout.cond);
+  else ImGui::SetNextWindowPos(ImVec2(size.x - 8, 8), layout.cond, ImVec2(1, 0));
+  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(size.x - 16, size.y - 16));
+  ImGui::Begin("Topology", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
+  note_ui_item("Topology");
+  note_ui_window("Topology");
+  if (layout.compact) {
+    topology_summary(r, b);
+    if (ImGui::TreeNode("details")) {
+      topology_details(s, r, b);
+      ImGui::TreePop();
+    }
+  } else {
+    topology_details(s, r, b);
+  }
+  ImGui::End();
+}
+
+}  // namespace bcs::web
