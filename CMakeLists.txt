@@ -13,8 +13,15 @@ set(CMAKE_CXX_FLAGS_RELEASE "-O3 -DNDEBUG")
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
 include(cmake/third_party.cmake)
+if(EMSCRIPTEN)
+  include(cmake/wasm_flags.cmake)
+endif()
 
 add_subdirectory(core)
+
+# Where tests and benchmarks read their meshes (the one definition of BCS_TEST_DATA_DIR).
+add_library(bcs_test_data INTERFACE)
+target_compile_definitions(bcs_test_data INTERFACE BCS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
 if(EMSCRIPTEN)
   add_subdirectory(web)
   add_subdirectory(tests/wasm)

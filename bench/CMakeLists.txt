@@ -5,7 +5,6 @@ file(GLOB bench_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*_bench.c
 foreach(src ${bench_sources})
   get_filename_component(name ${src} NAME_WE)
   add_executable(${name} ${src})
-  target_link_libraries(${name} PRIVATE bcs_core benchmark::benchmark)
-  target_compile_definitions(${name} PRIVATE BCS_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
+  target_link_libraries(${name} PRIVATE bcs_core bcs_test_data benchmark::benchmark)
 endforeach()
 add_subdirectory(timings)

@@ -6,7 +6,7 @@ root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
 pkgs=(g++ cmake make xz-utils libgtest-dev libbenchmark-dev emscripten libeigen3-dev libglm-dev
-      libtinygltf-dev nlohmann-json3-dev libstb-dev chromium)
+      libtinygltf-dev nlohmann-json3-dev chromium)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

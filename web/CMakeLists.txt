@@ -42,14 +42,13 @@ set(BCS_APP_OUTPUT_DIR "${app_out}" CACHE PATH "Folder for app.js + app.wasm")
 set_target_properties(bcs_app PROPERTIES
   OUTPUT_NAME app SUFFIX ".js"
   RUNTIME_OUTPUT_DIRECTORY "${BCS_APP_OUTPUT_DIR}")
-# Why each flag: web/README.md ("Build flags").
+# The shared flags (cmake/wasm_flags.cmake) and the app's own; why each: web/README.md
+# ("Build flags").
 target_link_options(bcs_app PRIVATE
-  -O3
-  "SHELL:-s BINARYEN_EXTRA_PASSES=--one-caller-inline-max-function-size=1000"
-  -fexceptions
+  ${BCS_WASM_LINK_OPTIONS}
   -lembind
   -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
-  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sMAXIMUM_MEMORY=2147483648
+  -sINITIAL_MEMORY=33554432
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createBcsApp
   -sENVIRONMENT=web
   -sFILESYSTEM=0

@@ -5,9 +5,5 @@
 add_executable(pipeline_timings pipeline_timings.cpp)
 target_link_libraries(pipeline_timings PRIVATE bcs_core)
 if(EMSCRIPTEN)
-  set_target_properties(pipeline_timings PROPERTIES SUFFIX ".js")
-  target_link_options(pipeline_timings PRIVATE
-    -O3 "SHELL:-s BINARYEN_EXTRA_PASSES=--one-caller-inline-max-function-size=1000" -fexceptions
-    -sENVIRONMENT=node -sNODERAWFS=1 -sEXIT_RUNTIME=1 -sALLOW_MEMORY_GROWTH=1 -sMAXIMUM_MEMORY=2147483648)
-  file(WRITE "${CMAKE_CURRENT_BINARY_DIR}/package.json" "{ \"type\": \"commonjs\" }\n")
+  bcs_wasm_node_program(pipeline_timings)
 endif()
