@@ -39,6 +39,12 @@ else()
   set(app_out "${CMAKE_BINARY_DIR}/public")
 endif()
 set(BCS_APP_OUTPUT_DIR "${app_out}" CACHE PATH "Folder for app.js + app.wasm")
+# The sample meshes the page offers (public/js/scene_page.js) are test meshes: their one copy
+# is in tests/data, and the build puts them unchanged beside the app (credits:
+# public/samples/CREDITS.md), so the site ships exactly the files the tests check.
+foreach(sample genus1_bob_small.ply genus0_box_khronos.gltf genus2_eight.off genus1_torus.obj)
+  configure_file("${PROJECT_SOURCE_DIR}/tests/data/${sample}" "${BCS_APP_OUTPUT_DIR}/samples/${sample}" COPYONLY)
+endforeach()
 set_target_properties(bcs_app PROPERTIES
   OUTPUT_NAME app SUFFIX ".js"
   RUNTIME_OUTPUT_DIRECTORY "${BCS_APP_OUTPUT_DIR}")
