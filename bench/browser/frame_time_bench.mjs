@@ -2,8 +2,8 @@
 // Scene: the torus at ~20k faces drawn as 4 layers (a stand-in for a 4-fold cover of a
 // 20k-face mesh: 80k triangles), 1280x720 page. Each figure is the wall time per frame over
 // 20 frames after 5 warm-up frames, as the page draws them (requestAnimationFrame paced, so
-// never below ~16.7 ms). Usage: node tests/browser/frame_time_bench.mjs [faces] [layers]
-import { launch, openPage, waitForReady, state, waitFrames, bridge } from './harness.mjs';
+// never below ~16.7 ms). Usage: node bench/browser/frame_time_bench.mjs [faces] [layers]
+import { launch, openPage, waitForReady, state, waitFrames, bridge } from '../../tests/browser/harness.mjs';
 
 const faces = Number(process.argv[2] ?? 20000);
 const layerCount = Number(process.argv[3] ?? 4);

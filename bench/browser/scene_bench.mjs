@@ -7,8 +7,8 @@
 //  3. Staged heavy edits (what the panel's surface and N choices run): a 40k-face torus with
 //     its smoothest field, then N = 12 on it: steps, longest step (the longest the page
 //     stops answering), total time, frames drawn meanwhile.
-// Usage: node tests/browser/scene_bench.mjs [dragFaces] [frameFaces] [stagedFaces]
-import { launch, openPage, waitForReady, waitFrames } from './harness.mjs';
+// Usage: node bench/browser/scene_bench.mjs [dragFaces] [frameFaces] [stagedFaces]
+import { launch, openPage, waitForReady, waitFrames } from '../../tests/browser/harness.mjs';
 
 const dragFaces = Number(process.argv[2] ?? 10000);
 const frameFaces = Number(process.argv[3] ?? 20000);

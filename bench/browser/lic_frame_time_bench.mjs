@@ -2,8 +2,8 @@
 // prints figures). Scene: the torus at ~20k faces, once and as 4 layers (a stand-in for a
 // 4-fold cover: 80k triangles), 1280x720 page. Each figure is the wall time per frame over
 // 20 frames after 5 warm-up frames (requestAnimationFrame paced, so never below ~16.7 ms).
-// Usage: node tests/browser/lic_frame_time_bench.mjs [faces] [width] [height]
-import { launch, openPage, waitForReady, state, waitFrames, bridge } from './harness.mjs';
+// Usage: node bench/browser/lic_frame_time_bench.mjs [faces] [width] [height]
+import { launch, openPage, waitForReady, state, waitFrames, bridge } from '../../tests/browser/harness.mjs';
 
 const faces = Number(process.argv[2] ?? 20000);
 const width = Number(process.argv[3] ?? 1280), height = Number(process.argv[4] ?? 720);
