@@ -6,7 +6,7 @@ if(NOT EXISTS "${imgui_dir}/imgui.cpp")
 endif()
 
 # Dear ImGui 1.86 from Debian's source package: the library and its OpenGL ES 3 renderer.
-# The platform side (input, display size, time) is ours: web/imgui_platform.cpp.
+# The platform side (input, display size, time) is ours: web/platform/imgui_layer.cpp.
 add_library(bcs_imgui STATIC
   "${imgui_dir}/imgui.cpp" "${imgui_dir}/imgui_draw.cpp" "${imgui_dir}/imgui_tables.cpp"
   "${imgui_dir}/imgui_widgets.cpp" "${imgui_dir}/backends/imgui_impl_opengl3.cpp")
@@ -21,8 +21,8 @@ set(shader_cpp "${CMAKE_CURRENT_BINARY_DIR}/shader_sources_embedded.cpp")
 add_custom_command(
   OUTPUT "${shader_cpp}"
   COMMAND "${CMAKE_COMMAND}" -DOUT=${shader_cpp} -DSHADER_DIR=${PROJECT_SOURCE_DIR}/shaders
-          -P "${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake"
-  DEPENDS ${shader_files} "${CMAKE_CURRENT_SOURCE_DIR}/embed_shaders.cmake"
+          -P "${CMAKE_CURRENT_SOURCE_DIR}/render/embed_shaders.cmake"
+  DEPENDS ${shader_files} "${CMAKE_CURRENT_SOURCE_DIR}/render/embed_shaders.cmake"
   COMMENT "Embedding shaders/*.glsl" VERBATIM)
 
 file(GLOB_RECURSE web_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
@@ -39,17 +39,22 @@ else()
   set(app_out "${CMAKE_BINARY_DIR}/public")
 endif()
 set(BCS_APP_OUTPUT_DIR "${app_out}" CACHE PATH "Folder for app.js + app.wasm")
+# The sample meshes the page offers (public/js/scene_page.js) are test meshes: their one copy
+# is in tests/data, and the build puts them unchanged beside the app (credits:
+# public/samples/CREDITS.md), so the site ships exactly the files the tests check.
+foreach(sample genus1_bob_small.ply genus0_box_khronos.gltf genus2_eight.off genus1_torus.obj)
+  configure_file("${PROJECT_SOURCE_DIR}/tests/data/${sample}" "${BCS_APP_OUTPUT_DIR}/samples/${sample}" COPYONLY)
+endforeach()
 set_target_properties(bcs_app PROPERTIES
   OUTPUT_NAME app SUFFIX ".js"
   RUNTIME_OUTPUT_DIRECTORY "${BCS_APP_OUTPUT_DIR}")
-# Why each flag: web/README.md ("Build flags").
+# The shared flags (cmake/wasm_flags.cmake) and the app's own; why each: web/README.md
+# ("Build flags").
 target_link_options(bcs_app PRIVATE
-  -O3
-  "SHELL:-s BINARYEN_EXTRA_PASSES=--one-caller-inline-max-function-size=1000"
-  -fexceptions
+  ${BCS_WASM_LINK_OPTIONS}
   -lembind
   -sMIN_WEBGL_VERSION=2 -sMAX_WEBGL_VERSION=2
-  -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=33554432 -sMAXIMUM_MEMORY=2147483648
+  -sINITIAL_MEMORY=33554432
   -sMODULARIZE=1 -sEXPORT_ES6=1 -sEXPORT_NAME=createBcsApp
   -sENVIRONMENT=web
   -sFILESYSTEM=0
