@@ -51,13 +51,16 @@ VertexLayers vertex_layers(const BranchedCover& cover) {
   for (int h = 0; h < m.num_halfedges(); ++h)
     keys[h] = static_cast<long long>(m.tail(h)) * cover.N + cover.layer(SurfaceMesh::face_of(h));
   std::sort(keys.begin(), keys.end());
-  keys.erase(std::unique(keys.begin(), keys.end()), keys.end());
   VertexLayers out;
   out.first.assign(m.num_vertices() + 1, 0);
-  out.layers.resize(keys.size());
   for (size_t i = 0; i < keys.size(); ++i) {
+    if (i > 0 && keys[i] == keys[i - 1]) {
+      ++out.corners.back();
+      continue;
+    }
     ++out.first[keys[i] / cover.N + 1];
-    out.layers[i] = static_cast<int>(keys[i] % cover.N);
+    out.layers.push_back(static_cast<int>(keys[i] % cover.N));
+    out.corners.push_back(1);
   }
   for (int v = 0; v < m.num_vertices(); ++v) out.first[v + 1] += out.first[v];
   return out;
@@ -67,10 +70,12 @@ std::vector<Vec3> placed_positions(const VertexLayers& layers, const std::vector
                                    const std::vector<Vec3>& base_positions, const LayerPlacement& placement) {
   std::vector<Vec3> out(base_vertex.size(), Vec3::Zero());
   for (size_t v = 0; v < base_vertex.size(); ++v) {
-    const int a = layers.first[v], b = layers.first[v + 1];
-    if (a == b) continue;  // an unused vertex
-    for (int i = a; i < b; ++i) out[v] += place_on_layer(placement, layers.layers[i], base_positions[base_vertex[v]]);
-    out[v] /= b - a;
+    int corners = 0;
+    for (int i = layers.first[v]; i < layers.first[v + 1]; ++i) {
+      out[v] += layers.corners[i] * place_on_layer(placement, layers.layers[i], base_positions[base_vertex[v]]);
+      corners += layers.corners[i];
+    }
+    if (corners > 0) out[v] /= corners;  // else an unused vertex
   }
   return out;
 }

@@ -5,7 +5,9 @@
 // T_l the user's layer transform (missing = identity). The spread along z is centred on the
 // base, as in the web view's stacked layout (spacing 1.5 radii there), so the same numbers
 // give the same picture. A cover vertex whose corners lie on several layers (over the
-// essential cut graph, at ramification points) is placed at the mean of its layers' places.
+// essential cut graph, at ramification points) is placed at the mean over its corners of
+// their layers' places, as stacked_positions does (cover_layout.h): the lifts of a base
+// vertex on the cut then differ in height unless their fans split evenly.
 #include <vector>
 
 #include "core/cover/branched_cover.h"
@@ -34,15 +36,15 @@ LayerPlacement layer_placement(const SurfaceMesh& base, int N, std::vector<Layer
                                double spacing_radii = kDefaultLayerSpacing);
 Vec3 place_on_layer(const LayerPlacement& placement, int layer, const Vec3& base_point);
 
-// The distinct layers of each cover vertex's corners, in increasing order (CSR: layers of
-// vertex v are layers[first[v] .. first[v + 1])).
+// The distinct layers of each cover vertex's corners, in increasing order, with the number
+// of its corners on each (CSR: vertex v has layers[first[v] .. first[v + 1]) and corners[...]).
 struct VertexLayers {
-  std::vector<int> first, layers;
-  int count(int v) const { return first[v + 1] - first[v]; }
+  std::vector<int> first, layers, corners;
+  int count(int v) const { return first[v + 1] - first[v]; }  // > 1: a stitched vertex
 };
 VertexLayers vertex_layers(const BranchedCover& cover);
 
-// Per cover vertex: the mean of place_on_layer over its layers, at its base vertex.
+// Per cover vertex: the mean of place_on_layer over its corners' layers, at its base vertex.
 std::vector<Vec3> placed_positions(const VertexLayers& layers, const std::vector<int>& base_vertex,
                                    const std::vector<Vec3>& base_positions, const LayerPlacement& placement);
 std::vector<Vec3> placed_positions(const BranchedCover& cover, const SurfaceMesh& base, const LayerPlacement& placement);

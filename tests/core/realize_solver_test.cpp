@@ -3,6 +3,7 @@
 #include <random>
 
 #include "core/common/error.h"
+#include "core/cover/cover_layout.h"
 #include "core/mesh/geometry.h"
 #include "core/mesh/primitives.h"
 #include "core/realize/cotan_laplacian.h"
@@ -148,27 +149,29 @@ TEST(RealizeDirichlet, PartWithoutConstraintIsRefused) {
   EXPECT_EQ(none.solve(m.positions()), m.positions());
 }
 
-TEST(RealizePlacement, LayersSpreadAboutTheCentreAndStitchesGoBetween) {
-  const Scene s = bcs_test::realize_scene("torus", 800, 2, {{10, 1}, {200, -1}});
+TEST(RealizePlacement, LayersSpreadAboutTheCentreAsStackedDoes) {
+  const Scene s = bcs_test::realize_scene("torus", 800, 3, {{10, 1}, {200, -1}});
   const CoverStage& c = s.cover();
-  const LayerPlacement p = layer_placement(c.safe.mesh, 2, {}, 1.0);
+  const LayerPlacement p = layer_placement(c.safe.mesh, 3, {}, 1.0);
   const Bounds b = bounds_of(c.safe.mesh.positions());
   EXPECT_DOUBLE_EQ(p.spacing, b.radius);
-  const std::vector<Vec3> x = placed_positions(c.cover, c.safe.mesh, p);
+  // Without transforms: stacked_positions (which starts layer 0 at the base), centred.
+  const std::vector<Vec3> x = placed_positions(c.cover, c.safe.mesh, p), stacked = stacked_positions(c.cover, b.radius);
   const VertexLayers L = vertex_layers(c.cover);
   int stitched = 0;
   for (int v = 0; v < c.cover.mesh.num_vertices(); ++v) {
-    const Vec3 base = c.safe.mesh.position(c.cover.base_vertex[v]);
-    const double dz = x[v].z() - base.z();
-    if (L.count(v) == 2) {
-      ++stitched;
-      EXPECT_NEAR(dz, 0, 1e-12);  // mean of -r/2 and +r/2
-    } else {
-      ASSERT_EQ(L.count(v), 1);
-      EXPECT_NEAR(dz, (L.layers[L.first[v]] - 0.5) * b.radius, 1e-12);
-    }
+    EXPECT_LT((x[v] + Vec3(0, 0, b.radius) - stacked[v]).norm(), 1e-12) << v;
+    if (L.count(v) > 1) ++stitched;
   }
   EXPECT_GT(stitched, 0);
-  EXPECT_THROW(layer_placement(c.safe.mesh, 2, std::vector<LayerTransform>(3)), CoverError);
-  EXPECT_THROW(layer_placement(c.safe.mesh, 2, {}, -1), CoverError);
+  // A transform moves its layer's own vertices by exactly that similarity about the centre.
+  LayerTransform t{{0.5, 0, 0}, {0, 0, 90}, 2};
+  const std::vector<Vec3> turned = placed_positions(c.cover, c.safe.mesh, layer_placement(c.safe.mesh, 3, {{}, t}, 1.0));
+  for (int v = 0; v < c.cover.mesh.num_vertices(); ++v)
+    if (L.count(v) == 1 && L.layers[L.first[v]] == 1) {
+      const Vec3 want = apply_layer_transform(t, b.centre, c.safe.mesh.position(c.cover.base_vertex[v]));
+      EXPECT_LT((turned[v] - want).norm(), 1e-12) << v;  // layer 1 of 3 is the middle one: no spread
+    }
+  EXPECT_THROW(layer_placement(c.safe.mesh, 3, std::vector<LayerTransform>(4)), CoverError);
+  EXPECT_THROW(layer_placement(c.safe.mesh, 3, {}, -1), CoverError);
 }

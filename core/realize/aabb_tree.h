@@ -1,0 +1,128 @@
+#pragma once
+// A bounding-volume hierarchy of axis-aligned boxes (one per item: triangles, tube
+// segments...), built by median splits along the longest axis of the items' centres, with
+// pair queries that visit only overlapping boxes. Boxes are closed and stored in floats
+// rounded outwards, so they contain what they bound exactly and boxes that only touch
+// overlap: a query never misses items that touch. Compact on purpose (16 + 24 bytes per
+// item, 32 per node): fresh memory costs page faults, which dominate a build otherwise.
+#include <array>
+#include <utility>
+#include <vector>
+
+#include "core/mesh/vec3.h"
+
+namespace bcs {
+
+struct Aabb {
+  std::array<float, 3> lo{0, 0, 0}, hi{0, 0, 0};
+  // The smallest float box holding the points (rounded outwards).
+  static Aabb around(const Vec3& a, const Vec3& b, const Vec3& c);
+  void include(const Aabb& b);
+  bool overlaps(const Aabb& b) const {
+    return lo[0] <= b.hi[0] && b.lo[0] <= hi[0] && lo[1] <= b.hi[1] && b.lo[1] <= hi[1] && lo[2] <= b.hi[2] &&
+           b.lo[2] <= hi[2];
+  }
+};
+
+class AabbTree {
+ public:
+  // `leaf_size`: items per leaf at most (>= 1).
+  explicit AabbTree(const std::vector<Aabb>& boxes, int leaf_size = 4);
+
+  int size() const { return static_cast<int>(order_.size()); }
+  // Item ids in leaf order: items close in this order are close in space (callers can lay
+  // their per-item data out in it).
+  const std::vector<int>& leaf_order() const { return order_; }
+
+  // visit(i, j) once for every unordered pair of distinct items whose boxes overlap (in no
+  // particular order).
+  template <class Visit>
+  void for_each_overlapping_pair(Visit&& visit) const {
+    for_each_overlapping_slot_pair([&](int x, int y) { visit(order_[x], order_[y]); });
+  }
+  // The same pairs as positions x, y in leaf_order() (for data laid out in that order).
+  template <class Visit>
+  void for_each_overlapping_slot_pair(Visit&& visit) const;
+  // visit(i) for every item whose box overlaps `query`.
+  template <class Visit>
+  void for_each_overlapping(const Aabb& query, Visit&& visit) const;
+
+ private:
+  struct Node {
+    Aabb box;
+    int left = -1, right = -1;  // children: both or neither
+    int first = 0, count = 0;   // the subtree's items: order_[first .. first + count)
+    bool leaf() const { return left < 0; }
+  };
+  struct Item {
+    std::array<float, 3> centre;
+    int id;
+  };
+  int build(int first, int count, std::vector<Item>& items, const std::vector<Aabb>& boxes);
+  template <class Visit>
+  void leaf_pairs(const Node& a, const Node& b, Visit& visit) const;
+
+  std::vector<int> order_;    // item ids in leaf order
+  std::vector<Aabb> sorted_;  // their boxes in leaf order (leaf scans read memory in sequence)
+  std::vector<Node> nodes_;
+  int leaf_size_ = 4;
+};
+
+template <class Visit>
+void AabbTree::leaf_pairs(const Node& a, const Node& b, Visit& visit) const {
+  for (int x = a.first; x < a.first + a.count; ++x)
+    for (int y = (&a == &b ? x + 1 : b.first); y < b.first + b.count; ++y)
+      if (sorted_[x].overlaps(sorted_[y])) visit(x, y);
+}
+
+template <class Visit>
+void AabbTree::for_each_overlapping_slot_pair(Visit&& visit) const {
+  if (nodes_.empty()) return;
+  // A pair (a, a) stands for the pairs inside a's subtree.
+  std::vector<std::pair<int, int>> stack{{0, 0}};
+  while (!stack.empty()) {
+    const auto [ia, ib] = stack.back();
+    stack.pop_back();
+    const Node &a = nodes_[ia], &b = nodes_[ib];
+    if (ia == ib) {
+      if (a.leaf()) {
+        leaf_pairs(a, a, visit);
+      } else {
+        stack.push_back({a.left, a.left});
+        stack.push_back({a.right, a.right});
+        stack.push_back({a.left, a.right});
+      }
+      continue;
+    }
+    if (!a.box.overlaps(b.box)) continue;
+    if (a.leaf() && b.leaf()) {
+      leaf_pairs(a, b, visit);
+    } else if (b.leaf() || (!a.leaf() && a.count >= b.count)) {
+      stack.push_back({a.left, ib});
+      stack.push_back({a.right, ib});
+    } else {
+      stack.push_back({ia, b.left});
+      stack.push_back({ia, b.right});
+    }
+  }
+}
+
+template <class Visit>
+void AabbTree::for_each_overlapping(const Aabb& query, Visit&& visit) const {
+  if (nodes_.empty()) return;
+  std::vector<int> stack{0};
+  while (!stack.empty()) {
+    const Node& n = nodes_[stack.back()];
+    stack.pop_back();
+    if (!n.box.overlaps(query)) continue;
+    if (!n.leaf()) {
+      stack.push_back(n.left);
+      stack.push_back(n.right);
+      continue;
+    }
+    for (int x = n.first; x < n.first + n.count; ++x)
+      if (sorted_[x].overlaps(query)) visit(order_[x]);
+  }
+}
+
+}  // namespace bcs
