@@ -1,9 +1,11 @@
 #pragma once
 // Shared by the realization tests: verified covers of small scenes, and a cover mesh with
 // other positions (a realization) for the existing verification.
+#include <numeric>
 #include <string>
 
 #include "core/cover/verify_cover.h"
+#include "core/realize/realized_field.h"
 #include "core/scene/scene.h"
 
 namespace bcs_test {
@@ -25,6 +27,30 @@ inline bcs::CoverReport check_realized(const bcs::CoverStage& c, const std::vect
   realized.positions() = positions;
   const std::vector<int> base_face = bcs::cover_face_base_faces(c.cover), direction = bcs::cover_face_directions(c.cover);
   return bcs::check_cover(c.safe.mesh, c.safe.field, realized, base_face, direction, c.cover.base_vertex);
+}
+
+// Topology measured on a realization: the structural half of the existing check (geometry
+// free: sizes, gluing, manifold, chi, genus, Riemann-Hurwitz) must hold as on the cover; the
+// lifted indices are measured on the realized geometry with the field pushed forward.
+inline void expect_cover_topology(const bcs::CoverStage& c, const std::vector<bcs::Vec3>& positions) {
+  const bcs::CoverReport r = check_realized(c, positions);
+  EXPECT_TRUE(r.closed && r.orientable && r.manifold && r.covering_map && r.riemann_hurwitz_holds);
+  EXPECT_EQ(r.chi_cover, c.report.chi_cover);
+  EXPECT_EQ(r.components, c.report.components);
+  EXPECT_EQ(r.components_genus, c.report.components_genus);
+  for (const std::string& f : r.failures)  // the check's own lifted half projects, see realized_field.h
+    EXPECT_TRUE(f.find("lifted index") != std::string::npos || f.find("more failures") != std::string::npos) << f;
+  bcs::SurfaceMesh realized = c.cover.mesh;
+  realized.positions() = positions;
+  const std::vector<int> index = bcs::realized_lifted_indices(c.cover, c.safe.mesh, c.safe.field, realized);
+  std::vector<int> k(c.safe.mesh.num_vertices(), 0);
+  for (const bcs::Ramification& ram : c.cover.ramification) k[ram.base_vertex] = ram.k;
+  int wrong = 0;
+  for (int v = 0; v < realized.num_vertices(); ++v) {
+    const int kv = k[c.cover.base_vertex[v]], N = c.cover.N;
+    wrong += index[v] != (kv - N) / std::gcd(kv, N) + 1;
+  }
+  EXPECT_EQ(wrong, 0);
 }
 
 }  // namespace bcs_test
