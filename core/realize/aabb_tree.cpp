@@ -2,6 +2,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstdint>
 
 namespace bcs {
 
@@ -35,56 +36,79 @@ void Aabb::include(const Aabb& b) {
   }
 }
 
-AabbTree::AabbTree(const std::vector<Aabb>& boxes, int leaf_size) : leaf_size_(std::max(leaf_size, 1)) {
-  if (boxes.empty()) return;
-  std::vector<Item> items(boxes.size());
-  for (size_t i = 0; i < boxes.size(); ++i) {
-    const Aabb& b = boxes[i];
-    items[i] = {{0.5f * (b.lo[0] + b.hi[0]), 0.5f * (b.lo[1] + b.hi[1]), 0.5f * (b.lo[2] + b.hi[2])}, static_cast<int>(i)};
-  }
-  nodes_.reserve(4 * boxes.size() / leaf_size_ + 2);
-  order_.resize(items.size());
-  sorted_.resize(items.size());
-  build(0, size(), items, boxes);
+namespace {
+
+// 10 bits of each coordinate interleaved: the item's place along a Z-order curve.
+std::uint32_t spread_bits(std::uint32_t x) {
+  x &= 0x3ff;
+  x = (x | (x << 16)) & 0x030000ff;
+  x = (x | (x << 8)) & 0x0300f00f;
+  x = (x | (x << 4)) & 0x030c30c3;
+  x = (x | (x << 2)) & 0x09249249;
+  return x;
 }
 
-// The items are partitioned in place; a node's box is its children's union, so each box is
-// read once, at its leaf.
-int AabbTree::build(int first, int count, std::vector<Item>& items, const std::vector<Aabb>& boxes) {
+}  // namespace
+
+AabbTree::AabbTree(const std::vector<Aabb>& boxes, int leaf_size) : leaf_size_(std::max(leaf_size, 1)) {
+  if (boxes.empty()) return;
+  const int n = static_cast<int>(boxes.size());
+  std::array<float, 3> lo = boxes[0].lo, hi = boxes[0].hi;
+  for (const Aabb& b : boxes)
+    for (int i = 0; i < 3; ++i) {
+      lo[i] = std::min(lo[i], b.lo[i]);
+      hi[i] = std::max(hi[i], b.hi[i]);
+    }
+  // Items sorted along the Z-order curve of their centres (an LSD radix sort, 8 bits a pass):
+  // halving a range of that order then splits space, so the build is a linear pass.
+  std::vector<std::uint64_t> keys(n), other(n);
+  for (int i = 0; i < n; ++i) {
+    std::uint32_t code = 0;
+    for (int a = 0; a < 3; ++a) {
+      const float extent = hi[a] - lo[a];
+      const float centre = 0.5f * (boxes[i].lo[a] + boxes[i].hi[a]);
+      const float t = extent > 0 ? (centre - lo[a]) / extent : 0.0f;
+      code |= spread_bits(static_cast<std::uint32_t>(std::clamp(t, 0.0f, 1.0f) * 1023.0f)) << a;
+    }
+    keys[i] = (static_cast<std::uint64_t>(code) << 32) | static_cast<std::uint32_t>(i);
+  }
+  for (int shift = 32; shift < 64; shift += 8) {
+    std::array<int, 257> count{};
+    for (std::uint64_t k : keys) ++count[((k >> shift) & 0xff) + 1];
+    for (int b = 0; b < 256; ++b) count[b + 1] += count[b];
+    for (std::uint64_t k : keys) other[count[(k >> shift) & 0xff]++] = k;
+    keys.swap(other);
+  }
+  order_.resize(n);
+  sorted_.resize(n);
+  for (int x = 0; x < n; ++x) {
+    order_[x] = static_cast<int>(keys[x] & 0xffffffffu);
+    sorted_[x] = boxes[order_[x]];
+  }
+  nodes_.reserve(4 * boxes.size() / leaf_size_ + 2);
+  build(0, n);
+}
+
+// A node's box is its children's union, so each item's box is read once, at its leaf.
+int AabbTree::build(int first, int count) {
   const int id = static_cast<int>(nodes_.size());
   nodes_.emplace_back();
   nodes_[id].first = first;
   nodes_[id].count = count;
   if (count <= leaf_size_) {
-    Aabb box = boxes[items[first].id];
-    for (int x = first; x < first + count; ++x) {
-      order_[x] = items[x].id;
-      sorted_[x] = boxes[items[x].id];
-      box.include(sorted_[x]);
-    }
+    Aabb box = sorted_[first];
+    for (int x = first + 1; x < first + count; ++x) box.include(sorted_[x]);
     nodes_[id].box = box;
     return id;
   }
-  std::array<float, 3> lo = items[first].centre, hi = lo;
-  for (int x = first; x < first + count; ++x)
-    for (int i = 0; i < 3; ++i) {
-      lo[i] = std::min(lo[i], items[x].centre[i]);
-      hi[i] = std::max(hi[i], items[x].centre[i]);
-    }
-  int axis = 0;
-  for (int i = 1; i < 3; ++i)
-    if (hi[i] - lo[i] > hi[axis] - lo[axis]) axis = i;
   const int half = count / 2;
-  const auto begin = items.begin() + first;
-  std::nth_element(begin, begin + half, begin + count,
-                   [axis](const Item& a, const Item& b) { return a.centre[axis] < b.centre[axis]; });
-  const int left = build(first, half, items, boxes);
-  const int right = build(first + half, count - half, items, boxes);
-  Node& n = nodes_[id];
-  n.left = left;
-  n.right = right;
-  n.box = nodes_[left].box;
-  n.box.include(nodes_[right].box);
+  const int left = build(first, half);
+  const int right = build(first + half, count - half);
+  Node& node = nodes_[id];
+  node.left = left;
+  node.right = right;
+  node.box = nodes_[left].box;
+  node.box.include(nodes_[right].box);
   return id;
 }
 

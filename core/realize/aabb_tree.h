@@ -1,10 +1,10 @@
 #pragma once
 // A bounding-volume hierarchy of axis-aligned boxes (one per item: triangles, tube
-// segments...), built by median splits along the longest axis of the items' centres, with
-// pair queries that visit only overlapping boxes. Boxes are closed and stored in floats
+// segments...): the items sorted along a Z-order (Morton) curve of their box centres, then
+// halved recursively, with pair queries that visit only overlapping boxes. Boxes are closed and stored in floats
 // rounded outwards, so they contain what they bound exactly and boxes that only touch
-// overlap: a query never misses items that touch. Compact on purpose (16 + 24 bytes per
-// item, 32 per node): fresh memory costs page faults, which dominate a build otherwise.
+// overlap: a query never misses items that touch. Compact on purpose (28 bytes per item,
+// 40 per node): fresh memory costs page faults, a large share of a build otherwise.
 #include <array>
 #include <utility>
 #include <vector>
@@ -54,11 +54,7 @@ class AabbTree {
     int first = 0, count = 0;   // the subtree's items: order_[first .. first + count)
     bool leaf() const { return left < 0; }
   };
-  struct Item {
-    std::array<float, 3> centre;
-    int id;
-  };
-  int build(int first, int count, std::vector<Item>& items, const std::vector<Aabb>& boxes);
+  int build(int first, int count);
   template <class Visit>
   void leaf_pairs(const Node& a, const Node& b, Visit& visit) const;
 

@@ -12,6 +12,8 @@ namespace bcs {
 
 namespace {
 
+constexpr signed char kAxisUnknown = -2;
+
 bool share_vertex(const std::array<int, 3>& a, const std::array<int, 3>& b) {
   for (int x : a)
     if (x == b[0] || x == b[1] || x == b[2]) return true;
@@ -35,15 +37,17 @@ void for_each_intersection(const std::vector<Vec3>& p, const std::vector<std::ar
   const AabbTree tree(boxes);
   const std::vector<int>& order = tree.leaf_order();
   std::vector<std::array<int, 3>> tri(order.size());
-  std::vector<int> axis(order.size());
-  for (size_t x = 0; x < order.size(); ++x) {
-    tri[x] = t[order[x]];
-    axis[x] = projection_axis({&p[tri[x][0]], &p[tri[x][1]], &p[tri[x][2]]});
-  }
+  for (size_t x = 0; x < order.size(); ++x) tri[x] = t[order[x]];
+  // Projection axes only for triangles that meet a non-adjacent candidate (most never do).
+  std::vector<signed char> axis(order.size(), kAxisUnknown);
+  const auto axis_of = [&](int x) {
+    if (axis[x] == kAxisUnknown) axis[x] = static_cast<signed char>(projection_axis({&p[tri[x][0]], &p[tri[x][1]], &p[tri[x][2]]}));
+    return static_cast<int>(axis[x]);
+  };
   tree.for_each_overlapping_slot_pair([&](int x, int y) {
     const std::array<int, 3>&a = tri[x], &b = tri[y];
     if (share_vertex(a, b)) return;
-    if (triangles_intersect({&p[a[0]], &p[a[1]], &p[a[2]]}, axis[x], {&p[b[0]], &p[b[1]], &p[b[2]]}, axis[y]))
+    if (triangles_intersect({&p[a[0]], &p[a[1]], &p[a[2]]}, axis_of(x), {&p[b[0]], &p[b[1]], &p[b[2]]}, axis_of(y)))
       visit(order[x], order[y]);
   });
 }
