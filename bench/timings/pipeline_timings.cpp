@@ -1,6 +1,9 @@
 // Times the interactive steps of the pipeline, natively or in wasm (same source): smoothest
 // field, prescribed first solve (factorisation included), re-solve after moving one
-// singularity, and the scene's whole "move a singularity" edit (field + verified cover).
+// singularity, and the scene's whole "move a singularity" edit (field + verified cover);
+// then the realizations (issue 10): Laplacian layer connection and deformation on the cover
+// of a 40k-face torus at N = 4 (factorisation, re-solve), and the self-intersection count of
+// a 200k-triangle realization.
 // Each figure is the median of several runs after a warm-up run (V8 optimises late).
 // Usage: pipeline_timings [--quick]
 #include <algorithm>
@@ -18,6 +21,9 @@
 #include "core/field/transport.h"
 #include "core/mesh/homology.h"
 #include "core/mesh/primitives.h"
+#include "core/realize/deformation.h"
+#include "core/realize/laplacian_connection.h"
+#include "core/realize/self_intersections.h"
 #include "core/scene/scene.h"
 
 using namespace bcs;
@@ -44,6 +50,49 @@ double median_ms(int runs, const std::function<void()>& f) {
 
 void report(const char* what, int faces, double ms) {
   std::printf("%-52s faces %7d  %9.2f ms wall  %9.2f ms cpu\n", what, faces, ms, last_cpu_ms);
+}
+
+Scene torus_scene(int faces, int N) {
+  SceneParams p;
+  p.mesh = {"primitive", "torus", faces, nullptr};
+  p.N = N;
+  p.singularities = {{10, 1}, {faces / 4 + 13, -1}};
+  return Scene(p);
+}
+
+void realization_timings(int runs) {
+  const Scene scene = torus_scene(40000, 4);
+  const CoverStage& c = scene.cover();
+  const int F = c.cover.mesh.num_faces();
+  const auto placement = [&](double degrees) { return layer_placement(c.safe.mesh, 4, {{}, {{0, 0, 0}, {0, 0, degrees}, 1}}); };
+  report("Laplacian connection: factorisation (N=4 cover)", F,
+         median_ms(runs, [&] { LaplacianConnection(c.cover, c.safe.mesh, kDefaultConnectionThreshold); }));
+  const LaplacianConnection lc(c.cover, c.safe.mesh, kDefaultConnectionThreshold);
+  std::printf("%-52s               %d of %d cover vertices smoothed, %zu essential edges\n", "", lc.num_smoothed(),
+              c.cover.mesh.num_vertices(), essential_cut_graph_edges(c.cut).size());
+  double degrees = 0;
+  report("Laplacian connection: re-solve after a layer turned", F, median_ms(runs * 3, [&] { lc.realize(placement(degrees += 1)); }));
+  const std::vector<Vec3> rest = lc.realize(placement(0)).positions;
+  const auto handles = default_deformation_handles(c.cover, c.safe.mesh);
+  report("deformation: factorisation (default handles)", F,
+         median_ms(std::max(runs / 2, 1), [&] { Deformation(c.cover, c.safe.mesh, rest, handles); }));
+  const Deformation d(c.cover, c.safe.mesh, rest, handles);
+  std::vector<HandleMotion> motion(d.num_handles());
+  report("deformation: re-solve after a handle moved", F, median_ms(runs * 3, [&] {
+           motion[1].translate[0] += 0.01;
+           motion[1].rotate_deg[2] += 1;
+           d.deform(motion);
+         }));
+  const Scene big = torus_scene(50000, 4);
+  const CoverStage& b = big.cover();
+  const LaplacianConnection blc(b.cover, b.safe.mesh, kDefaultConnectionThreshold);
+  const std::vector<Vec3> p = blc.realize(layer_placement(b.safe.mesh, 4, {})).positions;
+  std::printf("%-52s               %d of %d cover vertices smoothed, %zu essential edges\n", "", blc.num_smoothed(),
+              b.cover.mesh.num_vertices(), essential_cut_graph_edges(b.cut).size());
+  long long pairs = 0;
+  report("self-intersection count (Laplacian realization)", b.cover.mesh.num_faces(),
+         median_ms(runs, [&] { pairs = count_self_intersections(p, b.cover.mesh.triangles()); }));
+  std::printf("%-52s               %lld intersecting pairs\n", "", pairs);
 }
 
 }  // namespace
@@ -95,5 +144,6 @@ int main(int argc, char** argv) {
     report(("scene move, N=4 (field + cover + verify), " + std::to_string(F) + " faces").c_str(), F, total);
     std::printf("%-52s               cover build %.2f ms, verification %.2f ms (means)\n", "", build / count, verify / count);
   }
+  realization_timings(runs);
   return 0;
 }
