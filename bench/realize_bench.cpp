@@ -38,7 +38,7 @@ LayerPlacement turned_placement(const SurfaceMesh& base, double degrees) {
 }
 
 void BM_ConnectionFactorise(benchmark::State& state) {
-  const CoverStage& c = torus_scene(40000).cover();
+  const VerifiedCover& c = torus_scene(40000).cover();
   int smoothed = 0;
   for (auto _ : state) {
     LaplacianConnection lc(c.cover, c.safe.mesh, kDefaultConnectionThreshold);
@@ -51,7 +51,7 @@ void BM_ConnectionFactorise(benchmark::State& state) {
 BENCHMARK(BM_ConnectionFactorise)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_ConnectionResolve(benchmark::State& state) {
-  const CoverStage& c = torus_scene(40000).cover();
+  const VerifiedCover& c = torus_scene(40000).cover();
   const LaplacianConnection lc(c.cover, c.safe.mesh, kDefaultConnectionThreshold);
   double degrees = 0;
   for (auto _ : state) {
@@ -63,7 +63,7 @@ void BM_ConnectionResolve(benchmark::State& state) {
 BENCHMARK(BM_ConnectionResolve)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_DeformationFactorise(benchmark::State& state) {
-  const CoverStage& c = torus_scene(40000).cover();
+  const VerifiedCover& c = torus_scene(40000).cover();
   const std::vector<Vec3> rest = laplacian_realization(c.cover, c.safe.mesh, turned_placement(c.safe.mesh, 0)).positions;
   const auto handles = default_deformation_handles(c.cover, c.safe.mesh);
   for (auto _ : state) benchmark::DoNotOptimize(Deformation(c.cover, c.safe.mesh, rest, handles));
@@ -72,7 +72,7 @@ void BM_DeformationFactorise(benchmark::State& state) {
 BENCHMARK(BM_DeformationFactorise)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_DeformationResolve(benchmark::State& state) {
-  const CoverStage& c = torus_scene(40000).cover();
+  const VerifiedCover& c = torus_scene(40000).cover();
   const std::vector<Vec3> rest = laplacian_realization(c.cover, c.safe.mesh, turned_placement(c.safe.mesh, 0)).positions;
   const Deformation d(c.cover, c.safe.mesh, rest, default_deformation_handles(c.cover, c.safe.mesh));
   std::vector<HandleMotion> motion(d.num_handles());
@@ -86,7 +86,7 @@ void BM_DeformationResolve(benchmark::State& state) {
 BENCHMARK(BM_DeformationResolve)->Unit(benchmark::kMillisecond)->MinTime(2.0);
 
 void BM_SelfIntersectionsRealization(benchmark::State& state) {
-  const CoverStage& c = torus_scene(50000).cover();
+  const VerifiedCover& c = torus_scene(50000).cover();
   const std::vector<Vec3> p = laplacian_realization(c.cover, c.safe.mesh, turned_placement(c.safe.mesh, 0)).positions;
   long long count = 0;
   for (auto _ : state) count = count_self_intersections(p, c.cover.mesh.triangles());

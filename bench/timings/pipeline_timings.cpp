@@ -62,7 +62,7 @@ Scene torus_scene(int faces, int N) {
 
 void realization_timings(int runs) {
   const Scene scene = torus_scene(40000, 4);
-  const CoverStage& c = scene.cover();
+  const VerifiedCover& c = scene.cover();
   const int F = c.cover.mesh.num_faces();
   const auto placement = [&](double degrees) { return layer_placement(c.safe.mesh, 4, {{}, {{0, 0, 0}, {0, 0, degrees}, 1}}); };
   report("Laplacian connection: factorisation (N=4 cover)", F,
@@ -84,7 +84,7 @@ void realization_timings(int runs) {
            d.deform(motion);
          }));
   const Scene big = torus_scene(50000, 4);
-  const CoverStage& b = big.cover();
+  const VerifiedCover& b = big.cover();
   const LaplacianConnection blc(b.cover, b.safe.mesh, kDefaultConnectionThreshold);
   const std::vector<Vec3> p = blc.realize(layer_placement(b.safe.mesh, 4, {})).positions;
   std::printf("%-52s               %d of %d cover vertices smoothed, %zu essential edges\n", "", blc.num_smoothed(),

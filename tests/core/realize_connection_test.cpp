@@ -26,7 +26,7 @@ std::string message_of(const std::function<void()>& f) {
 
 TEST(RealizeConnection, HeldVerticesKeepTheirPlacesAndTheRestIsHarmonic) {
   const Scene s = bcs_test::realize_scene("torus", 1200, 3, {{10, 1}, {300, -1}});
-  const CoverStage& c = s.cover();
+  const VerifiedCover& c = s.cover();
   const LaplacianConnection lc(c.cover, c.safe.mesh, 0.4);
   const LayerPlacement p = layer_placement(c.safe.mesh, 3, kTurned);
   const std::vector<Vec3> placed = placed_positions(c.cover, c.safe.mesh, p);
@@ -62,7 +62,7 @@ TEST(RealizeConnection, HeldVerticesKeepTheirPlacesAndTheRestIsHarmonic) {
 TEST(RealizeConnection, RealizedMeshHasTheCoversTopology) {
   for (int N : {2, 3, 4}) {
     const Scene s = bcs_test::realize_scene("torus", 1200, N, {{10, 1}, {300, -1}});
-    const CoverStage& c = s.cover();
+    const VerifiedCover& c = s.cover();
     const LaplacianConnection lc(c.cover, c.safe.mesh, 0.4);
     const std::vector<LayerTransform> t(kTurned.begin(), kTurned.begin() + std::min<int>(N, 3));
     SCOPED_TRACE("N = " + std::to_string(N));
@@ -77,7 +77,7 @@ TEST(RealizeConnection, RealizedMeshHasTheCoversTopology) {
 
 TEST(RealizeConnection, NewTransformsAreOnlyANewRightHandSide) {
   const Scene s = bcs_test::realize_scene("torus", 1200, 3, {{10, 1}, {300, -1}});
-  const CoverStage& c = s.cover();
+  const VerifiedCover& c = s.cover();
   LaplacianConnection stepped(c.cover, c.safe.mesh, 0.4, Factorise::in_steps);
   EXPECT_FALSE(stepped.ready());
   EXPECT_THROW(stepped.realize(layer_placement(c.safe.mesh, 3, {})), InternalError);
@@ -96,7 +96,7 @@ TEST(RealizeConnection, NewTransformsAreOnlyANewRightHandSide) {
 
 TEST(RealizeConnection, ThresholdThatHoldsNothingIsRefused) {
   const Scene s = bcs_test::realize_scene("torus", 1200, 2, {{10, 1}, {300, -1}});
-  const CoverStage& c = s.cover();
+  const VerifiedCover& c = s.cover();
   const std::string msg = message_of([&] { LaplacianConnection(c.cover, c.safe.mesh, 50.0); });
   EXPECT_NE(msg.find("holds no vertex"), std::string::npos) << msg;
   EXPECT_NE(msg.find("smaller"), std::string::npos) << msg;
@@ -108,7 +108,7 @@ TEST(RealizeConnection, ThresholdThatHoldsNothingIsRefused) {
 
 TEST(RealizeConnection, WithoutStitchesTheRealizationIsThePlacement) {
   const Scene s = bcs_test::realize_scene("torus", 600, 3, {});
-  const CoverStage& c = s.cover();
+  const VerifiedCover& c = s.cover();
   const LaplacianConnection lc(c.cover, c.safe.mesh, 5.0);  // any threshold: nothing is near a cut
   EXPECT_EQ(lc.num_smoothed(), 0);
   const LayerPlacement p = layer_placement(c.safe.mesh, 3, kTurned);

@@ -20,7 +20,7 @@ namespace {
 // A 3-fold cover of a torus with a +- pair, connected by Laplacian smoothing: the rest pose.
 struct Fixture {
   Scene scene = bcs_test::realize_scene("torus", 2000, 3, {{10, 1}, {300, -1}});
-  const CoverStage& c = scene.cover();
+  const VerifiedCover& c = scene.cover();
   double rho = bounds_of(c.safe.mesh.positions()).radius;
   std::vector<Vec3> rest = laplacian_realization(c.cover, c.safe.mesh, layer_placement(c.safe.mesh, 3, {}), 0.3).positions;
   std::vector<std::vector<int>> handles = default_deformation_handles(c.cover, c.safe.mesh);
@@ -124,7 +124,7 @@ TEST(RealizeDeformation, BadHandlesAreRefused) {
   EXPECT_THROW(d.deform(std::vector<HandleMotion>(2)), CoverError);
   // A cover of three separate tori with a handle on one only.
   const Scene apart = bcs_test::realize_scene("torus", 600, 3, {});
-  const CoverStage& a = apart.cover();
+  const VerifiedCover& a = apart.cover();
   EXPECT_THROW(Deformation(a.cover, a.safe.mesh, a.cover.mesh.positions(), {{0}}), CoverError);
   EXPECT_NO_THROW(Deformation(a.cover, a.safe.mesh, a.cover.mesh.positions(), default_deformation_handles(a.cover, a.safe.mesh)));
 }

@@ -137,7 +137,7 @@ TEST(RealizeSelfIntersections, TreeFindsWhatBruteForceFinds) {
 TEST(RealizeSelfIntersections, LayersApartHaveNoneColocatedLayersMany) {
   // No singularity: three disjoint copies of the torus (no stitched vertex, nothing between layers).
   const Scene s = bcs_test::realize_scene("torus", 600, 3, {});
-  const CoverStage& c = s.cover();
+  const VerifiedCover& c = s.cover();
   ASSERT_EQ(c.report.components, 3);
   const std::vector<std::array<int, 3>>& t = c.cover.mesh.triangles();
   EXPECT_EQ(count_self_intersections(c.safe.mesh), 0);
@@ -155,7 +155,7 @@ TEST(RealizeSelfIntersections, LayersApartHaveNoneColocatedLayersMany) {
 TEST(RealizeSelfIntersections, StitchedCoverMatchesBruteForce) {
   // A cover with stitches: the count in the tree equals the all-pairs count, colocated and stacked.
   const Scene s = bcs_test::realize_scene("torus", 400, 2, {{10, 1}, {100, -1}});
-  const CoverStage& c = s.cover();
+  const VerifiedCover& c = s.cover();
   const double r = bounds_of(c.safe.mesh.positions()).radius;
   for (const std::vector<Vec3>& p : {c.cover.mesh.positions(), stacked_positions(c.cover, 1.5 * r)}) {
     const std::vector<std::array<int, 3>>& t = c.cover.mesh.triangles();

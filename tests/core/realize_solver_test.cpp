@@ -62,7 +62,7 @@ TEST(RealizeLaplacian, EnergyOfALinearFunctionIsAreaTimesItsTangentialGradient) 
 
 TEST(RealizeLaplacian, CoverWeightsAreTheBasesOnAColocatedCover) {
   const Scene s = bcs_test::realize_scene("torus", 800, 3, {{10, 1}, {200, -1}});
-  const CoverStage& c = s.cover();
+  const VerifiedCover& c = s.cover();
   // Colocated, the cover's own cotangents are the base's: both constructions must agree.
   const Eigen::SparseMatrix<double> lifted = cover_cotan_laplacian(c.cover, c.safe.mesh);
   const Eigen::SparseMatrix<double> own = cotan_laplacian(c.cover.mesh);
@@ -151,7 +151,7 @@ TEST(RealizeDirichlet, PartWithoutConstraintIsRefused) {
 
 TEST(RealizePlacement, LayersSpreadAboutTheCentreAsStackedDoes) {
   const Scene s = bcs_test::realize_scene("torus", 800, 3, {{10, 1}, {200, -1}});
-  const CoverStage& c = s.cover();
+  const VerifiedCover& c = s.cover();
   const LayerPlacement p = layer_placement(c.safe.mesh, 3, {}, 1.0);
   const Bounds b = bounds_of(c.safe.mesh.positions());
   EXPECT_DOUBLE_EQ(p.spacing, b.radius);

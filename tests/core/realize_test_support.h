@@ -22,7 +22,7 @@ inline bcs::Scene realize_scene(const std::string& primitive, int faces, int N,
 }
 
 // The existing check, run on the cover's connectivity with `positions` instead of its own.
-inline bcs::CoverReport check_realized(const bcs::CoverStage& c, const std::vector<bcs::Vec3>& positions) {
+inline bcs::CoverReport check_realized(const bcs::VerifiedCover& c, const std::vector<bcs::Vec3>& positions) {
   bcs::SurfaceMesh realized = c.cover.mesh;
   realized.positions() = positions;
   const std::vector<int> base_face = bcs::cover_face_base_faces(c.cover), direction = bcs::cover_face_directions(c.cover);
@@ -32,7 +32,7 @@ inline bcs::CoverReport check_realized(const bcs::CoverStage& c, const std::vect
 // Topology measured on a realization: the structural half of the existing check (geometry
 // free: sizes, gluing, manifold, chi, genus, Riemann-Hurwitz) must hold as on the cover; the
 // lifted indices are measured on the realized geometry with the field pushed forward.
-inline void expect_cover_topology(const bcs::CoverStage& c, const std::vector<bcs::Vec3>& positions) {
+inline void expect_cover_topology(const bcs::VerifiedCover& c, const std::vector<bcs::Vec3>& positions) {
   const bcs::CoverReport r = check_realized(c, positions);
   EXPECT_TRUE(r.closed && r.orientable && r.manifold && r.covering_map && r.riemann_hurwitz_holds);
   EXPECT_EQ(r.chi_cover, c.report.chi_cover);
