@@ -208,6 +208,14 @@ const std::map<std::string, SceneCommand>& table() {
          return sv.state();
        }},
       {"clearFiber", [](App& a, SceneView& sv, const json&) { sv.clear_fiber(); a.request_frames(2); return sv.state(); }},
+      {"fiberAt", [](App& a, SceneView& sv, const json& args) {
+         const int v = args.value("vertex", -1), f = args.value("face", -1);
+         if ((v < 0) == (f < 0)) throw Error("fiberAt takes {vertex} or {face}: one id of the cover base");
+         if (!sv.pin_base_fiber(v, f))
+           throw Error((v >= 0 ? "vertex " + std::to_string(v) : "face " + std::to_string(f)) + " does not exist on the cover base");
+         a.request_frames(2);
+         return sv.state();
+       }},
       {"sceneJson", [](App& a, SceneView&, const json& args) {
          return json(scene_json_with_view(a, args.value("includeMesh", true)));
        }},

@@ -96,6 +96,22 @@ bool SceneView::on_pick(int layer_id, int face, const glm::vec3& world) {
   return false;
 }
 
+bool SceneView::pin_base_fiber(int vertex, int face) {
+  const SurfaceMesh& b = base();
+  glm::vec3 world;
+  if (vertex >= 0) {
+    if (vertex >= b.num_vertices()) return false;
+    face = SurfaceMesh::face_of(b.outgoing_halfedges(vertex).front());
+    world = glm::vec3(model(0) * glm::vec4(base_position(vertex), 1.0f));
+  } else {
+    const auto tri = world_triangle(0, face);
+    if (!tri) return false;
+    world = ((*tri)[0] + (*tri)[1] + (*tri)[2]) / 3.0f;
+  }
+  fiber_ = fiber_at(0, face, world);
+  return fiber_.has_value();
+}
+
 std::optional<Fiber> SceneView::fiber_at(int layer_id, int face, const glm::vec3& world) const {
   const auto b = barycentric(layer_id, face, world);
   if (!b) return std::nullopt;

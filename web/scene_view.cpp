@@ -380,6 +380,22 @@ json SceneView::state() const {
   }
   json hol = s.field().analysis.holonomy;
   const SceneParams& p = s.params();
+  // Per singular vertex of the cover base: its lifts, ramification index, the lifted index
+  // measured at each lift, and each lift's cone angle summed from the cover's own corners.
+  json ramification = json::array();
+  const SurfaceMesh& cm = cs.cover.mesh;
+  for (const auto& rc : r.ramification) {
+    json cones = json::array();
+    for (int cv : rc.cover_vertices) {
+      double a = 0;
+      for (int h : cm.outgoing_halfedges(cv)) a += corner_angle(cm, h);
+      cones.push_back(a);
+    }
+    ramification.push_back({{"vertex", rc.base_vertex}, {"k", rc.k}, {"preimages", rc.preimages}, {"e", rc.e},
+                            {"coverVertices", rc.cover_vertices}, {"lifted", rc.lifted_index},
+                            {"expectedLifted", rc.expected_lifted_index}, {"coneAngle", cones},
+                            {"baseAngle", 2 * M_PI - angle_defect(b, rc.base_vertex)}});
+  }
   return {
       {"visible", visible_},
       {"revision", s.revision()},
@@ -399,6 +415,7 @@ json SceneView::state() const {
           {"riemannHurwitz", r.riemann_hurwitz_holds}, {"preimages", preimages}, {"liftedIndices", r.lifted_indices}}},
         {"buildMs", cs.build_ms}, {"verifyMs", cs.verify_ms}}},
       {"singularities", sing},
+      {"ramification", ramification},
       {"poincareHopf", {{"sumK", s.field().analysis.sum_k}, {"Nchi", (long long)p.N * s.mesh().base.euler_characteristic()},
                         {"holds", s.field().analysis.poincare_hopf}}},
       {"holonomy", hol},

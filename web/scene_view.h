@@ -120,6 +120,10 @@ class SceneView {
   bool on_pick(int layer_id, int face, const glm::vec3& p);
   const std::optional<Fiber>& fiber() const { return fiber_; }
   void clear_fiber() { fiber_.reset(); }
+  // Pins the fiber over base vertex `vertex` (when >= 0) or over the centre of base face
+  // `face` (ids of the cover base), as a click there would, for pages and lessons that have
+  // no screen point (keyboard, screen readers). Returns false when the id does not exist.
+  bool pin_base_fiber(int vertex, int face);
   // The pointer rests on a singularity glyph (`vertex` >= 0) or on (layer_id, face) at world
   // point `p` (face < 0: on nothing). Returns whether what is shown changed.
   bool on_hover(int vertex, int layer_id, int face, const glm::vec3& p, int cover_vertex = -1);

@@ -11,10 +11,12 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
   let frames = 0;
   let waiters = [];
   let grabs = [];  // screenshot requests, served right after the next frame is drawn
+  const frameListeners = new Set();
 
   const frameDrawn = (n) => {
     frames = n;
     waiters = waiters.filter((w) => (n >= w.target ? (w.resolve(n), false) : true));
+    frameListeners.forEach((fn) => fn(n));
     // The drawing buffer is readable only until the browser presents it (no
     // preserveDrawingBuffer, which would cost every frame): read it now, inside the frame.
     if (grabs.length) {
@@ -72,6 +74,8 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
     ready,
     state: () => call('state'),
     waitFrames,
+    // fn(frames) after every frame drawn (the app draws on demand); returns the unsubscribe.
+    onFrame: (fn) => { frameListeners.add(fn); return () => frameListeners.delete(fn); },
     meshes: () => call('meshes'),
     uiItems: () => call('uiItems'),
     setMesh: (name, faces) => call('setMesh', faces === undefined ? { name } : { name, faces }),

@@ -1,5 +1,7 @@
 // The app page: start the app on the canvas, publish the bridge as window.bcs, and show the
-// app's messages (errors from the core, a failed start) in the message area.
+// app's messages (errors from the core, a failed start) in the message area. The page opens
+// in lesson mode (public/js/lessons/lesson_page.js); ?explore=1 (and an explorer link:
+// ?scene=, ?shell=1, ?floatTargets=0) opens the explorer with its scene controls instead.
 import { startApp } from './bridge.js';
 import { setupScenePage } from './scene_page.js';
 
@@ -18,5 +20,12 @@ const params = new URLSearchParams(location.search);
 const options = params.get('floatTargets') === '0' ? { floatTargets: false } : {};
 const bcs = startApp({ canvas: document.getElementById('canvas'), showMessage, options });
 window.bcs = bcs;
-setupScenePage(bcs, showMessage, params);
+const explorer = ['explore', 'scene', 'shell', 'floatTargets'].some((k) => params.has(k));
+document.body.classList.toggle('explorer-mode', explorer);
+setupScenePage(bcs, showMessage, params, { controls: explorer });
+if (!explorer) {
+  bcs.lessonsReady = import('./lessons/lesson_page.js')
+    .then((m) => m.setupLessonPage(bcs, showMessage, params))
+    .catch((e) => { showMessage(`the lessons could not start: ${e.message}`); throw e; });
+}
 bcs.ready.then(() => { status.hidden = true; }, () => { status.hidden = true; });

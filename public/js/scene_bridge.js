@@ -86,6 +86,9 @@ export function sceneMethods(call, getApp, waitFrames) {
     clearCutEdits: () => call('clearCutEdits'),
     cutGraph: () => call('cutGraph'),
     clearFiber: () => call('clearFiber'),
+    // Pins the fiber over a base vertex or a base face's centre with no screen point:
+    // fiberAt({vertex}) or fiberAt({face}); returns state().scene.
+    fiberAt: (where) => call('fiberAt', where),
     // Overlay toggles: {cutGraph, essential, loops, glyphs, directions} (any of them).
     setSceneOverlay: (flags) => call('setSceneOverlay', flags),
     // What a click at canvas CSS pixel (x, y) highlights: state().scene.fiber.

@@ -24,7 +24,8 @@ function button(parent, label, id, onClick) {
   return b;
 }
 
-export function setupScenePage(bcs, showMessage, params) {
+// `controls`: build the explorer's scene controls beside the view (the lesson mode has its own).
+export function setupScenePage(bcs, showMessage, params, { controls = true } = {}) {
   const guard = (fn) => async (...args) => {
     try { return await fn(...args); } catch (e) { showMessage(e.message); }
   };
@@ -67,7 +68,7 @@ export function setupScenePage(bcs, showMessage, params) {
   const sceneLabel = Object.assign(document.createElement('label'), { textContent: 'Open a scene file: ' });
   sceneLabel.append(sceneInput);
   box.append(sceneLabel);
-  side?.append(box);
+  if (controls) side?.append(box);
 
   const view = document.querySelector('.viewport');
   view?.addEventListener('dragover', (e) => e.preventDefault());

@@ -206,7 +206,7 @@ test('touch: one finger orbits, two fingers pinch-zoom', async () => {
   const ctx = await env.browser.newContext({ viewport: { width: 900, height: 600 }, hasTouch: true });
   const p = await ctx.newPage();
   try {
-    await p.goto(env.baseUrl);
+    await p.goto(`${env.baseUrl}?explore=1`);
     await waitForReady(p);
     const cdp = await ctx.newCDPSession(p);
     const box = await p.locator('#canvas').boundingBox();

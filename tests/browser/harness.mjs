@@ -38,9 +38,9 @@ export async function launch({ publicDir = path.join(root, 'public') } = {}) {
   };
 }
 
-// Opens `pagePath` in a new context. `problems` collects console errors and warnings and
+// Opens `pagePath` in a new context (default: the explorer; '' is the lesson page). `problems` collects console errors and warnings and
 // uncaught page errors (each as a line of text) for the test to assert on.
-export async function openPage(env, { pagePath = '', viewport = { width: 800, height: 600 }, deviceScaleFactor = 1 } = {}) {
+export async function openPage(env, { pagePath = '?explore=1', viewport = { width: 800, height: 600 }, deviceScaleFactor = 1 } = {}) {
   const context = await env.browser.newContext({ viewport, deviceScaleFactor });
   const page = await context.newPage();
   const problems = [];

@@ -21,7 +21,7 @@ const run = (name, ...args) => page.evaluate(async ([n, a]) => {
   try { return { value: await window.bcs[n](...a) }; } catch (e) { return { error: e.message }; }
 }, [name, args]);
 
-async function openScene(pagePath = '') {
+async function openScene(pagePath = '?explore=1') {
   const t = await openPage(env, { pagePath, viewport: { width: W, height: H } });
   await waitForReady(t.page);
   await t.page.evaluate(() => window.bcs.sceneReady);

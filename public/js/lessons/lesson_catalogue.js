@@ -1,0 +1,78 @@
+// The lessons the site ships: lessons/index.yaml lists their ids in order; each lesson is
+// lessons/<id>.<language>.md (English when the language has no file), the glossary
+// lessons/glossary.<language>.yaml. A lesson that cannot be fetched or read becomes an
+// entry with its error (file, line, what is wrong); every other lesson still works.
+import { parseDocument } from '../../vendor/lesson_libs.js';
+import { parseLesson, renderMarkdown, LessonError } from './lesson_format.js';
+
+const lessonsUrl = new URL('../../lessons/', import.meta.url);
+
+async function fetchText(url) {
+  const res = await fetch(url);
+  if (!res.ok) throw new Error(`cannot fetch ${url.pathname ?? url} (HTTP ${res.status})`);
+  return res.text();
+}
+
+function yaml(text, file) {
+  const doc = parseDocument(text);
+  if (doc.errors.length) {
+    const e = doc.errors[0];
+    throw new LessonError(file, e.linePos?.[0]?.line ?? 1, e.message.split('\n')[0]);
+  }
+  return doc.toJS();
+}
+
+// One entry: {id, file, lesson} or {id, file, error}.
+export function lessonEntry(text, file, custom = false) {
+  try {
+    const lesson = parseLesson(text, file);
+    return { id: lesson.id, file, lesson, error: null, custom };
+  } catch (e) {
+    if (!(e instanceof LessonError)) throw e;
+    return { id: file.replace(/^.*\//, '').replace(/\.md$/, ''), file, lesson: null, error: e.message, custom };
+  }
+}
+
+async function loadOne(id, lang, base) {
+  for (const l of lang === 'en' ? ['en'] : [lang, 'en']) {
+    const file = `lessons/${id}.${l}.md`;
+    let text;
+    try {
+      text = await fetchText(new URL(`${id}.${l}.md`, base));
+    } catch (e) {
+      if (l === 'en') return { id, file, lesson: null, error: `${file}: ${e.message}` };
+      continue;
+    }
+    const entry = lessonEntry(text, file);
+    if (entry.lesson && entry.lesson.id !== id)
+      return { id, file, lesson: null, error: `${file}:2: the header says id ${entry.lesson.id}, but lessons/index.yaml lists it as ${id}` };
+    return { ...entry, id };
+  }
+  return null;
+}
+
+async function loadGlossary(lang, base) {
+  for (const l of lang === 'en' ? ['en'] : [lang, 'en']) {
+    let text;
+    try { text = await fetchText(new URL(`glossary.${l}.yaml`, base)); } catch { continue; }
+    const raw = yaml(text, `lessons/glossary.${l}.yaml`) ?? {};
+    return Object.fromEntries(Object.entries(raw).map(([term, v]) => [term, { title: v.title ?? term, html: renderMarkdown(v.text ?? '') }]));
+  }
+  return {};
+}
+
+// Loads the index, every lesson and the glossary. Never throws for a broken lesson.
+export async function loadCatalogue({ lang = 'en', base = lessonsUrl } = {}) {
+  let index;
+  try {
+    index = yaml(await fetchText(new URL('index.yaml', base)), 'lessons/index.yaml');
+  } catch (e) {
+    return { entries: [{ id: 'index', file: 'lessons/index.yaml', lesson: null, error: e.message }], glossary: {}, languages: ['en'] };
+  }
+  const ids = Array.isArray(index?.lessons) ? index.lessons.map(String) : [];
+  const [entries, glossary] = await Promise.all([
+    Promise.all(ids.map((id) => loadOne(id, lang, base))),
+    loadGlossary(lang, base).catch(() => ({})),
+  ]);
+  return { entries, glossary, languages: index.languages ?? ['en'] };
+}
