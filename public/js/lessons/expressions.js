@@ -46,6 +46,8 @@ export const STATE_PATHS = [
 export const STATE_ALIASES = {};
 
 const ROOTS = new Set(STATE_PATHS.map((p) => p.split(/[.[]/)[0]));
+// Field names a function's result may be read at (where(...)[0].k): those of the state paths.
+const KEYS = new Set(['length', ...STATE_PATHS.flatMap((p) => p.replace(/\[\]/g, '').split('.'))]);
 const ALLOWED = new Set(STATE_PATHS);
 const LISTS = new Set(STATE_PATHS.filter((p) => p.endsWith('[]')).map((p) => p.slice(0, -2)));
 
@@ -80,7 +82,7 @@ export class ExpressionError extends Error {}
 
 // The static path of a member chain ("scene.singularities[].k") or null when it does not start
 // at a state root. Collects the computed parts for evaluation.
-function memberPath(node) {
+function memberParts(node) {
   const parts = [];
   let n = node;
   while (n.type === 'MemberExpression') {
@@ -88,9 +90,38 @@ function memberPath(node) {
     else parts.unshift({ key: n.property.name });
     n = n.object;
   }
-  if (n.type !== 'Identifier' || !ROOTS.has(n.name)) return null;
-  parts.unshift({ key: n.name });
-  return parts;
+  return { root: n, parts };
+}
+
+function memberPath(node) {
+  const { root, parts } = memberParts(node);
+  if (root.type !== 'Identifier' || !ROOTS.has(root.name)) return null;
+  return [{ key: root.name }, ...parts];
+}
+
+// A field of a function's result, such as where(scene.ramification, "k", 1)[0].lifted[0].
+function checkResultMember(node, refs) {
+  const { root, parts } = memberParts(node);
+  if (root.type !== 'CallExpression') throw new ExpressionError('a field can only be read from a state path (scene..., lic..., camera...) or from a function\'s result');
+  checkNode(root, refs);
+  for (const p of parts) {
+    if (p.index !== undefined) checkNode(p.index, refs);
+    else if (!KEYS.has(p.key)) throw new ExpressionError(`'${p.key}' is not a field of anything in the state`);
+  }
+}
+
+function readResult(node, evaluate) {
+  const { root, parts } = memberParts(node);
+  let value = evaluate(root);
+  for (const p of parts) {
+    if (value == null) return null;
+    if (p.index !== undefined) {
+      const at = evaluate(p.index);
+      value = Array.isArray(value) && Number.isInteger(at) ? (value[at < 0 ? value.length + at : at] ?? null) : null;
+    } else if (p.key === 'length' && Array.isArray(value)) value = value.length;
+    else value = Object.hasOwn(value, p.key) ? value[p.key] : null;
+  }
+  return value;
 }
 
 function pathText(parts) {
@@ -106,7 +137,7 @@ function checkNode(node, refs) {
       throw new ExpressionError(`unknown name '${node.name}': expressions read state paths (scene..., lic..., camera...) and call ${Object.keys(FUNCTIONS).join(', ')}`);
     case 'MemberExpression': {
       const parts = memberPath(node);
-      if (!parts) throw new ExpressionError('a field can only be read from a state path (scene..., lic..., camera...)');
+      if (!parts) return checkResultMember(node, refs);
       let prefix = [];
       for (let i = 0; i < parts.length; ++i) {
         const p = parts[i];
@@ -190,7 +221,7 @@ function evaluateNode(node, state) {
   switch (node.type) {
     case 'Literal': return node.value;
     case 'Identifier': return CONSTANTS[node.name];
-    case 'MemberExpression': return readPath(state, memberPath(node), ev);
+    case 'MemberExpression': return memberPath(node) ? readPath(state, memberPath(node), ev) : readResult(node, ev);
     case 'CallExpression': return FUNCTIONS[node.callee.name](...node.arguments.map(ev));
     case 'UnaryExpression': {
       const v = ev(node.argument);

@@ -107,7 +107,15 @@ export async function setupLessonPage(bcs, showMessage, params) {
     update();
   };
 
+  // Says so once the progress can no longer be stored (blocked from the start, or full later).
+  function refreshNotice() {
+    if (!store.problem || !ui.notice.hidden) return;
+    ui.notice.textContent = store.problem === 'blocked' ? t('storage.blocked') : t('storage.full');
+    ui.notice.hidden = false;
+  }
+
   function refreshBar() {
+    refreshNotice();
     const st = runner.lessonState();
     if (!st.lesson) return;
     byId('lesson-title').textContent = `${st.title} \u00b7 `;
@@ -171,7 +179,12 @@ export async function setupLessonPage(bcs, showMessage, params) {
     if (location.hash !== hash) history.replaceState(null, '', location.pathname + location.search + hash);
     announce(t('step.announce', { lesson: c.lesson.title, n: step + 1, total: c.lesson.steps.length, title: c.step.title }));
   });
-  runner.on('shown', () => { ui.step.removeAttribute('aria-busy'); update(); });
+  runner.on('shown', () => {
+    ui.step.removeAttribute('aria-busy');
+    update();
+    // For tests/browser/lessons_bench.mjs: when the first step's scene was drawn.
+    if (!performance.getEntriesByName('bcs-first-step-shown').length) performance.mark('bcs-first-step-shown');
+  });
   runner.on('task', () => refreshBar());
   runner.on('announce', ({ kind, task, hint }) => {
     const plain = (h) => String(h ?? '').replace(/<[^>]*>/g, '').trim();
@@ -216,15 +229,13 @@ export async function setupLessonPage(bcs, showMessage, params) {
     nextStep: () => runner.nextStep(),
     prevStep: () => runner.prevStep(),
     lessonSummary: () => runner.summary(),
+    lessonSettled: () => runner.whenShown().catch(() => {}).then(() => runner.lessonState()),
     addLessonText: (text, name = 'custom.md') => addCustom(lessonEntry(text, name, true)),
   });
 
   await bcs.sceneReady;
   bcs.setPanelsVisible(false);  // a lesson shows only what it needs; "Explore freely" brings them back
-  if (store.problem) {
-    ui.notice.textContent = store.problem === 'blocked' ? t('storage.blocked') : t('storage.full');
-    ui.notice.hidden = false;
-  }
+  refreshNotice();
   const first = await firstLesson();
   if (first) await openLesson(first.lesson, first.step).catch(() => openList());
   else openList();

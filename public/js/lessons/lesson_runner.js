@@ -54,8 +54,9 @@ export function createLessonRunner({ bcs, catalogue, store, assignment = null, r
   const stepScene = () => step().tasks.reduce((sc, x) => (x.reveal && taskRec(lesson().id, x.id).done ? resolveScene(sc, x.reveal) : sc), step().scene);
   const show = () => {
     const s = stepScene();
-    queue = queue.then(() => applyScene(bcs, s, { reducedMotion }));
-    return queue;
+    const shown = queue.catch(() => {}).then(() => applyScene(bcs, s, { reducedMotion }));  // a failed scene does not block the next
+    queue = shown;
+    return shown;
   };
 
   const lessonScore = (l) => {
