@@ -3,6 +3,21 @@
 // every do task's `done` is false before its solution and true after, Next is refused while a
 // task is open and moves on once all are done. Used by lessons.test.mjs and lessons_bench.mjs.
 import assert from 'node:assert/strict';
+import { waitForReady } from './harness.mjs';
+
+// The lesson page (pagePath after the site's root) in a new context, the lessons ready.
+// `problems` collects uncaught page errors.
+export async function openLessonPage(env, pagePath = '', { viewport = { width: 1000, height: 720 }, init, ...options } = {}) {
+  const context = await env.browser.newContext({ viewport, ...options });
+  if (init) await context.addInitScript(init);
+  const page = await context.newPage();
+  const problems = [];
+  page.on('pageerror', (e) => problems.push(e.message));
+  await page.goto(env.baseUrl + pagePath);
+  await waitForReady(page);
+  await page.evaluate(() => window.bcs.lessonsReady);
+  return { page, context, problems, close: () => context.close() };
+}
 
 const call = (page, name, ...args) => page.evaluate(async ([n, a]) => {
   try { return { value: await window.bcs[n](...a) }; } catch (e) { return { error: e.message }; }

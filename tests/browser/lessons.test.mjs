@@ -14,22 +14,12 @@ import path from 'node:path';
 import { launch, openPage, waitForReady, root } from './harness.mjs';
 import { readLessons, checkInBrowser } from '../../scripts/lesson_checks.mjs';
 import { buildWeb } from '../../scripts/build_web.mjs';
-import { walkLesson, lessonCall as call, answersFor } from './lesson_walk.mjs';
+import { walkLesson, lessonCall as call, answersFor, openLessonPage } from './lesson_walk.mjs';
 
 let env, lessons;
 const tmp = [];
 
-async function lessonPage(pagePath = '', { viewport = { width: 1000, height: 700 }, init } = {}) {
-  const context = await env.browser.newContext({ viewport });
-  if (init) await context.addInitScript(init);
-  const page = await context.newPage();
-  const problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  await page.goto(env.baseUrl + pagePath);
-  await waitForReady(page);
-  await page.evaluate(() => window.bcs.lessonsReady);
-  return { page, context, problems, close: () => context.close() };
-}
+const lessonPage = (pagePath, options) => openLessonPage(env, pagePath, options);
 
 before(async () => {
   await buildWeb({ quiet: true });

@@ -6,24 +6,15 @@
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
 import { createRequire } from 'node:module';
-import { launch, waitForReady } from './harness.mjs';
+import { launch } from './harness.mjs';
 import { readLessons } from '../../scripts/lesson_checks.mjs';
 import { buildWeb } from '../../scripts/build_web.mjs';
-import { answersFor } from './lesson_walk.mjs';
+import { answersFor, openLessonPage } from './lesson_walk.mjs';
 
 const require = createRequire(import.meta.url);
 let env, lessons;
 
-async function lessonPage(pagePath, contextOptions = {}) {
-  const context = await env.browser.newContext({ viewport: { width: 1000, height: 760 }, ...contextOptions });
-  const page = await context.newPage();
-  const problems = [];
-  page.on('pageerror', (e) => problems.push(e.message));
-  await page.goto(env.baseUrl + pagePath);
-  await waitForReady(page);
-  await page.evaluate(() => window.bcs.lessonsReady);
-  return { page, problems, close: () => context.close() };
-}
+const lessonPage = (pagePath, options) => openLessonPage(env, pagePath, options);
 
 // Presses Tab until the element with `id` has the focus (the keyboard is the only input).
 async function tabTo(page, id) {

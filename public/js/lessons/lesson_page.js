@@ -7,7 +7,7 @@ import { el, copyText } from './dom.js';
 import { t, setLanguage } from './ui_strings.js';
 import { loadCatalogue, lessonEntry } from './lesson_catalogue.js';
 import { createProgressStore } from './progress_store.js';
-import { createLessonRunner } from './lesson_runner.js';
+import { LessonRunner } from './lesson_runner.js';
 import { renderStep } from './lesson_view.js';
 import { renderList } from './lesson_list.js';
 import { renderSummary } from './summary_view.js';
@@ -56,67 +56,93 @@ function panelSkeleton(root) {
   return { bar, list, summary, step, description, notice, explore, tools };
 }
 
-export async function setupLessonPage(bcs, showMessage, params) {
-  const lang = params.get('lang') ?? 'en';
-  setLanguage(lang);
-  const embed = params.get('embed') === '1';
-  if (embed) document.body.classList.add('embed');
-  document.body.classList.add('lesson-mode');
-  const reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
-  const root = document.getElementById('lesson');
-  const ui = panelSkeleton(root);
-  const announcer = document.getElementById('lesson-announcer');
-  const announce = (text) => { announcer.textContent = ''; requestAnimationFrame(() => { announcer.textContent = text; }); };
-  const byId = (id) => document.getElementById(id);
+const byId = (id) => document.getElementById(id);
 
-  const store = createProgressStore();
-  const assignment = assignmentOf(params);
-  const catalogue = await loadCatalogue({ lang });
-  const runner = createLessonRunner({ bcs, catalogue, store, assignment, reducedMotion });
-  const glossary = createGlossary(catalogue.glossary);
-  const embedApi = setupEmbed({ runner, bcs, params, reducedMotion });
+// The preview of ?preview=URL (same origin only) as a catalogue entry, or null with a message.
+async function previewEntry(preview, showMessage) {
+  const url = new URL(preview, location.href);
+  if (url.origin !== location.origin) {
+    showMessage(t('file.previewBad', { url: url.href }));
+    return null;
+  }
+  try {
+    const res = await fetch(url);
+    if (!res.ok) throw new Error(`HTTP ${res.status}`);
+    return lessonEntry(await res.text(), url.pathname.split('/').pop() || 'preview.md', true);
+  } catch (e) {
+    showMessage(t('file.error', { error: `${url.pathname}: ${e.message}` }));
+    return null;
+  }
+}
 
-  let view = null;
-  let lastUpdate = 0, pending = false;
-  const update = () => {
-    pending = false;
-    lastUpdate = performance.now();
-    if (!runner.current()) return;
-    const st = bcs.state();
-    runner.checkTasks(st);
-    view?.update(st);
-    ui.description.textContent = describeScene(st);
-    refreshBar();
-  };
+class LessonPage {
+  constructor({ bcs, showMessage, params, catalogue }) {
+    this.bcs = bcs;
+    this.showMessage = showMessage;
+    this.params = params;
+    this.catalogue = catalogue;
+    this.embed = params.get('embed') === '1';
+    this.reducedMotion = window.matchMedia?.('(prefers-reduced-motion: reduce)').matches ?? false;
+    this.ui = panelSkeleton(byId('lesson'));
+    this.store = createProgressStore();
+    this.assignment = assignmentOf(params);
+    this.runner = new LessonRunner({ bcs, catalogue, store: this.store, assignment: this.assignment, reducedMotion: this.reducedMotion });
+    this.glossary = createGlossary(catalogue.glossary);
+    this.embedApi = setupEmbed({ runner: this.runner, bcs, params, reducedMotion: this.reducedMotion });
+    this.view = null;
+    this.lastUpdate = 0;
+    this.pending = false;
+  }
+
+  announce(text) {
+    const a = byId('lesson-announcer');
+    a.textContent = '';
+    requestAnimationFrame(() => { a.textContent = text; });
+  }
+
+  // Live values, task predicates and the scene's description, from one state().
+  update() {
+    this.pending = false;
+    this.lastUpdate = performance.now();
+    if (!this.runner.current()) return;
+    const st = this.bcs.state();
+    this.runner.checkTasks(st);
+    this.view?.update(st);
+    this.ui.description.textContent = describeScene(st);
+    this.refreshBar();
+  }
+
   // At most one update per 150 ms while frames are drawn (LIC animation draws every frame).
-  const scheduleUpdate = () => {
-    if (pending) return;
-    pending = true;
-    const wait = Math.max(0, 150 - (performance.now() - lastUpdate));
-    setTimeout(() => requestAnimationFrame(update), wait);
-  };
+  scheduleUpdate() {
+    if (this.pending) return;
+    this.pending = true;
+    const wait = Math.max(0, 150 - (performance.now() - this.lastUpdate));
+    setTimeout(() => requestAnimationFrame(() => this.update()), wait);
+  }
 
-  const act = async (fn) => {
+  // Runs one edit of the page's controls; a failure is shown and announced, never thrown.
+  async act(fn) {
     try {
       await fn();
     } catch (e) {
-      showMessage(t('controls.error', { error: e.message }));
-      announce(t('controls.error', { error: e.message }));
+      this.showMessage(t('controls.error', { error: e.message }));
+      this.announce(t('controls.error', { error: e.message }));
     }
-    await bcs.waitFrames(1);
-    update();
-  };
+    await this.bcs.waitFrames(1);
+    this.update();
+  }
 
   // Says so once the progress can no longer be stored (blocked from the start, or full later).
-  function refreshNotice() {
+  refreshNotice() {
+    const { store, ui } = this;
     if (!store.problem || !ui.notice.hidden) return;
     ui.notice.textContent = store.problem === 'blocked' ? t('storage.blocked') : t('storage.full');
     ui.notice.hidden = false;
   }
 
-  function refreshBar() {
-    refreshNotice();
-    const st = runner.lessonState();
+  refreshBar() {
+    this.refreshNotice();
+    const st = this.runner.lessonState();
     if (!st.lesson) return;
     byId('lesson-title').textContent = `${st.title} \u00b7 `;
     byId('lesson-step-of').textContent = t('step.of', { n: st.step + 1, total: st.steps });
@@ -130,146 +156,177 @@ export async function setupLessonPage(bcs, showMessage, params) {
     byId('lesson-blocked').hidden = st.canNext;
   }
 
-  const showPane = (which) => {
+  showPane(which) {
+    const { ui } = this;
     ui.list.hidden = which !== 'list';
     ui.summary.hidden = which !== 'summary';
     ui.step.hidden = which !== 'step';
     byId('lesson-list-toggle').setAttribute('aria-expanded', String(which === 'list'));
     byId('lesson-list-toggle').textContent = which === 'list' ? t('list.close') : t('list.open');
-  };
-  const openList = () => {
-    renderList(ui.list, runner, { open: (id) => openLesson(id, store.lesson(id)?.step ?? 0), openFile, isCustom: (id) => catalogue.entries.some((e) => e.id === id && e.custom), embed, openSummary });
-    showPane('list');
+  }
+
+  openList() {
+    renderList(this.ui.list, this.runner, {
+      open: (id) => this.openLesson(id, this.store.lesson(id)?.step ?? 0),
+      openFile: (file) => this.openFile(file),
+      isCustom: (id) => this.catalogue.entries.some((e) => e.id === id && e.custom),
+      embed: this.embed,
+      openSummary: () => this.openSummary(),
+    });
+    this.showPane('list');
     byId('lesson-list-title').focus();
-  };
-  function openSummary() {
-    renderSummary(ui.summary, runner.summary(), { announce });
-    showPane('summary');
+  }
+
+  openSummary() {
+    renderSummary(this.ui.summary, this.runner.summary(), { announce: (text) => this.announce(text) });
+    this.showPane('summary');
     byId('summary-title').focus();
   }
 
-  async function openLesson(id, step) {
+  async openLesson(id, step) {
     try {
-      showPane('step');
-      return await runner.openLesson(id, step);
+      this.showPane('step');
+      return await this.runner.openLesson(id, step);
     } catch (e) {
-      showMessage(e.message);
+      this.showMessage(e.message);
       throw e;
     }
   }
 
-  async function openFile(file) {
-    const entry = lessonEntry(await file.text(), file.name, true);
-    addCustom(entry);
+  async openFile(file) {
+    return this.addCustom(lessonEntry(await file.text(), file.name, true));
   }
-  function addCustom(entry) {
-    catalogue.entries = [...catalogue.entries.filter((e) => !(e.custom && e.id === entry.id)), entry];
-    if (entry.lesson) return openLesson(entry.id, 0);
-    showMessage(t('file.error', { error: entry.error }));
-    openList();
+
+  addCustom(entry) {
+    this.catalogue.entries = [...this.catalogue.entries.filter((e) => !(e.custom && e.id === entry.id)), entry];
+    if (entry.lesson) return this.openLesson(entry.id, 0);
+    this.showMessage(t('file.error', { error: entry.error }));
+    this.openList();
     return null;
   }
 
-  runner.on('step', ({ lesson, step }) => {
-    const c = runner.current();
-    ui.step.setAttribute('aria-busy', 'true');
-    view = renderStep(ui.step, c.lesson, c.step, { runner, bcs, act, reducedMotion, glossary: catalogue.glossary, openGlossary: glossary.open, onTaskDone: () => update() });
-    refreshBar();
+  onStep({ lesson, step }) {
+    const c = this.runner.current();
+    this.ui.step.setAttribute('aria-busy', 'true');
+    this.view = renderStep(this.ui.step, c.lesson, c.step, {
+      runner: this.runner, bcs: this.bcs, act: (fn) => this.act(fn), reducedMotion: this.reducedMotion,
+      glossary: this.catalogue.glossary, openGlossary: (term) => this.glossary.open(term), onTaskDone: () => this.update(),
+    });
+    this.refreshBar();
     const hash = `#lesson=${encodeURIComponent(lesson)}&step=${step + 1}`;
     if (location.hash !== hash) history.replaceState(null, '', location.pathname + location.search + hash);
-    announce(t('step.announce', { lesson: c.lesson.title, n: step + 1, total: c.lesson.steps.length, title: c.step.title }));
-  });
-  runner.on('shown', () => {
-    ui.step.removeAttribute('aria-busy');
-    update();
-    // For tests/browser/lessons_bench.mjs: when the first step's scene was drawn.
-    if (!performance.getEntriesByName('bcs-first-step-shown').length) performance.mark('bcs-first-step-shown');
-  });
-  runner.on('task', () => refreshBar());
-  runner.on('announce', ({ kind, task, hint }) => {
-    const plain = (h) => String(h ?? '').replace(/<[^>]*>/g, '').trim();
-    if (kind === 'correct') announce(t('task.announceCorrect', { explanation: plain(task.explanation) }));
-    else if (kind === 'wrong') announce(t('task.announceWrong', { hint: hint || t('task.wrong') }));
-    else if (kind === 'done') announce(t('task.announceDone', { prompt: plain(task.prompt) }));
-  });
-  runner.on('finished', () => {
-    if (assignment || !embed) openSummary();
-  });
+    this.announce(t('step.announce', { lesson: c.lesson.title, n: step + 1, total: c.lesson.steps.length, title: c.step.title }));
+  }
 
-  byId('lesson-back').addEventListener('click', () => act(() => runner.prevStep()));
-  byId('lesson-next').addEventListener('click', () => act(() => runner.nextStep()));
-  byId('lesson-list-toggle').addEventListener('click', () => (ui.list.hidden ? openList() : (showPane('step'), byId('step-title')?.focus())));
-  ui.explore.addEventListener('change', () => act(() => bcs.setPanelsVisible(ui.explore.checked)));
-  byId('glossary-open').addEventListener('click', () => glossary.open());
-  const showLink = async (url) => {
+  onAnnounce({ kind, task, hint }) {
+    const plain = (h) => String(h ?? '').replace(/<[^>]*>/g, '').trim();
+    if (kind === 'correct') this.announce(t('task.announceCorrect', { explanation: plain(task.explanation) }));
+    else if (kind === 'wrong') this.announce(t('task.announceWrong', { hint: hint || t('task.wrong') }));
+    else if (kind === 'done') this.announce(t('task.announceDone', { prompt: plain(task.prompt) }));
+  }
+
+  wireRunner() {
+    const r = this.runner;
+    r.on('step', (d) => this.onStep(d));
+    r.on('shown', () => {
+      this.ui.step.removeAttribute('aria-busy');
+      this.update();
+      // For tests/browser/lessons_bench.mjs: when the first step's scene was drawn.
+      if (!performance.getEntriesByName('bcs-first-step-shown').length) performance.mark('bcs-first-step-shown');
+    });
+    r.on('task', () => this.refreshBar());
+    r.on('announce', (d) => this.onAnnounce(d));
+    r.on('finished', () => { if (this.assignment || !this.embed) this.openSummary(); });
+  }
+
+  async showLink(url) {
     const out = byId('link-output');
     out.textContent = (await copyText(url)) ? t('tools.copied', { url }) : t('tools.copyFailed', { url });
-    announce(out.textContent);
-  };
-  byId('copy-step-link').addEventListener('click', () => showLink(location.href));
-  byId('copy-scene-link').addEventListener('click', () => act(() => {
-    const base = new URL(location.pathname, location.origin);
-    base.searchParams.set('explore', '1');
-    return showLink(bcs.sceneUrl(base.href));
-  }));
-  window.addEventListener('hashchange', () => {
-    const d = deepLink();
-    const c = runner.current();
-    if (d && (!c || c.lesson.id !== d.lesson || c.index !== d.step)) openLesson(d.lesson, d.step).catch(() => {});
-  });
-  bcs.onFrame(scheduleUpdate);
+    this.announce(out.textContent);
+  }
 
-  Object.assign(bcs, {
-    lessons: () => runner.lessons(),
-    openLesson: (id, step = 0) => openLesson(id, step),
-    lessonState: () => runner.lessonState(),
-    answerTask: (id, value) => runner.answerTask(id, value),
-    revealAnswer: (id) => runner.revealAnswer(id),
-    runSolution: (id) => runner.runSolution(id),
-    nextStep: () => runner.nextStep(),
-    prevStep: () => runner.prevStep(),
-    lessonSummary: () => runner.summary(),
-    lessonSettled: () => runner.whenShown().catch(() => {}).then(() => runner.lessonState()),
-    addLessonText: (text, name = 'custom.md') => addCustom(lessonEntry(text, name, true)),
-  });
+  wireControls() {
+    const { ui, runner, bcs } = this;
+    byId('lesson-back').addEventListener('click', () => this.act(() => runner.prevStep()));
+    byId('lesson-next').addEventListener('click', () => this.act(() => runner.nextStep()));
+    byId('lesson-list-toggle').addEventListener('click', () => (ui.list.hidden ? this.openList() : (this.showPane('step'), byId('step-title')?.focus())));
+    ui.explore.addEventListener('change', () => this.act(() => bcs.setPanelsVisible(ui.explore.checked)));
+    byId('glossary-open').addEventListener('click', () => this.glossary.open());
+    byId('copy-step-link').addEventListener('click', () => this.showLink(location.href));
+    byId('copy-scene-link').addEventListener('click', () => this.act(() => {
+      const base = new URL(location.pathname, location.origin);
+      base.searchParams.set('explore', '1');
+      return this.showLink(bcs.sceneUrl(base.href));
+    }));
+    window.addEventListener('hashchange', () => {
+      const d = deepLink();
+      const c = runner.current();
+      if (d && (!c || c.lesson.id !== d.lesson || c.index !== d.step)) this.openLesson(d.lesson, d.step).catch(() => {});
+    });
+    bcs.onFrame(() => this.scheduleUpdate());
+  }
 
-  await bcs.sceneReady;
-  bcs.setPanelsVisible(false);  // a lesson shows only what it needs; "Explore freely" brings them back
-  refreshNotice();
-  const first = await firstLesson();
-  if (first) await openLesson(first.lesson, first.step).catch(() => openList());
-  else openList();
-  embedApi.ready({ lessons: runner.lessons().map((l) => l.id) });
+  publishBridge() {
+    const r = this.runner;
+    Object.assign(this.bcs, {
+      lessons: () => r.lessons(),
+      openLesson: (id, step = 0) => this.openLesson(id, step),
+      lessonState: () => r.lessonState(),
+      answerTask: (id, value) => r.answerTask(id, value),
+      revealAnswer: (id) => r.revealAnswer(id),
+      runSolution: (id) => r.runSolution(id),
+      nextStep: () => r.nextStep(),
+      prevStep: () => r.prevStep(),
+      lessonSummary: () => r.summary(),
+      lessonSettled: () => r.whenShown().catch(() => {}).then(() => r.lessonState()),
+      addLessonText: (text, name = 'custom.md') => this.addCustom(lessonEntry(text, name, true)),
+    });
+  }
 
-  async function firstLesson() {
-    const preview = params.get('preview');
+  // Where the page opens: a preview, a deep link, the assignment's open lesson, the step last
+  // open, or the first lesson.
+  async firstLesson() {
+    const preview = this.params.get('preview');
     if (preview) {
-      const url = new URL(preview, location.href);
-      if (url.origin !== location.origin) { showMessage(t('file.previewBad', { url: url.href })); }
-      else {
-        try {
-          const res = await fetch(url);
-          if (!res.ok) throw new Error(`HTTP ${res.status}`);
-          const entry = lessonEntry(await res.text(), url.pathname.split('/').pop() || 'preview.md', true);
-          catalogue.entries = [...catalogue.entries, entry];
-          if (entry.lesson) return { lesson: entry.id, step: 0 };
-          showMessage(t('file.error', { error: entry.error }));
-          return null;
-        } catch (e) {
-          showMessage(t('file.error', { error: `${url.pathname}: ${e.message}` }));
-        }
+      const entry = await previewEntry(preview, this.showMessage);
+      if (entry) {
+        this.catalogue.entries = [...this.catalogue.entries, entry];
+        if (entry.lesson) return { lesson: entry.id, step: 0 };
+        this.showMessage(t('file.error', { error: entry.error }));
+        return null;
       }
     }
-    const ok = runner.lessons();
+    const ok = this.runner.lessons();
     const link = deepLink();
     if (link && ok.some((l) => l.id === link.lesson)) return link;
-    if (link) showMessage(`there is no lesson '${link.lesson}' here: showing ${ok[0]?.title ?? 'the list'}`);
-    const last = store.last;
-    if (assignment) {
+    if (link) this.showMessage(`there is no lesson '${link.lesson}' here: showing ${ok[0]?.title ?? 'the list'}`);
+    const last = this.store.last;
+    if (this.assignment) {
       const open = ok.find((l) => !l.completed) ?? ok[0];
-      return open ? { lesson: open.id, step: last?.lesson === open.id ? last.step : (store.lesson(open.id)?.step ?? 0) } : null;
+      return open ? { lesson: open.id, step: last?.lesson === open.id ? last.step : (this.store.lesson(open.id)?.step ?? 0) } : null;
     }
     if (last && ok.some((l) => l.id === last.lesson)) return last;
     return ok[0] ? { lesson: ok[0].id, step: 0 } : null;
   }
+
+  async start() {
+    this.wireRunner();
+    this.wireControls();
+    this.publishBridge();
+    await this.bcs.sceneReady;
+    this.bcs.setPanelsVisible(false);  // a lesson shows only what it needs; "Explore freely" brings them back
+    this.refreshNotice();
+    const first = await this.firstLesson();
+    if (first) await this.openLesson(first.lesson, first.step).catch(() => this.openList());
+    else this.openList();
+    this.embedApi.ready({ lessons: this.runner.lessons().map((l) => l.id) });
+  }
+}
+
+export async function setupLessonPage(bcs, showMessage, params) {
+  setLanguage(params.get('lang') ?? 'en');
+  if (params.get('embed') === '1') document.body.classList.add('embed');
+  document.body.classList.add('lesson-mode');
+  const catalogue = await loadCatalogue({ lang: params.get('lang') ?? 'en' });
+  await new LessonPage({ bcs, showMessage, params, catalogue }).start();
 }

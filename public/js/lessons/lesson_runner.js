@@ -16,236 +16,250 @@ export function parseNumber(value) {
 }
 
 const plain = (html) => String(html ?? '').replace(/<[^>]*>/g, '').replace(/\s+/g, ' ').trim();
+const freshTask = () => ({ done: false, correct: false, firstTry: false, attempts: 0, answers: [], usedSolution: false, revealed: false });
 
-export function createLessonRunner({ bcs, catalogue, store, assignment = null, reducedMotion = false, now = () => Date.now() }) {
-  const listeners = {};
-  const emit = (name, detail) => (listeners[name] ?? []).forEach((fn) => fn(detail));
-  let current = null;   // { entry, step }
-  let queue = Promise.resolve();  // scene changes, one after another
-  let checking = false;
+// Whether a typed value is the expected one: {invalid} for no number / no choice.
+function judge(task, value, expected) {
+  if (task.choices) {
+    const v = String(value ?? '').trim().toLowerCase();
+    if (!task.choices.some((c) => c.toLowerCase() === v)) return { invalid: true };
+    return { correct: v === String(expected).trim().toLowerCase() };
+  }
+  const v = parseNumber(value);
+  if (v === null) return { invalid: true };
+  return { correct: typeof expected === 'number' && Math.abs(v - expected) <= task.tolerance };
+}
 
-  const entries = () => catalogue.entries;
-  const inScope = (e) => !assignment || assignment.ids.includes(e.id) || e.custom;
-  const find = (id) => {
-    const e = entries().find((x) => x.id === id && (x.lesson || x.error));
-    if (!e) throw new Error(`there is no lesson '${id}': the lessons are ${entries().filter((x) => x.lesson).map((x) => x.id).join(', ')}`);
+export class LessonRunner {
+  // catalogue: {entries}; store: progress_store.js; assignment: {key, title, ids} or null.
+  constructor({ bcs, catalogue, store, assignment = null, reducedMotion = false, now = () => Date.now() }) {
+    Object.assign(this, { bcs, catalogue, store, assignment, reducedMotion, now });
+    this.listeners = {};
+    this.open = null;                 // { entry, step }
+    this.queue = Promise.resolve();   // scene changes, one after another
+    this.checking = false;
+  }
+
+  on(name, fn) {
+    (this.listeners[name] ??= []).push(fn);
+    return () => { this.listeners[name] = this.listeners[name].filter((f) => f !== fn); };
+  }
+  emit(name, detail) { (this.listeners[name] ?? []).forEach((fn) => fn(detail)); }
+
+  get lesson() { return this.open?.entry.lesson; }
+  get step() { return this.lesson?.steps[this.open.step]; }
+  inScope(e) { return !this.assignment || this.assignment.ids.includes(e.id) || e.custom; }
+  entries() { return this.catalogue.entries.filter((e) => this.inScope(e)); }
+  record(id) { return this.store.lesson(id) ?? { tasks: {}, completedSteps: [] }; }
+  taskRec(lessonId, taskId) { return this.record(lessonId).tasks[taskId] ?? freshTask(); }
+  updateTask(taskId, fn) {
+    this.store.updateLesson(this.lesson.id, (r) => fn(r.tasks[taskId] ??= freshTask()));
+  }
+  stepDone(s) { return s.tasks.every((x) => this.taskRec(this.lesson.id, x.id).done); }
+  current() { return this.open ? { lesson: this.lesson, step: this.step, index: this.open.step } : null; }
+
+  find(id) {
+    const e = this.catalogue.entries.find((x) => x.id === id && (x.lesson || x.error));
+    if (!e) throw new Error(`there is no lesson '${id}': the lessons are ${this.catalogue.entries.filter((x) => x.lesson).map((x) => x.id).join(', ')}`);
     if (!e.lesson) throw new Error(e.error);
     return e;
-  };
-  const lesson = () => current?.entry.lesson;
-  const step = () => lesson()?.steps[current.step];
-  const record = (id) => store.lesson(id) ?? { tasks: {}, completedSteps: [] };
-  const taskRec = (lessonId, taskId) => record(lessonId).tasks[taskId] ?? { done: false, correct: false, firstTry: false, attempts: 0, answers: [], usedSolution: false, revealed: false };
-  const updateTask = (taskId, fn) => store.updateLesson(lesson().id, (r) => {
-    const t = r.tasks[taskId] ?? (r.tasks[taskId] = { done: false, correct: false, firstTry: false, attempts: 0, answers: [], usedSolution: false, revealed: false });
-    fn(t);
-  });
-  const currentTask = (id, kind) => {
-    if (!lesson()) throw new Error('no lesson is open: call openLesson(id, step) first');
-    const task = lesson().tasks.find((x) => x.id === id);
-    if (!task) throw new Error(`lesson ${lesson().id} has no task '${id}'`);
-    if (task.step !== current.step) throw new Error(`task '${id}' is on step ${task.step + 1}, not on the step shown (${current.step + 1})`);
+  }
+
+  currentTask(id, kind) {
+    if (!this.lesson) throw new Error('no lesson is open: call openLesson(id, step) first');
+    const task = this.lesson.tasks.find((x) => x.id === id);
+    if (!task) throw new Error(`lesson ${this.lesson.id} has no task '${id}'`);
+    if (task.step !== this.open.step) throw new Error(`task '${id}' is on step ${task.step + 1}, not on the step shown (${this.open.step + 1})`);
     if (kind && task.kind !== kind) throw new Error(`task '${id}' is a ${task.kind} task`);
     return task;
-  };
-  const stepDone = (s) => s.tasks.every((x) => taskRec(lesson().id, x.id).done);
-
-  // The step's scene with the reveals of the predict tasks already answered on top.
-  const stepScene = () => step().tasks.reduce((sc, x) => (x.reveal && taskRec(lesson().id, x.id).done ? resolveScene(sc, x.reveal) : sc), step().scene);
-  const show = () => {
-    const s = stepScene();
-    const shown = queue.catch(() => {}).then(() => applyScene(bcs, s, { reducedMotion }));  // a failed scene does not block the next
-    queue = shown;
-    return shown;
-  };
-
-  const lessonScore = (l) => {
-    let score = 0;
-    for (const x of l.tasks) {
-      const r = taskRec(l.id, x.id);
-      if (x.kind === 'predict' ? r.firstTry : r.done && !r.usedSolution) score += 1;
-    }
-    return score;
-  };
-
-  function completeStep(index) {
-    const l = lesson();
-    if (record(l.id).completedSteps?.includes(index)) return;
-    store.updateLesson(l.id, (r) => { r.completedSteps = [...new Set([...(r.completedSteps ?? []), index])].sort((a, b) => a - b); });
-    const tasks = l.steps[index].tasks;
-    const correct = tasks.every((x) => (x.kind === 'predict' ? taskRec(l.id, x.id).firstTry : !taskRec(l.id, x.id).usedSolution));
-    emit('step-completed', { lesson: l.id, step: index, correct });
-    if (record(l.id).completedSteps.length === l.steps.length && !record(l.id).completedAt) {
-      store.updateLesson(l.id, (r) => { r.completedAt = now(); });
-      emit('lesson-completed', { lesson: l.id, score: lessonScore(l), total: l.tasks.length });
-      if (assignment && assignment.ids.every((id) => entries().some((e) => e.id === id && e.lesson && record(id).completedAt)))
-        store.updateAssignment(assignment.key, (a) => { a.completedAt ??= now(); });
-    }
   }
 
-  function afterTaskChange(task) {
-    emit('task', { lesson: lesson().id, task: task.id });
-    if (stepDone(step())) completeStep(current.step);
+  // The step's scene with the reveals of the predict tasks already answered on top; shown
+  // after whatever scene change is under way (a failed one does not block the next).
+  show() {
+    const s = this.step.tasks.reduce((sc, x) => (x.reveal && this.taskRec(this.lesson.id, x.id).done ? resolveScene(sc, x.reveal) : sc), this.step.scene);
+    this.queue = this.queue.catch(() => {}).then(() => applyScene(this.bcs, s, { reducedMotion: this.reducedMotion }));
+    return this.queue;
+  }
+  whenShown() { return this.queue; }
+
+  lessons() {
+    return this.entries().filter((e) => e.lesson).map(({ lesson: l }) => ({
+      id: l.id, title: l.title, summary: l.summary, minutes: l.minutes, prerequisites: l.prerequisites, steps: l.steps.length,
+      tasks: l.tasks.map((x) => ({ id: x.id, step: x.step, kind: x.kind })),
+      completedSteps: this.record(l.id).completedSteps?.length ?? 0, completed: Boolean(this.record(l.id).completedAt),
+    }));
   }
 
-  // Evaluates the open step's do-task predicates on state(); marks the ones that now hold.
-  function checkTasks(st = null) {
-    if (!lesson() || checking) return [];
-    checking = true;
+  async openLesson(id, index = 0) {
+    const e = this.find(id);
+    const n = e.lesson.steps.length;
+    if (!Number.isInteger(index) || index < 0 || index >= n) throw new Error(`lesson ${id} has steps 1 to ${n} (openLesson takes 0 to ${n - 1}), not ${index}`);
+    this.open = { entry: e, step: index };
+    this.store.updateLesson(id, (r) => { r.step = index; r.startedAt ??= this.now(); });
+    if (this.assignment?.ids.includes(id)) this.store.updateAssignment(this.assignment.key, (a) => { a.startedAt ??= this.now(); });
+    this.store.setLast({ lesson: id, step: index });
+    this.emit('step', { lesson: id, step: index });
+    await this.show();
+    this.checkTasks();
+    this.emit('shown', { lesson: id, step: index });
+    return this.lessonState();
+  }
+
+  lessonState() {
+    if (!this.lesson) return { lesson: null, step: null, steps: 0, tasks: [], canNext: false, summary: this.summary() };
+    const l = this.lesson, r = this.record(l.id);
+    return {
+      lesson: l.id, title: l.title, step: this.open.step, steps: l.steps.length, stepTitle: this.step.title,
+      tasks: l.tasks.map((x) => {
+        const t = this.taskRec(l.id, x.id);
+        return { id: x.id, kind: x.kind, step: x.step, done: t.done, correct: t.correct, attempts: t.attempts };
+      }),
+      canNext: this.stepDone(this.step), completedSteps: r.completedSteps ?? [], completed: Boolean(r.completedAt),
+      summary: this.summary(),
+    };
+  }
+
+  lessonScore(l) {
+    return l.tasks.filter((x) => {
+      const r = this.taskRec(l.id, x.id);
+      return x.kind === 'predict' ? r.firstTry : r.done && !r.usedSolution;
+    }).length;
+  }
+
+  completeStep(index) {
+    const l = this.lesson;
+    if (this.record(l.id).completedSteps?.includes(index)) return;
+    this.store.updateLesson(l.id, (r) => { r.completedSteps = [...new Set([...(r.completedSteps ?? []), index])].sort((a, b) => a - b); });
+    const correct = l.steps[index].tasks.every((x) => (x.kind === 'predict' ? this.taskRec(l.id, x.id).firstTry : !this.taskRec(l.id, x.id).usedSolution));
+    this.emit('step-completed', { lesson: l.id, step: index, correct });
+    if (this.record(l.id).completedSteps.length !== l.steps.length || this.record(l.id).completedAt) return;
+    this.store.updateLesson(l.id, (r) => { r.completedAt = this.now(); });
+    this.emit('lesson-completed', { lesson: l.id, score: this.lessonScore(l), total: l.tasks.length });
+    const a = this.assignment;
+    if (a && a.ids.every((id) => this.catalogue.entries.some((e) => e.id === id && e.lesson && this.record(id).completedAt)))
+      this.store.updateAssignment(a.key, (x) => { x.completedAt ??= this.now(); });
+  }
+
+  afterTaskChange(task) {
+    this.emit('task', { lesson: this.lesson.id, task: task.id });
+    if (this.stepDone(this.step)) this.completeStep(this.open.step);
+  }
+
+  // Evaluates the open step's do-task predicates on `st` (default state()); marks the ones
+  // that now hold. Returns their ids.
+  checkTasks(st = null) {
+    if (!this.lesson || this.checking) return [];
+    this.checking = true;
     const newly = [];
     try {
-      st ??= bcs.state();
-      for (const task of step().tasks) {
-        if (task.kind !== 'do' || taskRec(lesson().id, task.id).done) continue;
+      st ??= this.bcs.state();
+      for (const task of this.step.tasks) {
+        if (task.kind !== 'do' || this.taskRec(this.lesson.id, task.id).done) continue;
         let ok = false;
         try { ok = Boolean(task.done.evaluate(st)); } catch { ok = false; }
         if (!ok) continue;
-        updateTask(task.id, (r) => { r.done = true; r.correct = !r.usedSolution; r.doneAt = now(); });
+        this.updateTask(task.id, (r) => { r.done = true; r.correct = !r.usedSolution; r.doneAt = this.now(); });
         newly.push(task.id);
-        emit('announce', { kind: 'done', task });
-        afterTaskChange(task);
+        this.emit('announce', { kind: 'done', task });
+        this.afterTaskChange(task);
       }
     } finally {
-      checking = false;
+      this.checking = false;
     }
     return newly;
   }
 
-  function lessonSummary(l) {
-    const r = record(l.id);
+  answerTask(id, value) {
+    const task = this.currentTask(id, 'predict');
+    const before = this.taskRec(this.lesson.id, id);
+    if (before.done) return { correct: before.correct, explanation: task.explanation, hint: null, attempts: before.attempts, already: true };
+    const verdict = judge(task, value, task.answer.evaluate(this.bcs.state()));
+    if (verdict.invalid) return { correct: false, invalid: true, explanation: '', hint: null, attempts: before.attempts };
+    const { correct } = verdict;
+    this.updateTask(id, (r) => {
+      r.attempts += 1;
+      r.answers.push(String(value));
+      if (correct) Object.assign(r, { done: true, correct: true, firstTry: r.attempts === 1, doneAt: this.now() });
+    });
+    const rec = this.taskRec(this.lesson.id, id);
+    const hint = correct || task.hints.length === 0 ? null : task.hints[Math.min(rec.attempts, task.hints.length) - 1];
+    this.emit('announce', { kind: correct ? 'correct' : 'wrong', task, hint: plain(hint) });
+    if (correct) {
+      this.afterTaskChange(task);
+      if (task.reveal) this.show();
+    } else {
+      this.emit('task', { lesson: this.lesson.id, task: id });
+    }
+    return { correct, explanation: correct ? task.explanation : '', hint, attempts: rec.attempts };
+  }
+
+  // Gives up on a predict task: it is done, not correct; the answer is returned.
+  revealAnswer(id) {
+    const task = this.currentTask(id, 'predict');
+    const answer = task.answer.evaluate(this.bcs.state());
+    if (!this.taskRec(this.lesson.id, id).done) {
+      this.updateTask(id, (r) => Object.assign(r, { done: true, revealed: true, doneAt: this.now() }));
+      this.afterTaskChange(task);
+      if (task.reveal) this.show();
+    }
+    return { answer, explanation: task.explanation };
+  }
+
+  async runSolution(id) {
+    const task = this.currentTask(id, 'do');
+    if (!this.taskRec(this.lesson.id, id).done) this.updateTask(id, (r) => { r.usedSolution = true; });
+    for (const { method, args } of task.solution)
+      await this.bcs[method](...(method === 'setStep' ? [stepIndex(this.bcs, args[0])] : args));
+    await this.bcs.waitFrames(1);
+    this.checkTasks();
+    return { done: this.taskRec(this.lesson.id, id).done };
+  }
+
+  async nextStep() {
+    if (!this.lesson) throw new Error('no lesson is open');
+    if (!this.stepDone(this.step)) throw new Error('this step has tasks that are not done yet');
+    this.completeStep(this.open.step);
+    if (this.open.step + 1 < this.lesson.steps.length) return this.openLesson(this.lesson.id, this.open.step + 1);
+    const ids = this.assignment?.ids ?? [];
+    const nextId = ids[ids.indexOf(this.lesson.id) + 1];
+    if (ids.includes(this.lesson.id) && nextId && this.catalogue.entries.some((e) => e.id === nextId && e.lesson)) return this.openLesson(nextId, 0);
+    this.emit('finished', { lesson: this.lesson.id });
+    return this.lessonState();
+  }
+
+  async prevStep() {
+    if (!this.lesson) throw new Error('no lesson is open');
+    if (this.open.step === 0) return this.lessonState();
+    return this.openLesson(this.lesson.id, this.open.step - 1);
+  }
+
+  lessonSummary(l) {
+    const r = this.record(l.id);
     return {
-      id: l.id, title: l.title, completed: Boolean(r.completedAt), score: lessonScore(l), total: l.tasks.length,
-      seconds: r.startedAt ? Math.round(((r.completedAt ?? now()) - r.startedAt) / 1000) : 0,
+      id: l.id, title: l.title, completed: Boolean(r.completedAt), score: this.lessonScore(l), total: l.tasks.length,
+      seconds: r.startedAt ? Math.round(((r.completedAt ?? this.now()) - r.startedAt) / 1000) : 0,
       tasks: l.tasks.map((x) => {
-        const t = taskRec(l.id, x.id);
-        return { id: x.id, kind: x.kind, step: x.step, answers: t.answers, attempts: t.attempts, done: t.done,
-                 correct: t.correct, firstTry: x.kind === 'predict' ? t.firstTry : t.done && !t.usedSolution, usedSolution: t.usedSolution, revealed: t.revealed };
+        const t = this.taskRec(l.id, x.id);
+        return { id: x.id, kind: x.kind, step: x.step, answers: t.answers, attempts: t.attempts, done: t.done, correct: t.correct,
+                 firstTry: x.kind === 'predict' ? t.firstTry : t.done && !t.usedSolution, usedSolution: t.usedSolution, revealed: t.revealed };
       }),
     };
   }
 
-  function summary() {
-    const list = assignment ? assignment.ids.map((id) => entries().find((e) => e.id === id)?.lesson).filter(Boolean) : lesson() ? [lesson()] : [];
-    const lessons = list.map(lessonSummary);
-    const a = assignment ? store.assignment(assignment.key) : null;
+  // The assignment's summary, or the open lesson's when there is no assignment.
+  summary() {
+    const a = this.assignment;
+    const list = a ? a.ids.map((id) => this.catalogue.entries.find((e) => e.id === id)?.lesson).filter(Boolean) : this.lesson ? [this.lesson] : [];
+    const lessons = list.map((l) => this.lessonSummary(l));
+    const rec = a ? this.store.assignment(a.key) : null;
     return {
-      title: assignment?.title ?? lesson()?.title ?? '',
+      title: a?.title ?? this.lesson?.title ?? '',
       lessons,
       score: lessons.reduce((s, l) => s + l.score, 0),
       total: lessons.reduce((s, l) => s + l.total, 0),
-      seconds: a?.startedAt ? Math.round(((a.completedAt ?? now()) - a.startedAt) / 1000) : lessons.reduce((s, l) => s + l.seconds, 0),
+      seconds: rec?.startedAt ? Math.round(((rec.completedAt ?? this.now()) - rec.startedAt) / 1000) : lessons.reduce((s, l) => s + l.seconds, 0),
       completed: lessons.length > 0 && lessons.every((l) => l.completed),
     };
   }
-
-  const api = {
-    on(name, fn) { (listeners[name] ??= []).push(fn); return () => { listeners[name] = listeners[name].filter((f) => f !== fn); }; },
-    get assignment() { return assignment; },
-    entries: () => entries().filter(inScope),
-    lessons: () => entries().filter((e) => e.lesson && inScope(e)).map(({ lesson: l }) => ({
-      id: l.id, title: l.title, summary: l.summary, minutes: l.minutes, prerequisites: l.prerequisites, steps: l.steps.length,
-      tasks: l.tasks.map((x) => ({ id: x.id, step: x.step, kind: x.kind })),
-      completedSteps: record(l.id).completedSteps?.length ?? 0, completed: Boolean(record(l.id).completedAt),
-    })),
-    current: () => (current ? { lesson: lesson(), step: step(), index: current.step } : null),
-    async openLesson(id, index = 0) {
-      const e = find(id);
-      const n = e.lesson.steps.length;
-      if (!Number.isInteger(index) || index < 0 || index >= n) throw new Error(`lesson ${id} has steps 1 to ${n} (openLesson takes 0 to ${n - 1}), not ${index}`);
-      current = { entry: e, step: index };
-      store.updateLesson(id, (r) => { r.step = index; r.startedAt ??= now(); });
-      if (assignment && assignment.ids.includes(id)) store.updateAssignment(assignment.key, (a) => { a.startedAt ??= now(); });
-      store.setLast({ lesson: id, step: index });
-      emit('step', { lesson: id, step: index });
-      await show();
-      checkTasks();
-      emit('shown', { lesson: id, step: index });
-      return api.lessonState();
-    },
-    lessonState() {
-      if (!lesson()) return { lesson: null, step: null, steps: 0, tasks: [], canNext: false, summary: summary() };
-      const l = lesson();
-      return {
-        lesson: l.id, title: l.title, step: current.step, steps: l.steps.length, stepTitle: step().title,
-        tasks: l.tasks.map((x) => {
-          const r = taskRec(l.id, x.id);
-          return { id: x.id, kind: x.kind, step: x.step, done: r.done, correct: r.correct, attempts: r.attempts };
-        }),
-        canNext: stepDone(step()),
-        completedSteps: record(l.id).completedSteps ?? [],
-        completed: Boolean(record(l.id).completedAt),
-        summary: summary(),
-      };
-    },
-    answerTask(id, value) {
-      const task = currentTask(id, 'predict');
-      const before = taskRec(lesson().id, id);
-      if (before.done) return { correct: before.correct, explanation: task.explanation, hint: null, attempts: before.attempts, already: true };
-      const expected = task.answer.evaluate(bcs.state());
-      let correct;
-      if (task.choices) {
-        const v = String(value ?? '').trim().toLowerCase();
-        if (!task.choices.some((c) => c.toLowerCase() === v)) return { correct: false, invalid: true, explanation: '', hint: null, attempts: before.attempts };
-        correct = v === String(expected).trim().toLowerCase();
-      } else {
-        const v = parseNumber(value);
-        if (v === null) return { correct: false, invalid: true, explanation: '', hint: null, attempts: before.attempts };
-        correct = typeof expected === 'number' && Math.abs(v - expected) <= task.tolerance;
-      }
-      updateTask(id, (r) => {
-        r.attempts += 1;
-        r.answers.push(String(value));
-        if (correct) { r.done = true; r.correct = true; r.firstTry = r.attempts === 1; r.doneAt = now(); }
-      });
-      const rec = taskRec(lesson().id, id);
-      const hint = correct || task.hints.length === 0 ? null : task.hints[Math.min(rec.attempts, task.hints.length) - 1];
-      emit('announce', { kind: correct ? 'correct' : 'wrong', task, hint: plain(hint) });
-      if (correct) {
-        afterTaskChange(task);
-        if (task.reveal) show();
-      } else {
-        emit('task', { lesson: lesson().id, task: id });
-      }
-      return { correct, explanation: correct ? task.explanation : '', hint, attempts: rec.attempts };
-    },
-    // Gives up on a predict task: it is done, not correct; the answer is returned.
-    revealAnswer(id) {
-      const task = currentTask(id, 'predict');
-      const expected = task.answer.evaluate(bcs.state());
-      if (!taskRec(lesson().id, id).done) {
-        updateTask(id, (r) => { r.done = true; r.revealed = true; r.doneAt = now(); });
-        afterTaskChange(task);
-        if (task.reveal) show();
-      }
-      return { answer: expected, explanation: task.explanation };
-    },
-    async runSolution(id) {
-      const task = currentTask(id, 'do');
-      if (!taskRec(lesson().id, id).done) updateTask(id, (r) => { r.usedSolution = true; });
-      for (const { method, args } of task.solution)
-        await bcs[method](...(method === 'setStep' ? [stepIndex(bcs, args[0])] : args));
-      await bcs.waitFrames(1);
-      checkTasks();
-      return { done: taskRec(lesson().id, id).done };
-    },
-    checkTasks,
-    async nextStep() {
-      if (!lesson()) throw new Error('no lesson is open');
-      if (!stepDone(step())) throw new Error('this step has tasks that are not done yet');
-      completeStep(current.step);
-      if (current.step + 1 < lesson().steps.length) return api.openLesson(lesson().id, current.step + 1);
-      const nextId = assignment ? assignment.ids[assignment.ids.indexOf(lesson().id) + 1] : null;
-      if (nextId && entries().some((e) => e.id === nextId && e.lesson)) return api.openLesson(nextId, 0);
-      emit('finished', { lesson: lesson().id });
-      return api.lessonState();
-    },
-    async prevStep() {
-      if (!lesson()) throw new Error('no lesson is open');
-      if (current.step === 0) return api.lessonState();
-      return api.openLesson(lesson().id, current.step - 1);
-    },
-    summary,
-    whenShown: () => queue,
-  };
-  return api;
 }
