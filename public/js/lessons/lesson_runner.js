@@ -49,7 +49,13 @@ export class LessonRunner {
   get lesson() { return this.open?.entry.lesson; }
   get step() { return this.lesson?.steps[this.open.step]; }
   inScope(e) { return !this.assignment || this.assignment.ids.includes(e.id) || e.custom; }
-  entries() { return this.catalogue.entries.filter((e) => this.inScope(e)); }
+  // The catalogue's entries (an assignment's only, in its order; custom lessons last).
+  entries() {
+    const list = this.catalogue.entries.filter((e) => this.inScope(e));
+    if (!this.assignment) return list;
+    const rank = (e) => (e.custom ? Infinity : this.assignment.ids.indexOf(e.id));
+    return list.sort((a, b) => rank(a) - rank(b));
+  }
   record(id) { return this.store.lesson(id) ?? { tasks: {}, completedSteps: [] }; }
   taskRec(lessonId, taskId) { return this.record(lessonId).tasks[taskId] ?? freshTask(); }
   updateTask(taskId, fn) {

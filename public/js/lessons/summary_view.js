@@ -27,6 +27,6 @@ export function renderSummary(container, summary, { announce }) {
     el('div', { class: 'control-row' },
       el('button', { type: 'button', id: 'summary-copy', onclick: async () => announce(await copyText(json) ? t('tools.copied', { url: 'JSON' }) : json) }, t('assignment.copy')),
       el('button', { type: 'button', id: 'summary-download', onclick: () => download('bcs-summary.json', json) }, t('assignment.download'))),
-    el('pre', { id: 'summary-json', class: 'summary-json' }, json),
+    el('pre', { id: 'summary-json', class: 'summary-json', tabindex: '0', 'aria-label': 'JSON' }, json),
   );
 }
