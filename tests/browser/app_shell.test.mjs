@@ -268,7 +268,7 @@ test('no console errors or warnings so far', () => {
 });
 
 test('narrow high-DPI screen: panel below the view, sharp drawing buffer', async () => {
-  const phone = await openPage(env, { viewport: { width: 360, height: 640 }, deviceScaleFactor: 2 });
+  const phone = await openPage(env, { pagePath: '', viewport: { width: 360, height: 640 }, deviceScaleFactor: 2 });  // the lesson page
   try {
     await waitForReady(phone.page);
     const s = await state(phone.page);

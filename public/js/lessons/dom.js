@@ -9,7 +9,11 @@ export function el(tag, attrs = {}, ...children) {
     if (v === undefined || v === null || v === false) continue;
     if (k.startsWith('on')) node.addEventListener(k.slice(2), v);
     else if (k === 'class') node.className = v;
-    else if (k === 'html') node.innerHTML = sanitize(v);
+    else if (k === 'html') {
+      node.innerHTML = sanitize(v);
+      // A wide equation scrolls sideways on a narrow screen: it must be reachable by keyboard.
+      node.querySelectorAll('.katex-display').forEach((m) => { m.tabIndex = 0; });
+    }
     else if (k in node && typeof v !== 'string') node[k] = v;
     else node.setAttribute(k, v === true ? '' : String(v));
   }

@@ -8,7 +8,7 @@ export const UI_STRINGS = {
     'mode.explorer': 'Explorer',
     'mode.explorerHint': 'Open the explorer: every panel, no lesson',
     'list.title': 'Lessons',
-    'list.open': 'Show the lesson list',
+    'list.open': 'All lessons',
     'list.close': 'Back to the lesson',
     'list.progress': '{done} of {total} steps',
     'list.completed': 'completed',
