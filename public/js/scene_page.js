@@ -87,5 +87,7 @@ export function setupScenePage(bcs, showMessage, params, { controls = true } = {
     if (s !== null) {
       try { await bcs.openSceneParam(s); } catch (e) { showMessage(e.message); }
     }
+    await bcs.waitFrames(1);
+    performance.mark('bcs-scene-shown');  // for the benchmarks: the explorer's scene is drawn
   });
 }

@@ -19,17 +19,23 @@ const stats = (xs) => {
   return `median ${q(0.5).toFixed(0)} ms, p90 ${q(0.9).toFixed(0)} ms, max ${s.at(-1).toFixed(0)} ms (${s.length} samples)`;
 };
 try {
-  const first = [];
-  for (let i = 0; i < 5; ++i) {
+  // Alternately the lesson page and, as the baseline on the same machine at the same time,
+  // the explorer's default scene drawn (the app's own start, no lesson).
+  const first = [], explorer = [];
+  for (let i = 0; i < 10; ++i) {
+    const lesson = i % 2 === 0;
     const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
     const page = await context.newPage();
-    await page.goto(env.baseUrl);
+    await page.goto(env.baseUrl + (lesson ? '' : '?explore=1'));
     await waitForReady(page);
-    await page.evaluate(() => window.bcs.lessonsReady);
-    first.push(await page.evaluate(() => performance.getEntriesByName('bcs-first-step-shown')[0].startTime));
+    await page.evaluate(() => window.bcs.lessonsReady ?? window.bcs.sceneReady);
+    const mark = lesson ? 'bcs-first-step-shown' : 'bcs-scene-shown';
+    await page.waitForFunction((m) => performance.getEntriesByName(m).length > 0, mark);
+    (lesson ? first : explorer).push(await page.evaluate((m) => performance.getEntriesByName(m)[0].startTime, mark));
     await context.close();
   }
   console.log(`first lesson step drawn after navigation: ${stats(first)} (goal <= 2000 ms)`);
+  console.log(`  baseline, the explorer's scene drawn after navigation: ${stats(explorer)}`);
 
   const context = await env.browser.newContext({ viewport: { width: 1280, height: 720 } });
   const page = await context.newPage();

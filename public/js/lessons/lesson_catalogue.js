@@ -33,22 +33,42 @@ export function lessonEntry(text, file, custom = false) {
   }
 }
 
+// An entry whose file is read when its lesson or error is first asked for (reading all nine
+// lessons with their math takes longer than showing the first step).
+function lazyEntry(id, file, text) {
+  let read = null;
+  const get = () => {
+    if (read) return read;
+    const entry = lessonEntry(text, file);
+    read = entry.lesson && entry.lesson.id !== id
+      ? { lesson: null, error: `${file}:2: the header says id ${entry.lesson.id}, but lessons/index.yaml lists it as ${id}` }
+      : entry;
+    return read;
+  };
+  return { id, file, custom: false, get lesson() { return get().lesson; }, get error() { return get().error; } };
+}
+
 async function loadOne(id, lang, base) {
   for (const l of lang === 'en' ? ['en'] : [lang, 'en']) {
     const file = `lessons/${id}.${l}.md`;
-    let text;
     try {
-      text = await fetchText(new URL(`${id}.${l}.md`, base));
+      return lazyEntry(id, file, await fetchText(new URL(`${id}.${l}.md`, base)));
     } catch (e) {
       if (l === 'en') return { id, file, lesson: null, error: `${file}: ${e.message}` };
-      continue;
     }
-    const entry = lessonEntry(text, file);
-    if (entry.lesson && entry.lesson.id !== id)
-      return { id, file, lesson: null, error: `${file}:2: the header says id ${entry.lesson.id}, but lessons/index.yaml lists it as ${id}` };
-    return { ...entry, id };
   }
   return null;
+}
+
+// Reads every lesson not read yet, one per idle moment (after the first step is shown).
+export function readRestWhenIdle(entries) {
+  const idle = window.requestIdleCallback ?? ((fn) => setTimeout(fn, 50));
+  const next = (i) => {
+    if (i >= entries.length) return;
+    void entries[i].lesson;
+    idle(() => next(i + 1));
+  };
+  idle(() => next(0));
 }
 
 async function loadGlossary(lang, base) {

@@ -5,7 +5,7 @@
 // deep links (#lesson=ID&step=N, N from 1), assignments, custom lessons and embedding.
 import { el, copyText } from './dom.js';
 import { t, setLanguage } from './ui_strings.js';
-import { loadCatalogue, lessonEntry } from './lesson_catalogue.js';
+import { loadCatalogue, lessonEntry, readRestWhenIdle } from './lesson_catalogue.js';
 import { createProgressStore } from './progress_store.js';
 import { LessonRunner } from './lesson_runner.js';
 import { renderStep } from './lesson_view.js';
@@ -296,11 +296,14 @@ class LessonPage {
         return null;
       }
     }
-    const ok = this.runner.lessons();
     const link = deepLink();
-    if (link && ok.some((l) => l.id === link.lesson)) return link;
-    if (link) this.showMessage(`there is no lesson '${link.lesson}' here: showing ${ok[0]?.title ?? 'the list'}`);
+    const entry = (id) => this.catalogue.entries.find((e) => e.id === id);
+    if (link && entry(link.lesson)?.lesson && this.runner.inScope(entry(link.lesson))) return link;
     const last = this.store.last;
+    if (!this.assignment && !link && last && entry(last.lesson)?.lesson) return last;
+    if (!this.assignment && !link && entry(this.catalogue.entries[0]?.id)?.lesson) return { lesson: this.catalogue.entries[0].id, step: 0 };
+    const ok = this.runner.lessons();
+    if (link) this.showMessage(`there is no lesson '${link.lesson}' here: showing ${ok[0]?.title ?? 'the list'}`);
     if (this.assignment) {
       const open = ok.find((l) => !l.completed) ?? ok[0];
       return open ? { lesson: open.id, step: last?.lesson === open.id ? last.step : (this.store.lesson(open.id)?.step ?? 0) } : null;
@@ -313,20 +316,27 @@ class LessonPage {
     this.wireRunner();
     this.wireControls();
     this.publishBridge();
+    const first = await this.firstLesson();  // read while the app may still be starting
     await this.bcs.sceneReady;
     this.bcs.setPanelsVisible(false);  // a lesson shows only what it needs; "Explore freely" brings them back
     this.refreshNotice();
-    const first = await this.firstLesson();
     if (first) await this.openLesson(first.lesson, first.step).catch(() => this.openList());
     else this.openList();
-    this.embedApi.ready({ lessons: this.runner.lessons().map((l) => l.id) });
+    readRestWhenIdle(this.catalogue.entries);
+    this.embedApi.ready({ lessons: this.runner.entries().map((e) => e.id) });
   }
 }
 
-export async function setupLessonPage(bcs, showMessage, params) {
+// Starts fetching the lesson files at once (before the app exists); start(bcs, showMessage)
+// then runs the lesson page on the app and resolves once the first step is shown.
+export function loadLessons(params) {
   setLanguage(params.get('lang') ?? 'en');
   if (params.get('embed') === '1') document.body.classList.add('embed');
   document.body.classList.add('lesson-mode');
-  const catalogue = await loadCatalogue({ lang: params.get('lang') ?? 'en' });
-  await new LessonPage({ bcs, showMessage, params, catalogue }).start();
+  const catalogue = loadCatalogue({ lang: params.get('lang') ?? 'en' });
+  return {
+    async start(bcs, showMessage) {
+      await new LessonPage({ bcs, showMessage, params, catalogue: await catalogue }).start();
+    },
+  };
 }
