@@ -75,7 +75,7 @@ test('every step of every lesson: scenes load, claims hold, do tasks false befor
   }
 });
 
-test('a scripted run of all lessons through the bridge completes each with every task right', async () => {
+test('a scripted run of all lessons through the bridge completes each one, every task checked', async () => {
   const tab = await lessonPage('');
   try {
     const completed = [];
@@ -329,3 +329,37 @@ for (const [name, init, notice] of [
     }
   });
 }
+
+test('the bridge facts lessons use: state().scene.ramification and fiberAt', async () => {
+  const tab = await openPage(env, { pagePath: '?explore=1' });
+  try {
+    await waitForReady(tab.page);
+    await tab.page.evaluate(() => window.bcs.sceneReady);
+    const r = await tab.page.evaluate(async () => {
+      const b = window.bcs;
+      await b.loadSceneJson(JSON.stringify({ schema: 1, mesh: { kind: 'primitive', name: 'torus', faces: 1200 }, N: 4,
+        field: { mode: 'prescribed', singularities: [[75, 2], [375, -1], [225, -1]], holonomy: [] } }));
+      const s = b.sceneState();
+      const vertex = b.fiberAt({ vertex: 75 }).fiber;
+      const face = b.fiberAt({ face: 10 }).fiber;
+      let bad = null;
+      try { b.fiberAt({ vertex: 99999 }); } catch (e) { bad = e.message; }
+      return { s, vertex, face, bad };
+    });
+    const gcd = (a, b) => (b ? gcd(b, a % b) : Math.abs(a));
+    assert.equal(r.s.ramification.length, 3);
+    for (const x of r.s.ramification) {
+      assert.equal(x.preimages, gcd(x.k, 4), `vertex ${x.vertex}: gcd(k, N) lifts`);
+      assert.equal(x.e, 4 / gcd(x.k, 4));
+      assert.equal(x.coverVertices.length, x.preimages);
+      assert.deepEqual(x.lifted, Array(x.preimages).fill((x.k - 4) / gcd(x.k, 4) + 1), 'measured lifted index = (k - N)/gcd + 1');
+      assert.equal(x.expectedLifted, (x.k - 4) / gcd(x.k, 4) + 1);
+      for (const a of x.coneAngle) assert.ok(Math.abs(a / x.baseAngle - x.e) < 1e-9, `cone angle ${a} = e x ${x.baseAngle}`);
+    }
+    assert.deepEqual([r.vertex.baseVertex, r.vertex.count, r.vertex.k], [75, 2, 2]);
+    assert.deepEqual([r.face.baseVertex, r.face.count], [-1, 4]);
+    assert.match(r.bad, /vertex 99999 does not exist/);
+  } finally {
+    await tab.close();
+  }
+});

@@ -10,7 +10,7 @@ export function el(tag, attrs = {}, ...children) {
     if (k.startsWith('on')) node.addEventListener(k.slice(2), v);
     else if (k === 'class') node.className = v;
     else if (k === 'html') {
-      node.innerHTML = sanitize(v);
+      node.innerHTML = sanitise(v);
       // A wide equation scrolls sideways on a narrow screen: it must be reachable by keyboard.
       node.querySelectorAll('.katex-display').forEach((m) => { m.tabIndex = 0; });
     }
@@ -21,7 +21,7 @@ export function el(tag, attrs = {}, ...children) {
   return node;
 }
 
-export function sanitize(html) {
+export function sanitise(html) {
   return DOMPurify.sanitize(String(html ?? ''), { ADD_ATTR: ['aria-hidden'] });
 }
 

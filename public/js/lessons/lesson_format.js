@@ -5,7 +5,7 @@
 // the yaml package reads every header and block, jsep (expressions.js) every expression.
 // parseLesson() returns plain data; a mistake throws a LessonError naming the file, the line
 // and what is wrong. The HTML it returns is not sanitised: the page passes it through
-// DOMPurify before showing it (lesson_view.js).
+// DOMPurify before showing it (dom.js).
 import { MarkdownIt, markdownItFrontMatter, markdownItKatex, parseDocument, LineCounter } from '../../vendor/lesson_libs.js';
 import { compileExpression, ExpressionError } from './expressions.js';
 import { checkStepScene, resolveScene, SceneError, DEFAULT_SCENE } from './step_scene.js';

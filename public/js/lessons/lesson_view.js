@@ -2,7 +2,7 @@
 // the live facts with their glossary links, and its tasks as HTML forms (predict: a number
 // or a choice, Check, hints, the explanation; do: the prompt, its controls, Show me). Every
 // action goes through the lesson runner (the bridge's calls).
-import { el, sanitize } from './dom.js';
+import { el } from './dom.js';
 import { t } from './ui_strings.js';
 import { FACTS, formatFact } from './lesson_facts.js';
 import { buildControls } from './lesson_controls.js';
@@ -126,4 +126,3 @@ export function renderStep(container, lesson, step, ctx) {
   };
 }
 
-export { sanitize };
