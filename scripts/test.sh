@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Quick start 2: install what is missing, build native + wasm, run every test:
-# native GoogleTest suites (fast and `slow` labels), the wasm core tests in Node, the
-# lesson checks, and the browser tests in headless Chromium. Exits non-zero when any test fails.
+# native GoogleTest suites (fast and `slow` labels), the wasm core tests in Node, the lesson
+# format tests and checks, and the browser tests in headless Chromium. Exits non-zero when any test fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -9,5 +9,6 @@ scripts/build_native.sh
 ctest --preset native -j2 --timeout 1800
 scripts/build_wasm.sh
 node tests/wasm/run_core_tests.mjs
+node --test tests/lessons/lesson_format.test.mjs
 node scripts/lint_lessons.mjs
 node --test --test-concurrency=1 tests/browser/

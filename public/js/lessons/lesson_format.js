@@ -97,11 +97,13 @@ function checkHeader(file, header, lineOf) {
     if (typeof p !== 'string' || !ID.test(p)) throw new LessonError(file, lineOf(['prerequisites']), `prerequisite '${p}' is not a lesson id`);
 }
 
-function scene(file, block, line, what) {
+// A scene block checked; an error names the line of the key that is wrong (lineOf and the
+// block's path in its YAML), or `line`.
+function scene(file, block, line, what, lineOf = null, path = []) {
   try {
     return checkStepScene(block);
   } catch (e) {
-    if (e instanceof SceneError) throw new LessonError(file, line, `${what}: ${e.message}`);
+    if (e instanceof SceneError) throw new LessonError(file, e.key && lineOf ? lineOf([...path, e.key]) : line, `${what}: ${e.message}`);
     throw e;
   }
 }
@@ -140,7 +142,7 @@ function predictTask(file, t, lineOf, ids) {
     id: t.id, kind: 'predict', line: lineOf([]), question: renderMarkdown(t.question), answer, choices,
     tolerance: t.tolerance ?? 1e-6, hints: hintsOf(file, t, lineOf(['hints'])),
     explanation: renderMarkdown(t.explanation ?? ''),
-    reveal: t.reveal === undefined ? null : scene(file, t.reveal, lineOf(['reveal']), `task '${t.id}' reveal`),
+    reveal: t.reveal === undefined ? null : scene(file, t.reveal, lineOf(['reveal']), `task '${t.id}' reveal`, lineOf, ['reveal']),
   };
 }
 
@@ -239,7 +241,7 @@ function parseStep(file, tokens, index, previousScene, ids) {
     if (kind === 'scene') {
       if (sawScene) throw new LessonError(file, t.map[0] + 1, 'a step has at most one scene block');
       sawScene = true;
-      step.sceneBlock = scene(file, value ?? {}, first, 'scene');
+      step.sceneBlock = scene(file, value ?? {}, first, 'scene', lineOf);
     } else if (kind === 'predict' || kind === 'do') {
       if (!value || typeof value !== 'object' || Array.isArray(value)) throw new LessonError(file, first, `a ${kind} block is a map (id, ${kind === 'do' ? 'prompt, done, solution' : 'question, answer'}, ...)`);
       const task = kind === 'predict' ? predictTask(file, value, lineOf, ids) : doTask(file, value, lineOf, ids);
@@ -273,7 +275,7 @@ export function parseLesson(text, file = 'lesson') {
   const { value: header, lineOf } = readYaml(file, fm.meta, 2, 'header');
   if (!header || typeof header !== 'object') throw new LessonError(file, 2, 'the header must be key: value lines');
   checkHeader(file, header, lineOf);
-  let current = resolveScene(DEFAULT_SCENE, header.scene ? scene(file, header.scene, lineOf(['scene']), 'header scene') : {});
+  let current = resolveScene(DEFAULT_SCENE, header.scene ? scene(file, header.scene, lineOf(['scene']), 'header scene', lineOf, ['scene']) : {});
   const ids = new Set();
   const steps = splitSteps(file, tokens).map((toks, i) => {
     const s = parseStep(file, toks, i, current, ids);
