@@ -206,7 +206,7 @@ test('touch: one finger orbits, two fingers pinch-zoom', async () => {
   const ctx = await env.browser.newContext({ viewport: { width: 900, height: 600 }, hasTouch: true });
   const p = await ctx.newPage();
   try {
-    await p.goto(env.baseUrl);
+    await p.goto(`${env.baseUrl}?explore=1`);
     await waitForReady(p);
     const cdp = await ctx.newCDPSession(p);
     const box = await p.locator('#canvas').boundingBox();
@@ -268,7 +268,7 @@ test('no console errors or warnings so far', () => {
 });
 
 test('narrow high-DPI screen: panel below the view, sharp drawing buffer', async () => {
-  const phone = await openPage(env, { viewport: { width: 360, height: 640 }, deviceScaleFactor: 2 });
+  const phone = await openPage(env, { pagePath: '', viewport: { width: 360, height: 640 }, deviceScaleFactor: 2 });  // the lesson page
   try {
     await waitForReady(phone.page);
     const s = await state(phone.page);
