@@ -53,6 +53,28 @@ std::vector<int> shortest_path(const SurfaceMesh& mesh, const std::vector<double
   return {};
 }
 
+// Every singular vertex in exactly one group of two or more whose k sum is a multiple of N.
+void check_groups(const std::vector<int>& k, int N, const std::vector<std::vector<int>>& groups) {
+  std::vector<int> seen(k.size(), 0);
+  for (size_t g = 0; g < groups.size(); ++g) {
+    long long sum = 0;
+    for (int v : groups[g]) {
+      if (v < 0 || v >= static_cast<int>(k.size()) || k[v] == 0)
+        throw CoverError("group " + std::to_string(g + 1) + " names vertex " + std::to_string(v) +
+                         ", which is not a singularity: list only singular vertices");
+      if (seen[v]++)
+        throw CoverError("singular vertex " + std::to_string(v) + " is in two groups: put each in one");
+      sum += k[v];
+    }
+    if (groups[g].size() < 2 || sum % N != 0)
+      throw CoverError("group " + std::to_string(g + 1) + " has indices summing to " + std::to_string(sum) + "/" +
+                       std::to_string(N) + ": a group needs two or more singularities whose indices sum to a whole number");
+  }
+  for (size_t v = 0; v < k.size(); ++v)
+    if (k[v] != 0 && !seen[v])
+      throw CoverError("singular vertex " + std::to_string(v) + " is in no group: give every singularity a group");
+}
+
 }  // namespace
 
 int essential_components(const SurfaceMesh& mesh, const CutGraph& cut, std::vector<int>& component) {
@@ -79,7 +101,7 @@ int essential_components(const SurfaceMesh& mesh, const CutGraph& cut, std::vect
 }
 
 CutGraphArrangement rearrange_cut_graph(const SurfaceMesh& mesh, const EdgeMatching& matching,
-                                        const std::vector<int>& k) {
+                                        const std::vector<int>& k, const std::vector<std::vector<int>>* groups) {
   const int N = matching.N, nv = mesh.num_vertices(), chi = mesh.euler_characteristic();
   std::vector<int> positive, negative;
   for (int v = 0; v < nv; ++v) {
@@ -122,9 +144,13 @@ CutGraphArrangement rearrange_cut_graph(const SurfaceMesh& mesh, const EdgeMatch
       if (in_tree[v]) blocked[v] = 1;  // later groups go around this one
     out.groups.push_back(std::move(group));
   };
+  if (groups) {
+    check_groups(k, N, *groups);
+    for (const std::vector<int>& g : *groups) grow_group(g[0], g, static_cast<int>(g.size()));
+  }
   const std::vector<int>& same = chi > 0 ? positive : negative;
   const std::vector<int>& other = chi > 0 ? negative : positive;
-  for (int g = 0; g < std::abs(chi) && N > 1; ++g) {
+  for (int g = 0; g < std::abs(chi) && N > 1 && !groups; ++g) {
     int start = -1;
     for (int v : same)
       if (!used[v]) {
@@ -135,7 +161,7 @@ CutGraphArrangement rearrange_cut_graph(const SurfaceMesh& mesh, const EdgeMatch
     grow_group(start, same, N);
   }
   for (int v : same)
-    if (!used[v]) grow_group(v, other, 2);
+    if (!used[v] && !groups) grow_group(v, other, 2);
 
   out.cut = grow_cut_graph(mesh, matching, k, -1, &keep);
   out.expected_components = N == 1 ? 0 : static_cast<int>(out.groups.size());

@@ -8,6 +8,8 @@
 // group's tree is essential (every edge separates a non-multiple of N of its members) and every
 // other cut edge has gap 0 as long as the generator holonomies are trivial. Otherwise the
 // extra essential edges are reported as extra, non-contractible components.
+// The grouping can also be given (the paper's figure 12 joins the same singularities two ways):
+// each group is then grown in the order given, from its first member.
 #include <vector>
 
 #include "core/cover/cut_graph.h"
@@ -25,9 +27,13 @@ struct CutGraphArrangement {
 };
 
 // Throws CoverError (one line, why) for singularities of higher order, or when a group cannot
-// be joined without crossing another group's path.
+// be joined without crossing another group's path. `groups` (optional): singular vertices per
+// group; every singular vertex in exactly one group of at least two whose indices sum to a
+// whole number (k sum divisible by N: the monodromy around the group is trivial), else
+// CoverError.
 CutGraphArrangement rearrange_cut_graph(const SurfaceMesh& mesh, const EdgeMatching& matching,
-                                        const std::vector<int>& k);
+                                        const std::vector<int>& k,
+                                        const std::vector<std::vector<int>>* groups = nullptr);
 
 // Components of the essential cut graph (vertices joined by edges with non-zero gap): per
 // vertex its component id, -1 for vertices without essential edges; returns the count.

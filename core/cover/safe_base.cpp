@@ -20,6 +20,31 @@ std::vector<int> singular_edges(const SurfaceMesh& mesh, const std::vector<int>&
   return out;
 }
 
+SafeBase carry_field_to_split(const SurfaceMesh& mesh, const RosyField& field, const std::vector<int>& k,
+                              const EdgeSplitResult& split, const std::string& refinement) {
+  SafeBase out;
+  const FaceFrames coarse_frames = face_frames(mesh);
+  out.mesh = SurfaceMesh::from_soup(split.soup);
+  const FaceFrames fine_frames = face_frames(out.mesh);
+  std::vector<Vec3> vectors(out.mesh.num_faces());
+  for (int f = 0; f < out.mesh.num_faces(); ++f)
+    vectors[f] = tangent_vector(coarse_frames, split.parent_face[f], field.angle[split.parent_face[f]]);
+  out.field = rosy_from_vectors(fine_frames, field.N, vectors);
+  out.parent_face = split.parent_face;
+  out.faces_added = split.faces_added;
+  out.vertices_added = split.vertices_added;
+  const EdgeMatching m = principal_matching(out.mesh, edge_transport(out.mesh, fine_frames), out.field);
+  out.k = vertex_index_k(out.mesh, m, angle_defects(out.mesh));
+  for (int v = 0; v < out.mesh.num_vertices(); ++v) {
+    const int want = v < mesh.num_vertices() ? k[v] : 0;
+    if (out.k[v] != want)
+      throw CoverError(refinement + " changed the index of vertex " + std::to_string(v) + " from " +
+                       index_string(want, field.N) + " to " + index_string(out.k[v], field.N) +
+                       ": an edge rotation sits on the pi/N tie; re-solve the field so it turns less per edge");
+  }
+  return out;
+}
+
 SafeBase split_singular_edges(const SurfaceMesh& mesh, const RosyField& field, const std::vector<int>& k) {
   SafeBase out;
   const std::vector<int> edges = singular_edges(mesh, k);
@@ -31,28 +56,8 @@ SafeBase split_singular_edges(const SurfaceMesh& mesh, const RosyField& field, c
     for (int f = 0; f < mesh.num_faces(); ++f) out.parent_face[f] = f;
     return out;
   }
-  EdgeSplitResult split = split_edges(mesh, edges);
-  const FaceFrames coarse_frames = face_frames(mesh);
-  out.mesh = SurfaceMesh::from_soup(split.soup);
-  const FaceFrames fine_frames = face_frames(out.mesh);
-  std::vector<Vec3> vectors(out.mesh.num_faces());
-  for (int f = 0; f < out.mesh.num_faces(); ++f)
-    vectors[f] = tangent_vector(coarse_frames, split.parent_face[f], field.angle[split.parent_face[f]]);
-  out.field = rosy_from_vectors(fine_frames, field.N, vectors);
-  out.parent_face = std::move(split.parent_face);
+  out = carry_field_to_split(mesh, field, k, split_edges(mesh, edges), "splitting the edges between singularities");
   out.edges_split = static_cast<int>(edges.size());
-  out.faces_added = split.faces_added;
-  out.vertices_added = split.vertices_added;
-
-  const EdgeMatching m = principal_matching(out.mesh, edge_transport(out.mesh, fine_frames), out.field);
-  out.k = vertex_index_k(out.mesh, m, angle_defects(out.mesh));
-  for (int v = 0; v < out.mesh.num_vertices(); ++v) {
-    const int want = v < mesh.num_vertices() ? k[v] : 0;
-    if (out.k[v] != want)
-      throw CoverError("splitting the edges between singularities changed the index of vertex " + std::to_string(v) +
-                       " from " + index_string(want, field.N) + " to " + index_string(out.k[v], field.N) +
-                       ": an edge rotation sits on the pi/N tie; re-solve the field so it turns less per edge");
-  }
   return out;
 }
 

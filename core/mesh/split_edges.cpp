@@ -5,7 +5,8 @@ namespace bcs {
 EdgeSplitResult split_edges(const SurfaceMesh& mesh, const std::vector<int>& edges) {
   EdgeSplitResult r;
   r.soup.positions = mesh.positions();
-  std::vector<int> midpoint(mesh.num_edges(), -1);
+  std::vector<int>& midpoint = r.midpoint;
+  midpoint.assign(mesh.num_edges(), -1);
   for (int e : edges) {
     if (midpoint[e] >= 0) continue;
     const int h = mesh.edge_halfedge(e);

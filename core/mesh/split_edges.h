@@ -13,6 +13,7 @@ namespace bcs {
 struct EdgeSplitResult {
   TriangleSoup soup;
   std::vector<int> parent_face;  // per new face: the face of the input it lies in
+  std::vector<int> midpoint;     // per input edge: the vertex added on it, -1 if not split
   int vertices_added = 0;
   int faces_added = 0;
 };

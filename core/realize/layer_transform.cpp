@@ -1,5 +1,7 @@
 #include "core/realize/layer_transform.h"
 
+#include <algorithm>
+#include <cmath>
 #include <numbers>
 
 namespace bcs {
@@ -17,6 +19,20 @@ Eigen::Matrix3d layer_rotation(const LayerTransform& t) {
 
 Vec3 apply_layer_transform(const LayerTransform& t, const Vec3& centre, const Vec3& p) {
   return centre + Vec3(t.translate[0], t.translate[1], t.translate[2]) + layer_rotation(t) * (t.scale * (p - centre));
+}
+
+LayerTransform layer_transform_of(const Eigen::Matrix3d& R, const Vec3& translate, double scale) {
+  const double k = 180 / std::numbers::pi;
+  LayerTransform t;
+  t.translate = {translate.x(), translate.y(), translate.z()};
+  t.scale = scale;
+  const double sy = std::clamp(-R(2, 0), -1.0, 1.0);
+  if (std::abs(sy) > 1 - 1e-12) {
+    t.rotate_deg = {0, k * std::asin(sy), k * std::atan2(-R(0, 1), R(1, 1))};
+  } else {
+    t.rotate_deg = {k * std::atan2(R(2, 1), R(2, 2)), k * std::asin(sy), k * std::atan2(R(1, 0), R(0, 0))};
+  }
+  return t;
 }
 
 }  // namespace bcs

@@ -1,0 +1,61 @@
+#pragma once
+// The tube realization (paper 4.2.2; the default for topology lessons): the cover rebuilt on
+// a refined base (tube_base.h) and placed in three kinds of parts. Layer l = the lift to
+// layer l of the base minus the openings, placed by its layer transform; the tubes of a
+// component = the N lifts of its annulus, swept along Bezier paths (tube_sweep.h); its
+// docking station = the lift of its disk (docking_station.h), placed by a similarity. The
+// cover's topology is never touched: the realized mesh is the verified cover's mesh with
+// these positions, so its chi, components and genus are the cover's (tests check it).
+//
+// Edits re-place only what they touch: a station and its N tubes, a layer and its tubes, one
+// tube. Each takes the layout's plain data (tube_layout.h) and throws CoverError (one line)
+// for an index out of range or a value that is not finite, leaving the realization as it was.
+#include <vector>
+
+#include "core/realize/docking_station.h"
+#include "core/realize/realization.h"
+#include "core/realize/tube_base.h"
+#include "core/realize/tube_layout.h"
+#include "core/realize/tube_sweep.h"
+
+namespace bcs {
+
+struct TubeRealization {
+  TubeBase base;                        // refined base, its verified cover (base.stage), regions
+  std::vector<StationShape> stations;   // per component, in the station frame
+  std::vector<TubeGeometry> tubes;      // per component (its N tubes)
+  TubeLayout layout;
+  Realization realization;              // mode tubes; positions per cover vertex
+  std::vector<RealizedPart> face_part;  // per cover face
+  std::vector<int> face_component;      // per cover face, -1 on layer faces
+  std::vector<int> face_layer;          // per cover face: its layer (for a station face, its sheet's)
+  std::vector<std::vector<int>> layer_vertices;  // per layer: the cover vertices its transform places
+  Vec3 centre{0, 0, 0};                 // the base's bounding-box centre (layer transforms turn about it)
+  int self_intersections = -1;          // of the layout as built (after routing); -1 when not counted
+  int routing_rounds = 0;
+
+  int N() const { return base.stage.cover.N; }
+  int components() const { return static_cast<int>(stations.size()); }
+  const SurfaceMesh& cover_mesh() const { return base.stage.cover.mesh; }
+};
+
+// The whole construction with the default layout, its tubes routed until nothing intersects
+// (or the routing budget is spent: self_intersections says what is left). `k` are the index
+// numerators of `field` on `field_mesh`. Throws what build_tube_base throws.
+TubeRealization realize_tubes(const SurfaceMesh& field_mesh, const RosyField& field, const std::vector<int>& k,
+                              const TubeOptions& options = {});
+
+// Edits (see the header comment).
+void set_station_placement(TubeRealization& r, int component, const LayerTransform& placement);
+void move_station(TubeRealization& r, int component, const Vec3& position);
+void set_layer_placement(TubeRealization& r, int layer, const LayerTransform& placement);
+void set_tube_path(TubeRealization& r, int component, int layer, const TubePath& path);
+// A stroke (3D points, e.g. unproject_stroke of a screen stroke) filtered into the tube's via points.
+void reroute_tube(TubeRealization& r, int component, int layer, const std::vector<Vec3>& stroke);
+// A whole layout (a loaded scene): sizes must match the realization's.
+void set_tube_layout(TubeRealization& r, const TubeLayout& layout);
+
+// The cover mesh with the realized positions (what a file or a viewer shows).
+SurfaceMesh realized_mesh(const TubeRealization& r);
+
+}  // namespace bcs
