@@ -138,23 +138,26 @@ std::vector<Vec3> exact_station(const Station& st, const SurfaceMesh& base, cons
   return p;
 }
 
-// Rims on circles around their holes, the interior harmonic (see the header).
-std::vector<Vec3> harmonic_station(const Station& st) {
+// Rims on circles around their holes, the interior harmonic (see the header). Each rim is a
+// copy of the disk's rim: its vertices go round their circle at the angle of their base
+// vertex in the disk's chart (untwisted rims fold the least, measured against turning rim l
+// by l times 0.5 .. 3 radians).
+std::vector<Vec3> harmonic_station(const Station& st, const SurfaceMesh& base, const TubeComponent& c) {
   const SurfaceMesh& m = st.patch.mesh;
   const int N = st.cover.N;
   const double psi = station_hole_half_angle(N);
+  const FacePatch disk = extract_faces(base, c.station_faces);
+  const std::vector<Eigen::Vector2d> chart = disk_chart(disk.mesh);
   std::vector<char> fixed(m.num_vertices(), 0);
   Eigen::MatrixXd values = Eigen::MatrixXd::Zero(m.num_vertices(), 3);
   for (int l = 0; l < N; ++l) {
     const double alpha = 2 * kPi * l / N;
     const Vec3 d(std::cos(alpha), std::sin(alpha), 0), u(0, 0, 1), w = d.cross(u);
-    const std::vector<int>& rim = st.rims[l];
-    std::vector<double> t(rim.size() + 1, 0.0);
-    for (size_t i = 1; i <= rim.size(); ++i) t[i] = t[i - 1] + (m.position(rim[i % rim.size()]) - m.position(rim[i - 1])).norm();
-    for (size_t i = 0; i < rim.size(); ++i) {
-      const double phi = -2 * kPi * t[i] / t.back();  // clockwise seen from outside: normals outward
-      values.row(rim[i]) = (std::cos(psi) * d + std::sin(psi) * (std::cos(phi) * u + std::sin(phi) * w)).transpose();
-      fixed[rim[i]] = 1;
+    for (int v : st.rims[l]) {
+      const Eigen::Vector2d& z = chart[disk.local_vertex[st.cover.base_vertex[st.patch.vertex[v]]]];
+      const double phi = -std::atan2(z.y(), z.x());  // clockwise seen from outside: normals outward
+      values.row(v) = (std::cos(psi) * d + std::sin(psi) * (std::cos(phi) * u + std::sin(phi) * w)).transpose();
+      fixed[v] = 1;
     }
   }
   const Eigen::MatrixXd x = DirichletSolver(mean_value_laplacian(m), fixed).solve(values);
@@ -187,7 +190,7 @@ StationShape docking_station(const BranchedCover& cover, const SurfaceMesh& base
   for (int l = 0; l < N; ++l)
     if (st.rims[l].empty()) throw InternalError("docking station: layer " + std::to_string(l) + " has no rim");
   shape.exact = c.singular.size() == 2;
-  shape.local = shape.exact ? exact_station(st, base, c) : harmonic_station(st);
+  shape.local = shape.exact ? exact_station(st, base, c) : harmonic_station(st, base, c);
   shape.vertices = st.patch.vertex;
   shape.holes.resize(N);
   for (int l = 0; l < N; ++l) {

@@ -25,7 +25,7 @@ std::vector<double> cover_halfedge_lengths(const BranchedCover& cover, const Sur
 }
 
 std::vector<double> edge_distances(const SurfaceMesh& mesh, const std::vector<double>& halfedge_length,
-                                   const std::vector<int>& sources) {
+                                   const std::vector<int>& sources, double limit) {
   const int nv = mesh.num_vertices();
   if (static_cast<int>(halfedge_length.size()) != mesh.num_halfedges())
     throw InternalError("edge_distances: " + std::to_string(halfedge_length.size()) + " lengths for " +
@@ -59,7 +59,7 @@ std::vector<double> edge_distances(const SurfaceMesh& mesh, const std::vector<do
     if (d > dist[v]) continue;
     for (int i = first[v]; i < first[v + 1]; ++i) {
       const auto [w, len] = step[i];
-      if (d + len < dist[w]) {
+      if (d + len < dist[w] && d + len <= limit) {
         dist[w] = d + len;
         queue.push({dist[w], w});
       }

@@ -6,8 +6,6 @@
 #include <limits>
 #include <numbers>
 #include <string>
-#include <cstdio>
-#include <cstdlib>
 
 #include "core/common/error.h"
 #include "core/common/stopwatch.h"
@@ -18,6 +16,7 @@
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
 #include "core/mesh/split_edges.h"
+#include "core/realize/edge_distances.h"
 #include "core/realize/tube_chart.h"
 #include "core/realize/tube_levels.h"
 
@@ -28,6 +27,9 @@ namespace {
 constexpr double kInf = std::numeric_limits<double>::infinity();
 constexpr int kMaxFitRounds = 10;
 constexpr double kStationShare = 0.45;  // a station's radius over its opening's
+// A rim passes through a vertex within this share of the opening radius of it, so no tube
+// vertex sits just off a rim (where the tube's first ring could not clear the layer).
+constexpr double kRimSnap = 0.04;
 
 EdgeMatching matching_of(const SafeBase& b) {
   return principal_matching(b.mesh, edge_transport(b.mesh, face_frames(b.mesh)), b.field);
@@ -137,6 +139,7 @@ Radii choose_radii(const Working& w, const std::vector<double>& shrink, const Tu
   const auto& comps = w.regions.components;
   const int n = static_cast<int>(comps.size());
   const double diag = bounding_box_diagonal(m.positions());
+  const std::vector<double> lengths = halfedge_lengths(m);
   Radii r;
   r.station.resize(n);
   r.opening.resize(n);
@@ -144,8 +147,8 @@ Radii choose_radii(const Working& w, const std::vector<double>& shrink, const Tu
   for (int i = 0; i < n; ++i) {
     double length = 0;
     for (int e : comps[i].edges) length += halfedge_vector(m, m.edge_halfedge(e)).norm();
-    r.opening[i] = std::max(0.08 * diag, 1.2 * length);  // at most; distances are needed up to 2.5 x
-    r.distance.push_back(edge_path_distance(m, component_core(m, comps[i]), 2.5 * r.opening[i]));
+    r.opening[i] = std::min(std::max(0.08 * diag, 1.2 * length), 0.15 * diag);  // at most; distances needed to 2.5 x
+    r.distance.push_back(edge_distances(m, lengths, component_core(m, comps[i]), 2.5 * r.opening[i]));
   }
   for (int i = 0; i < n; ++i) {
     double sep = kInf;
@@ -165,7 +168,7 @@ Radii choose_radii(const Working& w, const std::vector<double>& shrink, const Tu
     }
     const double typical = count > 0 ? sum / count : kInf;
     r.coarse[i] = typical * o.station_rings > r.station[i] || typical * o.opening_rings > r.opening[i] - r.station[i];
-    if (getenv("TUBE_DEBUG")) fprintf(stderr, "   comp %d typical %.4f station %.4f opening %.4f\n", i, typical, r.station[i], r.opening[i]);
+
   }
   return r;
 }
@@ -194,8 +197,6 @@ Radii fit_regions(Working& w, const TubeOptions& o) {
     regions_by_distance(w.mesh, r.distance, r.station, r.opening, w.regions);
     const RegionProblem problem = region_problem(w.mesh, w.regions);
     const bool coarse = std::find(r.coarse.begin(), r.coarse.end(), 1) != r.coarse.end();
-    if (getenv("TUBE_DEBUG")) { fprintf(stderr, "round %d F %d problem %d '%s'\n", round, w.mesh.num_faces(), problem.component, problem.why.c_str());
-      for (size_t i = 0; i < r.coarse.size(); ++i) fprintf(stderr, "  comp %zu station %.3f opening %.3f coarse %d shrink %.2f\n", i, r.station[i], r.opening[i], r.coarse[i], shrink[i]); }
     if (!coarse && problem.why.empty()) return r;
     if (round == kMaxFitRounds)
       throw CoverError("the tube realization found no disk around component " + std::to_string(problem.component + 1) +
@@ -204,7 +205,7 @@ Radii fit_regions(Working& w, const TubeOptions& o) {
     if (!problem.why.empty() && !r.coarse[problem.component]) shrink[problem.component] *= 0.75;
     std::vector<int> edges;
     for (size_t i = 0; i < r.coarse.size(); ++i) {
-      if (!r.coarse[i] && static_cast<int>(i) != problem.component) continue;
+      if (!r.coarse[i]) continue;
       const std::vector<int> near = edges_near(w.mesh, r.distance[i], 1.3 * r.opening[i]);
       edges.insert(edges.end(), near.begin(), near.end());
     }
@@ -225,7 +226,7 @@ void smooth_rims(Working& w, const Radii& r, int max_faces) {
       const double x = r.distance[i][v] / r.opening[i];
       if (x < 1.5 && !(x >= u[v])) u[v] = x, owner[v] = i;
     }
-  LevelSlicing cut = slice_at_levels(w.mesh, u, {kStationShare, 1.0});
+  LevelSlicing cut = slice_at_levels(w.mesh, u, {kStationShare, 1.0}, kRimSnap);
   for (const LevelSlicing::Cut& c : cut.cuts) owner.push_back(owner[c.a]);
   Working sliced = w;
   adopt(sliced, std::move(cut.soup), std::move(cut.parent_face), nullptr, max_faces);
@@ -233,7 +234,7 @@ void smooth_rims(Working& w, const Radii& r, int max_faces) {
   for (int v = 0; v < sliced.mesh.num_vertices(); ++v)
     if (owner[v] >= 0) distance[owner[v]][v] = cut.value[v] * r.opening[owner[v]];
   std::vector<double> station(n), opening(n);
-  for (int i = 0; i < n; ++i) station[i] = r.station[i] * (1 + 1e-9), opening[i] = r.opening[i] * (1 + 1e-9);
+  for (int i = 0; i < n; ++i) station[i] = r.station[i] + kRimSnap * r.opening[i], opening[i] = r.opening[i] * (1 + kRimSnap);
   regions_by_distance(sliced.mesh, distance, station, opening, sliced.regions);
   if (region_problem(sliced.mesh, sliced.regions).why.empty()) w = std::move(sliced);
   w.regions_fixed = true;
@@ -359,10 +360,10 @@ TubeBase build_tube_base(const SurfaceMesh& field_mesh, const RosyField& field, 
       throw InternalError("the tube base has an essential edge outside its components' paths (edge " + std::to_string(e) + ")");
   b.stage.cover = build_cover(m, b.stage.cut, b.stage.safe.k);
   b.stage.build_ms = ms_since(t0);
-  if (getenv("TUBE_DEBUG")) fprintf(stderr, "cover %.1f ms\n", ms_since(t0));
+
   cover_verify_structure_step(b);
   cover_verify_lifted_step(b);
-  if (getenv("TUBE_DEBUG")) fprintf(stderr, "verified %.1f ms\n", ms_since(t0));
+
   TubeBase out;
   out.stage = std::move(b.stage);
   out.regions = std::move(w.regions);

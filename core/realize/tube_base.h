@@ -30,6 +30,7 @@ struct TubeOptions {
   int opening_rings = 3;   // and across its annulus, before the annulus is refined along
   int tube_rings = 12;     // rings of each tube from its layer to its station
   int max_faces = 400000;  // of the refined base
+  int routing_rounds = 8;  // of the default layout's tubes around what they cross (tube_realization.h)
 };
 
 struct TubeBase {

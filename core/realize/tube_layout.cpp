@@ -60,6 +60,22 @@ void separate_heights(std::vector<double>& z, const std::vector<double>& radius,
   }
 }
 
+// Via points for a tube whose opening faces away from its station: round the layer's
+// bounding sphere (centre c, radius rho) on an arc from the opening's normal n towards the
+// station's direction t, every 40 degrees or less.
+std::vector<Vec3> around_layer(const Vec3& c, double rho, const Vec3& n, const Vec3& t) {
+  const double angle = std::acos(std::clamp(n.dot(t), -1.0, 1.0));
+  if (angle < kPi / 3) return {};
+  Vec3 axis = n.cross(t);
+  if (axis.norm() < 1e-6) axis = n.cross(std::abs(n.z()) < 0.9 ? Vec3::UnitZ() : Vec3::UnitY());
+  axis.normalize();
+  const int steps = static_cast<int>(std::ceil(angle / (kPi * 40 / 180)));
+  std::vector<Vec3> out;
+  for (int j = 1; j < steps; ++j)
+    out.push_back(c + 1.6 * rho * (Eigen::AngleAxisd(angle * j / steps, axis) * n));
+  return out;
+}
+
 }  // namespace
 
 std::vector<Vec3> tube_control_points(const TubeEnds& ends, const TubePath& path) {
@@ -107,6 +123,15 @@ TubeLayout default_tube_layout(const LayoutInput& in) {
   separate_heights(height, radius, 0.25 * largest);
   out.stations.resize(n);
   for (int i = 0; i < n; ++i) out.stations[i] = layer_transform_of(Eigen::Matrix3d::Identity(), b.centre + height[i] * Vec3::UnitZ(), radius[i]);
+  for (int l = 0; l < N; ++l) {
+    const Eigen::Matrix3d R = layer_rotation(out.layers[l]);
+    const Vec3 c = b.centre + Vec3(out.layers[l].translate[0], out.layers[l].translate[1], out.layers[l].translate[2]);
+    const double a = 2 * kPi * l / N;
+    for (int i = 0; i < n; ++i) {
+      const Vec3 hole = b.centre + height[i] * Vec3::UnitZ() + radius[i] * Vec3(std::cos(a), std::sin(a), 0);
+      out.tubes[i * N + l].via = around_layer(c, b.radius, R * in.openings[i].start_direction, (hole - c).normalized());
+    }
+  }
   return out;
 }
 

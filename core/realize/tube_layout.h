@@ -9,8 +9,10 @@
 // layers on a ring around the z axis, layer l at angle 2 pi l / N, all turned alike so the
 // mean direction of their openings faces the axis and their openings spread along z; each
 // station on the axis at the height of its openings (pushed apart along z where stations
-// would touch), its hole for layer l facing layer l; tubes as cubic Bezier curves leaving
-// each opening along its normal. tube_realization.h then routes tubes around what they hit.
+// would touch), its hole for layer l facing layer l; tubes as Bezier curves leaving each
+// opening along its normal, through via points round the layer's bounding sphere where the
+// opening faces away from the station. tube_realization.h then routes tubes around what
+// they still hit.
 #include <vector>
 
 #include "core/realize/layer_transform.h"

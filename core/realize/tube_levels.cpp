@@ -7,19 +7,18 @@ namespace bcs {
 
 namespace {
 
-constexpr double kEps = 1e-9;
-
 struct Slicer {
   const SurfaceMesh& mesh;
   const std::vector<double>& s;
   const std::vector<double>& levels;
+  double snap;
   LevelSlicing out;
   std::vector<std::vector<std::pair<int, int>>> points;  // per edge: (level index, vertex)
 
   // Indices of the levels strictly between lo and hi, as [first, last].
   std::pair<int, int> levels_between(double lo, double hi) const {
-    const int first = static_cast<int>(std::upper_bound(levels.begin(), levels.end(), lo + kEps) - levels.begin());
-    const int last = static_cast<int>(std::lower_bound(levels.begin(), levels.end(), hi - kEps) - levels.begin()) - 1;
+    const int first = static_cast<int>(std::upper_bound(levels.begin(), levels.end(), lo + snap) - levels.begin());
+    const int last = static_cast<int>(std::lower_bound(levels.begin(), levels.end(), hi - snap) - levels.begin()) - 1;
     return {first, last};
   }
   double level(int j) const { return levels[j]; }
@@ -104,7 +103,7 @@ struct Slicer {
       const double hi = i + 2 == left.size() ? sc : level(first_level + static_cast<int>(i));
       std::vector<int> poly = {left[i], left[i + 1]};
       for (auto r = right.rbegin(); r != right.rend(); ++r)
-        if (r->second >= lo - kEps && r->second <= hi + kEps) poly.push_back(r->first);
+        if (r->second >= lo - snap && r->second <= hi + snap) poly.push_back(r->first);
       triangulate(f, first, poly, t[c[1]], normal);
     }
   }
@@ -112,8 +111,9 @@ struct Slicer {
 
 }  // namespace
 
-LevelSlicing slice_at_levels(const SurfaceMesh& mesh, const std::vector<double>& value, const std::vector<double>& levels) {
-  Slicer sl{mesh, value, levels, {}, {}};
+LevelSlicing slice_at_levels(const SurfaceMesh& mesh, const std::vector<double>& value, const std::vector<double>& levels,
+                             double snap) {
+  Slicer sl{mesh, value, levels, snap, {}, {}};
   sl.out.soup.positions = mesh.positions();
   sl.out.value = value;
   sl.cut_edges();

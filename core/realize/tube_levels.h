@@ -25,9 +25,11 @@ struct LevelSlicing {
   int vertices_added = 0, faces_added = 0;
 };
 
-// `value` per vertex of `mesh` (NaN: leave alone), `levels` increasing. Levels within 1e-9 of
-// a vertex's value pass through that vertex.
-LevelSlicing slice_at_levels(const SurfaceMesh& mesh, const std::vector<double>& value, const std::vector<double>& levels);
+// `value` per vertex of `mesh` (NaN: leave alone), `levels` increasing and further apart than
+// 2 snap. A level within `snap` of a vertex's value passes through that vertex (no sliver
+// next to it); a caller classifying faces by level must allow the same tolerance.
+LevelSlicing slice_at_levels(const SurfaceMesh& mesh, const std::vector<double>& value, const std::vector<double>& levels,
+                             double snap = 1e-9);
 
 // j / rings for j = 1 .. rings - 1.
 std::vector<double> ring_levels(int rings);

@@ -1,14 +1,12 @@
 #include "core/realize/tube_realization.h"
 
+#include <array>
 #include <cmath>
 #include <string>
-#include <chrono>
-#include <cstdio>
-#include <cstdlib>
-#include "core/common/stopwatch.h"
 
 #include "core/common/error.h"
 #include "core/realize/layer_placement.h"
+#include "core/realize/self_intersections.h"
 #include "core/realize/tube_path.h"
 
 namespace bcs {
@@ -93,23 +91,56 @@ void check_path(const TubePath& p) {
   if (!ok) throw CoverError("a tube path needs finite via points and straight runs >= 0");
 }
 
+Vec3 centroid(const std::vector<Vec3>& p, const std::array<int, 3>& t) { return (p[t[0]] + p[t[1]] + p[t[2]]) / 3; }
+
+// Tubes that cross something get a via point at the middle of their path (if they have
+// none) and their via points pushed away from what they cross, across the path; then the
+// count again, at most `rounds` times. A station's own self-intersections (larger groups)
+// are nothing a tube can route around and are left alone.
+void route_tubes(TubeRealization& r, int rounds) {
+  const auto& tri = r.cover_mesh().triangles();
+  for (r.routing_rounds = 0;; ++r.routing_rounds) {
+    const auto pairs = self_intersecting_pairs(r.realization.positions, tri);
+    r.self_intersections = static_cast<long long>(pairs.size());
+    if (pairs.empty() || r.routing_rounds == rounds) return;
+    std::vector<Vec3> away(r.tubes.size() * r.N(), Vec3::Zero());
+    bool any = false;
+    for (const auto& [a, b] : pairs)
+      for (const auto& [x, y] : {std::pair(a, b), std::pair(b, a)}) {
+        if (r.face_part[x] != RealizedPart::tube) continue;
+        const Vec3 d = centroid(r.realization.positions, tri[x]) - centroid(r.realization.positions, tri[y]);
+        away[r.face_component[x] * r.N() + r.face_layer[x]] += d.norm() > 0 ? d.normalized() : Vec3::UnitZ();
+        any = true;
+      }
+    if (!any) return;
+    for (size_t t = 0; t < away.size(); ++t) {
+      if (away[t].norm() == 0) continue;
+      const int i = static_cast<int>(t) / r.N(), l = static_cast<int>(t) % r.N();
+      const TubeEnds ends = tube_ends(r.tubes[i], l, r.realization.positions);
+      TubePath& path = r.layout.tubes[t];
+      const std::vector<Vec3> control = tube_control_points(ends, path);
+      if (path.via.empty()) path.via.push_back(bezier_point(control, 0.5));
+      const Vec3 along = (ends.end - ends.start).normalized();
+      Vec3 push = away[t] - away[t].dot(along) * along;
+      if (push.norm() < 1e-9) push = away[t];
+      for (Vec3& v : path.via) v += 0.6 * std::max(ends.start_radius, ends.end_radius) * push.normalized();
+      place_tube(r, i, l);
+    }
+  }
+}
+
 }  // namespace
 
 TubeRealization realize_tubes(const SurfaceMesh& field_mesh, const RosyField& field, const std::vector<int>& k,
                               const TubeOptions& options) {
   TubeRealization r;
-  auto tt = std::chrono::steady_clock::now();
   r.base = build_tube_base(field_mesh, field, k, options);
-  if (getenv("TUBE_DEBUG")) fprintf(stderr, "base %.1f ms\n", ms_since(tt));
-  tt = std::chrono::steady_clock::now();
   const BranchedCover& cover = r.base.stage.cover;
   const SurfaceMesh& base = r.base.stage.safe.mesh;
   for (const TubeComponent& c : r.base.regions.components) {
     r.stations.push_back(docking_station(cover, base, c));
     r.tubes.push_back(tube_geometry(cover, base, c, r.base.tube_s, r.base.tube_theta));
   }
-  if (getenv("TUBE_DEBUG")) fprintf(stderr, "stations+tubes %.1f ms\n", ms_since(tt));
-  tt = std::chrono::steady_clock::now();
   classify(r);
   r.centre = bounds_of(base.positions()).centre;
   r.realization.mode = RealizationMode::tubes;
@@ -121,7 +152,7 @@ TubeRealization realize_tubes(const SurfaceMesh& field_mesh, const RosyField& fi
   for (const TubeGeometry& g : r.tubes) in.openings.push_back(tube_ends(g, 0, r.realization.positions));
   r.layout = default_tube_layout(in);
   place_all(r);
-  if (getenv("TUBE_DEBUG")) fprintf(stderr, "layout+place %.1f ms\n", ms_since(tt));
+  route_tubes(r, options.routing_rounds);
   return r;
 }
 

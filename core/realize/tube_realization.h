@@ -31,7 +31,7 @@ struct TubeRealization {
   std::vector<int> face_layer;          // per cover face: its layer (for a station face, its sheet's)
   std::vector<std::vector<int>> layer_vertices;  // per layer: the cover vertices its transform places
   Vec3 centre{0, 0, 0};                 // the base's bounding-box centre (layer transforms turn about it)
-  int self_intersections = -1;          // of the layout as built (after routing); -1 when not counted
+  long long self_intersections = -1;    // of the layout as built (after routing); -1 when not counted
   int routing_rounds = 0;
 
   int N() const { return base.stage.cover.N; }

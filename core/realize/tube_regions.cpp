@@ -1,8 +1,6 @@
 #include "core/realize/tube_regions.h"
 
 #include <algorithm>
-#include <limits>
-#include <queue>
 
 #include "core/mesh/geometry.h"
 #include "core/realize/tube_chart.h"
@@ -19,27 +17,6 @@ std::vector<int> component_core(const SurfaceMesh& mesh, const TubeComponent& c)
   std::sort(out.begin(), out.end());
   out.erase(std::unique(out.begin(), out.end()), out.end());
   return out;
-}
-
-std::vector<double> edge_path_distance(const SurfaceMesh& mesh, const std::vector<int>& sources, double limit) {
-  std::vector<double> dist(mesh.num_vertices(), std::numeric_limits<double>::infinity());
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  for (int v : sources) queue.push({dist[v] = 0, v});
-  while (!queue.empty()) {
-    const auto [d, u] = queue.top();
-    queue.pop();
-    if (d > dist[u]) continue;
-    for (int h : mesh.outgoing_halfedges(u)) {
-      const int w = mesh.head(h);
-      const double nd = d + halfedge_vector(mesh, h).norm();
-      if (nd < dist[w] && nd <= limit) {
-        dist[w] = nd;
-        queue.push({nd, w});
-      }
-    }
-  }
-  return dist;
 }
 
 void regions_by_distance(const SurfaceMesh& mesh, const std::vector<std::vector<double>>& distance,

@@ -28,12 +28,9 @@ struct TubeRegions {
   std::vector<int> face_component;      // per base face, -1 on layer faces
 };
 
-// Edge-path distance from `sources` (Dijkstra on edge lengths); +infinity past `limit`.
-std::vector<double> edge_path_distance(const SurfaceMesh& mesh, const std::vector<int>& sources, double limit);
-
 // Fills the face sets and per-face arrays of `regions` from distances to each component's
 // core: D_i = faces whose three vertices lie within station_radius[i], D'_i within
-// opening_radius[i]. `distance[i]` from edge_path_distance of component i's core.
+// opening_radius[i]. `distance[i]`: per vertex (edge_distances.h from component i's core).
 void regions_by_distance(const SurfaceMesh& mesh, const std::vector<std::vector<double>>& distance,
                          const std::vector<double>& station_radius, const std::vector<double>& opening_radius,
                          TubeRegions& regions);

@@ -4,6 +4,7 @@
 #include <array>
 #include <cmath>
 #include <complex>
+#include <limits>
 #include <numbers>
 
 #include "core/common/error.h"
@@ -17,6 +18,7 @@ namespace {
 constexpr double kTwoPi = 2 * std::numbers::pi;
 constexpr int kPathSamples = 128;
 constexpr double kBlend = 0.3;  // share of the tube over which a rim's own shape fades out
+constexpr double kRawBlend = 0.08;  // ... and over which its polygon gives way to its Fourier series
 
 double smoothstep(double a, double b, double x) {
   const double t = std::clamp((x - a) / (b - a), 0.0, 1.0);
@@ -67,6 +69,17 @@ std::pair<double, double> fit_circle(const Rim& r, const Vec3& origin, const Vec
   return {std::abs(fit), std::arg(fit)};
 }
 
+// The rim's offset from the circle at angle theta, interpolated between its vertices (so a
+// point at s -> 0 lands on the rim's own edges).
+Vec3 offset_at(const Rim& r, const std::vector<Vec3>& offset, double theta) {
+  const size_t n = r.theta.size();
+  const size_t k = std::upper_bound(r.theta.begin(), r.theta.end(), theta) - r.theta.begin();
+  const size_t i = k == 0 ? n - 1 : k - 1, j = k < n ? k : 0;
+  const double a = k == 0 ? r.theta[i] - kTwoPi : r.theta[i], b = k < n ? r.theta[k] : r.theta[0] + kTwoPi;
+  const double t = b > a ? std::clamp((theta - a) / (b - a), 0.0, 1.0) : 0.0;
+  return (1 - t) * offset[i] + t * offset[j];
+}
+
 // A rim's offsets from its circle as a short Fourier series in theta (up to kHarmonics): the
 // tube's interior follows the rim's shape without the zigzag of its edges.
 constexpr int kHarmonics = 8;
@@ -94,6 +107,25 @@ Offsets fourier_offsets(const Rim& r, const std::vector<Vec3>& offset) {
     }
   }
   return o;
+}
+
+// Per path sample: the tube's radius, from r0 to r1, but nowhere more than 0.85 of the path's
+// radius of curvature there (so the circles never cross where the path bends), changing by
+// at most half the arc length along the path, and at least a fifth of the thinner end.
+std::vector<double> radius_profile(const FramedCurve& c, double r0, double r1) {
+  const int n = static_cast<int>(c.point.size());
+  std::vector<double> bend(n, std::numeric_limits<double>::infinity()), out(n);
+  for (int k = 1; k + 1 < n; ++k) {
+    const double kappa = (c.tangent[k + 1] - c.tangent[k - 1]).norm() / std::max(c.length[k + 1] - c.length[k - 1], 1e-12);
+    if (kappa > 0) bend[k] = 0.85 / kappa;
+  }
+  const double floor = 0.2 * std::min(r0, r1);
+  for (int k = 0; k < n; ++k) {
+    double r = r0 + (r1 - r0) * smoothstep(0, 1, static_cast<double>(k) / (n - 1));
+    for (int j = 0; j < n; ++j) r = std::min(r, bend[j] + 0.5 * std::abs(c.length[k] - c.length[j]));
+    out[k] = std::max(r, floor);
+  }
+  return out;
 }
 
 }  // namespace
@@ -147,6 +179,7 @@ void sweep_tube(const TubeGeometry& g, int layer, const std::vector<Vec3>& contr
   const auto [r0, phi0] = fit_circle(outer, c.point.front(), c.normal.front(), c.binormal.front());
   const auto [r1, phi1] = fit_circle(inner, c.point.back(), c.normal.back(), c.binormal.back());
   const double dphi = std::remainder(phi1 - phi0, kTwoPi);
+  const std::vector<double> radius = radius_profile(c, r0, r1);
   // The ideal tube at (s, theta): a point of the circle at arc length s.
   auto ideal = [&](double s, double theta) {
     const double q = std::clamp(s, 0.0, 1.0) * kPathSamples;
@@ -156,7 +189,7 @@ void sweep_tube(const TubeGeometry& g, int layer, const std::vector<Vec3>& contr
     const Vec3 u = ((1 - a) * c.normal[i] + a * c.normal[i + 1]).normalized();
     const Vec3 t = ((1 - a) * c.tangent[i] + a * c.tangent[i + 1]).normalized();
     const Vec3 v = t.cross(u);
-    const double r = r0 + (r1 - r0) * smoothstep(0, 1, s), phi = theta + phi0 + dphi * s;
+    const double r = (1 - a) * radius[i] + a * radius[i + 1], phi = theta + phi0 + dphi * s;
     return Vec3(p + r * (std::cos(phi) * u + std::sin(phi) * v));
   };
   std::vector<Vec3> outer_offset, inner_offset;
@@ -167,8 +200,11 @@ void sweep_tube(const TubeGeometry& g, int layer, const std::vector<Vec3>& contr
   for (int v = 0; v < a.num_vertices(); ++v) {
     if (a.is_boundary_vertex(v)) continue;
     const double s = g.chart.s[v], theta = g.chart.theta[v];
-    positions[g.lift[layer][v]] = ideal(s, theta) + (1 - smoothstep(0, kBlend, s)) * from.at(theta) +
-                                  smoothstep(1 - kBlend, 1, s) * to.at(theta);
+    // Within the first ring of either end the rim's own polygon takes over from its series.
+    const double raw_from = std::clamp(1 - s / kRawBlend, 0.0, 1.0), raw_to = std::clamp(1 - (1 - s) / kRawBlend, 0.0, 1.0);
+    const Vec3 d_from = raw_from * offset_at(outer, outer_offset, theta) + (1 - raw_from) * from.at(theta);
+    const Vec3 d_to = raw_to * offset_at(inner, inner_offset, theta) + (1 - raw_to) * to.at(theta);
+    positions[g.lift[layer][v]] = ideal(s, theta) + (1 - smoothstep(0, kBlend, s)) * d_from + smoothstep(1 - kBlend, 1, s) * d_to;
   }
 }
 
