@@ -12,7 +12,10 @@
 // angles). The station goes to the sphere by latitude gd((log|zeta| - c) / sigma) and
 // longitude arg w plus a 2 pi / N-periodic stretch (lon' > 0): a homeomorphism of the
 // cylinder log|zeta|, arg w onto the sphere minus its poles (the vertices over a and b), so
-// rims and faces never cross; sigma and the stretch only size the holes.
+// rims and faces never cross; sigma and the stretch only size the holes. Vertex by vertex
+// it is a discretised homeomorphism, so a face could still come out inside out where the map
+// bends much across it (a sliver); the stations' disks are never sliced (their rims' shape
+// does not matter: the chart puts them on a circle), and tests check every face.
 //
 // Larger groups (N singularities of index 1/N: genus (N-1)(N-2)/2): not embedded by
 // construction. The rims are circles around their holes and the interior is harmonic (mean

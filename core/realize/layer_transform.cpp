@@ -1,6 +1,5 @@
 #include "core/realize/layer_transform.h"
 
-#include <algorithm>
 #include <cmath>
 #include <numbers>
 
@@ -26,11 +25,11 @@ LayerTransform layer_transform_of(const Eigen::Matrix3d& R, const Vec3& translat
   LayerTransform t;
   t.translate = {translate.x(), translate.y(), translate.z()};
   t.scale = scale;
-  const double sy = std::clamp(-R(2, 0), -1.0, 1.0);
-  if (std::abs(sy) > 1 - 1e-12) {
-    t.rotate_deg = {0, k * std::asin(sy), k * std::atan2(-R(0, 1), R(1, 1))};
+  const double cy = std::hypot(R(0, 0), R(1, 0));  // |cos| of the turn about y
+  if (cy < 1e-9) {  // at a pole of the y turn only the difference of the other two counts
+    t.rotate_deg = {0, k * std::atan2(-R(2, 0), cy), k * std::atan2(-R(0, 1), R(1, 1))};
   } else {
-    t.rotate_deg = {k * std::atan2(R(2, 1), R(2, 2)), k * std::asin(sy), k * std::atan2(R(1, 0), R(0, 0))};
+    t.rotate_deg = {k * std::atan2(R(2, 1), R(2, 2)), k * std::atan2(-R(2, 0), cy), k * std::atan2(R(1, 0), R(0, 0))};
   }
   return t;
 }

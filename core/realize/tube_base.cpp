@@ -1,6 +1,7 @@
 #include "core/realize/tube_base.h"
 
 #include <algorithm>
+#include <complex>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -213,8 +214,10 @@ Radii fit_regions(Working& w, const TubeOptions& o) {
   }
 }
 
-// Phase 1b: the regions' rims moved from a zigzag of edges onto level lines of the distance
-// (the faces they cross are sliced; tube_levels.h), kept only if the regions still fit.
+// Phase 1b: the openings' rims moved from a zigzag of edges onto level lines of the distance
+// (the faces they cross are sliced; tube_levels.h), kept only if the regions still fit. A
+// station's rim is left as it is: its chart puts it on a circle anyway, and slivers in a
+// station's disk would bend badly in its embedding.
 // u = the smallest distance to a component over its opening radius; near a rim only one
 // component is that close, since openings keep a fifth of the gap between them free.
 void smooth_rims(Working& w, const Radii& r, int max_faces) {
@@ -226,7 +229,7 @@ void smooth_rims(Working& w, const Radii& r, int max_faces) {
       const double x = r.distance[i][v] / r.opening[i];
       if (x < 1.5 && !(x >= u[v])) u[v] = x, owner[v] = i;
     }
-  LevelSlicing cut = slice_at_levels(w.mesh, u, {kStationShare, 1.0}, kRimSnap);
+  LevelSlicing cut = slice_at_levels(w.mesh, u, {1.0}, kRimSnap);  // a station's rim may zigzag
   for (const LevelSlicing::Cut& c : cut.cuts) owner.push_back(owner[c.a]);
   Working sliced = w;
   adopt(sliced, std::move(cut.soup), std::move(cut.parent_face), nullptr, max_faces);
@@ -265,6 +268,44 @@ void slice_annuli(Working& w, const TubeOptions& o) {
   adopt(w, std::move(cut.soup), std::move(cut.parent_face), nullptr, o.max_faces);
   w.s = std::move(cut.value);
   w.theta = std::move(theta);
+}
+
+// Phase 3: a pair station's face whose image under log zeta, zeta = (z - a) / (z - b) in its
+// disk's chart z, comes out inside out (a sliver of the chart near a singularity) would fold
+// on the station's sphere: its edges inside the disk are split (a station's rim stays as it
+// is, so the tubes are not touched), at most a few times.
+bool folds_under_log(const Eigen::Vector2d (&z)[3], const Eigen::Vector2d& a, const Eigen::Vector2d& b) {
+  std::complex<double> q[3];
+  for (int k = 0; k < 3; ++k) {
+    q[k] = std::log(std::complex<double>(z[k].x() - a.x(), z[k].y() - a.y()) / std::complex<double>(z[k].x() - b.x(), z[k].y() - b.y()));
+    if (k > 0) q[k].imag(q[0].imag() + std::remainder(q[k].imag() - q[0].imag(), 2 * std::numbers::pi));
+  }
+  return std::imag(std::conj(q[1] - q[0]) * (q[2] - q[0])) <= 0;
+}
+
+void refine_stations(Working& w, const TubeOptions& o) {
+  for (int round = 0; round < 4; ++round) {
+    std::vector<int> edges;
+    for (const TubeComponent& c : w.regions.components) {
+      if (c.singular.size() != 2) continue;
+      const FacePatch disk = extract_faces(w.mesh, c.station_faces);
+      const std::vector<Eigen::Vector2d> chart = disk_chart(disk.mesh);
+      const int la = disk.local_vertex[c.singular[0]], lb = disk.local_vertex[c.singular[1]];
+      for (int f = 0; f < disk.mesh.num_faces(); ++f) {
+        const auto& t = disk.mesh.triangle(f);
+        if (std::count(t.begin(), t.end(), la) || std::count(t.begin(), t.end(), lb)) continue;
+        const Eigen::Vector2d z[3] = {chart[t[0]], chart[t[1]], chart[t[2]]};
+        if (!folds_under_log(z, chart[la], chart[lb])) continue;
+        for (int k = 0; k < 3; ++k)
+          if (!disk.mesh.is_boundary_halfedge(SurfaceMesh::halfedge(f, k)))
+            edges.push_back(w.mesh.edge(SurfaceMesh::halfedge(disk.face[f], k)));
+      }
+    }
+    if (edges.empty()) return;
+    refine(w, edges, o.max_faces);
+    w.s.resize(w.mesh.num_vertices(), std::numeric_limits<double>::quiet_NaN());  // new vertices are in stations
+    w.theta.resize(w.mesh.num_vertices(), std::numeric_limits<double>::quiet_NaN());
+  }
 }
 
 }  // namespace
@@ -329,6 +370,7 @@ TubeBase build_tube_base(const SurfaceMesh& field_mesh, const RosyField& field, 
     w.regions.components = arranged_components(safe, options.groups);
     smooth_rims(w, fit_regions(w, options), options.max_faces);
     slice_annuli(w, options);
+    refine_stations(w, options);
   } else {
     regions_by_distance(w.mesh, {}, {}, {}, w.regions);
   }

@@ -9,7 +9,8 @@
 // split essential edge passes its role to its halves. Two kinds: every edge near a component
 // whose disks are too coarse (then the disks are chosen again by distance), and slices along
 // level lines (tube_levels.h): of the distance, so the rims are smooth, and of each annulus
-// chart, so each tube gets `tube_rings` rings from end to end without refining the layers.
+// chart, so each tube gets `tube_rings` rings from end to end without refining the layers;
+// last, a pair station's faces that its exact embedding would fold are split.
 //
 // Refused with a one-line CoverError: singularities of higher order (|k| > 1), a field whose
 // generator holonomy joins the layers across a handle, a grouping rearrange_cut_graph refuses,

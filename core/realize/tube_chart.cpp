@@ -7,6 +7,8 @@
 #include <numeric>
 #include <queue>
 
+#include <Eigen/Eigenvalues>
+
 #include "core/common/error.h"
 #include "core/mesh/geometry.h"
 #include "core/mesh/soup_edges.h"
@@ -187,16 +189,54 @@ Eigen::SparseMatrix<double> mean_value_laplacian(const SurfaceMesh& mesh) {
   return K;
 }
 
+namespace {
+
+// Points of the ellipse (cos phi, b sin phi) at the given shares of its perimeter.
+std::vector<Eigen::Vector2d> on_ellipse(double b, const std::vector<double>& share) {
+  constexpr int kSamples = 1024;
+  std::vector<double> arc(kSamples + 1, 0.0);
+  auto at = [&](double phi) { return Eigen::Vector2d(std::cos(phi), b * std::sin(phi)); };
+  for (int i = 1; i <= kSamples; ++i) arc[i] = arc[i - 1] + (at(kTwoPi * i / kSamples) - at(kTwoPi * (i - 1) / kSamples)).norm();
+  std::vector<Eigen::Vector2d> out;
+  for (double t : share) {
+    const double target = t * arc.back();
+    const size_t i = std::min<size_t>(std::upper_bound(arc.begin(), arc.end(), target) - arc.begin(), kSamples) - 1;
+    const double span = arc[i + 1] - arc[i], a = span > 0 ? (target - arc[i]) / span : 0;
+    out.push_back(at(kTwoPi * (i + a) / kSamples));
+  }
+  return out;
+}
+
+}  // namespace
+
 std::vector<Eigen::Vector2d> disk_chart(const SurfaceMesh& disk) {
   if (const std::string why = patch_shape_problem(disk, 1, 1); !why.empty())
     throw CoverError("a docking station's region is not a disk (" + why + "): refine the mesh around the singularities");
-  const std::vector<int> loop = boundary_vertex_loops(disk)[0];
-  const std::vector<double> t = chord_parameters(disk, loop, true);
+  std::vector<int> loop = boundary_vertex_loops(disk)[0];
+  // The rim's main directions (principal axes of its vertices).
+  Vec3 mean = Vec3::Zero();
+  for (int v : loop) mean += disk.position(v);
+  mean /= static_cast<double>(loop.size());
+  Eigen::Matrix3d cov = Eigen::Matrix3d::Zero();
+  for (int v : loop) cov += (disk.position(v) - mean) * (disk.position(v) - mean).transpose();
+  const Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d> eig(cov);
+  const Vec3 along = eig.eigenvectors().col(2), across = eig.eigenvectors().col(1);
+  double lo[2] = {1e300, 1e300}, hi[2] = {-1e300, -1e300};
+  size_t start = 0;
+  for (size_t i = 0; i < loop.size(); ++i) {
+    const Vec3 d = disk.position(loop[i]) - mean;
+    if (d.dot(along) > hi[0]) start = i;
+    lo[0] = std::min(lo[0], d.dot(along)), hi[0] = std::max(hi[0], d.dot(along));
+    lo[1] = std::min(lo[1], d.dot(across)), hi[1] = std::max(hi[1], d.dot(across));
+  }
+  const double b = std::clamp((hi[1] - lo[1]) / std::max(hi[0] - lo[0], 1e-300), 0.15, 1.0);
+  std::rotate(loop.begin(), loop.begin() + static_cast<std::ptrdiff_t>(start), loop.end());
+  const std::vector<Eigen::Vector2d> rim = on_ellipse(b, chord_parameters(disk, loop, true));
   std::vector<char> fixed(disk.num_vertices(), 0);
   Eigen::MatrixXd values = Eigen::MatrixXd::Zero(disk.num_vertices(), 2);
   for (size_t i = 0; i < loop.size(); ++i) {
     fixed[loop[i]] = 1;
-    values.row(loop[i]) << std::cos(kTwoPi * t[i]), std::sin(kTwoPi * t[i]);
+    values.row(loop[i]) = rim[i].transpose();
   }
   const Eigen::MatrixXd x = harmonic_interior(disk, fixed, values);
   std::vector<Eigen::Vector2d> out(disk.num_vertices());

@@ -37,9 +37,12 @@ std::vector<std::vector<int>> boundary_vertex_loops(const SurfaceMesh& patch);
 // off-diagonal weights (an M-matrix). Throws MeshError for a degenerate face.
 Eigen::SparseMatrix<double> mean_value_laplacian(const SurfaceMesh& mesh);
 
-// Disk patch onto the unit disk: the boundary loop counter-clockwise by chord length from
-// its first vertex (at angle 0), the interior harmonic. Throws CoverError unless the patch
-// is a disk.
+// Disk patch onto the ellipse x^2 + (y / b)^2 <= 1 fitted to its shape (b = the rim's
+// extent across its main direction over its extent along it, clamped to [0.15, 1]: a
+// sausage-shaped disk round a long path is charted with far less stretch than onto a
+// circle): the rim counter-clockwise by chord length from its vertex farthest along the main
+// direction (at (1, 0)), spaced by arc length on the ellipse; the interior harmonic. Throws
+// CoverError unless the patch is a disk.
 std::vector<Eigen::Vector2d> disk_chart(const SurfaceMesh& disk);
 
 // Annulus patch onto the flat cylinder: s = 0 on the loop through `outer` vertices, s = 1 on

@@ -174,6 +174,13 @@ void move_station(TubeRealization& r, int component, const Vec3& position) {
 void set_layer_placement(TubeRealization& r, int layer, const LayerTransform& placement) {
   check_layer(r, layer);
   check_finite(placement, "a layer's");
+  // The via points of the layer's tubes move with it, so a route round the layer stays round it.
+  const LayerTransform& old = r.layout.layers[layer];
+  const Eigen::Matrix3d back = layer_rotation(old).transpose();
+  const Vec3 old_t(old.translate[0], old.translate[1], old.translate[2]);
+  for (int i = 0; i < r.components(); ++i)
+    for (Vec3& v : r.layout.tubes[i * r.N() + layer].via)
+      v = apply_layer_transform(placement, r.centre, r.centre + back * (v - r.centre - old_t) / old.scale);
   r.layout.layers[layer] = placement;
   place_layer(r, layer);
   for (int i = 0; i < r.components(); ++i) place_tube(r, i, layer);

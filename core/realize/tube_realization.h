@@ -45,7 +45,8 @@ struct TubeRealization {
 TubeRealization realize_tubes(const SurfaceMesh& field_mesh, const RosyField& field, const std::vector<int>& k,
                               const TubeOptions& options = {});
 
-// Edits (see the header comment).
+// Edits (see the header comment). A layer's tubes keep their via points where they were
+// relative to the layer (they move with it); a station's tubes keep theirs where they are.
 void set_station_placement(TubeRealization& r, int component, const LayerTransform& placement);
 void move_station(TubeRealization& r, int component, const Vec3& position);
 void set_layer_placement(TubeRealization& r, int layer, const LayerTransform& placement);

@@ -28,6 +28,16 @@ void expect_station(const TubeRealization& r, int i, int genus) {
   EXPECT_EQ(t[0].genus, genus) << "station " << i;
   EXPECT_EQ(s.genus, genus);
   EXPECT_EQ(s.exact, r.base.regions.components[i].singular.size() == 2);
+  if (!s.exact) return;
+  // An exact station lies on its unit sphere with every face turned outwards: never folded.
+  std::vector<Vec3> local(r.cover_mesh().num_vertices(), Vec3::Zero());
+  for (size_t j = 0; j < s.vertices.size(); ++j) local[s.vertices[j]] = s.local[j];
+  int folded = 0;
+  for (int cf : s.faces) {
+    const auto& t = r.cover_mesh().triangle(cf);
+    folded += !(local[t[0]].dot(local[t[1]].cross(local[t[2]])) > 0);
+  }
+  EXPECT_EQ(folded, 0) << "station " << i;
 }
 
 // Each tube's cover faces: one cylinder (two rims, genus 0), on one layer.
