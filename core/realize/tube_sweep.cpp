@@ -176,10 +176,11 @@ TubeEnds tube_ends(const TubeGeometry& g, int layer, const std::vector<Vec3>& po
 void sweep_tube(const TubeGeometry& g, int layer, const std::vector<Vec3>& control, std::vector<Vec3>& positions) {
   const FramedCurve c = framed_bezier(control, kPathSamples, Vec3::UnitZ());
   const Rim outer = rim_of(g, layer, g.chart.outer_loop, positions), inner = rim_of(g, layer, g.chart.inner_loop, positions);
-  const auto [r0, phi0] = fit_circle(outer, c.point.front(), c.normal.front(), c.binormal.front());
-  const auto [r1, phi1] = fit_circle(inner, c.point.back(), c.normal.back(), c.binormal.back());
-  const double dphi = std::remainder(phi1 - phi0, kTwoPi);
-  const std::vector<double> radius = radius_profile(c, r0, r1);
+  // (Plain names, not structured bindings: clang 14 cannot capture those in the lambda.)
+  const std::pair<double, double> start = fit_circle(outer, c.point.front(), c.normal.front(), c.binormal.front());
+  const std::pair<double, double> end = fit_circle(inner, c.point.back(), c.normal.back(), c.binormal.back());
+  const double phi0 = start.second, dphi = std::remainder(end.second - start.second, kTwoPi);
+  const std::vector<double> radius = radius_profile(c, start.first, end.first);
   // The ideal tube at (s, theta): a point of the circle at arc length s.
   auto ideal = [&](double s, double theta) {
     const double q = std::clamp(s, 0.0, 1.0) * kPathSamples;
