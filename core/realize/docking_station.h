@@ -5,7 +5,7 @@
 // at longitude 2 pi l / N (outward normal (cos, sin, 0)); a similarity places it (layout).
 //
 // Two-member groups (a +- pair, or two +1/2 for N = 2): genus 0, embedded exactly. With z a
-// Tutte chart of D_i onto the unit disk and a, b the two singularities in it,
+// Tutte chart of D_i (onto an ellipse, tube_chart.h) and a, b the two singularities in it,
 // zeta = (z - a) / (z - b) has monodromy +-1 around them, like the cover, so
 // w = zeta^(1/N) is single valued on the station: its continuation along each cover edge is
 // exact (the change of arg zeta along a straight chart segment is the sum of two principal
@@ -13,9 +13,9 @@
 // longitude arg w plus a 2 pi / N-periodic stretch (lon' > 0): a homeomorphism of the
 // cylinder log|zeta|, arg w onto the sphere minus its poles (the vertices over a and b), so
 // rims and faces never cross; sigma and the stretch only size the holes. Vertex by vertex
-// it is a discretised homeomorphism, so a face could still come out inside out where the map
-// bends much across it (a sliver); the stations' disks are never sliced (their rims' shape
-// does not matter: the chart puts them on a circle), and tests check every face.
+// it is a discretised homeomorphism, so a face could still come out inside out where log
+// zeta bends much across it: build_tube_base splits such faces first, and tests check every
+// face of every preset.
 //
 // Larger groups (N singularities of index 1/N: genus (N-1)(N-2)/2): not embedded by
 // construction. The rims are circles around their holes and the interior is harmonic (mean

@@ -4,13 +4,13 @@
 // (tube_regions.h), the field carried exactly, the cover rebuilt on it and verified.
 //
 // Refinement only cuts faces into sub-faces: original vertex ids stay, so singularities keep
-// their names; sub-faces take their parent's field vector (coplanar,
-// so no rotation or index changes; re-measured and checked), their parent's region, and a
-// split essential edge passes its role to its halves. Two kinds: every edge near a component
-// whose disks are too coarse (then the disks are chosen again by distance), and slices along
-// level lines (tube_levels.h): of the distance, so the rims are smooth, and of each annulus
-// chart, so each tube gets `tube_rings` rings from end to end without refining the layers;
-// last, a pair station's faces that its exact embedding would fold are split.
+// their names; sub-faces take their parent's field vector (coplanar, so no rotation or index
+// changes; re-measured and checked), their parent's region, and a split essential edge
+// passes its role to its halves. First every edge near a component whose disks are too
+// coarse is split (then the disks are chosen again by distance); then faces are sliced along
+// level lines (tube_levels.h): of the distance, so the openings' rims are smooth, and of each
+// annulus chart, so each tube gets `tube_rings` rings from end to end without refining the
+// layers; last, a pair station's faces that its exact embedding would fold are split.
 //
 // Refused with a one-line CoverError: singularities of higher order (|k| > 1), a field whose
 // generator holonomy joins the layers across a handle, a grouping rearrange_cut_graph refuses,

@@ -5,7 +5,6 @@
 #include <limits>
 #include <numbers>
 #include <numeric>
-#include <queue>
 
 #include <Eigen/Eigenvalues>
 
@@ -14,6 +13,7 @@
 #include "core/mesh/soup_edges.h"
 #include "core/mesh/topology.h"
 #include "core/realize/dirichlet_solver.h"
+#include "core/realize/edge_distances.h"
 
 namespace bcs {
 
@@ -39,36 +39,33 @@ std::vector<double> chord_parameters(const SurfaceMesh& m, const std::vector<int
 }
 
 // Shortest edge path from a vertex with from[v] to one with to[v], through vertices with
-// neither flag (so it runs inside the patch). Vertices from start to end; empty if none.
+// neither flag (so it runs inside the patch): edge_distances with the steps onto other
+// boundary vertices and out of targets made infinitely long, then walked back from the
+// nearest target. Vertices from start to end; empty if none.
 std::vector<int> interior_path(const SurfaceMesh& m, const std::vector<char>& from, const std::vector<char>& to) {
-  const int n = m.num_vertices();
-  std::vector<double> dist(n, std::numeric_limits<double>::infinity());
-  std::vector<int> via(n, -1);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> queue;
-  for (int v = 0; v < n; ++v)
-    if (from[v]) queue.push({dist[v] = 0, v});
-  while (!queue.empty()) {
-    const auto [d, u] = queue.top();
-    queue.pop();
-    if (d > dist[u]) continue;
-    if (to[u]) {
-      std::vector<int> path = {u};
-      for (int w = u; via[w] >= 0; w = via[w]) path.push_back(via[w]);
-      return {path.rbegin(), path.rend()};
-    }
-    for (int h : m.outgoing_halfedges(u)) {
-      const int w = m.head(h);
-      if (from[w] || (m.is_boundary_vertex(w) && !to[w])) continue;  // never along a loop
-      const double nd = d + halfedge_vector(m, h).norm();
-      if (nd < dist[w]) {
-        dist[w] = nd;
-        via[w] = u;
-        queue.push({nd, w});
-      }
-    }
+  const double inf = std::numeric_limits<double>::infinity();
+  std::vector<double> length = halfedge_lengths(m);
+  for (int h = 0; h < m.num_halfedges(); ++h)
+    if (to[m.tail(h)] || from[m.head(h)] || (m.is_boundary_vertex(m.head(h)) && !to[m.head(h)])) length[h] = inf;
+  std::vector<int> sources;
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (from[v]) sources.push_back(v);
+  const std::vector<double> dist = edge_distances(m, length, sources);
+  int end = -1;
+  for (int v = 0; v < m.num_vertices(); ++v)
+    if (to[v] && dist[v] < inf && (end < 0 || dist[v] < dist[end])) end = v;
+  if (end < 0) return {};
+  std::vector<int> path = {end};
+  while (!from[path.back()]) {
+    const int w = path.back();
+    int via = -1;  // a neighbour the shortest distance to w came through
+    for (int h = 0; h < m.num_halfedges() && via < 0; ++h)
+      if (m.head(h) == w && length[h] < inf && std::abs(dist[m.tail(h)] + length[h] - dist[w]) <= 1e-12 * (1 + dist[w]))
+        via = m.tail(h);
+    if (via < 0 || path.size() > static_cast<size_t>(m.num_vertices())) throw InternalError("annulus chart: the seam path broke off");
+    path.push_back(via);
   }
-  return {};
+  return {path.rbegin(), path.rend()};
 }
 
 struct CutOpen {

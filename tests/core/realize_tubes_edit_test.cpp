@@ -26,15 +26,6 @@ TubeRealization preset(const std::string& name) {
   return realize_tubes(f.mesh, f.field, f.k, o);
 }
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const CoverError& e) {
-    return e.what();
-  }
-  return "";
-}
-
 std::vector<char> marks(size_t n, const std::vector<int>& ids) {
   std::vector<char> out(n, 0);
   for (int v : ids) out[v] = 1;
@@ -137,21 +128,21 @@ TEST(RealizeTubesEdit, ALayoutIsPlainDataThatPlacesTheSame) {
   EXPECT_EQ(r.realization.positions, placed);
   TubeLayout wrong = layout;
   wrong.stations.push_back({});
-  EXPECT_NE(message_of([&] { set_tube_layout(r, wrong); }).find("does not fit this realization"), std::string::npos);
+  EXPECT_NE(bcs_test::cover_error_of([&] { set_tube_layout(r, wrong); }).find("does not fit this realization"), std::string::npos);
   EXPECT_EQ(r.realization.positions, placed);  // refused edits change nothing
 }
 
 TEST(RealizeTubesEdit, BadEditsAreRefusedWithAReason) {
   TubeRealization r = preset("torus-2-pair");
   const std::vector<Vec3> placed = r.realization.positions;
-  EXPECT_NE(message_of([&] { move_station(r, 3, Vec3::Zero()); }).find("docking station 3 does not exist"), std::string::npos);
-  EXPECT_NE(message_of([&] { set_layer_placement(r, 2, {}); }).find("layer 2 does not exist"), std::string::npos);
+  EXPECT_NE(bcs_test::cover_error_of([&] { move_station(r, 3, Vec3::Zero()); }).find("docking station 3 does not exist"), std::string::npos);
+  EXPECT_NE(bcs_test::cover_error_of([&] { set_layer_placement(r, 2, {}); }).find("layer 2 does not exist"), std::string::npos);
   LayerTransform bad;
   bad.translate[0] = std::numeric_limits<double>::quiet_NaN();
-  EXPECT_NE(message_of([&] { set_station_placement(r, 0, bad); }).find("not finite"), std::string::npos);
+  EXPECT_NE(bcs_test::cover_error_of([&] { set_station_placement(r, 0, bad); }).find("not finite"), std::string::npos);
   TubePath path;
   path.leave = -1;
-  EXPECT_NE(message_of([&] { set_tube_path(r, 0, 0, path); }).find("straight runs >= 0"), std::string::npos);
+  EXPECT_NE(bcs_test::cover_error_of([&] { set_tube_path(r, 0, 0, path); }).find("straight runs >= 0"), std::string::npos);
   EXPECT_EQ(r.realization.positions, placed);
 }
 
@@ -161,7 +152,7 @@ TEST(RealizeTubesEdit, HigherOrderAndTwistedHandlesAreRefused) {
   const PrescribedField hi = s.solve(4, {{0, 2}, {1, 2}, {2, 2}, {3, 2}});
   std::vector<int> k(sphere.num_vertices(), 0);
   for (int v : {0, 1, 2, 3}) k[v] = 2;
-  const std::string higher = message_of([&] { realize_tubes(sphere, hi.field, k); });
+  const std::string higher = bcs_test::cover_error_of([&] { realize_tubes(sphere, hi.field, k); });
   EXPECT_NE(higher.find("first-order singularities only"), std::string::npos) << higher;
   EXPECT_NE(higher.find("laplacian, stacked or colocated"), std::string::npos) << higher;
   EXPECT_EQ(higher.find('\n'), std::string::npos);
@@ -175,7 +166,7 @@ TEST(RealizeTubesEdit, HigherOrderAndTwistedHandlesAreRefused) {
   const PresetField good = preset_field(p);
   std::vector<std::optional<int>> twisted = {(good.holonomy[0] + 1) % 2, good.holonomy[1]};
   const DesignedField d = design_field(torus, gens, ts, 2, sing, twisted);
-  const std::string twist = message_of([&] { realize_tubes(d.mesh, d.field, d.analysis.k); });
+  const std::string twist = bcs_test::cover_error_of([&] { realize_tubes(d.mesh, d.field, d.analysis.k); });
   EXPECT_NE(twist.find("holonomy"), std::string::npos) << twist;
   EXPECT_NE(twist.find("laplacian, stacked or colocated"), std::string::npos) << twist;
   EXPECT_EQ(tube_holonomy(d.mesh, d.field, d.analysis.k, d.generators), good.holonomy);
@@ -183,7 +174,7 @@ TEST(RealizeTubesEdit, HigherOrderAndTwistedHandlesAreRefused) {
   // A group whose indices do not add up to a whole number.
   TubeOptions o;
   o.groups = {{good.groups[0][0]}, {good.groups[0][1]}};
-  EXPECT_NE(message_of([&] { realize_tubes(good.mesh, good.field, good.k, o); }).find("group 1"), std::string::npos);
+  EXPECT_NE(bcs_test::cover_error_of([&] { realize_tubes(good.mesh, good.field, good.k, o); }).find("group 1"), std::string::npos);
 }
 
 TEST(RealizeTubesEdit, OneLayerIsTheBaseItself) {

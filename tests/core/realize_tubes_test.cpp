@@ -31,7 +31,10 @@ void expect_station(const TubeRealization& r, int i, int genus) {
   if (!s.exact) return;
   // An exact station lies on its unit sphere with every face turned outwards: never folded.
   std::vector<Vec3> local(r.cover_mesh().num_vertices(), Vec3::Zero());
-  for (size_t j = 0; j < s.vertices.size(); ++j) local[s.vertices[j]] = s.local[j];
+  for (size_t j = 0; j < s.vertices.size(); ++j) {
+    EXPECT_NEAR(s.local[j].norm(), 1, 1e-12);
+    local[s.vertices[j]] = s.local[j];
+  }
   int folded = 0;
   for (int cf : s.faces) {
     const auto& t = r.cover_mesh().triangle(cf);
