@@ -34,7 +34,7 @@ TubeRealization& largest() {
     const PresetField& f = field_of("sphere-10");
     TubeRealization x = realize_tubes(f.mesh, f.field, f.k, options_of(f));
     std::printf("sphere-10: field mesh %d faces; refined base %d faces; cover %d triangles; %d stations; %lld crossings\n",
-                f.mesh.num_faces(), x.base.stage.safe.mesh.num_faces(), x.cover_mesh().num_faces(), x.components(),
+                f.mesh.num_faces(), x.base.verified.safe.mesh.num_faces(), x.cover_mesh().num_faces(), x.components(),
                 x.self_intersections);
     return x;
   }();
@@ -68,8 +68,8 @@ void BM_PartStationsAndTubes(benchmark::State& state) {
   const TubeRealization& r = largest();
   for (auto _ : state)
     for (const TubeComponent& c : r.base.regions.components) {
-      benchmark::DoNotOptimize(docking_station(r.base.stage.cover, r.base.stage.safe.mesh, c));
-      benchmark::DoNotOptimize(tube_geometry(r.base.stage.cover, r.base.stage.safe.mesh, c, r.base.tube_s, r.base.tube_theta));
+      benchmark::DoNotOptimize(docking_station(r.base.verified.cover, r.base.verified.safe.mesh, c));
+      benchmark::DoNotOptimize(tube_geometry(r.base.verified.cover, r.base.verified.safe.mesh, c, r.base.tube_s, r.base.tube_theta));
     }
 }
 

@@ -375,39 +375,38 @@ TubeBase build_tube_base(const SurfaceMesh& field_mesh, const RosyField& field, 
     regions_by_distance(w.mesh, {}, {}, {}, w.regions);
   }
   CoverBuild b;
+  CoverStage& v = b.stage;  // what the cover pipeline's steps fill
   const auto t0 = std::chrono::steady_clock::now();
   if (w.rounds == 0) {
-    b.stage.safe = safe;
+    v.safe = safe;
   } else {
     EdgeSplitResult all;  // the whole refinement as one split of the safe base
     all.soup = w.mesh.to_soup();
     all.parent_face = w.parent;
     all.vertices_added = w.mesh.num_vertices() - safe.mesh.num_vertices();
     all.faces_added = w.mesh.num_faces() - safe.mesh.num_faces();
-    b.stage.safe = carry_field_to_split(safe.mesh, safe.field, safe.k, all, "refining the base for the tubes");
-    for (int& p : b.stage.safe.parent_face) p = safe.parent_face[p];
-    b.stage.safe.faces_added += safe.faces_added;
-    b.stage.safe.vertices_added += safe.vertices_added;
-    b.stage.safe.edges_split = safe.edges_split;
+    v.safe = carry_field_to_split(safe.mesh, safe.field, safe.k, all, "refining the base for the tubes");
+    for (int& p : v.safe.parent_face) p = safe.parent_face[p];
+    v.safe.faces_added += safe.faces_added;
+    v.safe.vertices_added += safe.vertices_added;
+    v.safe.edges_split = safe.edges_split;
   }
-  check_cover_memory(field.N, b.stage.safe.mesh.num_faces(), kDefaultCoverMemoryLimitMB);
-  b.matching = matching_of(b.stage.safe);
-  const SurfaceMesh& m = b.stage.safe.mesh;
+  check_cover_memory(field.N, v.safe.mesh.num_faces(), kDefaultCoverMemoryLimitMB);
+  b.matching = matching_of(v.safe);
+  const SurfaceMesh& m = v.safe.mesh;
   std::vector<char> keep(m.num_edges(), 0);
   for (const TubeComponent& c : w.regions.components)
     for (int e : c.edges) keep[e] = 1;
-  b.stage.cut = grow_cut_graph(m, b.matching, b.stage.safe.k, -1, &keep);
+  v.cut = grow_cut_graph(m, b.matching, v.safe.k, -1, &keep);
   for (int e = 0; e < m.num_edges(); ++e)
-    if (b.stage.cut.layer_gap[e] != 0 && !keep[e])
+    if (v.cut.layer_gap[e] != 0 && !keep[e])
       throw InternalError("the tube base has an essential edge outside its components' paths (edge " + std::to_string(e) + ")");
-  b.stage.cover = build_cover(m, b.stage.cut, b.stage.safe.k);
-  b.stage.build_ms = ms_since(t0);
-
+  v.cover = build_cover(m, v.cut, v.safe.k);
+  v.build_ms = ms_since(t0);
   cover_verify_structure_step(b);
   cover_verify_lifted_step(b);
-
   TubeBase out;
-  out.stage = std::move(b.stage);
+  out.verified = std::move(v);
   out.regions = std::move(w.regions);
   out.tube_s = std::move(w.s);
   out.tube_theta = std::move(w.theta);

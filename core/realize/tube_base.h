@@ -35,7 +35,7 @@ struct TubeOptions {
 };
 
 struct TubeBase {
-  CoverStage stage;     // stage.safe: the refined base; parent_face maps into the field mesh
+  CoverStage verified;  // verified.safe: the refined base (parent_face maps into the field mesh), its cut and cover
   TubeRegions regions;  // on stage.safe.mesh
   std::vector<double> tube_s, tube_theta;  // per base vertex: its annulus chart (NaN outside the annuli)
   int refine_rounds = 0;

@@ -13,10 +13,10 @@ namespace bcs {
 
 namespace {
 
-const std::vector<Vec3>& base_positions(const TubeRealization& r) { return r.base.stage.safe.mesh.positions(); }
+const std::vector<Vec3>& base_positions(const TubeRealization& r) { return r.base.verified.safe.mesh.positions(); }
 
 void place_layer(TubeRealization& r, int l) {
-  const std::vector<int>& base_vertex = r.base.stage.cover.base_vertex;
+  const std::vector<int>& base_vertex = r.base.verified.cover.base_vertex;
   for (int v : r.layer_vertices[l])
     r.realization.positions[v] = apply_layer_transform(r.layout.layers[l], r.centre, base_positions(r)[base_vertex[v]]);
 }
@@ -42,7 +42,7 @@ void place_all(TubeRealization& r) {
 // Per cover face its part, component and layer; per layer the vertices its transform places
 // (those of its faces that no station or tube interior holds).
 void classify(TubeRealization& r) {
-  const BranchedCover& cover = r.base.stage.cover;
+  const BranchedCover& cover = r.base.verified.cover;
   const TubeRegions& regions = r.base.regions;
   const int nf = cover.mesh.num_faces();
   r.face_part.resize(nf);
@@ -135,8 +135,8 @@ TubeRealization realize_tubes(const SurfaceMesh& field_mesh, const RosyField& fi
                               const TubeOptions& options) {
   TubeRealization r;
   r.base = build_tube_base(field_mesh, field, k, options);
-  const BranchedCover& cover = r.base.stage.cover;
-  const SurfaceMesh& base = r.base.stage.safe.mesh;
+  const BranchedCover& cover = r.base.verified.cover;
+  const SurfaceMesh& base = r.base.verified.safe.mesh;
   for (const TubeComponent& c : r.base.regions.components) {
     r.stations.push_back(docking_station(cover, base, c));
     r.tubes.push_back(tube_geometry(cover, base, c, r.base.tube_s, r.base.tube_theta));

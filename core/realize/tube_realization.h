@@ -21,7 +21,7 @@
 namespace bcs {
 
 struct TubeRealization {
-  TubeBase base;                        // refined base, its verified cover (base.stage), regions
+  TubeBase base;                        // refined base, its verified cover (base.verified), regions
   std::vector<StationShape> stations;   // per component, in the station frame
   std::vector<TubeGeometry> tubes;      // per component (its N tubes)
   TubeLayout layout;
@@ -34,9 +34,9 @@ struct TubeRealization {
   long long self_intersections = -1;    // of the layout as built (after routing); -1 when not counted
   int routing_rounds = 0;
 
-  int N() const { return base.stage.cover.N; }
+  int N() const { return base.verified.cover.N; }
   int components() const { return static_cast<int>(stations.size()); }
-  const SurfaceMesh& cover_mesh() const { return base.stage.cover.mesh; }
+  const SurfaceMesh& cover_mesh() const { return base.verified.cover.mesh; }
 };
 
 // The whole construction with the default layout, its tubes routed until nothing intersects

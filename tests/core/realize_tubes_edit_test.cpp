@@ -69,7 +69,7 @@ TEST(RealizeTubesEdit, MovingAStationPlacesOnlyItAndItsTubes) {
   }
   EXPECT_GT(moved_tube, 0);
   EXPECT_EQ(r.layout.stations[1].translate[2], old.translate[2] + delta.z());
-  bcs_test::expect_cover_topology(r.base.stage, r.realization.positions);
+  bcs_test::expect_cover_topology(r.base.verified, r.realization.positions);
 }
 
 TEST(RealizeTubesEdit, DraggingALayerTakesItsTubesAlong) {
@@ -92,7 +92,7 @@ TEST(RealizeTubesEdit, DraggingALayerTakesItsTubesAlong) {
       EXPECT_EQ(r.realization.positions[v], before[v]) << v;
   }
   EXPECT_LT((r.layout.tubes[0 * r.N() + 1].via[0] - (routed.via[0] + Vec3(0, 0.5, 0))).norm(), 1e-12);
-  bcs_test::expect_cover_topology(r.base.stage, r.realization.positions);
+  bcs_test::expect_cover_topology(r.base.verified, r.realization.positions);
 }
 
 TEST(RealizeTubesEdit, AStrokeReroutesOneTube) {
@@ -115,7 +115,7 @@ TEST(RealizeTubesEdit, AStrokeReroutesOneTube) {
   const auto tube = marks(before.size(), tube_interior(r, 0, 0));
   for (size_t v = 0; v < before.size(); ++v)
     if (!tube[v]) EXPECT_EQ(r.realization.positions[v], before[v]) << v;
-  bcs_test::expect_cover_topology(r.base.stage, r.realization.positions);
+  bcs_test::expect_cover_topology(r.base.verified, r.realization.positions);
 }
 
 TEST(RealizeTubesEdit, ALayoutIsPlainDataThatPlacesTheSame) {

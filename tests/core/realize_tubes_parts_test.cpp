@@ -225,7 +225,7 @@ TEST(RealizeTubesParts, ATubeIsRoundHalfWayAndMeetsItsRims) {
     for (int v : g.chart.outer_loop) {
       const int cv = g.lift[l][v];
       EXPECT_EQ(r.realization.positions[cv],
-                apply_layer_transform(r.layout.layers[l], r.centre, r.base.stage.safe.mesh.position(r.base.stage.cover.base_vertex[cv])));
+                apply_layer_transform(r.layout.layers[l], r.centre, r.base.verified.safe.mesh.position(r.base.verified.cover.base_vertex[cv])));
     }
   }
 }

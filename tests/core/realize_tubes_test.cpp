@@ -97,8 +97,8 @@ TEST(RealizeTubes, PresetsRealizeTheirCoverWithoutCrossings) {
     TubeOptions o;
     o.groups = f.groups;
     const TubeRealization r = realize_tubes(f.mesh, f.field, f.k, o);
-    bcs_test::expect_cover_topology(r.base.stage, r.realization.positions);
-    EXPECT_EQ(r.base.stage.report.genus, p.genus);
+    bcs_test::expect_cover_topology(r.base.verified, r.realization.positions);
+    EXPECT_EQ(r.base.verified.report.genus, p.genus);
     EXPECT_EQ(r.components(), static_cast<int>(p.groups.size()));
     for (int i = 0; i < r.components(); ++i) expect_station(r, i, 0);
     expect_tubes(r);
@@ -120,8 +120,8 @@ TEST(RealizeTubes, FigureTwelveGroupsTheSameSingularitiesTwoWaysAlike) {
   std::sort(sb.begin(), sb.end());
   EXPECT_EQ(sa, sb);
   EXPECT_NE(a.groups, b.groups);
-  EXPECT_EQ(ra.base.stage.report.components_genus, rb.base.stage.report.components_genus);
-  EXPECT_EQ(ra.base.stage.report.genus, 3);
+  EXPECT_EQ(ra.base.verified.report.components_genus, rb.base.verified.report.components_genus);
+  EXPECT_EQ(ra.base.verified.report.genus, 3);
 }
 
 TEST(RealizeTubes, SanityTableCasesThatTubesSupport) {
@@ -154,8 +154,8 @@ TEST(RealizeTubes, SanityTableCasesThatTubesSupport) {
     TubeOptions o;
     o.routing_rounds = 1;  // topology is the point here, not routing
     const TubeRealization r = realize(*row.base, row.N, row.sing, o);
-    bcs_test::expect_cover_topology(r.base.stage, r.realization.positions);
-    EXPECT_EQ(r.base.stage.report.genus, row.genus);
+    bcs_test::expect_cover_topology(r.base.verified, r.realization.positions);
+    EXPECT_EQ(r.base.verified.report.genus, row.genus);
     for (int i = 0; i < r.components(); ++i) expect_station(r, i, r.stations[i].exact ? 0 : row.station_genus);
     EXPECT_EQ(r.self_intersections, crossings(r));  // what the routing reports is what is there
   }
@@ -170,8 +170,8 @@ TEST(RealizeTubes, PairsAndGroupsUpToNEight) {
     SCOPED_TRACE("torus, N = " + std::to_string(N));
     const TubeRealization r =
         realize(torus, N, {{torus.nearest({1.4, 0, 0.3}), 1}, {torus.nearest({1.4, 0, -0.3}), -1}});
-    bcs_test::expect_cover_topology(r.base.stage, r.realization.positions);
-    EXPECT_EQ(r.base.stage.report.genus, N);
+    bcs_test::expect_cover_topology(r.base.verified, r.realization.positions);
+    EXPECT_EQ(r.base.verified.report.genus, N);
     expect_station(r, 0, 0);
     EXPECT_EQ(crossings(r), 0);
   }
@@ -182,8 +182,8 @@ TEST(RealizeTubes, PairsAndGroupsUpToNEight) {
       for (int j = 0; j < N; ++j)
         s.push_back({sphere.nearest(Vec3(std::cos(g ? -0.5 : 0.5), 0.3 * (j - 0.5 * (N - 1)), std::sin(g ? -0.5 : 0.5))), 1});
     const TubeRealization r = realize(sphere, N, s);
-    bcs_test::expect_cover_topology(r.base.stage, r.realization.positions);
-    EXPECT_EQ(r.base.stage.report.genus, (N - 1) * (N - 1));
+    bcs_test::expect_cover_topology(r.base.verified, r.realization.positions);
+    EXPECT_EQ(r.base.verified.report.genus, (N - 1) * (N - 1));
     long long inside = 0;
     for (int i = 0; i < r.components(); ++i) {
       expect_station(r, i, (N - 1) * (N - 2) / 2);
@@ -203,8 +203,8 @@ TEST(RealizeTubes, UnramifiedCoversAreLayersAlone) {
   const DesignedField d = design_field(torus.mesh, torus.generators, *torus.solver, 3, {}, {0, 0});
   const TubeRealization r = realize_tubes(d.mesh, d.field, d.analysis.k);
   EXPECT_EQ(r.components(), 0);
-  EXPECT_EQ(r.base.stage.report.components, 3);
-  bcs_test::expect_cover_topology(r.base.stage, r.realization.positions);
+  EXPECT_EQ(r.base.verified.report.components, 3);
+  bcs_test::expect_cover_topology(r.base.verified, r.realization.positions);
   EXPECT_EQ(crossings(r), 0);  // the layers are spread on a ring
   for (int cf = 0; cf < r.cover_mesh().num_faces(); ++cf) EXPECT_EQ(r.face_part[cf], RealizedPart::layer);
 }
