@@ -199,10 +199,13 @@ Radii fit_regions(Working& w, const TubeOptions& o) {
     const RegionProblem problem = region_problem(w.mesh, w.regions);
     const bool coarse = std::find(r.coarse.begin(), r.coarse.end(), 1) != r.coarse.end();
     if (!coarse && problem.why.empty()) return r;
-    if (round == kMaxFitRounds)
-      throw CoverError("the tube realization found no disk around component " + std::to_string(problem.component + 1) +
-                       " (" + (problem.why.empty() ? "too coarse" : problem.why) +
+    if (round == kMaxFitRounds) {
+      const int which = problem.why.empty() ? static_cast<int>(std::find(r.coarse.begin(), r.coarse.end(), 1) - r.coarse.begin())
+                                            : problem.component;
+      throw CoverError("the tube realization found no disk around component " + std::to_string(which + 1) + " (" +
+                       (problem.why.empty() ? "its mesh stays too coarse" : problem.why) +
                        "): move its singularities closer together or away from the others");
+    }
     if (!problem.why.empty() && !r.coarse[problem.component]) shrink[problem.component] *= 0.75;
     std::vector<int> edges;
     for (size_t i = 0; i < r.coarse.size(); ++i) {

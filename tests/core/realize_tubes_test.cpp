@@ -184,14 +184,18 @@ TEST(RealizeTubes, PairsAndGroupsUpToNEight) {
     const TubeRealization r = realize(sphere, N, s);
     bcs_test::expect_cover_topology(r.base.verified, r.realization.positions);
     EXPECT_EQ(r.base.verified.report.genus, (N - 1) * (N - 1));
+    // What the harmonic stations reach (measured 90, 324 and 635 per station; docs/realization.md).
+    const long long reach[] = {0, 0, 0, 100, 360, 700};
     long long inside = 0;
     for (int i = 0; i < r.components(); ++i) {
       expect_station(r, i, (N - 1) * (N - 2) / 2);
       std::vector<std::array<int, 3>> tri;
       for (int cf : r.stations[i].faces) tri.push_back(r.cover_mesh().triangle(cf));
-      inside += count_self_intersections(r.realization.positions, tri);
+      const long long here = count_self_intersections(r.realization.positions, tri);
+      EXPECT_GT(here, 0);  // a harmonic station of genus > 0 folds
+      EXPECT_LE(here, reach[N]);
+      inside += here;
     }
-    EXPECT_GT(inside, 0);  // a harmonic station of genus > 0 folds
     EXPECT_EQ(crossings(r), inside);  // ... and nothing else crosses
     EXPECT_EQ(r.self_intersections, inside);
   }
