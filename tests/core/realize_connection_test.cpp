@@ -13,6 +13,15 @@ namespace {
 
 const std::vector<LayerTransform> kTurned{{}, {{0.3, 0, 0}, {90, 0, 30}, 1}, {{0, 0.5, 0}, {0, 20, 0}, 0.8}};
 
+std::string message_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const CoverError& e) {
+    return e.what();
+  }
+  return "";
+}
+
 }  // namespace
 
 TEST(RealizeConnection, HeldVerticesKeepTheirPlacesAndTheRestIsHarmonic) {
@@ -88,7 +97,7 @@ TEST(RealizeConnection, NewTransformsAreOnlyANewRightHandSide) {
 TEST(RealizeConnection, ThresholdThatHoldsNothingIsRefused) {
   const Scene s = bcs_test::realize_scene("torus", 1200, 2, {{10, 1}, {300, -1}});
   const CoverStage& c = s.cover();
-  const std::string msg = bcs_test::cover_error_of([&] { LaplacianConnection(c.cover, c.safe.mesh, 50.0); });
+  const std::string msg = message_of([&] { LaplacianConnection(c.cover, c.safe.mesh, 50.0); });
   EXPECT_NE(msg.find("holds no vertex"), std::string::npos) << msg;
   EXPECT_NE(msg.find("smaller"), std::string::npos) << msg;
   EXPECT_THROW(LaplacianConnection(c.cover, c.safe.mesh, -0.1), CoverError);
