@@ -36,7 +36,7 @@ struct TubeOptions {
 
 struct TubeBase {
   CoverStage verified;  // verified.safe: the refined base (parent_face maps into the field mesh), its cut and cover
-  TubeRegions regions;  // on stage.safe.mesh
+  TubeRegions regions;  // on verified.safe.mesh
   std::vector<double> tube_s, tube_theta;  // per base vertex: its annulus chart (NaN outside the annuli)
   int refine_rounds = 0;
 };
