@@ -378,7 +378,7 @@ TubeBase build_tube_base(const SurfaceMesh& field_mesh, const RosyField& field, 
     regions_by_distance(w.mesh, {}, {}, {}, w.regions);
   }
   CoverBuild b;
-  CoverStage& v = b.stage;  // what the cover pipeline's steps fill
+  VerifiedCover& v = b.result;  // what the cover pipeline's steps fill
   const auto t0 = std::chrono::steady_clock::now();
   if (w.rounds == 0) {
     v.safe = safe;

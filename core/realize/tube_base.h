@@ -19,7 +19,7 @@
 
 #include "core/mesh/homology.h"
 #include "core/realize/tube_regions.h"
-#include "core/scene/scene_stages.h"
+#include "core/cover/verified_cover.h"
 
 namespace bcs {
 
@@ -35,7 +35,7 @@ struct TubeOptions {
 };
 
 struct TubeBase {
-  CoverStage verified;  // verified.safe: the refined base (parent_face maps into the field mesh), its cut and cover
+  VerifiedCover verified;  // verified.safe: the refined base (parent_face maps into the field mesh), its cut and cover
   TubeRegions regions;  // on verified.safe.mesh
   std::vector<double> tube_s, tube_theta;  // per base vertex: its annulus chart (NaN outside the annuli)
   int refine_rounds = 0;
