@@ -25,7 +25,7 @@ const Scene& torus_scene(int faces) {
   auto& s = scenes[faces];
   if (!s) {
     SceneParams p;
-    p.mesh = {"primitive", "torus", faces, nullptr};
+    p.mesh = {MeshSourceKind::primitive, "torus", faces, nullptr};
     p.N = 4;
     p.singularities = {{10, 1}, {faces / 4 + 13, -1}};
     s = std::make_unique<Scene>(p);

@@ -24,6 +24,7 @@
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
 #include "core/mesh/io/mesh_io.h"
+#include "core/realize/realization.h"
 
 namespace bcs::cli {
 
@@ -32,7 +33,7 @@ namespace {
 const char* kHelp =
     "usage: bcs cover MESH --n N (--smoothest | --singularities SPEC [--holonomy H] | --field FIELD.rosy)\n"
     "                 --out COVER.obj|.ply|.glb [--map COVER.map] [--base-out BASE.obj] [--field-out FIELD.rosy]\n"
-    "                 [--cut-graph EDGES.txt] [--json] [--report FILE] [--layers colocated|stacked]\n"
+    "                 [--cut-graph EDGES.txt] [--json] [--report FILE] [--realization colocated|stacked]\n"
     "                 [--max-memory MB] [--seed FACE] [--no-refine] [repair options]\n\n"
     "Builds the N-sheeted branched cover of a closed orientable mesh for an N-RoSy field (the\n"
     "surface on which the field lifts to an ordinary vector field), checks it (closed manifold,\n"
@@ -44,7 +45,8 @@ const char* kHelp =
     "                        vertices first, new ones appended)\n"
     "  --field-out F.rosy    the field on that base\n"
     "  --cut-graph EDGES     one line `u w gap essential(0/1)` per cut-graph edge\n"
-    "  --layers MODE         colocated (default: every cover vertex at its base vertex) or stacked\n"
+    "  --realization MODE    colocated (default: every cover vertex at its base vertex) or stacked\n"
+    "                        (layer l lifted by l x spacing); --layers is its older name\n"
     "  --max-memory MB       refuse covers estimated above MB (default 2048)\n"
     "  --seed FACE           seed face of the region growing (default: farthest from singularities)\n"
     "  --json                print the JSON report on stdout; --report FILE writes it to FILE\n";
@@ -67,7 +69,7 @@ void write_text(const std::string& path, const std::string& text, const char* wh
 }  // namespace
 
 int run_cover(const std::vector<std::string>& argv) {
-  std::set<std::string> with_value = {"out", "map", "base-out", "field-out", "cut-graph", "report", "layers",
+  std::set<std::string> with_value = {"out", "map", "base-out", "field-out", "cut-graph", "report", "realization", "layers",
                                       "max-memory", "seed"},
                         flags = {"json", "help"};
   add_mesh_input_options(with_value, flags);
@@ -83,9 +85,8 @@ int run_cover(const std::vector<std::string>& argv) {
   const MeshFormat out_format = mesh_format_from_path(*out);
   if (out_format != MeshFormat::obj && out_format != MeshFormat::ply && out_format != MeshFormat::glb)
     throw Error(*out + ": the cover is written as .obj, .ply or .glb");
-  const std::string layers = args.value_or("layers", "colocated");
-  if (layers != "colocated" && layers != "stacked")
-    throw Error("--layers must be colocated or stacked, not '" + layers + "'");
+  const RealizationMode realization =
+      parse_scene_realization_mode(args.value_or("realization", args.value_or("layers", "colocated")), "--realization");
   const int max_memory = args.int_value("max-memory", static_cast<int>(kDefaultCoverMemoryLimitMB));
   if (max_memory < 1) throw Error("--max-memory must be a positive number of MB");
 
@@ -128,7 +129,7 @@ int run_cover(const std::vector<std::string>& argv) {
   const auto t_out = std::chrono::steady_clock::now();
   TriangleSoup soup = cover.mesh.to_soup();
   soup.name = "cover";
-  if (layers == "stacked") soup.positions = stacked_positions(cover, 0.6 * bounding_box_diagonal(safe.mesh.positions()));
+  if (realization == RealizationMode::stacked) soup.positions = stacked_positions(cover, 0.6 * bounding_box_diagonal(safe.mesh.positions()));
   write_mesh(*out, soup, out_format == MeshFormat::glb ? layer_colors(cover) : std::vector<std::array<float, 3>>{});
   if (auto p = args.value("map")) write_cover_map(*p, cover_map_of(cover, safe.mesh.num_vertices()));
   if (auto p = args.value("base-out")) write_mesh(*p, safe.mesh.to_soup());

@@ -72,7 +72,7 @@ std::vector<std::pair<int, int>> parse_holonomy_spec(const std::string& spec, in
   return pairs;
 }
 
-FieldInput field_from_args(SurfaceMesh base, const Args& args) {
+FieldInput field_from_args(SurfaceMesh input, const Args& args) {
   const int modes = args.has("smoothest") + args.has("singularities") + args.has("field");
   if (modes != 1) throw Error("give exactly one of --smoothest, --singularities SPEC, --field IN.rosy");
   if (args.has("holonomy") && !args.has("singularities"))
@@ -83,27 +83,27 @@ FieldInput field_from_args(SurfaceMesh base, const Args& args) {
 
   const auto t0 = std::chrono::steady_clock::now();
   FieldInput in;
-  in.generators = homology_generators(base).dual_loops;
+  in.generators = homology_generators(input).dual_loops;
   if (args.has("field")) {
     in.source = "field";
-    const FaceFrames frames = face_frames(base);
+    const FaceFrames frames = face_frames(input);
     in.field = rosy_field_on_mesh(read_rosy_file(*args.value("field")), frames, N);
-    in.mesh = std::move(base);
+    in.mesh = std::move(input);
   } else if (args.has("smoothest")) {
     in.source = "smoothest";
-    const FaceFrames frames = face_frames(base);
-    in.field = smoothest_field(base, frames, edge_transport(base, frames), N);
-    in.mesh = std::move(base);
+    const FaceFrames frames = face_frames(input);
+    in.field = smoothest_field(input, frames, edge_transport(input, frames), N);
+    in.mesh = std::move(input);
   } else {
     in.source = "singularities";
-    const auto sing = parse_singularity_spec(*args.value("singularities"), base.num_vertices());
+    const auto sing = parse_singularity_spec(*args.value("singularities"), input.num_vertices());
     std::vector<std::optional<int>> hol(in.generators.size());
     if (args.has("holonomy"))
       for (auto [g, k] : parse_holonomy_spec(*args.value("holonomy"), static_cast<int>(in.generators.size()))) hol[g] = k;
-    PrescribedFieldSolver solver(base, in.generators);
+    PrescribedFieldSolver solver(input, in.generators);
     FieldDesignOptions options;
     options.allow_refine = !args.has("no-refine");
-    DesignedField d = design_field(base, in.generators, solver, N, sing, hol, options);
+    DesignedField d = design_field(input, in.generators, solver, N, sing, hol, options);
     in.field = std::move(d.field);
     in.generators = std::move(d.generators);
     in.faces_added = d.faces_added;

@@ -21,7 +21,7 @@ std::vector<Singularity> parse_singularity_spec(const std::string& spec, int num
 std::vector<std::pair<int, int>> parse_holonomy_spec(const std::string& spec, int num_generators);
 
 struct FieldInput {
-  SurfaceMesh mesh;                 // the mesh the field lives on: the input, or its refinement
+  SurfaceMesh mesh;                 // the field mesh: the input mesh, or its refinement
   std::vector<DualLoop> generators; // on `mesh`, numbered as for the input mesh
   RosyField field;
   std::string source;               // "smoothest", "singularities" or "field"
@@ -30,6 +30,6 @@ struct FieldInput {
 };
 
 // Throws Error/FieldError with one line for a missing or contradictory request.
-FieldInput field_from_args(SurfaceMesh base, const Args& args);
+FieldInput field_from_args(SurfaceMesh input, const Args& args);
 
 }  // namespace bcs::cli

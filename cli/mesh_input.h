@@ -21,7 +21,7 @@ const char* mesh_input_help();
 
 struct MeshInput {
   TriangleSoup soup;                 // as read, then repaired
-  std::vector<RepairStep> repairs;   // what each requested repair did
+  std::vector<RepairReport> repairs;   // what each requested repair did
   std::vector<std::string> report;   // one line per repair, for people
   bool renumbered = false;           // some repair (or welding) changed vertex ids
 };

@@ -54,7 +54,7 @@ void report(const char* what, int faces, double ms) {
 
 Scene torus_scene(int faces, int N) {
   SceneParams p;
-  p.mesh = {"primitive", "torus", faces, nullptr};
+  p.mesh = {MeshSourceKind::primitive, "torus", faces, nullptr};
   p.N = N;
   p.singularities = {{10, 1}, {faces / 4 + 13, -1}};
   return Scene(p);
@@ -127,16 +127,16 @@ int main(int argc, char** argv) {
 
   for (int faces : {10000, 40000}) {
     SceneParams p;
-    p.mesh = {"primitive", "torus", faces, nullptr};
+    p.mesh = {MeshSourceKind::primitive, "torus", faces, nullptr};
     p.N = 4;
     p.singularities = {{10, 1}, {faces / 4 + 13, -1}};
     Scene scene(p);
-    const int F = scene.mesh().base.num_faces();
+    const int F = scene.input_mesh().num_faces();
     double build = 0, verify = 0;
     int count = 0;
     const double total = median_ms(runs, [&] {
       const int v = scene.params().singularities[0].vertex;
-      scene.move_singularity(v, scene.mesh().base.head(scene.mesh().base.vertex_halfedge(v)));
+      scene.move_singularity(v, scene.input_mesh().head(scene.input_mesh().vertex_halfedge(v)));
       build += scene.cover().build_ms;
       verify += scene.cover().verify_ms;
       ++count;

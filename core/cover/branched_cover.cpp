@@ -58,7 +58,7 @@ int BranchedCover::component(int cf) const {
 
 std::vector<int> BranchedCover::cover_vertices_over(int v) const {
   std::vector<int> out;
-  for (int c = 0; c < sheets[v]; ++c)
+  for (int c = 0; c < lift_count[v]; ++c)
     out.push_back(regular_rank[v] >= 0 ? c * regular_count + regular_rank[v] : ramified_first[v] + c);
   return out;
 }
@@ -81,7 +81,7 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
   // tail from vertex_halfedge(tail).
   std::vector<int> gap(nh), shift(nh, -1);
   for (int h = 0; h < nh; ++h) gap[h] = cut.crossing_layer_gap(base, h);
-  cover.sheets.assign(nv, 0);
+  cover.lift_count.assign(nv, 0);
   for (int v = 0; v < nv; ++v) {
     const int h0 = base.vertex_halfedge(v);
     if (h0 < 0) throw CoverError("base vertex " + std::to_string(v) + " is used by no face: remove unused vertices");
@@ -96,7 +96,7 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
     if (((s - k[v]) % N + N) % N != 0)
       throw InternalError("layers shift by " + std::to_string(s) + " around base vertex " + std::to_string(v) +
                           " but its index is " + std::to_string(k[v]) + "/" + std::to_string(N));
-    cover.sheets[v] = std::gcd(s, N);
+    cover.lift_count[v] = std::gcd(s, N);
   }
   for (int h = 0; h < nh; ++h)
     if (shift[h] < 0)
@@ -106,27 +106,27 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
   cover.ramified_first.assign(nv, -1);
   int R = 0;
   for (int v = 0; v < nv; ++v)
-    if (cover.sheets[v] == N) cover.regular_rank[v] = R++;
+    if (cover.lift_count[v] == N) cover.regular_rank[v] = R++;
   cover.regular_count = R;
   int ncv = N * R;
   for (int v = 0; v < nv; ++v)
-    if (cover.sheets[v] != N) {
+    if (cover.lift_count[v] != N) {
       cover.ramified_first[v] = ncv;
-      ncv += cover.sheets[v];
+      ncv += cover.lift_count[v];
     }
 
   // Per base corner: the cover vertex it lifts to in the current layer, stepped once per
-  // layer (sheet + 1, wrapping after the vertex's sheet count), cheaper than divisions.
+  // layer (lift + 1, wrapping after the vertex's lift count), cheaper than divisions.
   struct Corner {
-    int id, step, sheet, sheets;
+    int id, stride, lift, lifts;
   };
   std::vector<Corner> corner(nh);
   for (int h = 0; h < nh; ++h) {
-    const int v = base.tail(h), d = cover.sheets[v];
-    const int sheet = (d - shift[h] % d) % d;  // sheet of layer 0: (0 - shift) mod N mod d
+    const int v = base.tail(h), d = cover.lift_count[v];
+    const int lift = (d - shift[h] % d) % d;  // lift of layer 0: (0 - shift) mod N mod d
     const bool regular = cover.regular_rank[v] >= 0;
-    const int step = regular ? R : 1;
-    corner[h] = {(regular ? cover.regular_rank[v] : cover.ramified_first[v]) + sheet * step, step, sheet, d};
+    const int stride = regular ? R : 1;
+    corner[h] = {(regular ? cover.regular_rank[v] : cover.ramified_first[v]) + lift * stride, stride, lift, d};
   }
   const long long ncf = static_cast<long long>(N) * nf;
   std::vector<std::array<int, 3>> tris;
@@ -141,10 +141,10 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
         const int h = 3 * f + i;
         Corner& c = corner[h];
         t[i] = c.id;
-        c.id += c.step;
-        if (++c.sheet == c.sheets) {
-          c.sheet = 0;
-          c.id -= c.sheets * c.step;
+        c.id += c.stride;
+        if (++c.lift == c.lifts) {
+          c.lift = 0;
+          c.id -= c.lifts * c.stride;
         }
         int m = l + gap[h];
         if (m >= N) m -= N;
@@ -164,7 +164,7 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
     }
   }
   for (int v = 0; v < nv; ++v)
-    for (int c = 0; cover.regular_rank[v] < 0 && c < cover.sheets[v]; ++c) {
+    for (int c = 0; cover.regular_rank[v] < 0 && c < cover.lift_count[v]; ++c) {
       positions[cover.ramified_first[v] + c] = base.position(v);
       cover.base_vertex[cover.ramified_first[v] + c] = v;
     }
@@ -175,8 +175,8 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
     Ramification r;
     r.base_vertex = v;
     r.k = k[v];
-    r.preimages = cover.sheets[v];
-    r.e = N / cover.sheets[v];
+    r.preimages = cover.lift_count[v];
+    r.e = N / cover.lift_count[v];
     r.cover_vertices = cover.cover_vertices_over(v);
     cover.ramification.push_back(std::move(r));
   }

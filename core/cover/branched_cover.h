@@ -8,13 +8,13 @@
 //  - cover halfedge 3 * (cover face) + i lies over base halfedge 3 * f + i and is glued to
 //    layer (l + layer_gap) mod N of the neighbouring face (SurfaceMesh::from_gluing, so the
 //    cover is a proper halfedge surface even where lifts form multi-edges);
-//  - a base vertex v with fan shift s (= k_v mod N) has gcd(s, N) lifts ("sheets"); sheet c
-//    is the one holding layer c of the face of the base's vertex_halfedge(v). The R base
-//    vertices with N sheets (regular, or k_v a multiple of N) come first, sheet-major: sheet c
-//    of the r-th of them (in vertex order) is cover vertex c * R + r, so away from the
-//    essential cut graph layer l uses block l. The sheets of each ramified base vertex follow,
-//    consecutive, ramified vertices in vertex order. Positions are the base positions.
-// Corners are identified only through edge gluings: the sheets at v come from walking its
+//  - a base vertex v with fan shift s (= k_v mod N) has gcd(s, N) lifts; lift c is the one
+//    holding layer c of the face of the base's vertex_halfedge(v). The R base vertices with
+//    N lifts (regular, or k_v a multiple of N) come first, lift-major: lift c of the r-th of
+//    them (in vertex order) is cover vertex c * R + r, so away from the essential cut graph
+//    layer l uses block l. The lifts of each ramified base vertex follow, consecutive,
+//    ramified vertices in vertex order. Positions are the base positions.
+// Corners are identified only through edge gluings: the lifts of v come from walking its
 // fan with the layer gaps, never from a union over all N x 3F corners. Per-face data (base
 // face, layer, direction, component) is implicit in the ids; nothing is stored per face
 // beyond the mesh itself.
@@ -42,9 +42,10 @@ struct BranchedCover {
   std::vector<Ramification> ramification;  // one per base vertex with k != 0, in vertex order
   int num_components = 0;
 
-  // Vertex layout (see above): regular_rank[v] = r (or -1 for a ramified v), ramified_first[v].
+  // Vertex layout (see above), per base vertex: regular_rank[v] = r (or -1 for a ramified v),
+  // ramified_first[v], lift_count[v] = gcd(k_v, N) (how many cover vertices lie over v).
   int regular_count = 0;
-  std::vector<int> regular_rank, ramified_first, sheets;  // per base vertex
+  std::vector<int> regular_rank, ramified_first, lift_count;
   // Components: cover face (l, f) is in component_first[c] + ((l - phase[f]) mod N) mod
   // component_modulus[c], c = base_component[f].
   std::vector<int> phase, base_component, component_first, component_modulus;
@@ -54,7 +55,7 @@ struct BranchedCover {
   int cover_face(int layer, int base_face_id) const { return layer * base_faces + base_face_id; }
   int direction(int cover_face) const { return (layer(cover_face) + offset[base_face(cover_face)]) % N; }
   int component(int cover_face) const;
-  // The lifts of base vertex v, by sheet.
+  // The lifts of base vertex v, in lift order.
   std::vector<int> cover_vertices_over(int v) const;
 };
 

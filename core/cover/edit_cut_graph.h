@@ -16,12 +16,18 @@
 // the grown cut graph, so a saved scene reopens with the same essential cut graph.
 #include <vector>
 
+#include "core/common/enum_names.h"
 #include "core/cover/cut_graph.h"
 #include "core/cover/verify_cover.h"
 
 namespace bcs {
 
 enum class CutGraphEditKind { replace_edge_by_two, replace_two_by_third };
+// The spelling of scene files (saved files and ?scene= links use it) and of the JS bridge.
+inline constexpr EnumName<CutGraphEditKind> kCutGraphEditKindNames[] = {
+    {CutGraphEditKind::replace_edge_by_two, "edge_by_two"},
+    {CutGraphEditKind::replace_two_by_third, "two_by_third"},
+};
 
 // One edit: for replace_two_by_third `edge` is the third edge (the one that becomes essential).
 struct CutGraphEdit {

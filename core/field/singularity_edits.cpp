@@ -69,8 +69,7 @@ SingularitySet split_singularity(const SingularitySet& s, int v, int part, int t
   return normalized(t);
 }
 
-SingularitySet rescale_for_n(const SingularitySet& s, int N, int new_N, int chi, int fallback_vertex,
-                             std::string* what_changed) {
+RescaledSingularities rescale_for_n(const SingularitySet& s, int N, int new_N, int chi, int fallback_vertex) {
   SingularitySet t;
   long long sum = 0;
   for (const auto& x : s) {
@@ -94,13 +93,10 @@ SingularitySet rescale_for_n(const SingularitySet& s, int N, int new_N, int chi,
       note = "changed vertex " + std::to_string(t[best].vertex) + " by " + std::to_string(diff);
     }
   }
-  t = normalized(t);
-  if (what_changed) {
-    *what_changed = "N " + std::to_string(N) + " -> " + std::to_string(new_N) + ": indices rescaled to the nearest k/" +
-                    std::to_string(new_N) + (note.empty() ? "" : "; " + note + " so they sum to N chi = " +
-                                                                    std::to_string(static_cast<long long>(new_N) * chi));
-  }
-  return t;
+  return {normalized(t), "N " + std::to_string(N) + " -> " + std::to_string(new_N) + ": indices rescaled to the nearest k/" +
+                            std::to_string(new_N) +
+                            (note.empty() ? "" : "; " + note + " so they sum to N chi = " +
+                                                     std::to_string(static_cast<long long>(new_N) * chi))};
 }
 
 }  // namespace bcs

@@ -28,8 +28,12 @@ SingularitySet split_singularity(const SingularitySet& s, int v, int part, int t
 
 // Changing N: each k is rescaled to the nearest k' = round(k N'/N) (keeping the index about
 // the same), then the difference to N' chi is put on the singularity that minimises the
-// change (or added at `fallback_vertex` when there is none). `what_changed` says what moved.
-SingularitySet rescale_for_n(const SingularitySet& s, int N, int new_N, int chi, int fallback_vertex,
-                             std::string* what_changed);
+// change (or added at `fallback_vertex` when there is none). `what_changed` says what moved,
+// in one line for the user.
+struct RescaledSingularities {
+  SingularitySet singularities;
+  std::string what_changed;
+};
+RescaledSingularities rescale_for_n(const SingularitySet& s, int N, int new_N, int chi, int fallback_vertex);
 
 }  // namespace bcs

@@ -5,6 +5,8 @@
 // base; either way every cover vertex keeps its base vertex, so fibers, layer colours, glyphs
 // and the LIC of the lifted field work on every realization unchanged.
 #include <cstdint>
+#include <string>
+#include <string_view>
 #include <vector>
 
 #include "core/common/enum_names.h"
@@ -24,6 +26,15 @@ inline constexpr EnumName<RealizationMode> kRealizationModeNames[] = {
     {RealizationMode::laplacian, "laplacian"},
     {RealizationMode::tubes, "tubes"},
 };
+
+// The modes a scene, the CLI and the bridge accept until the realization stage computes the
+// other two: laplacian and tubes are refused like a typo, with the accepted names
+// (Error "WHAT must be colocated or stacked, got 'X'").
+inline RealizationMode parse_scene_realization_mode(std::string_view text, std::string_view what) {
+  for (RealizationMode m : {RealizationMode::colocated, RealizationMode::stacked})
+    if (text == enum_name(kRealizationModeNames, m)) return m;
+  throw Error(std::string(what) + " must be colocated or stacked, got '" + std::string(text) + "'");
+}
 
 // What part of a realization a cover face belongs to (for colouring and hit tests).
 enum class RealizedPart : std::uint8_t { layer, tube, station };

@@ -10,8 +10,8 @@ namespace bcs {
 namespace {
 
 bool same_mesh(const MeshSource& a, const MeshSource& b) {
-  return a.kind == b.kind && a.name == b.name && (a.kind != "primitive" || a.faces == b.faces) &&
-         (a.kind != "file" || a.data == b.data || (a.data && b.data && *a.data == *b.data));
+  return a.kind == b.kind && a.name == b.name && (a.kind != MeshSourceKind::primitive || a.faces == b.faces) &&
+         (a.kind != MeshSourceKind::file || a.data == b.data || (a.data && b.data && *a.data == *b.data));
 }
 
 // Two vertices far apart (graph distance) for the default +- pair.
@@ -35,7 +35,7 @@ std::pair<int, int> far_pair(const SurfaceMesh& m) {
 
 SceneParams default_scene_params() {
   SceneParams p;
-  p.mesh = {"primitive", "torus", 1200, nullptr};
+  p.mesh = {MeshSourceKind::primitive, "torus", 1200, nullptr};
   p.N = 2;
   const SurfaceMesh torus = SurfaceMesh::from_soup(make_primitive("torus", 1200));
   const auto [a, b] = far_pair(torus);
@@ -50,7 +50,7 @@ void SceneJob::advance_to_field() {
 void SceneJob::step() {
   switch (step_) {
     case Step::read_mesh:
-      mesh_ = read_soup_stage(next_.mesh, nullptr);  // prepare() put a sample's bytes in next_.mesh.data
+      mesh_ = read_soup_stage(next_.mesh);
       step_ = Step::validate_mesh;
       break;
     case Step::validate_mesh:
@@ -65,8 +65,8 @@ void SceneJob::step() {
       if (factorise_mesh_stage(*mesh_, kStepBudgetMs)) advance_to_field();
       break;
     case Step::field:
-      if (next_.field_mode == "smoothest") {
-        smoothest_ = std::make_unique<SmoothestFieldSolver>(mesh_->base, mesh_->solver->transport(), next_.N,
+      if (next_.field_mode == FieldMode::smoothest) {
+        smoothest_ = std::make_unique<SmoothestFieldSolver>(mesh_->input, mesh_->solver->transport(), next_.N,
                                                             Factorise::in_steps);
         step_ = Step::smoothest_factorise;
       } else {
@@ -91,7 +91,7 @@ void SceneJob::step() {
                          " triangles (the app builds up to " + std::to_string(kMaxSceneCoverFaces) +
                          "): lower N or use a coarser mesh; bcs cover builds larger ones");
       build_ = std::make_unique<CoverBuild>();
-      cover_safe_base_step(*build_, field_->mesh, field_->field, field_->analysis.k, /*memory_limit_mb=*/1536);
+      cover_safe_base_step(*build_, field_->mesh, field_->field, field_->analysis.k, kSceneCoverMemoryLimitMB);
       step_ = Step::stitch;
       break;
     }
@@ -125,14 +125,14 @@ namespace {
 std::string percent(double progress) { return " (" + std::to_string(static_cast<int>(100 * progress)) + "%)"; }
 }  // namespace
 
-std::string SceneJob::stage() const {
+std::string SceneJob::step_name() const {
   switch (step_) {
     case Step::read_mesh: return "reading the mesh";
     case Step::validate_mesh: return "checking the mesh: closed, manifold, orientable";
     case Step::generators: return "finding the homology generators";
     case Step::factorise:
       return "factorising the surface's Laplacian" + percent(mesh_->solver ? mesh_->solver->prepare_progress() : 0.0);
-    case Step::field: return next_.field_mode == "smoothest" ? "setting up the connection Laplacian" : "solving for the field";
+    case Step::field: return next_.field_mode == FieldMode::smoothest ? "setting up the connection Laplacian" : "solving for the field";
     case Step::smoothest_factorise: return "factorising the connection Laplacian" + percent(smoothest_->prepare_progress());
     case Step::smoothest:
       return "smoothest field: iteration " + std::to_string(smoothest_->stats().iterations + 1) + " (at most " +
@@ -150,15 +150,11 @@ double SceneJob::progress() const {
   return done() ? 1.0 : std::min(0.99, static_cast<double>(steps_run_) / steps_total_);
 }
 
-std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, const std::string* sample_bytes, History history) const {
+std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, History history) const {
   check_rosy_n(next.N);
-  if (next.field_mode != "prescribed" && next.field_mode != "smoothest")
-    throw Error("field mode must be prescribed or smoothest");
-  if (next.mesh.kind == "sample" && !next.mesh.data && sample_bytes)
-    next.mesh.data = std::make_shared<const std::string>(*sample_bytes);  // kept for undo, not serialised
   auto job = std::make_unique<SceneJob>();
   job->history_ = history;
-  job->base_revision_ = revision_;
+  job->start_revision_ = revision_;
   job->mesh_ = mesh_;
   job->field_ = field_;
   job->cover_ = cover_;
@@ -174,7 +170,7 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, const std::string* sa
   // Steps, estimated for progress(): mesh 3 + factorisation, field 1 (+ factorisation and the
   // most iterations for the smoothest), cover 4; a factorisation counts as 10 steps. A job
   // that runs longer than the estimate shows 99% until it is done.
-  const int smoothest = job->next_.field_mode == "smoothest" ? 10 + SmoothestFieldSolver::kMaxIterations : 0;
+  const int smoothest = job->next_.field_mode == FieldMode::smoothest ? 10 + SmoothestFieldSolver::kMaxIterations : 0;
   job->steps_total_ = std::max(1, (job->mesh_changed_ ? 13 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
                                       (job->cover_needed_ ? 4 : 0));
   return job;
@@ -182,7 +178,7 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, const std::string* sa
 
 void Scene::finish(SceneJob& job) {
   while (!job.done()) job.step();
-  if (job.base_revision_ != revision_)
+  if (job.start_revision_ != revision_)
     throw Error("the scene changed while this edit was being computed: make the edit again");
   // Everything computed: now change the scene (nothing below throws).
   switch (job.history_) {
@@ -209,70 +205,79 @@ void Scene::finish(SceneJob& job) {
   if (job.field_changed_) ++field_revision_;
 }
 
-void Scene::commit(SceneParams next, const std::string* sample_bytes, History history) {
-  std::unique_ptr<SceneJob> job = prepare(std::move(next), sample_bytes, history);
-  if (capture_) {
-    *capture_ = std::move(job);
+void Scene::commit(SceneParams next, History history) {
+  std::unique_ptr<SceneJob> job = prepare(std::move(next), history);
+  if (!capture_.active) {
+    finish(*job);
     return;
   }
-  finish(*job);
+  // A second change would be prepared from the parameters before the first: refuse it
+  // rather than drop the first.
+  if (capture_.job) throw InternalError("a scene job carries one edit, and this one made two: this is a bug");
+  capture_.job = std::move(job);
 }
 
-std::unique_ptr<SceneJob> Scene::stage(const std::function<void(Scene&)>& edit) {
-  std::unique_ptr<SceneJob> job;
-  capture_ = &job;
-  try {
-    edit(*this);
-  } catch (...) {
-    capture_ = nullptr;
-    throw;
-  }
-  capture_ = nullptr;
-  return job;
+std::unique_ptr<SceneJob> Scene::make_job(const std::function<void(Scene&)>& edit) {
+  if (capture_.active) throw InternalError("make_job was called from inside an edit: this is a bug");
+  capture_.active = true;
+  struct EndCapture {
+    JobCapture& c;
+    ~EndCapture() {
+      c.active = false;
+      c.job.reset();
+    }
+  } end{capture_};
+  edit(*this);
+  return std::move(capture_.job);
 }
 
-Scene::Scene(SceneParams params, const std::string* sample_bytes) { commit(std::move(params), sample_bytes, History::none); }
+Scene::Scene(SceneParams params) { commit(std::move(params), History::none); }
 
-void Scene::apply(SceneParams next, const std::string* sample_bytes) { commit(std::move(next), sample_bytes, History::record); }
+void Scene::apply(SceneParams next) { commit(std::move(next), History::record); }
 
 void Scene::edit(const std::function<void(SceneParams&)>& change) {
   SceneParams next = params_;
   change(next);
-  // Cut edits name edges of the cover's base and act on the grown cut graph: a new field or
+  // Cut edits name edges of the cover base and act on the grown cut graph: a new field or
   // seed leaves them stale, unless the change set new ones itself.
   const bool stale = !same_mesh(next.mesh, params_.mesh) || next.N != params_.N || next.field_mode != params_.field_mode ||
                      next.singularities != params_.singularities || next.holonomy != params_.holonomy ||
                      next.seed_face != params_.seed_face;
   if (stale && next.cut_edits == params_.cut_edits) next.cut_edits.clear();
-  commit(std::move(next), nullptr, History::record);
+  commit(std::move(next), History::record);
 }
 
-void Scene::set_mesh(MeshSource source, const std::string* bytes) {
+void Scene::set_mesh(MeshSource source) {
   SceneParams next = params_;
   next.mesh = std::move(source);
   next.singularities.clear();
   next.holonomy.clear();
-  next.field_mode = "smoothest";
+  next.field_mode = FieldMode::smoothest;
   next.seed_face = -1;
   next.cut_edits.clear();
   next.layer_transforms.clear();
-  commit(std::move(next), bytes, History::record);
+  commit(std::move(next), History::record);
 }
 
-void Scene::set_n(int N, std::string* what_changed) {
+std::string Scene::set_n(int N) {
   check_rosy_n(N);
+  std::string what_changed;
   edit([&](SceneParams& p) {
-    if (p.field_mode == "prescribed")
-      p.singularities = rescale_for_n(p.singularities, p.N, N, mesh_->base.euler_characteristic(), 0, what_changed);
+    if (p.field_mode == FieldMode::prescribed) {
+      RescaledSingularities r = rescale_for_n(p.singularities, p.N, N, input_mesh().euler_characteristic(), 0);
+      p.singularities = std::move(r.singularities);
+      what_changed = std::move(r.what_changed);
+    }
     p.holonomy.clear();
     p.N = N;
   });
+  return what_changed;
 }
 
-void Scene::set_field_mode(const std::string& mode) {
+void Scene::set_field_mode(FieldMode mode) {
   edit([&](SceneParams& p) {
-    if (mode == "prescribed" && p.field_mode != "prescribed") {
-      // Continue from what the smoothest field has (its singularities, on the base mesh).
+    if (mode == FieldMode::prescribed && p.field_mode != FieldMode::prescribed) {
+      // Continue from what the smoothest field has (its singularities, on the input mesh).
       p.singularities = field_->analysis.singularities;
       p.holonomy.assign(field_->analysis.holonomy.begin(), field_->analysis.holonomy.end());
     }
@@ -281,7 +286,7 @@ void Scene::set_field_mode(const std::string& mode) {
 }
 
 void Scene::add_pair(int plus, int minus) {
-  edit([&](SceneParams& p) { p.field_mode = "prescribed"; p.singularities = bcs::add_pair(p.singularities, plus, minus); });
+  edit([&](SceneParams& p) { p.field_mode = FieldMode::prescribed; p.singularities = bcs::add_pair(p.singularities, plus, minus); });
 }
 void Scene::move_singularity(int from, int to) {
   edit([&](SceneParams& p) { p.singularities = bcs::move_singularity(p.singularities, from, to); });
@@ -313,7 +318,7 @@ void Scene::edit_cut_graph(const CutGraphEdit& e) {
   edit([&](SceneParams& p) { p.cut_edits.push_back(e); });
 }
 void Scene::edit_cut_graph_at(int face, int edge) {
-  edit_cut_graph(cut_graph_edit_at(cover_->safe.mesh, cover_->cut, face, edge));
+  edit_cut_graph(cut_graph_edit_at(cover_base(), cover_->cut, face, edge));
 }
 void Scene::clear_cut_edits() {
   edit([](SceneParams& p) { p.cut_edits.clear(); });
@@ -333,14 +338,14 @@ void Scene::end_gesture() {
 bool Scene::undo() {
   end_gesture();
   if (undo_.empty()) return false;
-  commit(undo_.back(), nullptr, History::undo);
+  commit(undo_.back(), History::undo);
   return true;
 }
 
 bool Scene::redo() {
   end_gesture();
   if (redo_.empty()) return false;
-  commit(redo_.back(), nullptr, History::redo);
+  commit(redo_.back(), History::redo);
   return true;
 }
 

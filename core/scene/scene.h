@@ -6,6 +6,7 @@
 // and if anything throws (an impossible singularity set, a broken file, a cover too large),
 // the scene is left exactly as it was and the error propagates with its one-line message.
 // Undo/redo restore parameter snapshots. No GL here: the web app reads the stages.
+#include <cstdint>
 #include <functional>
 #include <memory>
 #include <optional>
@@ -21,17 +22,24 @@ namespace bcs {
 
 // Largest cover a scene builds (faces); above it the edit is refused with the figure.
 constexpr long long kMaxSceneCoverFaces = 4'000'000;
+// The memory estimate a scene's cover may reach (core/cover/cover_memory.h). The web app's
+// memory stops at 2 GB (-sMAXIMUM_MEMORY in cmake/wasm_flags.cmake); the other 512 MB hold
+// the rest while a cover is built: the mesh stage with its factorised solvers, the scene's
+// current cover (kept until the new one replaces it) and the buffers uploaded to the GPU.
+// The native tools share the limit, so a scene behaves the same in tests and in the app.
+constexpr std::int64_t kSceneCoverMemoryLimitMB = 1536;
 
 // One scene change, computed in steps (read, validate, generators, factorise ~30 ms at a
 // time, solve the field, one smoothest-field iteration each, safe base, stitch, verify in two
-// halves), so the app can run a few per frame and show progress. Scene::stage makes one;
+// halves), so the app can run a few per frame and show progress. Scene::make_job makes one;
 // Scene::finish commits it. A step that throws leaves the scene as it was (drop the job).
 class SceneJob {
  public:
   bool done() const { return step_ == Step::done; }
   void step();
-  // What the next step computes ("reading the mesh", ..., "verifying the cover: lifted indices").
-  std::string stage() const;
+  // The step name: what the next step computes ("reading the mesh", ..., "verifying the
+  // cover: lifted indices").
+  std::string step_name() const;
   double progress() const;  // 0 .. 1
   int steps_run() const { return steps_run_; }
 
@@ -48,7 +56,7 @@ class SceneJob {
   void advance_to_field();
   SceneParams next_;
   History history_ = History::none;
-  int base_revision_ = 0;
+  int start_revision_ = 0;  // the scene's revision the job was made from
   bool mesh_changed_ = false, field_changed_ = false, cover_needed_ = false, cut_only_ = false;
   std::shared_ptr<MeshStage> mesh_;
   std::shared_ptr<FieldStage> field_;
@@ -63,38 +71,46 @@ SceneParams default_scene_params();
 
 class Scene {
  public:
-  // Loads `params` (sample meshes need their bytes: the app fetches them). Throws like apply.
-  explicit Scene(SceneParams params = default_scene_params(), const std::string* sample_bytes = nullptr);
+  // Loads `params` (a sample's bytes in params.mesh.data: the app fetches them). Throws like apply.
+  explicit Scene(SceneParams params = default_scene_params());
 
   const SceneParams& params() const { return params_; }
   const MeshStage& mesh() const { return *mesh_; }
   const FieldStage& field() const { return *field_; }
   const VerifiedCover& cover() const { return *cover_; }
+  // The three meshes (BRIEF vocabulary): the input mesh (as read, made a closed manifold), the
+  // field mesh (the input, refined if the field needed it), the cover base (the field mesh
+  // with edges between two singular vertices split; cut edits and cover ids refer to it).
+  const SurfaceMesh& input_mesh() const { return mesh_->input; }
+  const SurfaceMesh& field_mesh() const { return field_->mesh; }
+  const SurfaceMesh& cover_base() const { return cover_->safe.mesh; }
   // Increments on every successful change; `*_revision` say which stages changed.
   int revision() const { return revision_; }
   int mesh_revision() const { return mesh_revision_; }
   int field_revision() const { return field_revision_; }
 
-  // Runs `edit` (any of the edit methods below, or several) as a job instead of at once: its
-  // arguments are checked now (throws as the method would), its stages are computed when the
-  // job is stepped, and finish() commits it. nullptr when the edit changes nothing. Throws
-  // Error from finish() if the scene changed since (that job is then stale).
-  std::unique_ptr<SceneJob> stage(const std::function<void(Scene&)>& edit);
+  // Runs `edit` (one of the edit methods below) as a job instead of at once: its arguments
+  // are checked now (throws as the method would), its stages are computed when the job is
+  // stepped, and finish() commits it. nullptr when the edit changes nothing (undo with
+  // nothing to undo); InternalError when `edit` makes more than one change (a job carries
+  // one). Throws Error from finish() if the scene changed since (that job is then stale).
+  std::unique_ptr<SceneJob> make_job(const std::function<void(Scene&)>& edit);
   void finish(SceneJob& job);
 
   // Replace all parameters (a scene file or URL). Throws Error and keeps the current scene.
-  void apply(SceneParams next, const std::string* sample_bytes = nullptr);
+  void apply(SceneParams next);
   // Change some parameters: `change` edits a copy; then as apply.
   void edit(const std::function<void(SceneParams&)>& change);
 
-  // A new surface (a primitive, a sample with its bytes, a user's file): the field starts as
-  // the smoothest one (no singularities, holonomies, seed, cut edits or layer transforms
-  // carried over: they belong to the old surface).
-  void set_mesh(MeshSource source, const std::string* bytes = nullptr);
+  // A new surface (a primitive, a sample or a user's file, with its bytes in source.data):
+  // the field starts as the smoothest one (no singularities, holonomies, seed, cut edits or
+  // layer transforms carried over: they belong to the old surface).
+  void set_mesh(MeshSource source);
 
-  // Field edits (vertex ids of the mesh as read).
-  void set_n(int N, std::string* what_changed = nullptr);
-  void set_field_mode(const std::string& mode);  // prescribed starts from the current singularities
+  // Field edits (vertex ids of the input mesh). set_n returns what it did to the
+  // singularities ("N 2 -> 4: indices rescaled ..."; empty for the smoothest field).
+  std::string set_n(int N);
+  void set_field_mode(FieldMode mode);  // prescribed starts from the current singularities
   void add_pair(int plus, int minus);
   void move_singularity(int from, int to);
   void remove_pair(int a, int b);
@@ -102,7 +118,7 @@ class Scene {
   void split_singularity(int v, int part, int to);
   void set_holonomy(int generator, std::optional<int> k);
   void set_seed_face(int face);
-  // Cut-graph edits (ids of cover().safe.mesh): the cover is rebuilt and must keep its
+  // Cut-graph edits (ids of cover_base()): the cover is rebuilt and must keep its
   // topology (InternalError otherwise). `edit_cut_graph_at` picks the edit a click next to
   // `edge` of `face` asks for (cut_graph_edit_at).
   void edit_cut_graph(const CutGraphEdit& e);
@@ -121,8 +137,8 @@ class Scene {
 
  private:
   using History = SceneJob::History;
-  void commit(SceneParams next, const std::string* sample_bytes, History history);
-  std::unique_ptr<SceneJob> prepare(SceneParams next, const std::string* sample_bytes, History history) const;
+  void commit(SceneParams next, History history);
+  std::unique_ptr<SceneJob> prepare(SceneParams next, History history) const;
 
   SceneParams params_;
   std::shared_ptr<MeshStage> mesh_;
@@ -130,7 +146,12 @@ class Scene {
   std::shared_ptr<VerifiedCover> cover_;
   std::vector<SceneParams> undo_, redo_;
   int revision_ = 0, mesh_revision_ = 0, field_revision_ = 0;
-  std::unique_ptr<SceneJob>* capture_ = nullptr;  // set while stage() runs an edit
+  // While make_job runs an edit, commit() leaves its job here instead of finishing it.
+  struct JobCapture {
+    bool active = false;
+    std::unique_ptr<SceneJob> job;
+  };
+  JobCapture capture_;
   struct Gesture {
     SceneParams before;
     int revision = 0;

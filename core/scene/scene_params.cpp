@@ -12,24 +12,25 @@ using nlohmann::json;
 std::string scene_to_json(const SceneParams& p, bool include_mesh_data) {
   json j;
   j["schema"] = 1;
-  json m = {{"kind", p.mesh.kind}, {"name", p.mesh.name}};
-  if (p.mesh.kind == "primitive") m["faces"] = p.mesh.faces;
-  if (p.mesh.kind == "file" && include_mesh_data && p.mesh.data) m["data_base64"] = base64_encode(*p.mesh.data);
+  json m = {{"kind", enum_name(kMeshSourceKindNames, p.mesh.kind)}, {"name", p.mesh.name}};
+  if (p.mesh.kind == MeshSourceKind::primitive) m["faces"] = p.mesh.faces;
+  if (p.mesh.kind == MeshSourceKind::file && include_mesh_data && p.mesh.data)
+    m["data_base64"] = base64_encode(*p.mesh.data);
   j["mesh"] = m;
   j["N"] = p.N;
   json sing = json::array();
   for (const auto& s : p.singularities) sing.push_back({s.vertex, s.k});
   json hol = json::array();
   for (const auto& h : p.holonomy) hol.push_back(h ? json(*h) : json(nullptr));
-  j["field"] = {{"mode", p.field_mode}, {"singularities", sing}, {"holonomy", hol}};
+  j["field"] = {{"mode", enum_name(kFieldModeNames, p.field_mode)}, {"singularities", sing}, {"holonomy", hol}};
   j["seed_face"] = p.seed_face;
   json edits = json::array();
   for (const auto& e : p.cut_edits)
-    edits.push_back({e.kind == CutGraphEditKind::replace_edge_by_two ? "edge_by_two" : "two_by_third", e.edge, e.face});
+    edits.push_back({enum_name(kCutGraphEditKindNames, e.kind), e.edge, e.face});
   j["cut_edits"] = edits;
   json tr = json::array();
   for (const auto& t : p.layer_transforms) tr.push_back({{"t", t.translate}, {"r", t.rotate_deg}, {"s", t.scale}});
-  j["layers"] = {{"mode", p.layers}, {"explode", p.explode}, {"transforms", tr}};
+  j["realization"] = {{"mode", enum_name(kRealizationModeNames, p.realization)}, {"explode", p.explode}, {"transforms", tr}};
   if (!p.view_json.empty()) j["view"] = json::parse(p.view_json, nullptr, false);
   return j.dump();
 }
@@ -54,21 +55,18 @@ SceneParams scene_from_json(const std::string& text) {
   if (get<int>(j, "schema", "scene") != 1) throw Error("scene: unknown schema version (this app reads schema 1)");
   SceneParams p;
   const json m = get<json>(j, "mesh", "scene");
-  p.mesh.kind = get<std::string>(m, "kind", "mesh");
+  p.mesh.kind = parse_enum(kMeshSourceKindNames, get<std::string>(m, "kind", "mesh"), "scene: mesh.kind");
   p.mesh.name = get<std::string>(m, "name", "mesh");
-  if (p.mesh.kind == "primitive") {
+  if (p.mesh.kind == MeshSourceKind::primitive) {
     p.mesh.faces = get<int>(m, "faces", "mesh");
-  } else if (p.mesh.kind == "file") {
+  } else if (p.mesh.kind == MeshSourceKind::file) {
     if (!m.contains("data_base64")) throw Error("scene: the mesh file \"" + p.mesh.name + "\" is not in the scene (open the file again)");
     p.mesh.data = std::make_shared<const std::string>(base64_decode(get<std::string>(m, "data_base64", "mesh")));
-  } else if (p.mesh.kind != "sample") {
-    throw Error("scene: mesh.kind must be primitive, sample or file");
   }
   p.N = get<int>(j, "N", "scene");
   check_rosy_n(p.N);
   const json f = get<json>(j, "field", "scene");
-  p.field_mode = get<std::string>(f, "mode", "field");
-  if (p.field_mode != "prescribed" && p.field_mode != "smoothest") throw Error("scene: field.mode must be prescribed or smoothest");
+  p.field_mode = parse_enum(kFieldModeNames, get<std::string>(f, "mode", "field"), "scene: field.mode");
   for (const auto& s : get<json>(f, "singularities", "field")) {
     if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() || !s[1].is_number_integer())
       throw Error("scene: field.singularities entries must be [vertex, k] pairs of integers");
@@ -88,18 +86,18 @@ SceneParams scene_from_json(const std::string& text) {
     for (const auto& e : edits) {
       if (!e.is_array() || e.size() != 3 || !e[0].is_string() || !e[1].is_number_integer() || !e[2].is_number_integer())
         throw Error("scene: cut_edits entries must be [\"edge_by_two\" or \"two_by_third\", edge, face]");
-      const std::string kind = e[0].get<std::string>();
-      if (kind != "edge_by_two" && kind != "two_by_third")
-        throw Error("scene: cut_edits kind must be edge_by_two or two_by_third, got \"" + kind + "\"");
-      p.cut_edits.push_back({kind == "edge_by_two" ? CutGraphEditKind::replace_edge_by_two : CutGraphEditKind::replace_two_by_third,
+      p.cut_edits.push_back({parse_enum(kCutGraphEditKindNames, e[0].get<std::string>(), "scene: cut_edits kind"),
                              e[1].get<int>(), e[2].get<int>()});
     }
   }
-  if (j.contains("layers")) {
-    const json l = j.at("layers");
-    if (l.contains("mode")) p.layers = get<std::string>(l, "mode", "layers");
-    if (p.layers != "colocated" && p.layers != "stacked") throw Error("scene: layers.mode must be colocated or stacked");
-    if (l.contains("explode")) p.explode = get<double>(l, "explode", "layers");
+  // The layer layout; files written before the realization key have the same object as "layers".
+  const char* layout_key = j.contains("realization") ? "realization" : "layers";
+  if (j.contains(layout_key)) {
+    const std::string where = layout_key;
+    const json l = get<json>(j, layout_key, "scene");
+    if (l.contains("mode"))
+      p.realization = parse_scene_realization_mode(get<std::string>(l, "mode", where), "scene: " + where + ".mode");
+    if (l.contains("explode")) p.explode = get<double>(l, "explode", where);
     if (l.contains("transforms"))
       for (const auto& t : l.at("transforms")) {
         LayerTransform lt;

@@ -9,41 +9,64 @@
 #include <string>
 #include <vector>
 
+#include "core/common/enum_names.h"
 #include "core/cover/edit_cut_graph.h"
 #include "core/field/singularity_edits.h"
 #include "core/mesh/triangle_soup.h"
 #include "core/realize/layer_transform.h"
+#include "core/realize/realization.h"
 
 namespace bcs {
 
+enum class MeshSourceKind { primitive, sample, file };
+inline constexpr EnumName<MeshSourceKind> kMeshSourceKindNames[] = {
+    {MeshSourceKind::primitive, "primitive"},
+    {MeshSourceKind::sample, "sample"},
+    {MeshSourceKind::file, "file"},
+};
+
 struct MeshSource {
-  std::string kind = "primitive";  // "primitive" | "sample" | "file"
-  std::string name = "torus";      // primitive name, sample file name, or the user's file name
-  int faces = 1200;                // primitives only
-  // The file's bytes: serialised for "file"; for "sample" only kept in memory (for undo), since
-  // the app can fetch the sample again by name.
+  MeshSourceKind kind = MeshSourceKind::primitive;
+  std::string name = "torus";  // primitive name, sample file name, or the user's file name
+  int faces = 1200;            // primitives only
+  // The file's bytes, the one way they reach the scene (samples and files alike): serialised
+  // for a file; for a sample only kept in memory (for undo), since the app can fetch the
+  // sample again by name. Unused for a primitive.
   std::shared_ptr<const std::string> data;
+};
+
+enum class FieldMode {
+  prescribed,  // the singularities and holonomies of SceneParams
+  smoothest,   // the globally smoothest field (singularities measured, not chosen)
+};
+inline constexpr EnumName<FieldMode> kFieldModeNames[] = {
+    {FieldMode::prescribed, "prescribed"},
+    {FieldMode::smoothest, "smoothest"},
 };
 
 struct SceneParams {
   MeshSource mesh;
   int N = 2;
-  std::string field_mode = "prescribed";  // "prescribed" | "smoothest"
+  FieldMode field_mode = FieldMode::prescribed;
   SingularitySet singularities;           // prescribed mode (vertex ids of the mesh as read)
   std::vector<std::optional<int>> holonomy;  // per generator; empty entry = smoothest choice
   int seed_face = -1;                     // -1: automatic (farthest from singularities)
-  // Cut-graph edits, replayed in order on the grown cut graph; ids of the cover's base (the
-  // field's mesh with singular edges split). A change of field or seed makes them stale:
+  // Cut-graph edits, replayed in order on the grown cut graph; ids of the cover base (the
+  // field mesh with singular edges split). A change of field or seed makes them stale:
   // Scene::edit drops them then.
   std::vector<CutGraphEdit> cut_edits;
-  std::string layers = "colocated";       // "colocated" | "stacked"
+  // The layer layout: the realization mode (colocated or stacked until the realization stage
+  // lands, parse_scene_realization_mode), the explode amount and the per-layer transforms.
+  RealizationMode realization = RealizationMode::colocated;
   double explode = 0;                     // 0 = colocated .. 1 = fully separated
   std::vector<LayerTransform> layer_transforms;  // per layer (missing = identity)
   std::string view_json;                  // opaque camera/view state of the app, kept verbatim
 };
 
-// JSON with "schema": 1 (a user's mesh file goes in mesh.data_base64, binary or not). from_json throws Error (one line: which key is wrong and why); it
-// never returns partial parameters.
+// JSON with "schema": 1 (a user's mesh file goes in mesh.data_base64, binary or not); the
+// layer layout is written under "realization" and read from it or from the "layers" key of
+// older files and links (same fields). from_json throws Error (one line: which key is wrong
+// and why); it never returns partial parameters.
 std::string scene_to_json(const SceneParams& p, bool include_mesh_data = true);
 SceneParams scene_from_json(const std::string& json);
 

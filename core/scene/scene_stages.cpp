@@ -10,13 +10,15 @@
 
 namespace bcs {
 
-std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src, const std::string* sample_bytes) {
+std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src) {
   auto st = std::make_shared<MeshStage>();
-  if (src.kind == "primitive") {
+  if (src.kind == MeshSourceKind::primitive) {
     st->soup = make_primitive(src.name, src.faces);
   } else {
-    const std::string* bytes = src.data ? src.data.get() : sample_bytes;
-    if (!bytes) throw Error("the sample mesh \"" + src.name + "\" was not provided to the scene");
+    const std::string* bytes = src.data.get();
+    if (!bytes)
+      throw Error("the " + std::string(enum_name(kMeshSourceKindNames, src.kind)) + " mesh \"" + src.name +
+                  "\" was not provided to the scene");
     const auto* p = reinterpret_cast<const std::uint8_t*>(bytes->data());
     LoadOptions load;  // glTF is welded by the reader itself
     st->soup = read_mesh_from_memory(std::span<const std::uint8_t>(p, bytes->size()), mesh_format_from_path(src.name),
@@ -25,12 +27,12 @@ std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src, const std::str
   return st;
 }
 
-void validate_mesh_stage(MeshStage& m) { m.base = require_closed_manifold(m.soup); }
+void validate_mesh_stage(MeshStage& m) { m.input = require_closed_manifold(m.soup); }
 
-void generators_mesh_stage(MeshStage& m) { m.generators = homology_generators(m.base).dual_loops; }
+void generators_mesh_stage(MeshStage& m) { m.generators = homology_generators(m.input).dual_loops; }
 
 bool factorise_mesh_stage(MeshStage& m, double budget_ms) {
-  if (!m.solver) m.solver = std::make_unique<PrescribedFieldSolver>(m.base, m.generators, Factorise::in_steps);
+  if (!m.solver) m.solver = std::make_unique<PrescribedFieldSolver>(m.input, m.generators, Factorise::in_steps);
   return m.solver->prepare(budget_ms);
 }
 
@@ -38,7 +40,7 @@ std::shared_ptr<FieldStage> designed_field_stage(const MeshStage& m, const Scene
   auto st = std::make_shared<FieldStage>();
   std::vector<std::optional<int>> hol = p.holonomy;
   hol.resize(m.generators.size());
-  DesignedField d = design_field(m.base, m.generators, *m.solver, p.N, p.singularities, hol);
+  DesignedField d = design_field(m.input, m.generators, *m.solver, p.N, p.singularities, hol);
   st->mesh = std::move(d.mesh);
   st->generators = std::move(d.generators);
   st->field = std::move(d.field);
@@ -50,7 +52,7 @@ std::shared_ptr<FieldStage> designed_field_stage(const MeshStage& m, const Scene
 std::shared_ptr<FieldStage> smoothest_field_stage(const MeshStage& m, const RosyField& field) {
   auto st = std::make_shared<FieldStage>();
   st->field = field;
-  st->mesh = m.base;
+  st->mesh = m.input;
   st->generators = m.generators;
   st->analysis = analyze_field(st->mesh, m.solver->transport(), m.solver->angle_defects(), st->field, st->generators);
   return st;

@@ -15,25 +15,25 @@
 namespace bcs {
 
 struct MeshStage {
-  TriangleSoup soup;
-  SurfaceMesh base;
+  TriangleSoup soup;   // as read
+  SurfaceMesh input;   // the input mesh: the soup as a closed manifold
   std::vector<DualLoop> generators;
   std::unique_ptr<PrescribedFieldSolver> solver;  // factorised once per mesh
 };
 
 struct FieldStage {
-  SurfaceMesh mesh;                  // the base the field lives on (refined if needed)
+  SurfaceMesh mesh;                  // the field mesh: the input mesh, refined if the field needed it
   std::vector<DualLoop> generators;  // on `mesh`
   RosyField field;
   FieldAnalysis analysis;            // measured from `field`
   int faces_added = 0;
 };
 
-// Mesh in steps: read the file (`sample_bytes` for kind "sample" without data; throws Error
-// with the reader's line), validate it into a closed manifold (the validator's line), find
-// the homology generators, then factorise the field solver for about budget_ms per call
-// (true once ready).
-std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src, const std::string* sample_bytes);
+// Mesh in steps: read the file (a sample's or file's bytes are in src.data; throws Error with
+// the reader's line, or when a sample arrives without its bytes), validate it into a closed
+// manifold (the validator's line), find the homology generators, then factorise the field
+// solver for about budget_ms per call (true once ready).
+std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src);
 void validate_mesh_stage(MeshStage& m);
 void generators_mesh_stage(MeshStage& m);
 bool factorise_mesh_stage(MeshStage& m, double budget_ms);

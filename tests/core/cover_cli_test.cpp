@@ -116,6 +116,10 @@ TEST(CoverCli, RefusalsAreOneLine) {
   auto layers = bcs("cover " + data("genus1_torus.obj") + " --n 2 --smoothest --out " + tmp("z.obj") + " --layers sideways");
   EXPECT_EQ(layers.status, 1);
   EXPECT_NE(layers.err.find("colocated or stacked"), std::string::npos);
+  // A realization mode the cover command does not compute yet is refused like a typo.
+  auto laplacian = bcs("cover " + data("genus1_torus.obj") + " --n 2 --smoothest --out " + tmp("z.obj") + " --realization laplacian");
+  EXPECT_EQ(laplacian.status, 1);
+  EXPECT_NE(laplacian.err.find("--realization must be colocated or stacked, got 'laplacian'"), std::string::npos) << laplacian.err;
   auto noout = bcs("cover " + data("genus1_torus.obj") + " --n 2 --smoothest");
   EXPECT_EQ(noout.status, 1);
   EXPECT_NE(noout.err.find("--out"), std::string::npos);
@@ -126,4 +130,12 @@ TEST(CoverCli, StackedGlbForViewers) {
                tmp("v.glb"));
   ASSERT_EQ(r.status, 0) << r.err;
   EXPECT_GT(slurp(tmp("v.glb")).size(), 1000u);
+  // --layers is the older name of --realization: the same file either way.
+  auto again = bcs("cover " + data("genus1_torus.obj") + " --n 3 --singularities 0:1,50:-1 --realization stacked --out " +
+                   tmp("w.glb"));
+  ASSERT_EQ(again.status, 0) << again.err;
+  EXPECT_EQ(slurp(tmp("w.glb")), slurp(tmp("v.glb")));
+  auto colocated = bcs("cover " + data("genus1_torus.obj") + " --n 3 --singularities 0:1,50:-1 --out " + tmp("c.glb"));
+  ASSERT_EQ(colocated.status, 0) << colocated.err;
+  EXPECT_NE(slurp(tmp("c.glb")), slurp(tmp("v.glb")));
 }

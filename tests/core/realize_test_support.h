@@ -15,7 +15,7 @@ namespace bcs_test {
 inline bcs::Scene realize_scene(const std::string& primitive, int faces, int N,
                                 const bcs::SingularitySet& singularities) {
   bcs::SceneParams p;
-  p.mesh = {"primitive", primitive, faces, nullptr};
+  p.mesh = {bcs::MeshSourceKind::primitive, primitive, faces, nullptr};
   p.N = N;
   p.singularities = singularities;
   return bcs::Scene(p);

@@ -34,7 +34,7 @@ EdgePair first_edge_pair(const TriangleSoup& s) {
 TEST(Repair, OrientFixesOneFlippedFace) {
   auto s = test::tetrahedron();
   std::swap(s.triangles[3][1], s.triangles[3][2]);
-  const RepairStep r = orient_faces(s);
+  const RepairReport r = orient_faces(s);
   EXPECT_EQ(r.changed, 1);
   const auto v = validate(s);
   EXPECT_TRUE(v.consistently_oriented);
@@ -45,7 +45,7 @@ TEST(Repair, OrientTurnsAnInsideOutTorusOutward) {
   auto s = make_torus(600);
   for (auto& t : s.triangles) std::swap(t[1], t[2]);
   ASSERT_LT(signed_volume(s), 0);
-  const RepairStep r = orient_faces(s);
+  const RepairReport r = orient_faces(s);
   EXPECT_EQ(r.changed, static_cast<int>(s.triangles.size()));
   EXPECT_GT(signed_volume(s), 0);
   EXPECT_NE(r.message.find("turned outward"), std::string::npos) << r.message;
@@ -54,7 +54,7 @@ TEST(Repair, OrientTurnsAnInsideOutTorusOutward) {
 TEST(Repair, OrientLeavesAMoebiusBandAndSaysSo) {
   auto s = test::moebius_band();
   const auto before = s.triangles;
-  const RepairStep r = orient_faces(s);
+  const RepairReport r = orient_faces(s);
   EXPECT_EQ(s.triangles, before);
   EXPECT_NE(r.message.find("non-orientable component was left"), std::string::npos) << r.message;
 }
@@ -68,7 +68,7 @@ TEST(Repair, FillHolesClosesAPatchedTorusKeepingIds) {
     if (t[0] != 0 && t[1] != 0 && t[2] != 0) kept.push_back(t);
   s.triangles = kept;
   ASSERT_EQ(validate(s).boundary_loops(), 1);
-  const RepairStep r = fill_holes(s);
+  const RepairReport r = fill_holes(s);
   EXPECT_EQ(r.changed, 1);
   // Vertex 0 is now unused; the centre is appended after every original vertex.
   ASSERT_EQ(s.positions.size(), original.size() + 1);
@@ -115,7 +115,7 @@ TEST(Repair, RemoveDegenerateCollapsesANeedleAndFlipsACap) {
   s.triangles.push_back({5, 5, 6});  // a repeated id
   const auto before = validate(s);
   EXPECT_EQ(before.degenerate_faces, 4);
-  const RepairStep r = remove_degenerate_faces(s);
+  const RepairReport r = remove_degenerate_faces(s);
   const auto after = validate(s);
   EXPECT_EQ(after.degenerate_faces, 0) << r.message;
   EXPECT_EQ(after.genus, 0);
@@ -133,7 +133,7 @@ TEST(Repair, DropUnusedRenumbersAndSaysSo) {
   for (auto& t : s.triangles)
     for (int& v : t) ++v;
   s.positions.push_back(Vec3(7, 7, 7));
-  const RepairStep r = drop_unused_vertices(s);
+  const RepairReport r = drop_unused_vertices(s);
   EXPECT_EQ(r.changed, 2);
   EXPECT_TRUE(r.renumbered);
   EXPECT_NE(r.message.find("RENUMBERED"), std::string::npos);
@@ -144,7 +144,7 @@ TEST(Repair, DropUnusedRenumbersAndSaysSo) {
 TEST(Repair, KeepLargestComponent) {
   const auto torus = make_torus(600);
   auto s = test::concatenate(test::tetrahedron(Vec3(5, 0, 0)), torus);
-  const RepairStep r = keep_largest_component(s);
+  const RepairReport r = keep_largest_component(s);
   EXPECT_TRUE(r.renumbered);
   EXPECT_EQ(s.positions, torus.positions);  // the torus came second: its ids shift down
   EXPECT_EQ(s.triangles, torus.triangles);

@@ -14,7 +14,7 @@ using namespace bcs;
 TEST(Scene, DefaultSceneIsAVerifiedGenusTwoCoverOfTheTorus) {
   Scene s;
   EXPECT_EQ(s.params().N, 2);
-  EXPECT_EQ(s.mesh().base.euler_characteristic(), 0);
+  EXPECT_EQ(s.input_mesh().euler_characteristic(), 0);
   const CoverReport& r = s.cover().report;
   EXPECT_TRUE(r.ok());
   EXPECT_EQ(r.chi_cover, -2);  // sanity table: torus, N = 2, (+1, -1)
@@ -34,7 +34,7 @@ TEST(Scene, EditsUndoRedoAndFailedEditsKeepTheScene) {
   EXPECT_EQ(s.cover().report.chi_cover, -4);
   EXPECT_EQ(s.mesh_revision(), mesh_rev);    // the mesh was not reloaded
   const int v = s.params().singularities[0].vertex;
-  s.move_singularity(v, s.mesh().base.head(s.mesh().base.vertex_halfedge(v)));
+  s.move_singularity(v, s.input_mesh().head(s.input_mesh().vertex_halfedge(v)));
   EXPECT_EQ(s.cover().report.chi_cover, -4);
   const auto params = s.params();
   const int rev = s.revision();
@@ -74,16 +74,16 @@ TEST(Scene, JsonRoundTripAndBadJson) {
 TEST(Scene, UserFileMeshAndSmoothestMode) {
   const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
   SceneParams p;
-  p.mesh = {"file", "tet.obj", 0, std::make_shared<const std::string>(obj)};
+  p.mesh = {MeshSourceKind::file, "tet.obj", 0, std::make_shared<const std::string>(obj)};
   p.N = 1;
-  p.field_mode = "smoothest";
+  p.field_mode = FieldMode::smoothest;
   Scene s(p);
   EXPECT_EQ(s.field().analysis.sum_k, 2);
   EXPECT_TRUE(s.cover().report.ok());
-  s.set_field_mode("prescribed");  // continues from the measured singularities
+  s.set_field_mode(FieldMode::prescribed);  // continues from the measured singularities
   EXPECT_EQ(s.params().singularities, s.field().analysis.singularities);
   // A broken file is refused and the scene stays.
-  EXPECT_THROW(s.edit([](SceneParams& q) { q.mesh = {"file", "x.obj", 0, std::make_shared<const std::string>("v 0 0\n")}; }), Error);
+  EXPECT_THROW(s.edit([](SceneParams& q) { q.mesh = {MeshSourceKind::file, "x.obj", 0, std::make_shared<const std::string>("v 0 0\n")}; }), Error);
   EXPECT_EQ(s.params().mesh.name, "tet.obj");
 }
 
@@ -92,7 +92,7 @@ TEST(Scene, BinaryMeshFileSurvivesTheSceneJson) {
   std::stringstream ss;
   ss << f.rdbuf();
   SceneParams p;
-  p.mesh = {"file", "bob.ply", 0, std::make_shared<const std::string>(ss.str())};
+  p.mesh = {MeshSourceKind::file, "bob.ply", 0, std::make_shared<const std::string>(ss.str())};
   p.N = 2;
   p.singularities = {{3, 1}, {100, -1}};
   Scene s(p);
@@ -113,7 +113,7 @@ namespace {
 // An essential edge whose replacement by the other two edges of one of its faces is allowed
 // (no singular vertex of that face loses its last essential edge).
 std::optional<CutGraphEdit> allowed_edge_by_two(const Scene& s) {
-  const SurfaceMesh& m = s.cover().safe.mesh;
+  const SurfaceMesh& m = s.cover_base();
   for (int e : essential_cut_graph_edges(s.cover().cut)) {
     for (int h : {m.edge_halfedge(e), m.twin(m.edge_halfedge(e))}) {
       const CutGraphEdit edit{CutGraphEditKind::replace_edge_by_two, e, SurfaceMesh::face_of(h)};
@@ -160,7 +160,7 @@ TEST(Scene, CutGraphEditsKeepTheTopologyUndoAndSurviveTheJson) {
 
   // A click where nothing fits, and an edit that does not fit, are refused and change nothing.
   const int rev = s.revision();
-  const SurfaceMesh& m = s.cover().safe.mesh;  // valid until the next successful edit
+  const SurfaceMesh& m = s.cover_base();  // valid until the next successful edit
   int free_face = -1, free_edge = -1;
   for (int f = 0; f < m.num_faces() && free_face < 0; ++f) {
     int essential = 0;
@@ -176,7 +176,7 @@ TEST(Scene, CutGraphEditsKeepTheTopologyUndoAndSurviveTheJson) {
 
   // A field edit drops the edits (they named edges of the old cut graph).
   s.edit_cut_graph(*allowed_edge_by_two(s));
-  const SurfaceMesh& read = s.mesh().base;  // the mesh stage outlives cover edits
+  const SurfaceMesh& read = s.input_mesh();  // the mesh stage outlives cover edits
   int to = -1;
   for (int h : read.outgoing_halfedges(10))
     if (k_at(s.params().singularities, read.head(h)) == 0) to = read.head(h);
@@ -186,16 +186,16 @@ TEST(Scene, CutGraphEditsKeepTheTopologyUndoAndSurviveTheJson) {
 
 TEST(SceneJob, StagedEditsRunInStepsAndCommitLikeTheDirectOnes) {
   Scene direct, staged;
-  direct.set_field_mode("smoothest");
-  std::unique_ptr<SceneJob> job = staged.stage([](Scene& s) { s.set_field_mode("smoothest"); });
+  direct.set_field_mode(FieldMode::smoothest);
+  std::unique_ptr<SceneJob> job = staged.make_job([](Scene& s) { s.set_field_mode(FieldMode::smoothest); });
   ASSERT_TRUE(job);
-  EXPECT_EQ(staged.params().field_mode, "prescribed");  // nothing committed yet
+  EXPECT_EQ(staged.params().field_mode, FieldMode::prescribed);  // nothing committed yet
   double last = -1;
   std::vector<std::string> stages;
   while (!job->done()) {
     EXPECT_GE(job->progress(), last);
     last = job->progress();
-    stages.push_back(job->stage());
+    stages.push_back(job->step_name());
     job->step();
   }
   EXPECT_EQ(job->progress(), 1.0);
@@ -205,33 +205,33 @@ TEST(SceneJob, StagedEditsRunInStepsAndCommitLikeTheDirectOnes) {
             stages.end());
   EXPECT_EQ(stages.back(), "verifying the cover: lifted indices");
   staged.finish(*job);
-  EXPECT_EQ(staged.params().field_mode, "smoothest");
+  EXPECT_EQ(staged.params().field_mode, FieldMode::smoothest);
   EXPECT_EQ(staged.field().field.angle, direct.field().field.angle);
   EXPECT_EQ(staged.cover().report.chi_cover, direct.cover().report.chi_cover);
   ASSERT_TRUE(staged.can_undo());
 
   // Undo staged too: the history moves only when the job is finished.
-  job = staged.stage([](Scene& s) { s.undo(); });
+  job = staged.make_job([](Scene& s) { s.undo(); });
   ASSERT_TRUE(job);
   EXPECT_TRUE(staged.can_undo());
   staged.finish(*job);
   EXPECT_FALSE(staged.can_undo());
   EXPECT_TRUE(staged.can_redo());
-  EXPECT_EQ(staged.params().field_mode, "prescribed");
-  EXPECT_EQ(staged.stage([](Scene& s) { s.undo(); }), nullptr);  // nothing to undo: no job
+  EXPECT_EQ(staged.params().field_mode, FieldMode::prescribed);
+  EXPECT_EQ(staged.make_job([](Scene& s) { s.undo(); }), nullptr);  // nothing to undo: no job
 }
 
 TEST(SceneJob, BadArgumentsFailAtOnceFailedStepsAndStaleJobsKeepTheScene) {
   Scene s;
-  EXPECT_THROW(s.stage([](Scene& sc) { sc.set_holonomy(9, 1); }), FieldError);
+  EXPECT_THROW(s.make_job([](Scene& sc) { sc.set_holonomy(9, 1); }), FieldError);
   const int rev = s.revision();
   // Indices that do not sum to N chi: the field step throws, the scene stays.
-  std::unique_ptr<SceneJob> bad = s.stage([](Scene& sc) { sc.edit([](SceneParams& p) { p.singularities = {{0, 1}}; }); });
+  std::unique_ptr<SceneJob> bad = s.make_job([](Scene& sc) { sc.edit([](SceneParams& p) { p.singularities = {{0, 1}}; }); });
   ASSERT_TRUE(bad);
   EXPECT_THROW(s.finish(*bad), FieldError);
   EXPECT_EQ(s.revision(), rev);
   // A job made stale by an edit committed meanwhile is refused when finished.
-  std::unique_ptr<SceneJob> stale = s.stage([](Scene& sc) { sc.set_n(3); });
+  std::unique_ptr<SceneJob> stale = s.make_job([](Scene& sc) { sc.set_n(3); });
   stale->step();
   s.set_n(4);
   EXPECT_THROW(s.finish(*stale), Error);
@@ -241,7 +241,7 @@ TEST(SceneJob, BadArgumentsFailAtOnceFailedStepsAndStaleJobsKeepTheScene) {
 TEST(Scene, AGestureIsOneUndoStep) {
   Scene s;
   const auto start = s.params().singularities;
-  const SurfaceMesh& m = s.mesh().base;
+  const SurfaceMesh& m = s.input_mesh();
   int v = start[0].vertex;
   s.begin_gesture();
   for (int i = 0; i < 3; ++i) {  // three moves along a path of neighbours
@@ -261,4 +261,108 @@ TEST(Scene, AGestureIsOneUndoStep) {
   s.end_gesture();
   EXPECT_FALSE(s.can_undo());
   EXPECT_TRUE(s.can_redo());
+}
+
+TEST(Scene, ChangingNSaysHowTheIndicesWereRescaled) {
+  Scene s;  // +-1/2 on the torus
+  EXPECT_EQ(s.set_n(4), "N 2 -> 4: indices rescaled to the nearest k/4");
+  EXPECT_EQ(s.params().N, 4);
+  s.set_field_mode(FieldMode::smoothest);
+  EXPECT_EQ(s.set_n(3), "");  // the smoothest field has no chosen singularities to rescale
+  EXPECT_EQ(s.params().N, 3);
+}
+
+TEST(Scene, TheLayerLayoutIsWrittenAsRealizationAndTheOldLayersKeyStillReads) {
+  SceneParams p = default_scene_params();
+  p.realization = RealizationMode::stacked;
+  p.explode = 0.5;
+  p.layer_transforms = {LayerTransform{{0, 0, 1}, {0, 90, 0}, 2}};
+  const std::string json = scene_to_json(p);
+  EXPECT_NE(json.find(R"("realization":{"explode":0.5,"mode":"stacked")"), std::string::npos) << json;
+  EXPECT_EQ(json.find("\"layers\""), std::string::npos) << json;
+  const SceneParams back = scene_from_json(json);
+  EXPECT_EQ(back.realization, RealizationMode::stacked);
+  EXPECT_EQ(back.explode, 0.5);
+  ASSERT_EQ(back.layer_transforms.size(), 1u);
+  EXPECT_EQ(back.layer_transforms[0].rotate_deg[1], 90);
+
+  // A file saved before the realization key (schema 1, "layers" object, as ?scene= links carry it).
+  const std::string old_format =
+      R"({"schema":1,"mesh":{"kind":"primitive","name":"torus","faces":1200},"N":2,)"
+      R"("field":{"mode":"prescribed","singularities":[[0,1],[300,-1]],"holonomy":[]},"seed_face":-1,"cut_edits":[],)"
+      R"("layers":{"mode":"stacked","explode":0.25,"transforms":[{"t":[1,2,3],"r":[0,0,45],"s":0.5}]}})";
+  const SceneParams old = scene_from_json(old_format);
+  EXPECT_EQ(old.realization, RealizationMode::stacked);
+  EXPECT_EQ(old.explode, 0.25);
+  ASSERT_EQ(old.layer_transforms.size(), 1u);
+  EXPECT_EQ(old.layer_transforms[0].translate, (std::array<double, 3>{1, 2, 3}));
+  EXPECT_EQ(old.layer_transforms[0].scale, 0.5);
+  EXPECT_EQ(old.singularities, (SingularitySet{{0, 1}, {300, -1}}));
+  Scene t(old);
+  EXPECT_EQ(t.cover().report.chi_cover, -2);
+  EXPECT_NE(scene_to_json(t.params()).find(R"("realization":{"explode":0.25,"mode":"stacked")"), std::string::npos);
+}
+
+TEST(Scene, ModeNamesOutsideTheirTablesAreRefusedWithTheAcceptedOnes) {
+  auto message = [](const std::string& json) {
+    try {
+      scene_from_json(json);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("accepted");
+  };
+  const std::string head = R"({"schema":1,"mesh":{"kind":"primitive","name":"torus","faces":1200},"N":2,)";
+  const std::string smoothest = R"("field":{"mode":"smoothest","singularities":[]})";
+  // Laplacian and tubes are realization modes, but a scene does not compute them yet.
+  EXPECT_EQ(message(head + smoothest + R"(,"realization":{"mode":"laplacian"}})"),
+            "scene: realization.mode must be colocated or stacked, got 'laplacian'");
+  EXPECT_EQ(message(head + smoothest + R"(,"layers":{"mode":"tubes"}})"),
+            "scene: layers.mode must be colocated or stacked, got 'tubes'");
+  EXPECT_EQ(message(head + R"("field":{"mode":"designed","singularities":[]}})"),
+            "scene: field.mode must be prescribed or smoothest, got 'designed'");
+  EXPECT_EQ(message(head + smoothest + R"(,"cut_edits":[["edgeByTwo",1,2]]})"),
+            "scene: cut_edits kind must be edge_by_two or two_by_third, got 'edgeByTwo'");
+  EXPECT_EQ(message(R"({"schema":1,"mesh":{"kind":"url","name":"x"},"N":2,)" + smoothest + "}"),
+            "scene: mesh.kind must be primitive, sample or file, got 'url'");
+  EXPECT_EQ(parse_scene_realization_mode("stacked", "layout"), RealizationMode::stacked);
+  EXPECT_THROW(parse_scene_realization_mode("laplacian", "layout"), Error);
+}
+
+TEST(Scene, ASampleArrivesWithItsBytesInTheMeshSource) {
+  const std::string obj = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\nf 2 3 4\n";
+  Scene s;
+  try {
+    s.set_mesh({MeshSourceKind::sample, "tet.obj", 0, nullptr});
+    ADD_FAILURE() << "a sample without its bytes was accepted";
+  } catch (const Error& e) {
+    EXPECT_STREQ(e.what(), "the sample mesh \"tet.obj\" was not provided to the scene");
+  }
+  EXPECT_EQ(s.params().mesh.kind, MeshSourceKind::primitive);
+  s.set_mesh({MeshSourceKind::sample, "tet.obj", 0, std::make_shared<const std::string>(obj)});
+  EXPECT_EQ(s.input_mesh().num_vertices(), 4);
+  EXPECT_EQ(s.params().mesh.kind, MeshSourceKind::sample);
+  // The sample's bytes are kept for undo/redo but not written: the app fetches samples by name.
+  EXPECT_EQ(scene_to_json(s.params()).find("data_base64"), std::string::npos);
+  ASSERT_TRUE(s.undo());
+  ASSERT_TRUE(s.redo());
+  EXPECT_EQ(s.input_mesh().num_vertices(), 4);
+}
+
+TEST(SceneJob, AJobCarriesOneEditAndTheThreeMeshesHaveTheirOwnNames) {
+  Scene s;
+  const int rev = s.revision();
+  EXPECT_THROW(s.make_job([](Scene& sc) { sc.set_n(3); sc.set_n(4); }), InternalError);
+  EXPECT_EQ(s.revision(), rev);
+  std::unique_ptr<SceneJob> job = s.make_job([](Scene& sc) { sc.set_n(3); });  // capture ended cleanly
+  ASSERT_TRUE(job);
+  s.finish(*job);
+  EXPECT_EQ(s.params().N, 3);
+  s.set_n(2);  // direct edits commit at once again
+  EXPECT_EQ(s.params().N, 2);
+  // The default pair (two vertices far apart) needs no refinement: the field mesh is the input
+  // mesh. The cover base has the faces of one layer of the cover.
+  EXPECT_EQ(s.field_mesh().num_faces(), s.input_mesh().num_faces());
+  EXPECT_EQ(s.cover_base().num_faces() * s.params().N, s.cover().cover.mesh.num_faces());
+  EXPECT_EQ(&s.cover_base(), &s.cover().safe.mesh);
 }

@@ -38,13 +38,13 @@ TEST(SingularityEdits, OperationsKeepTheSum) {
 }
 
 TEST(SingularityEdits, ChangingNRescalesAndSaysWhat) {
-  std::string what;
-  const SingularitySet s = rescale_for_n({{1, 1}, {2, 1}, {3, 1}, {4, 1}}, 2, 4, 2, 0, &what);
-  EXPECT_EQ(sum_k(s), 8);
-  EXPECT_EQ(s, (SingularitySet{{1, 2}, {2, 2}, {3, 2}, {4, 2}}));
-  const SingularitySet t = rescale_for_n({{1, 1}, {2, 1}, {3, 1}, {4, 1}}, 4, 3, 2, 0, &what);  // 4/4 -> k'=1 each: sum 4, need 6
-  EXPECT_EQ(sum_k(t), 6);
-  EXPECT_NE(what.find("sum to N chi = 6"), std::string::npos) << what;
+  const RescaledSingularities s = rescale_for_n({{1, 1}, {2, 1}, {3, 1}, {4, 1}}, 2, 4, 2, 0);
+  EXPECT_EQ(sum_k(s.singularities), 8);
+  EXPECT_EQ(s.singularities, (SingularitySet{{1, 2}, {2, 2}, {3, 2}, {4, 2}}));
+  EXPECT_EQ(s.what_changed, "N 2 -> 4: indices rescaled to the nearest k/4");
+  const RescaledSingularities t = rescale_for_n({{1, 1}, {2, 1}, {3, 1}, {4, 1}}, 4, 3, 2, 0);  // 4/4 -> k'=1 each: sum 4, need 6
+  EXPECT_EQ(sum_k(t.singularities), 6);
+  EXPECT_NE(t.what_changed.find("sum to N chi = 6"), std::string::npos) << t.what_changed;
 }
 
 TEST(SingularityEdits, RandomEditSequencesKeepPrescribedSetAndPoincareHopf) {

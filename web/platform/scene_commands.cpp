@@ -67,8 +67,8 @@ const std::map<std::string, SceneCommand>& table() {
          const int N = args.at("N").get<int>();
          return edit(a, sv, [&](Scene& s) { s.set_n(N); }, args);
        }},
-      {"smoothest", [](App& a, SceneView& sv, const json& args) { return edit(a, sv, [](Scene& s) { s.set_field_mode("smoothest"); }, args); }},
-      {"prescribed", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.set_field_mode("prescribed"); }); }},
+      {"smoothest", [](App& a, SceneView& sv, const json& args) { return edit(a, sv, [](Scene& s) { s.set_field_mode(FieldMode::smoothest); }, args); }},
+      {"prescribed", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.set_field_mode(FieldMode::prescribed); }); }},
       {"addPair", [](App& a, SceneView& sv, const json& args) {
          const int p = args.at("plus").get<int>(), m = args.at("minus").get<int>();
          return edit(a, sv, [&](Scene& s) { s.add_pair(p, m); });
@@ -104,7 +104,7 @@ const std::map<std::string, SceneCommand>& table() {
       {"setScenePrimitive", [](App& a, SceneView& sv, const json& args) {
          const std::string name = args.at("name").get<std::string>();
          const int faces = args.value("faces", 1200);
-         return edit(a, sv, [&](Scene& s) { s.set_mesh({"primitive", name, faces, nullptr}); }, args,
+         return edit(a, sv, [&](Scene& s) { s.set_mesh({MeshSourceKind::primitive, name, faces, nullptr}); }, args,
                      [ap = &a] { ap->reset_camera(); });
        }},
       {"setArrangement", [](App& a, SceneView& sv, const json& args) {
@@ -120,9 +120,7 @@ const std::map<std::string, SceneCommand>& table() {
       {"setSceneLayers", [](App& a, SceneView& sv, const json& args) {
          sv.sync_gpu();
          if (args.contains("layers")) {
-           const std::string l = args["layers"].get<std::string>();
-           if (l != "colocated" && l != "stacked") throw Error("layers must be colocated or stacked, got '" + l + "'");
-           sv.layout.layers = l;
+           sv.layout.realization = parse_scene_realization_mode(args["layers"].get<std::string>(), "layers");
          }
          if (args.contains("explode")) sv.layout.explode = std::clamp(args["explode"].get<double>(), 0.0, 4.0);
          sv.commit_layout();
@@ -173,9 +171,7 @@ const std::map<std::string, SceneCommand>& table() {
       {"editCutGraph", [](App& a, SceneView& sv, const json& args) {
          const int face = args.at("face").get<int>(), e = args.at("edge").get<int>();
          if (!args.contains("kind")) return edit(a, sv, [&](Scene& s) { s.edit_cut_graph_at(face, e); });
-         const std::string kind = args["kind"].get<std::string>();
-         if (kind != "edgeByTwo" && kind != "twoByThird") throw Error("cut-graph edit kind must be edgeByTwo or twoByThird");
-         const CutGraphEdit ce{kind == "edgeByTwo" ? CutGraphEditKind::replace_edge_by_two : CutGraphEditKind::replace_two_by_third, e, face};
+         const CutGraphEdit ce{parse_enum(kCutGraphEditKindNames, args["kind"].get<std::string>(), "cut-graph edit kind"), e, face};
          return edit(a, sv, [&](Scene& s) { s.edit_cut_graph(ce); });
        }},
       {"clearCutEdits", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.clear_cut_edits(); }); }},
@@ -256,7 +252,7 @@ std::optional<json> scene_command(App& app, const std::string& name, const json&
 std::string scene_json_with_view(App& app, bool include_mesh_data) {
   SceneParams p = app.scene().scene().params();
   SceneView& sv = app.scene();
-  p.layers = sv.layout.layers;
+  p.realization = sv.layout.realization;
   p.explode = sv.layout.explode;
   p.layer_transforms = sv.layout.transforms;
   json view = {{"camera", camera_json(app.camera())}};
@@ -268,7 +264,8 @@ std::string scene_json_with_view(App& app, bool include_mesh_data) {
 void apply_scene_json(App& app, const std::string& text, const std::string* sample_bytes) {
   SceneParams p = scene_from_json(text);  // throws with the bad key
   SceneView& sv = app.scene();
-  if (!sv.run([&](Scene& s) { s.apply(p, sample_bytes); }, false)) throw Error(sv.last_error());
+  if (p.mesh.kind == MeshSourceKind::sample && sample_bytes) p.mesh.data = std::make_shared<const std::string>(*sample_bytes);
+  if (!sv.run([&](Scene& s) { s.apply(p); }, false)) throw Error(sv.last_error());
   sv.set_visible(true);
   sv.sync_gpu();
   app.reset_camera();
@@ -367,11 +364,12 @@ std::string result_json(const std::function<json()>& fn) {
 // read, factorise and solve over the next frames (state().scene.job); else at once.
 std::string scene_load_mesh(const std::string& kind, const std::string& name, const std::string& bytes, bool staged) {
   return result_json([&] {
-    if (kind != "sample" && kind != "file") throw Error("mesh kind must be sample or file, got '" + kind + "'");
+    const MeshSourceKind source = parse_enum(kMeshSourceKindNames, kind, "mesh kind");
+    if (source == MeshSourceKind::primitive) throw Error("mesh kind must be sample or file, got 'primitive' (use setScenePrimitive)");
     App& a = *app();
     SceneView& sv = a.scene();
-    MeshSource src{kind, name, 0, kind == "file" ? std::make_shared<const std::string>(bytes) : nullptr};
-    return edit(a, sv, [&](Scene& s) { s.set_mesh(src, &bytes); }, json{{"staged", staged}}, [ap = &a] {
+    const MeshSource src{source, name, 0, std::make_shared<const std::string>(bytes)};
+    return edit(a, sv, [&](Scene& s) { s.set_mesh(src); }, json{{"staged", staged}}, [ap = &a] {
       ap->scene().set_visible(true);
       ap->scene().sync_gpu();
       ap->reset_camera();

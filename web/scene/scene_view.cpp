@@ -75,7 +75,7 @@ void SceneView::set_tool(SceneTool t) {
 bool SceneView::start(const std::function<void(Scene&)>& edit, std::function<void()> on_done) {
   cancel_job();
   try {
-    job_ = scene_->stage(edit);
+    job_ = scene_->make_job(edit);
   } catch (const std::exception& e) {
     error_ = e.what();
     last_job_ = {false, error_, {}};
@@ -112,7 +112,7 @@ void SceneView::advance() {
   try {
     do {
       const auto ts = Clock::now();
-      std::string stage = job_->stage();
+      std::string stage = job_->step_name();
       job_->step();
       const double ms = ms_since(ts);
       job_figures_.step_ms.emplace_back(std::move(stage), ms);
@@ -138,7 +138,7 @@ void SceneView::commit_layout() {
   const Layout l = layout;
   run([&](Scene& s) {
     s.edit([&](SceneParams& p) {
-      p.layers = l.layers;
+      p.realization = l.realization;
       p.explode = l.explode;
       p.layer_transforms = l.transforms;
     });
@@ -148,7 +148,7 @@ void SceneView::commit_layout() {
 void SceneView::sync_gpu() {
   if (scene_->revision() != layout_revision_) {
     const SceneParams& p = scene_->params();
-    layout = {p.layers, p.explode, p.layer_transforms};
+    layout = {p.realization, p.explode, p.layer_transforms};
     layout_revision_ = scene_->revision();
   }
   if (uploaded_revision_ == scene_->revision() && base_gpu_) return;
@@ -228,7 +228,7 @@ glm::mat4 SceneView::model(int layer_id) const {
   const glm::vec3 across = side ? 0.65f * d * glm::vec3(-std::sin(0.6f), std::cos(0.6f), 0.0f) : glm::vec3(0.0f);
   if (layer_id == 0) return glm::translate(glm::mat4(1.0f), -across);
   const int l = layer_id - 1;
-  const float spread = static_cast<float>((layout.layers == "stacked" ? 1.0 : 0.0) + layout.explode);
+  const float spread = static_cast<float>((layout.realization == RealizationMode::stacked ? 1.0 : 0.0) + layout.explode);
   const glm::vec3 offset = across + glm::vec3(0, 0, (l - 0.5f * (N - 1)) * 0.75f * d * spread);
   glm::mat4 m = glm::translate(glm::mat4(1.0f), offset + b.centre);
   if (l < static_cast<int>(layout.transforms.size())) {
@@ -399,13 +399,13 @@ json SceneView::state() const {
   return {
       {"visible", visible_},
       {"revision", s.revision()},
-      {"mesh", {{"kind", p.mesh.kind}, {"name", p.mesh.name}, {"faces", p.mesh.faces}}},
+      {"mesh", {{"kind", enum_name(kMeshSourceKindNames, p.mesh.kind)}, {"name", p.mesh.name}, {"faces", p.mesh.faces}}},
       {"N", p.N},
-      {"fieldMode", p.field_mode},
+      {"fieldMode", enum_name(kFieldModeNames, p.field_mode)},
       {"base", {{"V", b.num_vertices()}, {"E", b.num_edges()}, {"F", b.num_faces()}, {"chi", b.euler_characteristic()}}},
       {"baseAsRead",
-       {{"V", s.mesh().base.num_vertices()}, {"E", s.mesh().base.num_edges()}, {"F", s.mesh().base.num_faces()},
-        {"chi", s.mesh().base.euler_characteristic()}}},
+       {{"V", s.input_mesh().num_vertices()}, {"E", s.input_mesh().num_edges()}, {"F", s.input_mesh().num_faces()},
+        {"chi", s.input_mesh().euler_characteristic()}}},
       {"cover",
        {{"V", r.vertices}, {"E", r.edges}, {"F", r.faces}, {"chi", r.chi_cover}, {"components", r.components},
         {"genus", r.genus ? json(*r.genus) : json(nullptr)}, {"componentsGenus", r.components_genus},
@@ -416,13 +416,13 @@ json SceneView::state() const {
         {"buildMs", cs.build_ms}, {"verifyMs", cs.verify_ms}}},
       {"singularities", sing},
       {"ramification", ramification},
-      {"poincareHopf", {{"sumK", s.field().analysis.sum_k}, {"Nchi", (long long)p.N * s.mesh().base.euler_characteristic()},
+      {"poincareHopf", {{"sumK", s.field().analysis.sum_k}, {"Nchi", (long long)p.N * s.input_mesh().euler_characteristic()},
                         {"holds", s.field().analysis.poincare_hopf}}},
       {"holonomy", hol},
       {"generators", static_cast<int>(s.field().generators.size())},
       {"canUndo", s.can_undo()},
       {"canRedo", s.can_redo()},
-      {"layers", p.layers},
+      {"layers", enum_name(kRealizationModeNames, p.realization)},
       {"explode", p.explode},
       {"arrangement", arrangement == Arrangement::side_by_side ? "side-by-side"
                       : arrangement == Arrangement::overlaid   ? "overlaid"
@@ -444,7 +444,7 @@ json SceneView::state() const {
                    {"glyphs", show_glyphs}, {"directions", show_directions}, {"directionStride", direction_face_stride()}}},
       {"cutEdits", static_cast<int>(p.cut_edits.size())},
       {"essentialEdges", static_cast<int>(essential_cut_graph_edges(cs.cut).size())},
-      {"job", job_ ? json{{"stage", job_->stage()}, {"progress", job_->progress()}, {"steps", job_figures_.step_ms.size()}} : json(nullptr)},
+      {"job", job_ ? json{{"stage", job_->step_name()}, {"progress", job_->progress()}, {"steps", job_figures_.step_ms.size()}} : json(nullptr)},
       {"lastJob", {{"ok", last_job_.ok}, {"error", last_job_.error}, {"steps", last_job_.step_ms.size()},
                    {"longestStepMs", last_job_.longest_step_ms()}, {"totalMs", last_job_.total_ms()},
                    {"stepMs", last_job_.step_ms}}},

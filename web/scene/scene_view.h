@@ -159,10 +159,10 @@ class SceneView {
   std::vector<RamificationGlyph> ramification_glyphs() const;
   int nearest_vertex(int base_face, const glm::vec3& world) const;
 
-  // The layer layout drawn: the scene's (layers, explode, layer_transforms), edited live by
+  // The layer layout drawn: the scene's (realization, explode, layer_transforms), edited live by
   // the sliders and committed to the scene (one undo step) when a slider is released.
   struct Layout {
-    std::string layers = "colocated";
+    RealizationMode realization = RealizationMode::colocated;
     double explode = 0;
     std::vector<LayerTransform> transforms;
   };

@@ -22,13 +22,14 @@ void surface_section(App& app, SceneView& sv) {
   const SceneParams& p = sv.scene().params();
   static const char* names[] = {"icosphere", "torus", "genus2", "genus3", "genus4", "genus5", "genus6", "genus7", "genus8"};
   static int faces = 1200;
-  const std::string current = p.mesh.kind == "primitive" ? p.mesh.name : p.mesh.kind + ": " + p.mesh.name;
+  const bool primitive = p.mesh.kind == MeshSourceKind::primitive;
+  const std::string current = primitive ? p.mesh.name : enum_name(kMeshSourceKindNames, p.mesh.kind) + (": " + p.mesh.name);
   ImGui::PushItemWidth(140);
   if (ImGui::BeginCombo("Surface", current.c_str())) {
     for (const char* n : names)
-      if (ImGui::Selectable(n, p.mesh.kind == "primitive" && p.mesh.name == n)) {
+      if (ImGui::Selectable(n, primitive && p.mesh.name == n)) {
         const std::string name = n;
-        sv.start([&](Scene& s) { s.set_mesh({"primitive", name, faces, nullptr}); }, [ap = &app] { ap->reset_camera(); });
+        sv.start([&](Scene& s) { s.set_mesh({MeshSourceKind::primitive, name, faces, nullptr}); }, [ap = &app] { ap->reset_camera(); });
       }
     ImGui::EndCombo();
   }
@@ -56,10 +57,10 @@ void field_section(SceneView& sv) {
     sv.start([&](Scene& s) { s.set_n(target); });
   }
   ImGui::PopItemWidth();
-  if (ImGui::Button("Smoothest field")) sv.start([](Scene& s) { s.set_field_mode("smoothest"); });
+  if (ImGui::Button("Smoothest field")) sv.start([](Scene& s) { s.set_field_mode(FieldMode::smoothest); });
   note_ui_item("Smoothest field");
   ImGui::SameLine();
-  if (ImGui::Button("Designed")) sv.run([](Scene& s) { s.set_field_mode("prescribed"); });
+  if (ImGui::Button("Designed")) sv.run([](Scene& s) { s.set_field_mode(FieldMode::prescribed); });
   ImGui::SameLine();
   ImGui::BeginDisabled(!sv.scene().can_undo());
   if (ImGui::Button("Undo")) sv.run([](Scene& s) { s.undo(); });
@@ -91,7 +92,7 @@ void field_section(SceneView& sv) {
     ImGui::BulletText("vertex %d: k = %d (index %+.3g)", s.vertex, s.k, double(s.k) / p.N);
     if (ImGui::IsItemHovered()) ImGui::SetTooltip("index %d/%d", s.k, p.N);
   }
-  ImGui::Text("Poincare-Hopf: sum k = %lld, N chi = %d", fa.sum_k, p.N * sv.scene().mesh().base.euler_characteristic());
+  ImGui::Text("Poincare-Hopf: sum k = %lld, N chi = %d", fa.sum_k, p.N * sv.scene().input_mesh().euler_characteristic());
   // Generator holonomies: they decide whether the cover is connected.
   for (size_t i = 0; i < fa.holonomy.size(); ++i) {
     ImGui::PushID(static_cast<int>(i));
@@ -116,12 +117,12 @@ void layers_section(App& app, SceneView& sv) {
     sv.arrangement = static_cast<Arrangement>(arr);
     app.reset_camera();
   }
-  int stacked = sv.layout.layers == "stacked";
+  int stacked = sv.layout.realization == RealizationMode::stacked;
   bool changed = ImGui::RadioButton("colocated", &stacked, 0);
   ImGui::SameLine();
   changed = ImGui::RadioButton("stacked", &stacked, 1) || changed;
   if (changed) {
-    sv.layout.layers = stacked ? "stacked" : "colocated";
+    sv.layout.realization = stacked ? RealizationMode::stacked : RealizationMode::colocated;
     sv.commit_layout();
     app.reset_camera();
   }
@@ -230,7 +231,7 @@ void draw_scene_panel(App& app) {
     return;
   }
   if (const SceneJob* job = sv.job()) {
-    ImGui::TextColored(ImVec4(0.8f, 0.4f, 0, 1), "working: %s", job->stage().c_str());
+    ImGui::TextColored(ImVec4(0.8f, 0.4f, 0, 1), "working: %s", job->step_name().c_str());
     ImGui::ProgressBar(static_cast<float>(job->progress()), ImVec2(200, 0));
     note_ui_item("progress");
     ImGui::SameLine();

@@ -77,7 +77,7 @@ void topology_details(const Scene& s, const CoverReport& r, const SurfaceMesh& b
   check_row("lifted indices", r.lifted_indices);
   const auto& fa = s.field().analysis;
   ImGui::Separator();
-  ImGui::Text("Poincare-Hopf: sum k = %lld = N chi = %d  %s", fa.sum_k, r.N * s.mesh().base.euler_characteristic(),
+  ImGui::Text("Poincare-Hopf: sum k = %lld = N chi = %d  %s", fa.sum_k, r.N * s.input_mesh().euler_characteristic(),
               fa.poincare_hopf ? "ok" : "FAILS");
 }
 

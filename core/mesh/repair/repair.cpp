@@ -2,18 +2,18 @@
 
 namespace bcs {
 
-std::vector<RepairStep> apply_repairs(TriangleSoup& soup, const RepairOptions& o) {
-  std::vector<RepairStep> steps;
-  if (o.remove_degenerate) steps.push_back(remove_degenerate_faces(soup));
-  if (o.orient) steps.push_back(orient_faces(soup));
+std::vector<RepairReport> apply_repairs(TriangleSoup& soup, const RepairOptions& o) {
+  std::vector<RepairReport> done;
+  if (o.remove_degenerate) done.push_back(remove_degenerate_faces(soup));
+  if (o.orient) done.push_back(orient_faces(soup));
   if (o.fill_holes) {
-    steps.push_back(fill_holes(soup));
+    done.push_back(fill_holes(soup));
     // A filled surface is closed: orient again so its normals point outward.
-    if (o.orient && steps.back().changed > 0) steps.push_back(orient_faces(soup));
+    if (o.orient && done.back().changed > 0) done.push_back(orient_faces(soup));
   }
-  if (o.largest_component) steps.push_back(keep_largest_component(soup));
-  if (o.drop_unused) steps.push_back(drop_unused_vertices(soup));
-  return steps;
+  if (o.largest_component) done.push_back(keep_largest_component(soup));
+  if (o.drop_unused) done.push_back(drop_unused_vertices(soup));
+  return done;
 }
 
 }  // namespace bcs

@@ -13,7 +13,7 @@
 
 namespace bcs {
 
-struct RepairStep {
+struct RepairReport {
   std::string name;          // the option's name, e.g. "orient"
   int changed = 0;           // how many elements it changed (faces, loops, vertices)
   bool renumbered = false;   // existing vertex ids changed
@@ -23,25 +23,25 @@ struct RepairStep {
 // Per component (faces joined across two-face edges): flips faces to agree with the
 // component's smallest face (BFS), then flips closed components whose signed volume is
 // negative so normals point outward. A non-orientable component is left as it is (said so).
-RepairStep orient_faces(TriangleSoup& soup);
+RepairReport orient_faces(TriangleSoup& soup);
 
 // Closes every boundary loop: a triangle for a 3-edge loop, else a fan around a new vertex
 // at the loop's centroid (appended). New faces follow the loop's orientation. Loops that
 // cannot be traced (inconsistent orientation at the boundary) are left and counted.
-RepairStep fill_holes(TriangleSoup& soup);
+RepairReport fill_holes(TriangleSoup& soup);
 
 // Removes faces repeating a vertex id; fixes zero-area faces without opening the surface:
 // a needle by collapsing its shortest edge (the collapsed vertex becomes unused: ids are
 // kept), a cap by flipping its longest edge; each only where the link condition keeps the
 // mesh manifold. Faces it cannot fix are left and counted.
-RepairStep remove_degenerate_faces(TriangleSoup& soup);
+RepairReport remove_degenerate_faces(TriangleSoup& soup);
 
 // Removes vertices no face uses; RENUMBERS the rest (in order).
-RepairStep drop_unused_vertices(TriangleSoup& soup);
+RepairReport drop_unused_vertices(TriangleSoup& soup);
 
 // Keeps the component (faces joined through edges) with the most faces; RENUMBERS the
 // vertices (those of the kept component, in order) and faces (in order).
-RepairStep keep_largest_component(TriangleSoup& soup);
+RepairReport keep_largest_component(TriangleSoup& soup);
 
 struct RepairOptions {
   bool orient = false, fill_holes = false, remove_degenerate = false, drop_unused = false,
@@ -49,7 +49,7 @@ struct RepairOptions {
 };
 
 // In this order: remove degenerate, orient, fill holes (then orient again, so the filled
-// surface is outward), largest component, drop unused. Returns the steps that ran.
-std::vector<RepairStep> apply_repairs(TriangleSoup& soup, const RepairOptions& options);
+// surface is outward), largest component, drop unused. Returns a report per repair that ran.
+std::vector<RepairReport> apply_repairs(TriangleSoup& soup, const RepairOptions& options);
 
 }  // namespace bcs

@@ -27,7 +27,7 @@ bool has_edge(const TriangleSoup& s, const std::vector<std::vector<int>>& faces_
 
 }  // namespace
 
-RepairStep remove_degenerate_faces(TriangleSoup& s) {
+RepairReport remove_degenerate_faces(TriangleSoup& s) {
   const int nv = static_cast<int>(s.positions.size());
   int removed = 0, collapsed = 0, flipped = 0;
   // A few passes: each fix changes the neighbourhood, so a pass touches a vertex once.
@@ -110,7 +110,7 @@ RepairStep remove_degenerate_faces(TriangleSoup& s) {
   }
   int left = 0;
   for (bool d : degenerate_face_mask(s)) left += d ? 1 : 0;
-  RepairStep r{"remove-degenerate", removed + collapsed + flipped, false, ""};
+  RepairReport r{"remove-degenerate", removed + collapsed + flipped, false, ""};
   r.message = "remove-degenerate: removed " + std::to_string(removed) + " faces with a repeated vertex, collapsed " +
               std::to_string(collapsed) + " needle edges (removing their faces; the collapsed vertices become unused, ids kept), flipped " +
               std::to_string(flipped) + " cap edges";

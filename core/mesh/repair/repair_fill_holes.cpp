@@ -6,7 +6,7 @@
 
 namespace bcs {
 
-RepairStep fill_holes(TriangleSoup& s) {
+RepairReport fill_holes(TriangleSoup& s) {
   const SoupEdges se = build_soup_edges(s);
   // Boundary halfedges (edges with one face), by tail vertex.
   std::multimap<int, int> out;
@@ -55,7 +55,7 @@ RepairStep fill_holes(TriangleSoup& s) {
     for (int h : loop) s.triangles.push_back({soup_head(s, h), soup_tail(s, h), c});
     added_faces += static_cast<int>(loop.size());
   }
-  RepairStep r{"fill-holes", filled, false, ""};
+  RepairReport r{"fill-holes", filled, false, ""};
   r.message = "fill-holes: closed " + count_noun(filled, "boundary loop", "boundary loops") + " (" +
               count_noun(boundary - untraced_edges, "edge", "edges") + ") with " + count_noun(added_faces, "face", "faces") +
               " and " + count_noun(added_vertices, "new vertex", "new vertices") + " (appended)";

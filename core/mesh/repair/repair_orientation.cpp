@@ -5,7 +5,7 @@
 
 namespace bcs {
 
-RepairStep orient_faces(TriangleSoup& s) {
+RepairReport orient_faces(TriangleSoup& s) {
   const int nf = static_cast<int>(s.triangles.size());
   const SoupEdges se = build_soup_edges(s);
   // Neighbours across two-face edges, with whether they traverse the edge the same way.
@@ -64,7 +64,7 @@ RepairStep orient_faces(TriangleSoup& s) {
         ++flipped;
       }
   }
-  RepairStep r{"orient", flipped, false, ""};
+  RepairReport r{"orient", flipped, false, ""};
   r.message = "orient: flipped " + std::to_string(flipped) + " of " + std::to_string(nf) + " faces (" +
               std::to_string(components) + " component" + (components == 1 ? "" : "s") +
               (turned_outward ? ", " + std::to_string(turned_outward) + " turned outward" : "") + ")";

@@ -31,15 +31,15 @@ int compact_vertices(TriangleSoup& s) {
 
 }  // namespace
 
-RepairStep drop_unused_vertices(TriangleSoup& s) {
+RepairReport drop_unused_vertices(TriangleSoup& s) {
   const int dropped = compact_vertices(s);
-  RepairStep r{"drop-unused", dropped, dropped > 0, ""};
+  RepairReport r{"drop-unused", dropped, dropped > 0, ""};
   r.message = "drop-unused: removed " + std::to_string(dropped) + " unused vertices" +
               (dropped ? "; vertex ids RENUMBERED (the repaired mesh written with --out carries the new ids)" : "");
   return r;
 }
 
-RepairStep keep_largest_component(TriangleSoup& s) {
+RepairReport keep_largest_component(TriangleSoup& s) {
   const int nf = static_cast<int>(s.triangles.size());
   const SoupEdges se = build_soup_edges(s);
   UnionFind uf(nf);
@@ -52,7 +52,7 @@ RepairStep keep_largest_component(TriangleSoup& s) {
     ++components;
     if (best < 0 || uf.size_of(f) > uf.size_of(best)) best = f;
   }
-  RepairStep r{"largest-component", 0, false, ""};
+  RepairReport r{"largest-component", 0, false, ""};
   if (components <= 1) {
     r.message = "largest-component: the mesh has " + std::to_string(components) + " component; nothing removed";
     return r;

@@ -119,7 +119,7 @@ const BUILDERS = {
     return row(...labelled(s.id, t('controls.cutEdge'), s),
       button(`${id}-apply`, t('controls.cutApply'), () => act(() => {
         const e = edges[intOf(s)];
-        if (e) bcs.editCutGraph(e.faces[0], e.edge, 'edgeByTwo');
+        if (e) bcs.editCutGraph(e.faces[0], e.edge, 'edge_by_two');
       })),
       button(`${id}-clear`, t('controls.cutClear'), () => act(() => bcs.clearCutEdits())));
   },

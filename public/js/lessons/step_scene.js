@@ -183,7 +183,7 @@ export function sceneParams(s) {
     field: { mode: s.field, singularities: s.singularities, holonomy: s.holonomy },
     seed_face: s.seed,
     cut_edits: s.cutEdits,
-    layers: { mode: s.layers, explode: s.explode, transforms: s.transforms.map((t) => ({ t: t.translate, r: t.rotate, s: t.scale })) },
+    realization: { mode: s.layers, explode: s.explode, transforms: s.transforms.map((t) => ({ t: t.translate, r: t.rotate, s: t.scale })) },
   };
 }
 
