@@ -16,6 +16,7 @@
 #include "core/cover/cover_map_file.h"
 #include "core/cover/cover_memory.h"
 #include "core/cover/cut_graph.h"
+#include "core/cover/layer_palette.h"
 #include "core/cover/safe_base.h"
 #include "core/cover/verified_cover.h"
 #include "core/cover/verify_cover.h"
@@ -130,7 +131,7 @@ int run_cover(const std::vector<std::string>& argv) {
   TriangleSoup soup = cover.mesh.to_soup();
   soup.name = "cover";
   if (realization == RealizationMode::stacked) soup.positions = stacked_positions(cover, 0.6 * bounding_box_diagonal(safe.mesh.positions()));
-  write_mesh(*out, soup, out_format == MeshFormat::glb ? layer_colors(cover) : std::vector<std::array<float, 3>>{});
+  write_mesh(*out, soup, out_format == MeshFormat::glb ? cover_face_colours(cover) : std::vector<Rgb>{});
   if (auto p = args.value("map")) write_cover_map(*p, cover_map_of(cover, safe.mesh.num_vertices()));
   if (auto p = args.value("base-out")) write_mesh(*p, safe.mesh.to_soup());
   if (auto p = args.value("field-out")) write_rosy_file(*p, face_frames(safe.mesh), safe.field);

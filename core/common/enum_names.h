@@ -3,7 +3,9 @@
 // each value. Declare the table next to the enum as
 //   inline constexpr EnumName<FieldMode> kFieldModeNames[] = {{FieldMode::prescribed, "prescribed"}, ...};
 // and convert with enum_name(kFieldModeNames, m) / parse_enum(kFieldModeNames, text, "field mode").
-// parse_enum throws Error (one line, listing the accepted names) for anything else.
+// parse_enum throws Error (one line, listing the accepted names) for anything else; find_enum
+// and enum_choices serve callers that word their own message.
+#include <optional>
 #include <string>
 #include <string_view>
 
@@ -24,16 +26,29 @@ constexpr const char* enum_name(const EnumName<E> (&table)[n], E value) {
   return "?";
 }
 
+// The value named `text`, or nullopt.
 template <class E, std::size_t n>
-E parse_enum(const EnumName<E> (&table)[n], std::string_view text, std::string_view what) {
+constexpr std::optional<E> find_enum(const EnumName<E> (&table)[n], std::string_view text) {
   for (const auto& entry : table)
     if (text == entry.name) return entry.value;
-  std::string accepted;
+  return std::nullopt;
+}
+
+// The names as a list for a message: "a, b or c", each between `quote`s.
+template <class E, std::size_t n>
+std::string enum_choices(const EnumName<E> (&table)[n], std::string_view quote = "") {
+  std::string out;
   for (std::size_t i = 0; i < n; ++i) {
-    accepted += i == 0 ? "" : (i + 1 == n ? " or " : ", ");
-    accepted += table[i].name;
+    out += i == 0 ? "" : (i + 1 == n ? " or " : ", ");
+    out += std::string(quote) + table[i].name + std::string(quote);
   }
-  throw Error(std::string(what) + " must be " + accepted + ", got '" + std::string(text) + "'");
+  return out;
+}
+
+template <class E, std::size_t n>
+E parse_enum(const EnumName<E> (&table)[n], std::string_view text, std::string_view what) {
+  if (const std::optional<E> value = find_enum(table, text)) return *value;
+  throw Error(std::string(what) + " must be " + enum_choices(table) + ", got '" + std::string(text) + "'");
 }
 
 }  // namespace bcs

@@ -11,6 +11,7 @@
 #include "core/cover/cover_map_file.h"
 #include "core/cover/cover_memory.h"
 #include "core/cover/cut_graph.h"
+#include "core/cover/layer_palette.h"
 #include "core/cover/verify_cover.h"
 #include "core/field/face_frames.h"
 #include "core/field/singularities.h"
@@ -175,7 +176,7 @@ TEST(CoverLayout, StackedLayersRiseByLayer) {
     for (int c = 0; c < 4; ++c) EXPECT_NEAR(p[lifts[c]].z() - x.base.position(v).z(), 2.0 * c, 1e-9);
     break;
   }
-  const auto colors = layer_colors(x.cover);
+  const auto colors = cover_face_colours(x.cover);
   ASSERT_EQ(colors.size(), static_cast<size_t>(x.cover.mesh.num_faces()));
   EXPECT_NE(colors[x.cover.cover_face(0, 0)], colors[x.cover.cover_face(1, 0)]);
 }
