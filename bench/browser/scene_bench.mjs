@@ -23,7 +23,7 @@ try {
     const b = window.bcs;
     b.setScenePrimitive('torus', faces);
     b.setN(4);
-    let s = b.addPair(0, Math.floor(b.sceneState().baseAsRead.V / 2));
+    let s = b.addPair(0, Math.floor(b.sceneState().inputMesh.V / 2));
     const times = [], parts = [];
     let v = s.singularities[0].vertex;
     for (let i = 1; i <= 9; ++i) {
@@ -36,7 +36,7 @@ try {
     }
     s = b.sceneState();
     const med = (a) => [...a].sort((x, y) => x - y)[a.length >> 1];
-    return { F: s.baseAsRead.F, coverF: s.cover.F, total: med(times), edit: med(parts.map((p) => p.editMs)),
+    return { F: s.inputMesh.F, coverF: s.cover.F, total: med(times), edit: med(parts.map((p) => p.editMs)),
              upload: med(parts.map((p) => p.uploadMs)), build: med(parts.map((p) => p.buildMs)), verify: med(parts.map((p) => p.verifyMs)) };
   }, dragFaces);
   console.log(`drag -> uploaded cover: ${drag.F}-face torus, N = 4 (${drag.coverF} cover faces): ${drag.total.toFixed(1)} ms median ` +
@@ -58,7 +58,7 @@ try {
   };
   const shaded = await time('opaque');
   const peeled = await time('peeling', { peels: 4, opacity: 0.5 });
-  console.log(`frame: 4-fold cover of a ${s.scene.baseAsRead.F}-face torus (${s.scene.cover.F} triangles), ${s.canvas.width}x${s.canvas.height}, ${s.gl.renderer}`);
+  console.log(`frame: 4-fold cover of a ${s.scene.inputMesh.F}-face torus (${s.scene.cover.F} triangles), ${s.canvas.width}x${s.canvas.height}, ${s.gl.renderer}`);
   console.log(`  shaded ${shaded.toFixed(1)} ms/frame, peeled (4 passes) ${peeled.toFixed(1)} ms/frame, ratio ${(peeled / shaded).toFixed(2)}`);
   for (const [what, edit] of [[`${stagedFaces}-face torus, smoothest field`, ['setScenePrimitiveStaged', 'torus', stagedFaces]],
                               ['N = 12 on it', ['setNStaged', 12]]]) {

@@ -1,29 +1,31 @@
 // Forwards the canvas's pointer, wheel and key events to the app
 // (web/platform/input_router.h decides what goes to the camera and what to the ImGui panels).
+// Pointer phases and kinds are the app's own enums (app.PointerPhase, app.PointerKind, bound
+// from web/platform/input_router.h's name tables), so both sides share one definition.
 // Keys are only seen while the canvas has focus (it takes focus when pressed), so the rest of
 // the page keeps its keyboard.
 const BUTTON_TO_IMGUI = [0, 2, 1, 3, 4];  // DOM: left, middle, right -> ImGui: left, right, middle
-const KIND = { mouse: 0, touch: 1, pen: 2 };
 
 export function forwardInput(canvas, app) {
+  const { PointerPhase: phase, PointerKind: kinds } = app;
   const at = (e) => {
     const r = canvas.getBoundingClientRect();
     return [e.clientX - r.left, e.clientY - r.top];
   };
-  const kind = (e) => KIND[e.pointerType] ?? 0;
+  const kind = (e) => kinds[e.pointerType] ?? kinds.mouse;
   const button = (e) => BUTTON_TO_IMGUI[e.button] ?? 0;
 
   canvas.addEventListener('pointerdown', (e) => {
     canvas.focus({ preventScroll: true });
     canvas.setPointerCapture(e.pointerId);
-    app.pointer(0, e.pointerId, kind(e), ...at(e), button(e), e.shiftKey);
+    app.pointer(phase.down, e.pointerId, kind(e), ...at(e), button(e), e.shiftKey);
     e.preventDefault();
   });
-  canvas.addEventListener('pointermove', (e) => app.pointer(1, e.pointerId, kind(e), ...at(e), e.buttons, e.shiftKey));
-  canvas.addEventListener('pointerup', (e) => app.pointer(2, e.pointerId, kind(e), ...at(e), button(e), e.shiftKey));
-  canvas.addEventListener('pointercancel', (e) => app.pointer(3, e.pointerId, kind(e), ...at(e), 0, false));
+  canvas.addEventListener('pointermove', (e) => app.pointer(phase.move, e.pointerId, kind(e), ...at(e), e.buttons, e.shiftKey));
+  canvas.addEventListener('pointerup', (e) => app.pointer(phase.up, e.pointerId, kind(e), ...at(e), button(e), e.shiftKey));
+  canvas.addEventListener('pointercancel', (e) => app.pointer(phase.cancel, e.pointerId, kind(e), ...at(e), 0, false));
   canvas.addEventListener('pointerleave', (e) => {
-    if (e.pointerType === 'mouse') app.pointer(4, e.pointerId, 0, ...at(e), 0, false);
+    if (e.pointerType === 'mouse') app.pointer(phase.leave, e.pointerId, kinds.mouse, ...at(e), 0, false);
   });
   canvas.addEventListener('contextmenu', (e) => e.preventDefault());  // right-drag pans
   canvas.addEventListener('wheel', (e) => {

@@ -45,7 +45,7 @@ export function sceneMethods(call, getApp, waitFrames) {
         if (!s.lastJob.ok) throw new Error(s.lastJob.error);
         return s;
       }
-      if (status) { status.textContent = `working: ${s.job.stage} (${Math.round(100 * s.job.progress)}%)`; status.hidden = false; }
+      if (status) { status.textContent = `working: ${s.job.stepName} (${Math.round(100 * s.job.progress)}%)`; status.hidden = false; }
       await waitFrames(1);
     }
   };
@@ -76,10 +76,10 @@ export function sceneMethods(call, getApp, waitFrames) {
     redo: () => call('redo'),
     setScenePrimitive: (name, faces) => call('setScenePrimitive', faces === undefined ? { name } : { name, faces }),
     setArrangement: (arrangement) => call('setArrangement', { arrangement }),
-    setSceneLayers: (options) => call('setSceneLayers', options),
+    setRealization: (options) => call('setRealization', options),
     setLayerTransform: (layer, t) => call('setLayerTransform', { layer, ...t }),
     resetLayerTransforms: () => call('resetLayerTransforms'),
-    setStep: (step) => call('setStep', { step }),
+    setConstructionStep: (step) => call('setConstructionStep', { step }),
     setTool: (tool) => call('setTool', { tool }),
     // Cut-graph edits: the click form (face + the edge beside the click) or an explicit kind.
     editCutGraph: (face, edge, kind) => call('editCutGraph', kind === undefined ? { face, edge } : { face, edge, kind }),

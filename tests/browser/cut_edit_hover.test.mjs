@@ -128,14 +128,14 @@ test('a click where no edit fits says why and keeps the cut graph', async () => 
       if (r && r.layer === 0 && r.face === f) return { f, q };
     }
     return null;
-  }, s0.base.F);
+  }, s0.coverBase.F);
   assert.ok(spot);
   const box = await page.locator('#canvas').boundingBox();
   // Only faces away from the essential cut graph: the refusal is the core's message.
   const result = await run('editCutGraph', spot.f, -1);
   assert.ok(result.error, 'a wrong edge id is refused');
   let clicked = false;
-  for (let f = spot.f; f < s0.base.F && !clicked; f += 11) {
+  for (let f = spot.f; f < s0.coverBase.F && !clicked; f += 11) {
     const q = await page.evaluate((ff) => {
       const p = window.bcs.project(window.bcs.faceWorld(ff));
       const r = p.depth < 1 ? window.bcs.hitTest(p.x, p.y) : null;
@@ -219,7 +219,7 @@ test("hovering shows a singularity's index, a ramification point's lifted index,
   const far = await page.evaluate(() => {
     const st = window.bcs.sceneState();
     const glyphs = st.singularities.map((x) => window.bcs.project(window.bcs.baseVertexWorld(x.vertex)));
-    for (let f = 0; f < st.base.F; f += 37) {
+    for (let f = 0; f < st.coverBase.F; f += 37) {
       const q = window.bcs.project(window.bcs.faceWorld(f));
       if (glyphs.every((p) => Math.hypot(p.x - q.x, p.y - q.y) > 30) && q.depth < 1 && q.x > 40 && q.y > 40 && q.x < 600 && q.y < 560) {
         const r = window.bcs.hitTest(q.x, q.y);

@@ -59,14 +59,14 @@ test('the default scene: torus, N = 2, a +- pair, a verified genus-2 cover in th
   const s = await scene();
   assert.equal(s.visible, true);
   assert.equal(s.N, 2);
-  assert.equal(s.base.chi, 0);
-  assert.equal(s.base.V - s.base.E + s.base.F, s.base.chi);
+  assert.equal(s.coverBase.chi, 0);
+  assert.equal(s.coverBase.V - s.coverBase.E + s.coverBase.F, s.coverBase.chi);
   assert.deepEqual(s.singularities.map((x) => x.k).sort(), [-1, 1]);
   assert.equal(s.cover.chi, -2);
   assert.equal(s.cover.genus, 2);
   assert.equal(s.cover.components, 1);
   assert.equal(s.cover.V - s.cover.E + s.cover.F, s.cover.chi);
-  assert.equal(s.cover.F, s.N * s.base.F, 'N faces over every base face');
+  assert.equal(s.cover.F, s.N * s.coverBase.F, 'N faces over every base face');
   assert.deepEqual(s.cover.riemannHurwitz, { lhs: -2, rhs: -2, holds: true });
   for (const [name, ok] of Object.entries(s.cover.checks)) assert.equal(ok, true, `check ${name}`);
   assert.equal(s.poincareHopf.sumK, s.poincareHopf.Nchi);
@@ -91,7 +91,7 @@ test('the topology numbers equal what `bcs cover --json` reports for the same sc
   assert.equal(s.cover.components, r.components);
   assert.deepEqual(s.cover.componentsGenus, r.components_genus);
   assert.deepEqual(s.cover.riemannHurwitz, r.riemann_hurwitz);
-  assert.equal(s.base.chi, r.chi_base);
+  assert.equal(s.coverBase.chi, r.chi_base);
 });
 
 test('stacked cover layers show in N distinct palette colours', async () => {
@@ -99,7 +99,7 @@ test('stacked cover layers show in N distinct palette colours', async () => {
   await run('setPanelsVisible', false);
   await run('setN', 3);
   await run('setArrangement', 'cover');
-  await run('setSceneLayers', { layers: 'stacked', explode: 0 });
+  await run('setRealization', { mode: 'stacked', explode: 0 });
   await waitFrames(page, 3);
   const s = await scene();
   assert.equal(s.N, 3);
@@ -133,7 +133,7 @@ test('clicking a base point lights up exactly N preimages, a singular vertex gcd
   const far = await page.evaluate(() => {
     const st = window.bcs.sceneState();
     const glyphs = st.singularities.map((x) => window.bcs.project(window.bcs.baseVertexWorld(x.vertex)));
-    for (let f = 0; f < st.base.F; f += 37) {
+    for (let f = 0; f < st.coverBase.F; f += 37) {
       const w = window.bcs.faceWorld(f);
       const q = window.bcs.project(w);
       const clear = glyphs.every((g) => Math.hypot(g.x - q.x, g.y - q.y) > 30);
@@ -265,7 +265,7 @@ test('a malformed mesh file shows the core message and keeps the previous scene'
   assert.equal(ok.error, undefined);
   const s = await scene();
   assert.equal(s.mesh.kind, 'sample');
-  assert.equal(s.baseAsRead.F, 1152);
+  assert.equal(s.inputMesh.F, 1152);
   assert.equal(s.cover.checks.coveringMap, true);
   await run('undo');
 });
@@ -297,7 +297,7 @@ test('a sphere with the smoothest 2-field (four +1/2 singularities) has a torus 
   const r = await run('setScenePrimitive', 'icosphere', 320);
   assert.equal(r.error, undefined);
   const s = await scene();
-  assert.equal(s.base.chi, 2);
+  assert.equal(s.coverBase.chi, 2);
   assert.equal(s.poincareHopf.sumK, 4);
   const expected = 2 * 2 - s.singularities.reduce((acc, x) => acc + (2 - (Math.abs(x.k) % 2 ? 1 : 2)), 0);
   assert.equal(s.cover.chi, expected, 'Riemann-Hurwitz from the singularities');
@@ -319,13 +319,13 @@ test('construction steps run forwards and backwards and end on the cover', async
   await fresh();
   const s = await scene();
   const names = [];
-  for (let i = 0; i < s.steps; ++i) names.push((await run('setStep', i)).value.stepName);
+  for (let i = 0; i < s.constructionSteps; ++i) names.push((await run('setConstructionStep', i)).value.constructionStepName);
   assert.equal(names[0], 'seed face');
   assert.ok(names.includes('essential cut graph') && names.includes('replicate N layers'));
   await waitFrames(page, 1);
-  assert.equal((await run('setStep', 3)).value.step, 3);
-  assert.equal((await run('setStep', -1)).value.stepName, 'the verified cover');
-  assert.match((await run('setStep', s.steps)).error, /does not exist/);
+  assert.equal((await run('setConstructionStep', 3)).value.constructionStep, 3);
+  assert.equal((await run('setConstructionStep', -1)).value.constructionStepName, 'the verified cover');
+  assert.match((await run('setConstructionStep', s.constructionSteps)).error, /does not exist/);
 });
 
 // Visible base faces whose centres are clear of every singularity glyph: [{f, x, y}] (page px).
@@ -334,7 +334,7 @@ async function clearBaseFaces(count) {
     const b = window.bcs, st = b.sceneState();
     const glyphs = st.singularities.map((x) => b.project(b.baseVertexWorld(x.vertex)));
     const out = [];
-    for (let f = 0; f < st.base.F && out.length < n; f += 53) {
+    for (let f = 0; f < st.coverBase.F && out.length < n; f += 53) {
       const q = b.project(b.faceWorld(f));
       if (q.depth >= 1 || q.x < 40 || q.y < 40 || q.x > 600 || q.y > 560) continue;
       if (!glyphs.every((g) => Math.hypot(g.x - q.x, g.y - q.y) > 30)) continue;
@@ -384,7 +384,7 @@ test('per-face direction glyphs on the base and on the cover layers', async () =
   const glyphs = await canvasPixels(page, path.join(artifactsDir, 'scene_directions.png'));
   assert.ok(ink(glyphs, false) > ink(plain, false) + 300, `strokes on the base (${ink(plain, false)} -> ${ink(glyphs, false)} dark pixels)`);
   assert.ok(ink(glyphs, true) > ink(plain, true) + 200, `strokes on the cover (${ink(plain, true)} -> ${ink(glyphs, true)} dark pixels)`);
-  assert.equal(st.scene.overlay.directionStride, Math.ceil(st.scene.base.F / 600), 'glyphs on every face up to 600 of them');
+  assert.equal(st.scene.overlay.directionStride, Math.ceil(st.scene.coverBase.F / 600), 'glyphs on every face up to 600 of them');
   const bad = await run('setSceneOverlay', { arrows: true });
   assert.match(bad.error, /overlay 'arrows' is unknown/);
   await run('setSceneOverlay', { directions: false });

@@ -35,7 +35,7 @@ test('a 40k-face surface with its smoothest field is built over many frames, wit
     for (;;) {
       const s = b.sceneState();
       if (!s.job) break;
-      seen.push({ progress: s.job.progress, stage: s.job.stage });
+      seen.push({ progress: s.job.progress, stepName: s.job.stepName });
       if (keyed && yaw1 === null) yaw1 = b.state().camera.yaw;  // the frame after the key, job still running
       if (!keyed && seen.length >= 2) {
         yaw0 = b.state().camera.yaw;
@@ -50,13 +50,13 @@ test('a 40k-face surface with its smoothest field is built over many frames, wit
   assert.ok(watch.seen.length >= 5, `the job was seen running on ${watch.seen.length} frames`);
   for (let i = 1; i < watch.seen.length; ++i)
     assert.ok(watch.seen[i].progress >= watch.seen[i - 1].progress, 'progress never goes back');
-  assert.ok(watch.seen.some((x) => /smoothest field: iteration/.test(x.stage)), 'the smoothest iterations are steps of their own');
+  assert.ok(watch.seen.some((x) => /smoothest field: iteration/.test(x.stepName)), 'the smoothest iterations are steps of their own');
   assert.ok(watch.frames >= 5, `frames were drawn while it ran (${watch.frames})`);
   assert.ok(watch.yaw1 !== null, 'the job still ran on the frame after the key');
   assert.notEqual(watch.yaw1, watch.yaw0, 'the camera answered a key while the job ran');
   const s1 = watch.final;
   assert.equal(s1.mesh.faces, 40000);
-  assert.ok(s1.base.F >= 39000, `the 40k-face torus (${s1.base.F} faces)`);
+  assert.ok(s1.coverBase.F >= 39000, `the 40k-face torus (${s1.coverBase.F} faces)`);
   assert.equal(s1.fieldMode, 'smoothest');
   for (const [name, ok] of Object.entries(s1.cover.checks)) assert.equal(ok, true, `check ${name}`);
   assert.equal(s1.lastJob.ok, true);

@@ -30,7 +30,7 @@ const error = (text) => {
 test('a good lesson: steps, titles, scenes folded from step to step, tasks', () => {
   const l = parseLesson(lesson(
     `## One\n\nText $x^2$.\n\n${fence('scene', 'surface: icosphere\nN: 2\nsingularities: [[1, 1], [2, 1], [3, 1], [4, 1]]')}${fence('predict', 'id: g\nquestion: Genus?\nanswer: scene.cover.genus')}`,
-    `## Two\n\n${fence('scene', 'N: 2\nlayers: stacked\noverlays: {directions: true}')}${fence('do', 'id: e\nprompt: Explode.\ndone: scene.explode >= 1\ncontrols: [explode]\nsolution:\n  - setSceneLayers: {explode: 1}')}`,
+    `## Two\n\n${fence('scene', 'N: 2\nlayers: stacked\noverlays: {directions: true}')}${fence('do', 'id: e\nprompt: Explode.\ndone: scene.explode >= 1\ncontrols: [explode]\nsolution:\n  - setRealization: {explode: 1}')}`,
   ), 'lessons/t.en.md');
   assert.deepEqual(l.steps.map((s) => s.title), ['One', 'Two']);
   assert.match(l.steps[0].html, /class="katex"/);
@@ -38,7 +38,7 @@ test('a good lesson: steps, titles, scenes folded from step to step, tasks', () 
   assert.deepEqual(l.steps[1].scene.singularities, [[1, 1], [2, 1], [3, 1], [4, 1]]);
   assert.deepEqual(l.steps[1].scene.overlays, { cutGraph: false, essential: true, loops: true, glyphs: true, directions: true });
   assert.deepEqual(l.tasks.map((t) => [t.id, t.kind, t.step]), [['g', 'predict', 0], ['e', 'do', 1]]);
-  assert.deepEqual(l.tasks[1].solution, [{ method: 'setSceneLayers', args: [{ explode: 1 }] }]);
+  assert.deepEqual(l.tasks[1].solution, [{ method: 'setRealization', args: [{ explode: 1 }] }]);
 });
 
 for (const [what, text, expected] of [

@@ -14,6 +14,7 @@
 #include "web/platform/scene_commands.h"
 #include "web/platform/ui_items.h"
 #include "web/render/palette.h"
+#include "web/scene/scene_state.h"
 #include "web/ui/panel_layout.h"
 #include "web/ui/scene_panels.h"
 
@@ -65,8 +66,7 @@ void App::set_layers(std::vector<LayerSpec> layers) {
 
 std::vector<SurfaceLayer> App::surface_layers() const {
   if (scene_.visible())
-    return scene_.layers(options_.mode != SurfaceMode::opaque, options_.opacity, picked_ ? picked_->hit.layer : -1,
-                         picked_ ? picked_->hit.face : -1);
+    return scene_.layers(options_.mode != SurfaceMode::opaque, options_.opacity);
   std::vector<SurfaceLayer> out;
   const bool translucent = options_.mode != SurfaceMode::opaque;
   if (layer_specs_.empty()) {
@@ -84,7 +84,7 @@ std::vector<SurfaceLayer> App::surface_layers() const {
     l.mesh = gpu_mesh_.get();
     l.id = static_cast<int>(i);
     l.model = glm::scale(glm::translate(glm::mat4(1.0f), spec.translate), glm::vec3(spec.scale));
-    l.colour = spec.colour.value_or(layer_colour(static_cast<int>(i)));
+    l.colour = spec.colour.value_or(palette_colour(static_cast<int>(i)));
     l.opacity = translucent ? std::clamp(options_.opacity * spec.opacity, 0.0f, 1.0f) : 1.0f;
     if (picked_ && picked_->hit.layer == l.id) l.highlight_face = picked_->hit.face;
     out.push_back(l);
@@ -142,11 +142,11 @@ void App::update_hover() {
   const glm::vec2 at = *hover_at_;
   hover_at_.reset();
   if (options_.show_panels && ui_.window_at(at.x, at.y)) {  // over a panel: nothing in the scene is hovered
-    if (scene_.hover()) scene_.clear_hover(), request_frames(2);
+    if (scene_.picks().hover) scene_.clear_hover(), request_frames(2);
     return;
   }
-  const int vertex = scene_.show_glyphs ? singularity_under(*this, at.x, at.y) : -1;
-  const int lift = scene_.show_glyphs && vertex < 0 ? ramification_under(*this, at.x, at.y) : -1;
+  const int vertex = scene_.overlay.glyphs ? singularity_under(*this, at.x, at.y) : -1;
+  const int lift = scene_.overlay.glyphs && vertex < 0 ? ramification_under(*this, at.x, at.y) : -1;
   const std::optional<PickResult> hit = vertex >= 0 || lift >= 0 ? std::nullopt : surface_hit(at.x, at.y);
   if (scene_.on_hover(vertex, hit ? hit->hit.layer : -1, hit ? hit->hit.face : -1, hit ? hit->point : glm::vec3(0.0f), lift))
     request_frames(2);
@@ -212,9 +212,7 @@ nlohmann::json App::state() const {
       {"frames", frames_},
       {"wireframe", options_.wireframe},
       {"silhouette", options_.silhouette},
-      {"mode", options_.mode == SurfaceMode::opaque    ? "opaque"
-               : options_.mode == SurfaceMode::peeling ? "peeling"
-                                                       : "blending"},
+      {"mode", enum_name(kSurfaceModeNames, options_.mode)},
       {"peels", options_.peels},
       {"opacity", options_.opacity},
       {"peelingSupported", peel_.supported()},
@@ -242,7 +240,7 @@ nlohmann::json App::state() const {
         {"floatRenderTargets", gl_.float_render_targets()},
         {"floatBlending", gl_.float_blending()}}},
       {"lic", lic_.facts()},
-      {"scene", scene_.state()},
+      {"scene", scene_state_json(scene_)},
       {"error", last_error_},
   };
 }
@@ -268,11 +266,11 @@ void App::tick(double time_ms) {
 void App::draw_frame(double time_s) {
   const CanvasSize& s = gl_.size();
   input_.viewport_height = s.css_height;
-  if (scene_.busy()) {  // a heavy edit: a few milliseconds of it per frame
-    scene_.advance();
-    request_frames(scene_.busy() ? 1 : 2);
+  if (scene_.jobs().busy()) {  // a heavy edit: a few milliseconds of it per frame
+    scene_.jobs().advance();
+    request_frames(scene_.jobs().busy() ? 1 : 2);
   }
-  if (scene_.dragging() && scene_.update_drag()) request_frames(2);  // the singularity follows the pointer
+  if (scene_.drag().active() && scene_.update_drag()) request_frames(2);  // the singularity follows the pointer
   if (hover_at_ && scene_.visible()) update_hover();  // before the UI, which shows its tooltip
   // UI first: its edits (a checkbox, a new mesh) show in this very frame.
   const bool more_input = ui_.new_frame(s.css_width, s.css_height, s.pixel_ratio, time_s);
@@ -312,7 +310,7 @@ void App::draw_frame(double time_s) {
     case SurfaceMode::blending: blend_.draw(layers, view, style); break;
   }
 
-  if (scene_.visible()) scene_.draw_overlay(overlay_, view);
+  if (scene_.visible()) draw_scene_overlay(scene_, overlay_, view);
   ui_.render();
   if (more_input) request_frames(1);
   ++frames_;

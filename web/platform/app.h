@@ -1,6 +1,6 @@
 #pragma once
-// The running app: the current surface, the view, the camera, the render passes and the
-// ImGui layer. One instance lives for the page (web/platform/main.cpp); the bridge
+// The running app: the scene (SceneView) or the bare shell's surface, the view, the camera,
+// the render passes and the ImGui layer. One instance lives for the page (web/platform/main.cpp); the bridge
 // (web/platform/bridge.cpp) and the input router reach it through app().
 // Frames are drawn on demand: an edit or input calls request_frames, and the browser's
 // animation callback (tick) draws only while frames are pending, so an idle page costs
@@ -30,9 +30,9 @@
 
 namespace bcs::web {
 
-// One drawn copy of the current surface. With no specs the surface is drawn once in the
-// surface colour; several specs (a stand-in for the cover's sheets until covers are drawn)
-// are placed by translate + uniform scale and coloured from the palette unless given.
+// One drawn copy of the bare shell's surface (?shell=1, setLayers). With no specs the surface
+// is drawn once in the surface colour; several specs are placed by translate + uniform scale
+// and coloured from the layer palette unless given. The scene draws its own layers.
 struct LayerSpec {
   glm::vec3 translate{0.0f};
   float scale = 1.0f;

@@ -1,7 +1,7 @@
 // The C++ side of the JS bridge (web/README.md documents the JS API in public/js/bridge.js).
-// Commands are one entry point, `call(name, argsJson) -> resultJson`, so every C++
-// exception becomes {"ok":false,"error":"..."} plus a message on the page, never a crash.
-// Input forwarding has its own entry points: it runs on every pointer move.
+// Commands are one entry point, `call(name, argsJson) -> resultJson` (bridge_result.h: every
+// C++ exception becomes {"ok":false,"error":"..."} plus a message on the page, never a
+// crash). Input forwarding has its own entry points: it runs on every pointer move.
 #include <emscripten/bind.h>
 
 #include <algorithm>
@@ -14,6 +14,7 @@
 
 #include "core/common/error.h"
 #include "web/platform/app.h"
+#include "web/platform/bridge_result.h"
 #include "web/platform/builtin_meshes.h"
 #include "web/platform/scene_commands.h"
 #include "web/platform/ui_items.h"
@@ -64,10 +65,9 @@ const std::map<std::string, Command>& commands() {
        [](App& a, const json& args) {
          const std::string mode = args.at("mode").get<std::string>();
          ViewOptions& o = a.options();
-         if (mode == "opaque") o.mode = SurfaceMode::opaque;
-         else if (mode == "peeling") o.mode = SurfaceMode::peeling;
-         else if (mode == "blending") o.mode = SurfaceMode::blending;
-         else throw Error("surface mode '" + mode + "' is unknown: use opaque, peeling or blending");
+         const std::optional<SurfaceMode> m = find_enum(kSurfaceModeNames, mode);
+         if (!m) throw Error("surface mode '" + mode + "' is unknown: use " + enum_choices(kSurfaceModeNames));
+         o.mode = *m;
          if (args.contains("peels")) {
            const int peels = args["peels"].get<int>();
            if (peels < 1 || peels > 16) throw Error("peels must be between 1 and 16, got " + std::to_string(peels));
@@ -152,38 +152,28 @@ const std::map<std::string, Command>& commands() {
 }
 
 std::string call(const std::string& name, const std::string& args_text) {
-  App* a = app();
-  try {
-    if (!a) throw Error("the 3D view did not start (see the message above the canvas)");
-    const auto it = commands().find(name);
+  return bridge_result([&](App& a) {
     const json args = args_text.empty() ? json::object() : json::parse(args_text);
-    if (it == commands().end()) {
-      if (auto v = scene_command(*a, name, args)) return json{{"ok", true}, {"value", *v}}.dump();
-      throw Error("the bridge has no command '" + name + "'");
-    }
-    return json{{"ok", true}, {"value", it->second(*a, args)}}.dump();
-  } catch (const std::exception& e) {
-    const std::string message = e.what();
-    if (a) a->report_error(message);
-    return json{{"ok", false}, {"error", message}}.dump();
-  }
+    if (const auto it = commands().find(name); it != commands().end()) return it->second(a, args);
+    if (auto v = scene_command(a, name, args)) return *v;
+    throw Error("the bridge has no command '" + name + "'");
+  });
 }
 
-// phase: 0 down, 1 move, 2 up, 3 cancel, 4 leave; kind: 0 mouse, 1 touch, 2 pen; for a move
-// `button` is the DOM's pressed-buttons mask (0: hovering).
-void pointer(int phase, int id, int kind, float x, float y, int button, bool shift) {
+// For a move `button` is the DOM's pressed-buttons mask (0: hovering). public/js/input.js
+// passes the phase and kind by name (the enums bound below).
+void pointer(PointerPhase phase, int id, PointerKind kind, float x, float y, int button, bool shift) {
   App* a = app();
   if (!a) return;
   try {
     InputRouter& in = a->input();
-    const auto k = static_cast<PointerKind>(kind);
     if (scene_pointer(*a, phase, kind, x, y, button)) return a->request_frames(3);
     switch (phase) {
-      case 0: in.pointer_down(id, k, x, y, button, shift); break;
-      case 1: in.pointer_move(id, k, x, y); break;
-      case 2: in.pointer_up(id, k, x, y, button); break;
-      case 3: in.pointer_cancel(id); break;
-      default: in.mouse_leave(); break;
+      case PointerPhase::down: in.pointer_down(id, kind, x, y, button, shift); break;
+      case PointerPhase::move: in.pointer_move(id, kind, x, y); break;
+      case PointerPhase::up: in.pointer_up(id, kind, x, y, button); break;
+      case PointerPhase::cancel: in.pointer_cancel(id); break;
+      case PointerPhase::leave: in.mouse_leave(); break;
     }
     a->request_frames(3);
   } catch (const std::exception& e) {
@@ -207,11 +197,19 @@ bool key(const std::string& key, bool down, int mods, unsigned codepoint) {
   a->request_frames(3);
   return used;
 }
+// One JS object per enum, from its name table: Module.PointerPhase.down, ...
+template <class E, std::size_t n>
+void bind_enum(const char* js_name, const EnumName<E> (&table)[n]) {
+  emscripten::enum_<E> e(js_name);
+  for (const auto& entry : table) e.value(entry.name, entry.value);
+}
 }  // namespace
 
 }  // namespace bcs::web
 
 EMSCRIPTEN_BINDINGS(bcs_bridge) {
+  bcs::web::bind_enum("PointerPhase", bcs::web::kPointerPhaseNames);
+  bcs::web::bind_enum("PointerKind", bcs::web::kPointerKindNames);
   emscripten::function("call", &bcs::web::call);
   emscripten::function("pointer", &bcs::web::pointer);
   emscripten::function("wheel", &bcs::web::wheel);

@@ -13,12 +13,24 @@
 
 #include <glm/glm.hpp>
 
+#include "core/common/enum_names.h"
 #include "web/platform/imgui_layer.h"
 #include "web/render/camera.h"
 
 namespace bcs::web {
 
+// The pointer events public/js/input.js forwards, by the names in these tables (the bridge
+// binds them to JS as Module.PointerPhase and Module.PointerKind: one definition for both
+// sides). The kinds are the DOM's pointerType names.
+enum class PointerPhase { down, move, up, cancel, leave };
+inline constexpr EnumName<PointerPhase> kPointerPhaseNames[] = {{PointerPhase::down, "down"},
+                                                                {PointerPhase::move, "move"},
+                                                                {PointerPhase::up, "up"},
+                                                                {PointerPhase::cancel, "cancel"},
+                                                                {PointerPhase::leave, "leave"}};
 enum class PointerKind { mouse, touch, pen };
+inline constexpr EnumName<PointerKind> kPointerKindNames[] = {
+    {PointerKind::mouse, "mouse"}, {PointerKind::touch, "touch"}, {PointerKind::pen, "pen"}};
 
 class InputRouter {
  public:

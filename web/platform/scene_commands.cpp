@@ -11,9 +11,12 @@
 
 #include "core/common/error.h"
 #include "core/cover/edit_cut_graph.h"
+#include "core/cover/layer_palette.h"
 #include "core/mesh/io/mesh_io.h"
 #include "core/scene/scene_params.h"
 #include "web/platform/app.h"
+#include "web/platform/bridge_result.h"
+#include "web/scene/scene_state.h"
 
 namespace bcs::web {
 
@@ -21,26 +24,42 @@ namespace {
 using nlohmann::json;
 using SceneCommand = std::function<json(App&, SceneView&, const json&)>;
 
+json state(const SceneView& sv) { return scene_state_json(sv); }
+
 // Runs an edit; a failure throws its message for the bridge to report (once).
 json edit(App& a, SceneView& sv, const std::function<void(Scene&)>& fn) {
-  if (!sv.run(fn, false)) throw Error(sv.last_error());
+  if (!sv.jobs().run(fn, false)) throw Error(sv.jobs().last_error());
   if (sv.visible()) sv.sync_gpu();  // the upload is part of the edit (timings)
   a.request_frames(3);
-  return sv.state();
+  return state(sv);
 }
 
 // With {"staged": true} in the arguments the edit runs as a job over the next frames instead
 // (state().scene.job while it runs, lastJob when it ended); bad arguments still throw now.
 json edit(App& a, SceneView& sv, const std::function<void(Scene&)>& fn, const json& args, std::function<void()> on_done = {}) {
   if (args.value("staged", false)) {
-    if (!sv.start(fn, std::move(on_done))) throw Error(sv.last_error());
+    if (!sv.jobs().start(fn, std::move(on_done))) throw Error(sv.jobs().last_error());
     a.request_frames(2);
-    return sv.state();
+    return state(sv);
   }
   json out = edit(a, sv, fn);
   if (!on_done) return out;
   on_done();
-  return sv.state();
+  return state(sv);
+}
+
+// A command {first, second}: one Scene edit on two vertex ids.
+SceneCommand vertex_pair_edit(void (Scene::*method)(int, int), const char* first, const char* second) {
+  return [=](App& a, SceneView& sv, const json& args) {
+    const int x = args.at(first).get<int>(), y = args.at(second).get<int>();
+    return edit(a, sv, [&](Scene& s) { (s.*method)(x, y); });
+  };
+}
+
+// A view command's answer: the frames it needs drawn, then state().scene.
+json shown(App& a, SceneView& sv, int frames = 2) {
+  a.request_frames(frames);
+  return state(sv);
 }
 
 
@@ -60,31 +79,19 @@ const std::map<std::string, SceneCommand>& table() {
          sv.set_visible(args.value("on", true));
          sv.sync_gpu();
          a.reset_camera();
-         return sv.state();
+         return state(sv);
        }},
-      {"sceneState", [](App&, SceneView& sv, const json&) { return sv.state(); }},
+      {"sceneState", [](App&, SceneView& sv, const json&) { return state(sv); }},
       {"setN", [](App& a, SceneView& sv, const json& args) {
          const int N = args.at("N").get<int>();
          return edit(a, sv, [&](Scene& s) { s.set_n(N); }, args);
        }},
       {"smoothest", [](App& a, SceneView& sv, const json& args) { return edit(a, sv, [](Scene& s) { s.set_field_mode(FieldMode::smoothest); }, args); }},
       {"prescribed", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.set_field_mode(FieldMode::prescribed); }); }},
-      {"addPair", [](App& a, SceneView& sv, const json& args) {
-         const int p = args.at("plus").get<int>(), m = args.at("minus").get<int>();
-         return edit(a, sv, [&](Scene& s) { s.add_pair(p, m); });
-       }},
-      {"moveSingularity", [](App& a, SceneView& sv, const json& args) {
-         const int f = args.at("from").get<int>(), t = args.at("to").get<int>();
-         return edit(a, sv, [&](Scene& s) { s.move_singularity(f, t); });
-       }},
-      {"removePair", [](App& a, SceneView& sv, const json& args) {
-         const int x = args.at("a").get<int>(), y = args.at("b").get<int>();
-         return edit(a, sv, [&](Scene& s) { s.remove_pair(x, y); });
-       }},
-      {"mergeSingularities", [](App& a, SceneView& sv, const json& args) {
-         const int x = args.at("a").get<int>(), y = args.at("b").get<int>();
-         return edit(a, sv, [&](Scene& s) { s.merge_singularities(x, y); });
-       }},
+      {"addPair", vertex_pair_edit(&Scene::add_pair, "plus", "minus")},
+      {"moveSingularity", vertex_pair_edit(&Scene::move_singularity, "from", "to")},
+      {"removePair", vertex_pair_edit(&Scene::remove_pair, "a", "b")},
+      {"mergeSingularities", vertex_pair_edit(&Scene::merge_singularities, "a", "b")},
       {"splitSingularity", [](App& a, SceneView& sv, const json& args) {
          const int v = args.at("v").get<int>(), part = args.at("part").get<int>(), to = args.at("to").get<int>();
          return edit(a, sv, [&](Scene& s) { s.split_singularity(v, part, to); });
@@ -100,7 +107,7 @@ const std::map<std::string, SceneCommand>& table() {
        }},
       {"undo", [](App& a, SceneView& sv, const json& args) { return edit(a, sv, [](Scene& s) { s.undo(); }, args); }},
       {"redo", [](App& a, SceneView& sv, const json& args) { return edit(a, sv, [](Scene& s) { s.redo(); }, args); }},
-      {"cancelJob", [](App& a, SceneView& sv, const json&) { sv.cancel_job(); a.request_frames(2); return sv.state(); }},
+      {"cancelJob", [](App& a, SceneView& sv, const json&) { sv.jobs().cancel(); return shown(a, sv); }},
       {"setScenePrimitive", [](App& a, SceneView& sv, const json& args) {
          const std::string name = args.at("name").get<std::string>();
          const int faces = args.value("faces", 1200);
@@ -109,31 +116,29 @@ const std::map<std::string, SceneCommand>& table() {
        }},
       {"setArrangement", [](App& a, SceneView& sv, const json& args) {
          const std::string m = args.at("arrangement").get<std::string>();
-         if (m == "side-by-side") sv.arrangement = Arrangement::side_by_side;
-         else if (m == "overlaid") sv.arrangement = Arrangement::overlaid;
-         else if (m == "base") sv.arrangement = Arrangement::base_only;
-         else if (m == "cover") sv.arrangement = Arrangement::cover_only;
-         else throw Error("arrangement '" + m + "' is unknown: use side-by-side, overlaid, base or cover");
+         const std::optional<Arrangement> arrangement = find_enum(kArrangementNames, m);
+         if (!arrangement) throw Error("arrangement '" + m + "' is unknown: use " + enum_choices(kArrangementNames));
+         sv.layout().arrangement = *arrangement;
          a.reset_camera();
-         return sv.state();
+         return state(sv);
        }},
-      {"setSceneLayers", [](App& a, SceneView& sv, const json& args) {
+      {"setRealization", [](App& a, SceneView& sv, const json& args) {
          sv.sync_gpu();
-         if (args.contains("layers")) {
-           sv.layout.realization = parse_scene_realization_mode(args["layers"].get<std::string>(), "layers");
-         }
-         if (args.contains("explode")) sv.layout.explode = std::clamp(args["explode"].get<double>(), 0.0, 4.0);
+         LayerLayout& layout = sv.layout().layers;
+         if (args.contains("mode")) layout.realization = parse_scene_realization_mode(args["mode"].get<std::string>(), "realization mode");
+         if (args.contains("explode")) layout.explode = std::clamp(args["explode"].get<double>(), 0.0, 4.0);
          sv.commit_layout();
          a.reset_camera();
-         return sv.state();
+         return state(sv);
        }},
       {"setLayerTransform", [](App& a, SceneView& sv, const json& args) {
          sv.sync_gpu();
          const int l = args.at("layer").get<int>();
          if (l < 0 || l >= sv.scene().params().N)
            throw Error("layer " + std::to_string(l) + " does not exist (the cover has " + std::to_string(sv.scene().params().N) + ")");
-         if (static_cast<int>(sv.layout.transforms.size()) <= l) sv.layout.transforms.resize(l + 1);
-         LayerTransform& t = sv.layout.transforms[l];
+         std::vector<LayerTransform>& transforms = sv.layout().layers.transforms;
+         if (static_cast<int>(transforms.size()) <= l) transforms.resize(l + 1);
+         LayerTransform& t = transforms[l];
          if (args.contains("translate")) t.translate = triple(args["translate"], "translate");
          if (args.contains("rotate")) t.rotate_deg = triple(args["rotate"], "rotate");
          if (args.contains("scale")) {
@@ -141,32 +146,29 @@ const std::map<std::string, SceneCommand>& table() {
            if (!(t.scale > 0)) throw Error("layer scale must be positive");
          }
          sv.commit_layout();
-         a.request_frames(2);
-         return sv.state();
+         return shown(a, sv);
        }},
       {"resetLayerTransforms", [](App& a, SceneView& sv, const json&) {
          sv.sync_gpu();
-         sv.layout.transforms.clear();
-         sv.layout.explode = 0;
+         sv.layout().layers.transforms.clear();
+         sv.layout().layers.explode = 0;
          sv.commit_layout();
          a.reset_camera();
-         return sv.state();
+         return state(sv);
        }},
-      {"setStep", [](App& a, SceneView& sv, const json& args) {
-         const int s = args.at("step").get<int>();
-         if (s < -1 || s >= sv.num_steps())
-           throw Error("step " + std::to_string(s) + " does not exist: use -1 (the cover) or 0.." + std::to_string(sv.num_steps() - 1));
-         sv.step = s;
-         a.request_frames(2);
-         return sv.state();
+      {"setConstructionStep", [](App& a, SceneView& sv, const json& args) {
+         const int s = args.at("step").get<int>(), n = ConstructionView::num_steps();
+         if (s < -1 || s >= n)
+           throw Error("construction step " + std::to_string(s) + " does not exist: use -1 (the cover) or 0.." + std::to_string(n - 1));
+         sv.construction().step = s;
+         return shown(a, sv);
        }},
       {"setTool", [](App& a, SceneView& sv, const json& args) {
          const std::string t = args.at("tool").get<std::string>();
-         const std::optional<SceneTool> tool = tool_from_name(t);
-         if (!tool) throw Error("tool '" + t + "' is unknown: use fibers, placePair, removePair, merge, split or editCut");
+         const std::optional<SceneTool> tool = find_enum(kSceneToolNames, t);
+         if (!tool) throw Error("tool '" + t + "' is unknown: use " + enum_choices(kSceneToolNames));
          sv.set_tool(*tool);
-         a.request_frames(2);
-         return sv.state();
+         return shown(a, sv);
        }},
       {"editCutGraph", [](App& a, SceneView& sv, const json& args) {
          const int face = args.at("face").get<int>(), e = args.at("edge").get<int>();
@@ -192,39 +194,36 @@ const std::map<std::string, SceneCommand>& table() {
        }},
       {"setSceneOverlay", [](App& a, SceneView& sv, const json& args) {
          // Any of cutGraph, essential, loops, glyphs, directions: booleans.
-         const std::map<std::string, bool*> flags = {{"cutGraph", &sv.show_cut_graph}, {"essential", &sv.show_essential},
-                                                     {"loops", &sv.show_generators}, {"glyphs", &sv.show_glyphs},
-                                                     {"directions", &sv.show_directions}};
+         OverlayOptions& o = sv.overlay;
+         const std::map<std::string, bool*> flags = {{"cutGraph", &o.cut_graph}, {"essential", &o.essential},
+                                                     {"loops", &o.generators}, {"glyphs", &o.glyphs},
+                                                     {"directions", &o.directions}};
          for (const auto& [key, value] : args.items()) {  // all checked before any is changed
            if (!flags.count(key)) throw Error("overlay '" + key + "' is unknown: use cutGraph, essential, loops, glyphs or directions");
            if (!value.is_boolean()) throw Error("overlay " + key + " must be true or false");
          }
          for (const auto& [key, value] : args.items()) *flags.at(key) = value.get<bool>();
-         a.request_frames(2);
-         return sv.state();
+         return shown(a, sv);
        }},
-      {"clearFiber", [](App& a, SceneView& sv, const json&) { sv.clear_fiber(); a.request_frames(2); return sv.state(); }},
+      {"clearFiber", [](App& a, SceneView& sv, const json&) { sv.clear_fiber(); return shown(a, sv); }},
       {"fiberAt", [](App& a, SceneView& sv, const json& args) {
          const int v = args.value("vertex", -1), f = args.value("face", -1);
          if ((v < 0) == (f < 0)) throw Error("fiberAt takes {vertex} or {face}: one id of the cover base");
          if (!sv.pin_base_fiber(v, f))
            throw Error((v >= 0 ? "vertex " + std::to_string(v) : "face " + std::to_string(f)) + " does not exist on the cover base");
-         a.request_frames(2);
-         return sv.state();
+         return shown(a, sv);
        }},
       {"sceneJson", [](App& a, SceneView&, const json& args) {
          return json(scene_json_with_view(a, args.value("includeMesh", true)));
        }},
       {"loadSceneJson", [](App& a, SceneView& sv, const json& args) {
          apply_scene_json(a, args.at("json").get<std::string>(), nullptr);
-         return sv.state();
+         return state(sv);
        }},
       {"baseVertexWorld", [](App&, SceneView& sv, const json& args) {
          const int v = args.at("vertex").get<int>();
-         const SurfaceMesh& b = sv.scene().cover().safe.mesh;
-         if (v < 0 || v >= b.num_vertices()) throw Error("vertex " + std::to_string(v) + " does not exist");
-         const Vec3& p = b.position(v);
-         const glm::vec3 w = glm::vec3(sv.model(0) * glm::vec4(p.x(), p.y(), p.z(), 1.0f));
+         if (v < 0 || v >= sv.scene().cover_base().num_vertices()) throw Error("vertex " + std::to_string(v) + " does not exist");
+         const glm::vec3 w = sv.base_vertex_world(v);
          return json{w.x, w.y, w.z};
        }},
       {"baseFaceWorld", [](App&, SceneView& sv, const json& args) {
@@ -235,7 +234,7 @@ const std::map<std::string, SceneCommand>& table() {
        }},
       {"coverObj", [](App&, SceneView& sv, const json&) { return json(obj_string(sv.cover_soup())); }},
       {"timings", [](App&, SceneView& sv, const json&) {
-         return json{{"editMs", sv.last_edit_ms()}, {"uploadMs", sv.last_upload_ms()},
+         return json{{"editMs", sv.jobs().last_edit_ms()}, {"uploadMs", sv.surfaces().upload_ms()},
                      {"buildMs", sv.scene().cover().build_ms}, {"verifyMs", sv.scene().cover().verify_ms}};
        }},
   };
@@ -252,11 +251,10 @@ std::optional<json> scene_command(App& app, const std::string& name, const json&
 std::string scene_json_with_view(App& app, bool include_mesh_data) {
   SceneParams p = app.scene().scene().params();
   SceneView& sv = app.scene();
-  p.realization = sv.layout.realization;
-  p.explode = sv.layout.explode;
-  p.layer_transforms = sv.layout.transforms;
-  json view = {{"camera", camera_json(app.camera())}};
-  view["arrangement"] = sv.state()["arrangement"];
+  p.realization = sv.layout().layers.realization;
+  p.explode = sv.layout().layers.explode;
+  p.layer_transforms = sv.layout().layers.transforms;
+  const json view = {{"camera", camera_json(app.camera())}, {"arrangement", enum_name(kArrangementNames, sv.layout().arrangement)}};
   p.view_json = view.dump();
   return scene_to_json(p, include_mesh_data);
 }
@@ -265,7 +263,7 @@ void apply_scene_json(App& app, const std::string& text, const std::string* samp
   SceneParams p = scene_from_json(text);  // throws with the bad key
   SceneView& sv = app.scene();
   if (p.mesh.kind == MeshSourceKind::sample && sample_bytes) p.mesh.data = std::make_shared<const std::string>(*sample_bytes);
-  if (!sv.run([&](Scene& s) { s.apply(p); }, false)) throw Error(sv.last_error());
+  if (!sv.jobs().run([&](Scene& s) { s.apply(p); }, false)) throw Error(sv.jobs().last_error());
   sv.set_visible(true);
   sv.sync_gpu();
   app.reset_camera();
@@ -304,7 +302,7 @@ int glyph_under(App& app, const std::vector<std::pair<int, glm::vec3>>& glyphs, 
 int singularity_under(App& app, float x, float y) { return glyph_under(app, app.scene().singularity_positions(), x, y); }
 int ramification_under(App& app, float x, float y) { return glyph_under(app, app.scene().ramification_positions(), x, y); }
 
-bool scene_pointer(App& app, int phase, int kind, float x, float y, int button) {
+bool scene_pointer(App& app, PointerPhase phase, PointerKind kind, float x, float y, int button) {
   // A press on a singularity glyph drags it (one move_singularity on release); a press that
   // does not move more than a few pixels is a click on the glyph: its fiber. A mouse moving
   // with no button pressed (`button` is then the pressed-buttons mask) hovers.
@@ -312,11 +310,11 @@ bool scene_pointer(App& app, int phase, int kind, float x, float y, int button) 
   static bool moved = false;
   SceneView& sv = app.scene();
   if (!sv.visible()) return false;
-  if (phase == 4) app.end_hover();
-  else if (phase == 1 && kind == 0 && button == 0 && !sv.dragging()) app.request_hover(x, y);
-  if (sv.step >= 0) return false;
-  if (phase == 0) {
-    if (button != 0 || ImGui::GetIO().WantCaptureMouse || !sv.show_glyphs || sv.busy()) return false;
+  if (phase == PointerPhase::leave) app.end_hover();
+  else if (phase == PointerPhase::move && kind == PointerKind::mouse && button == 0 && !sv.drag().active()) app.request_hover(x, y);
+  if (sv.construction().step >= 0) return false;
+  if (phase == PointerPhase::down) {
+    if (button != 0 || ImGui::GetIO().WantCaptureMouse || !sv.overlay.glyphs || sv.jobs().busy()) return false;
     const int v = singularity_under(app, x, y);
     if (v < 0) return false;
     app.end_hover();
@@ -325,16 +323,16 @@ bool scene_pointer(App& app, int phase, int kind, float x, float y, int button) 
     moved = false;
     return true;
   }
-  if (!sv.dragging()) return false;
-  if (phase == 1) {
+  if (!sv.drag().active()) return false;
+  if (phase == PointerPhase::move) {
     moved = moved || glm::length(glm::vec2(x, y) - press) > 3;
     if (moved)
       if (const auto r = app.pick(x, y, false); r && r->hit.layer == 0) sv.drag_to(sv.nearest_vertex(r->hit.face, r->point));
     return true;
   }
-  if (phase != 2 || !moved) sv.drag_to(sv.drag_source());  // cancelled, or a click
+  if (phase != PointerPhase::up || !moved) sv.drag_to(sv.drag().source());  // cancelled, or a click
   if (sv.end_drag()) sv.sync_gpu();
-  if (phase == 2 && !moved) app.pick(x, y, false);
+  if (phase == PointerPhase::up && !moved) app.pick(x, y, false);
   return true;
 }
 
@@ -342,31 +340,19 @@ bool scene_key(App& app, const std::string& key, int mods) {
   SceneView& sv = app.scene();
   if (!sv.visible() || !(mods & (1 | 8))) return false;
   const bool shift = mods & 2;
-  if ((key == "z" || key == "Z") && !shift) return sv.run([](Scene& s) { s.undo(); });
-  if (key == "y" || key == "Y" || ((key == "z" || key == "Z") && shift)) return sv.run([](Scene& s) { s.redo(); });
+  if ((key == "z" || key == "Z") && !shift) return sv.jobs().run([](Scene& s) { s.undo(); });
+  if (key == "y" || key == "Y" || ((key == "z" || key == "Z") && shift)) return sv.jobs().run([](Scene& s) { s.redo(); });
   return false;
 }
 
 namespace {
 // Embind entry points taking or giving bytes (a JS Uint8Array arrives as std::string bytes).
-std::string result_json(const std::function<json()>& fn) {
-  App* a = app();
-  try {
-    if (!a) throw Error("the 3D view did not start (see the message above the canvas)");
-    return json{{"ok", true}, {"value", fn()}}.dump();
-  } catch (const std::exception& e) {
-    if (a) a->report_error(e.what());
-    return json{{"ok", false}, {"error", e.what()}}.dump();
-  }
-}
-
 // kind "sample" or "file": the mesh's bytes; the field starts as the smoothest one. `staged`:
 // read, factorise and solve over the next frames (state().scene.job); else at once.
 std::string scene_load_mesh(const std::string& kind, const std::string& name, const std::string& bytes, bool staged) {
-  return result_json([&] {
+  return bridge_result([&](App& a) {
     const MeshSourceKind source = parse_enum(kMeshSourceKindNames, kind, "mesh kind");
     if (source == MeshSourceKind::primitive) throw Error("mesh kind must be sample or file, got 'primitive' (use setScenePrimitive)");
-    App& a = *app();
     SceneView& sv = a.scene();
     const MeshSource src{source, name, 0, std::make_shared<const std::string>(bytes)};
     return edit(a, sv, [&](Scene& s) { s.set_mesh(src); }, json{{"staged", staged}}, [ap = &a] {
@@ -378,9 +364,9 @@ std::string scene_load_mesh(const std::string& kind, const std::string& name, co
 }
 
 std::string scene_apply_json(const std::string& text, const std::string& sample_bytes) {
-  return result_json([&] {
-    apply_scene_json(*app(), text, sample_bytes.empty() ? nullptr : &sample_bytes);
-    return app()->scene().state();
+  return bridge_result([&](App& a) {
+    apply_scene_json(a, text, sample_bytes.empty() ? nullptr : &sample_bytes);
+    return state(a.scene());
   });
 }
 
@@ -389,7 +375,7 @@ emscripten::val scene_cover_glb() {
   g_export.clear();
   App* a = app();
   try {
-    if (a) g_export = glb_bytes(a->scene().cover_soup(), a->scene().cover_face_colours());
+    if (a) g_export = glb_bytes(a->scene().cover_soup(), cover_face_colours(a->scene().scene().cover().cover));
   } catch (const std::exception& e) {
     a->report_error(e.what());
   }

@@ -8,6 +8,8 @@
 
 #include <nlohmann/json.hpp>
 
+#include "web/platform/input_router.h"
+
 namespace bcs::web {
 
 class App;
@@ -15,8 +17,8 @@ class App;
 // nullopt when `name` is not a scene command. Throws bcs::Error (one line) when an edit fails;
 // the scene is then unchanged.
 std::optional<nlohmann::json> scene_command(App& app, const std::string& name, const nlohmann::json& args);
-// phase as bridge.cpp's pointer(); returns true when the scene used the event.
-bool scene_pointer(App& app, int phase, int kind, float x, float y, int button);
+// An event bridge.cpp's pointer() forwards; returns true when the scene used it.
+bool scene_pointer(App& app, PointerPhase phase, PointerKind kind, float x, float y, int button);
 // The singular vertex whose glyph is within 10 CSS pixels of (x, y), or -1.
 int singularity_under(App& app, float x, float y);
 // The cover vertex whose ramification glyph is within 10 CSS pixels of (x, y), or -1.

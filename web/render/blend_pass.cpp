@@ -15,11 +15,7 @@ void BlendPass::draw(const std::vector<SurfaceLayer>& layers, const FrameView& v
   glBlendEquation(GL_FUNC_ADD);
   glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
   program_.use();
-  for (const auto& layer : layers) {
-    if (!layer.mesh) continue;
-    set_surface_uniforms(program_, view, layer, style);
-    layer.mesh->draw();
-  }
+  draw_surface_layers(program_, layers, view, style);
   glDisable(GL_BLEND);
   glDepthMask(GL_TRUE);
 }

@@ -1,6 +1,8 @@
 #pragma once
 // A sphere enclosing a surface, in the surface's coordinates: what the camera frames and its
 // near and far planes enclose. Pure math (GLM and core), no GL.
+#include <vector>
+
 #include <glm/glm.hpp>
 
 #include "core/mesh/surface_mesh.h"
@@ -12,6 +14,8 @@ struct BoundingSphere {
   float radius = 1.0f;
 };
 
-BoundingSphere bounding_sphere(const SurfaceMesh& mesh);  // box centre, farthest vertex
+// Centred on the bounding box, through the farthest point (radius 1 for a single point or none).
+BoundingSphere bounding_sphere(const std::vector<Vec3>& points);
+BoundingSphere bounding_sphere(const SurfaceMesh& mesh);  // of its vertices
 
 }  // namespace bcs::web

@@ -1,5 +1,7 @@
 #include "web/render/gl_objects.h"
 
+#include <optional>
+
 #include <glm/gtc/type_ptr.hpp>
 
 #include "core/common/error.h"
@@ -67,18 +69,26 @@ void draw_fullscreen_triangle() {
 }
 
 namespace {
+// The driver's log when `status` (GL_COMPILE_STATUS of a shader, GL_LINK_STATUS of a program)
+// of `id` is not set, else nullopt. Shaders and programs have the same query shapes.
+std::optional<std::string> failure_log(GLuint id, GLenum status, decltype(&glGetShaderiv) get,
+                                       decltype(&glGetShaderInfoLog) get_log) {
+  GLint ok = 0;
+  get(id, status, &ok);
+  if (ok) return std::nullopt;
+  char log[2048] = {0};
+  get_log(id, sizeof log, nullptr, log);
+  return std::string(log);
+}
+
 GLuint compile(GLenum kind, const std::string& file, const std::string& source) {
   const GLuint s = glCreateShader(kind);
   const char* src = source.c_str();
   glShaderSource(s, 1, &src, nullptr);
   glCompileShader(s);
-  GLint ok = 0;
-  glGetShaderiv(s, GL_COMPILE_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetShaderInfoLog(s, sizeof log, nullptr, log);
+  if (const auto log = failure_log(s, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog)) {
     glDeleteShader(s);
-    throw InternalError("shader " + file + " does not compile: " + log);
+    throw InternalError("shader " + file + " does not compile: " + *log);
   }
   return s;
 }
@@ -100,14 +110,10 @@ GlProgram::GlProgram(const std::string& vertex_file, const std::string& fragment
   glLinkProgram(id_);
   glDeleteShader(vs);
   glDeleteShader(fs);
-  GLint ok = 0;
-  glGetProgramiv(id_, GL_LINK_STATUS, &ok);
-  if (!ok) {
-    char log[2048] = {0};
-    glGetProgramInfoLog(id_, sizeof log, nullptr, log);
+  if (const auto log = failure_log(id_, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog)) {
     glDeleteProgram(id_);
     id_ = 0;
-    throw InternalError("shaders " + vertex_file + " + " + fragment_file + " do not link: " + log);
+    throw InternalError("shaders " + vertex_file + " + " + fragment_file + " do not link: " + *log);
   }
 }
 

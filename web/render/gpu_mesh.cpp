@@ -6,25 +6,40 @@
 
 namespace bcs::web {
 
-GpuMesh::GpuMesh(const SurfaceMesh& mesh) : GpuMesh(mesh, vertex_normals(mesh), 0, mesh.num_faces()) {}
-
-GpuMesh::GpuMesh(const SurfaceMesh& mesh, const std::vector<Vec3>& normals, int first_face, int num_faces)
-    : vao_(make_vertex_array()), vbo_(make_buffer()), num_faces_(num_faces), bounds_(bounding_sphere(mesh)) {
+namespace {
+std::vector<float> position_normal_corners(const SurfaceMesh& mesh, const std::vector<Vec3>& positions,
+                                           const std::vector<Vec3>& normals, int first_face, int num_faces) {
   std::vector<float> data;
-  data.reserve(static_cast<size_t>(num_faces_) * 18);
-  for (int f = first_face; f < first_face + num_faces_; ++f)
+  data.reserve(static_cast<size_t>(num_faces) * 18);
+  for (int f = first_face; f < first_face + num_faces; ++f)
     for (int v : mesh.triangle(f)) {
-      const Vec3& p = mesh.position(v);
-      const Vec3& n = normals[v];
-      data.insert(data.end(), {float(p.x()), float(p.y()), float(p.z()), float(n.x()), float(n.y()), float(n.z())});
+      append_vec3(data, positions[v]);
+      append_vec3(data, normals[v]);
     }
+  return data;
+}
+}  // namespace
+
+GpuMesh::GpuMesh(const SurfaceMesh& mesh)
+    : GpuMesh(mesh, mesh.positions(), vertex_normals(mesh), 0, mesh.num_faces()) {}
+
+GpuMesh::GpuMesh(const SurfaceMesh& mesh, const std::vector<Vec3>& positions, const std::vector<Vec3>& normals,
+                 int first_face, int num_faces)
+    : GpuMesh(position_normal_corners(mesh, positions, normals, first_face, num_faces), 2, bounding_sphere(positions)) {}
+
+GpuMesh::GpuMesh(const std::vector<float>& corners, int attributes, const BoundingSphere& bounds)
+    : vao_(make_vertex_array()),
+      vbo_(make_buffer()),
+      num_faces_(static_cast<int>(corners.size() / (9 * attributes))),
+      bounds_(bounds) {
+  const GLsizei stride = 3 * attributes * sizeof(float);
   glBindVertexArray(vao_.id());
   glBindBuffer(GL_ARRAY_BUFFER, vbo_.id());
-  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(data.size() * sizeof(float)), data.data(), GL_STATIC_DRAW);
-  glEnableVertexAttribArray(0);
-  glVertexAttribPointer(0, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), nullptr);
-  glEnableVertexAttribArray(1);
-  glVertexAttribPointer(1, 3, GL_FLOAT, GL_FALSE, 6 * sizeof(float), reinterpret_cast<void*>(3 * sizeof(float)));
+  glBufferData(GL_ARRAY_BUFFER, static_cast<GLsizeiptr>(corners.size() * sizeof(float)), corners.data(), GL_STATIC_DRAW);
+  for (int a = 0; a < attributes; ++a) {
+    glEnableVertexAttribArray(a);
+    glVertexAttribPointer(a, 3, GL_FLOAT, GL_FALSE, stride, reinterpret_cast<void*>(3 * a * sizeof(float)));
+  }
   glBindVertexArray(0);
   glBindBuffer(GL_ARRAY_BUFFER, 0);
 }

@@ -1,7 +1,8 @@
 #pragma once
-// A SurfaceMesh uploaded for drawing: one vertex per face corner (position + smooth normal,
-// float32), drawn with glDrawArrays(GL_TRIANGLES). Corner expansion is what lets the shaders
-// derive barycentrics and face ids from gl_VertexID (shaders/surface.vert.glsl).
+// A surface uploaded for drawing: one vertex per face corner, float32 vec3 attributes
+// interleaved (location 0 position, 1 smooth normal, then whatever the caller adds: LicMesh
+// its field frame), drawn with glDrawArrays(GL_TRIANGLES). Corner expansion is what lets the
+// shaders derive barycentrics and face ids from gl_VertexID (shaders/surface.vert.glsl).
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -18,8 +19,13 @@ class GpuMesh {
   // Uploads `mesh` with vertex normals from core (vertex_normals). Needs a current context.
   explicit GpuMesh(const SurfaceMesh& mesh);
   // Faces first_face .. first_face + num_faces - 1 only (one layer of a cover, whose face ids
-  // are layer-major), with the given per-vertex normals; drawn face ids start at 0.
-  GpuMesh(const SurfaceMesh& mesh, const std::vector<Vec3>& normals, int first_face, int num_faces);
+  // are layer-major), each vertex v at positions[v] with normals[v] (one per vertex of
+  // `mesh`: its own positions, or a realization's); drawn face ids start at 0; bounds() is
+  // the sphere around every position given.
+  GpuMesh(const SurfaceMesh& mesh, const std::vector<Vec3>& positions, const std::vector<Vec3>& normals, int first_face,
+          int num_faces);
+  // The one upload path: `corners` holds 3 x num_faces vertices of `attributes` vec3 each.
+  GpuMesh(const std::vector<float>& corners, int attributes, const BoundingSphere& bounds);
 
   void draw() const;  // binds its vertex array; the caller has set program and uniforms
   int num_faces() const { return num_faces_; }
@@ -31,5 +37,10 @@ class GpuMesh {
   int num_faces_ = 0;
   BoundingSphere bounds_;
 };
+
+// Appends one vec3 attribute to the corners being built (a GpuMesh vertex is a run of them).
+inline void append_vec3(std::vector<float>& out, const Vec3& v) {
+  out.insert(out.end(), {float(v.x()), float(v.y()), float(v.z())});
+}
 
 }  // namespace bcs::web

@@ -6,17 +6,9 @@ OpaquePass::OpaquePass() : program_("surface.vert.glsl", "surface.frag.glsl") {}
 
 void OpaquePass::draw(const std::vector<SurfaceLayer>& layers, const FrameView& view,
                       const SurfaceStyle& style) const {
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDepthMask(GL_TRUE);
-  glDisable(GL_CULL_FACE);
-  glDisable(GL_BLEND);
+  set_opaque_depth_state();
   program_.use();
-  for (const auto& layer : layers) {
-    if (!layer.mesh) continue;
-    set_surface_uniforms(program_, view, layer, style);
-    layer.mesh->draw();
-  }
+  draw_surface_layers(program_, layers, view, style);
 }
 
 }  // namespace bcs::web

@@ -1,11 +1,15 @@
 #pragma once
-// Layer colours: the Okabe-Ito palette (Okabe & Ito 2008), distinguishable with the common
-// colour-vision deficiencies. Black is left out (it is the line colour). sRGB in [0,1].
+// The layer palette (core/cover/layer_palette.h, Okabe-Ito) as GLM colours for the passes and
+// panels: the app and the CLI colour a cover alike. sRGB in [0,1].
 #include <glm/glm.hpp>
+
+#include "core/cover/layer_palette.h"
 
 namespace bcs::web {
 
-constexpr int kPaletteSize = 7;
-glm::vec3 layer_colour(int layer);  // cycles through the palette
+inline glm::vec3 palette_colour(int layer) {
+  const Rgb c = layer_colour(layer);
+  return {c[0], c[1], c[2]};
+}
 
 }  // namespace bcs::web

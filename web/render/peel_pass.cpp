@@ -37,13 +37,7 @@ void PeelPass::draw(const std::vector<SurfaceLayer>& layers, const FrameView& vi
   glDisable(GL_CULL_FACE);
   const float empty_depth[4] = {kEmptyDepth, kEmptyDepth, 0, 0};
   const float zero[4] = {0, 0, 0, 0};
-  auto draw_layers = [&](const GlProgram& program) {
-    for (const auto& layer : layers) {
-      if (!layer.mesh) continue;
-      set_surface_uniforms(program, view, layer, style);
-      layer.mesh->draw();
-    }
-  };
+  auto draw_layers = [&](const GlProgram& program) { draw_surface_layers(program, layers, view, style); };
 
   // Peel 0: nearest and farthest depth of every pixel; front colour starts empty.
   glBindFramebuffer(GL_FRAMEBUFFER, peel_fb_[0].id());

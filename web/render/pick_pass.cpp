@@ -22,17 +22,9 @@ PickHit PickPass::pick(const std::vector<SurfaceLayer>& layers, const FrameView&
   glClearDepthf(1.0f);
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  glEnable(GL_DEPTH_TEST);
-  glDepthFunc(GL_LESS);
-  glDisable(GL_BLEND);
-  glDisable(GL_CULL_FACE);
+  set_opaque_depth_state();
   program_.use();
-  for (const auto& layer : layers) {
-    if (!layer.mesh) continue;
-    set_surface_uniforms(program_, view, layer, SurfaceStyle{});
-    program_.set("u_layer", layer.id);
-    layer.mesh->draw();
-  }
+  draw_surface_layers(program_, layers, view, SurfaceStyle{}, [&](const SurfaceLayer& l) { program_.set("u_layer", l.id); });
   unsigned char px[4] = {0, 0, 0, 0};
   glReadPixels(x, gl_y, 1, 1, GL_RGBA, GL_UNSIGNED_BYTE, px);
   glDisable(GL_SCISSOR_TEST);

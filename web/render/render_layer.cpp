@@ -26,4 +26,22 @@ void set_surface_uniforms(const GlProgram& p, const FrameView& view, const Surfa
   p.set("u_silhouette_width", style.silhouette_width * view.pixel_ratio);
 }
 
+void draw_surface_layers(const GlProgram& program, const std::vector<SurfaceLayer>& layers, const FrameView& view,
+                         const SurfaceStyle& style, const std::function<void(const SurfaceLayer&)>& per_layer) {
+  for (const auto& layer : layers) {
+    if (!layer.mesh) continue;
+    set_surface_uniforms(program, view, layer, style);
+    if (per_layer) per_layer(layer);
+    layer.mesh->draw();
+  }
+}
+
+void set_opaque_depth_state() {
+  glEnable(GL_DEPTH_TEST);
+  glDepthFunc(GL_LESS);
+  glDepthMask(GL_TRUE);
+  glDisable(GL_CULL_FACE);
+  glDisable(GL_BLEND);
+}
+
 }  // namespace bcs::web

@@ -1,6 +1,8 @@
 #pragma once
-// What every surface render pass draws: a list of layers (the base surface now; the cover's
-// sheets later, each with its own transform and colour) seen through one FrameView.
+// What every surface render pass draws: a list of SurfaceLayers (the scene's drawn surfaces:
+// the cover base and each cover layer, each with its own GpuMesh, model matrix and colour; or
+// the bare shell's copies of one surface) seen through one FrameView.
+#include <functional>
 #include <vector>
 
 #include <glm/glm.hpp>
@@ -41,5 +43,11 @@ glm::vec3 linear_from_srgb(const glm::vec3& c);
 // u_colour) on `program`, which must be in use.
 void set_surface_uniforms(const GlProgram& program, const FrameView& view, const SurfaceLayer& layer,
                           const SurfaceStyle& style);
+// Draws each layer that has a mesh with `program` (in use): its surface uniforms, then
+// `per_layer` for a pass's own (the pick pass's layer id).
+void draw_surface_layers(const GlProgram& program, const std::vector<SurfaceLayer>& layers, const FrameView& view,
+                         const SurfaceStyle& style, const std::function<void(const SurfaceLayer&)>& per_layer = {});
+// The GL state opaque surfaces are drawn in: depth test LESS with writes, two-sided, no blending.
+void set_opaque_depth_state();
 
 }  // namespace bcs::web

@@ -15,8 +15,6 @@
 namespace bcs::web {
 
 namespace {
-const char* const kFields[] = {"parallels", "meridians", "smoothest"};
-
 float number_in(const nlohmann::json& args, const char* key, float value, float lo, float hi) {
   if (!args.contains(key)) return value;
   if (!args[key].is_number()) throw Error(std::string("setLic: '") + key + "' must be a number");
@@ -48,9 +46,10 @@ nlohmann::json LicView::apply(const nlohmann::json& args) {
       throw Error("setLic: N must be between 1 and " + std::to_string(kMaxLicN) + ", got " + std::to_string(s.N));
   }
   if (args.contains("field")) {
-    s.field = args["field"].is_string() ? args["field"].get<std::string>() : "";
-    if (std::find(std::begin(kFields), std::end(kFields), s.field) == std::end(kFields))
-      throw Error("setLic: field must be 'parallels', 'meridians' or 'smoothest'");
+    const std::optional<LicField> f = args["field"].is_string() ? find_enum(kLicFieldNames, args["field"].get<std::string>())
+                                                                 : std::nullopt;
+    if (!f) throw Error("setLic: field must be " + enum_choices(kLicFieldNames, "'"));
+    s.field = *f;
   }
   settings_ = s;
   phase_ = phase - std::floor(phase);
@@ -64,7 +63,7 @@ nlohmann::json LicView::facts() const {
           {"speed", settings_.speed},
           {"length", settings_.length},
           {"contrast", settings_.contrast},
-          {"field", settings_.field},
+          {"field", enum_name(kLicFieldNames, settings_.field)},
           {"N", settings_.N},
           {"shownFields", static_cast<int>(fields_.size())},
           {"phase", phase_},
@@ -80,12 +79,12 @@ void LicView::build(const SurfaceMesh& mesh) {
   if (built_.field == settings_.field && built_.N == settings_.N) return;
   const FaceFrames frames = face_frames(mesh);
   RosyField field;
-  if (settings_.field == "smoothest") {
+  if (settings_.field == LicField::smoothest) {
     field = smoothest_field(mesh, frames, edge_transport(mesh, frames), settings_.N);
   } else {
     // About the up axis through the mesh's centre.
     const glm::vec3 c = bounding_sphere(mesh).centre;
-    field = axis_field(mesh, frames, settings_.field == "parallels" ? AxisFieldKind::parallels : AxisFieldKind::meridians,
+    field = axis_field(mesh, frames, settings_.field == LicField::parallels ? AxisFieldKind::parallels : AxisFieldKind::meridians,
                        settings_.N, Vec3(0, 0, 1), Vec3(c.x, c.y, c.z));
   }
   gpu_ = std::make_unique<LicMesh>(mesh, rosy_vectors(frames, field), field.N);
@@ -139,10 +138,10 @@ void draw_lic_controls(LicSettings& s) {
     ImGui::Checkbox("Animate", &s.animate);
     note_ui_item("LIC animate");
     ImGui::PushItemWidth(130);
-    int field = static_cast<int>(std::find(std::begin(kFields), std::end(kFields), s.field) - std::begin(kFields));
-    if (ImGui::Combo("Field", &field, "Parallels (z)\0Meridians (z)\0Smoothest\0")) s.field = kFields[field];
+    int field = static_cast<int>(s.field);  // the combo lists LicField in order
+    if (ImGui::Combo("Field", &field, "Parallels (z)\0Meridians (z)\0Smoothest\0")) s.field = static_cast<LicField>(field);
     int n = s.N;
-    if (ImGui::InputInt("N", &n) ) s.N = std::clamp(n, 1, kMaxLicN);
+    if (ImGui::InputInt("N", &n)) s.N = std::clamp(n, 1, kMaxLicN);
     ImGui::SliderFloat("Speed", &s.speed, -100.0f, 100.0f, "%.0f px/s");
     ImGui::SliderFloat("Length", &s.length, 2.0f, 64.0f, "%.0f px");
     ImGui::SliderFloat("Contrast", &s.contrast, 0.0f, 8.0f, "%.1f");

@@ -11,11 +11,17 @@
 
 #include <nlohmann/json.hpp>
 
+#include "core/common/enum_names.h"
 #include "core/mesh/surface_mesh.h"
 #include "web/render/lic_mesh.h"
 #include "web/render/lic_pass.h"
 
 namespace bcs::web {
+
+// The built-in fields (until the app shows a Scene): about the up (z) axis, or the smoothest.
+enum class LicField { parallels, meridians, smoothest };
+inline constexpr EnumName<LicField> kLicFieldNames[] = {
+    {LicField::parallels, "parallels"}, {LicField::meridians, "meridians"}, {LicField::smoothest, "smoothest"}};
 
 struct LicSettings {
   bool on = false;
@@ -23,7 +29,7 @@ struct LicSettings {
   float speed = 20;      // CSS pixels per second along the streamlines
   float length = 16;     // streamline half-length, CSS pixels
   float contrast = 3;
-  std::string field = "parallels";  // parallels | meridians | smoothest (built-in fields)
+  LicField field = LicField::parallels;
   int N = 1;
 };
 
@@ -32,7 +38,8 @@ class LicView {
   LicSettings& settings() { return settings_; }
   bool on() const { return settings_.on; }
   // The bridge's setLic({on, animate, speed, length, contrast, field, N, phase}); every key
-  // is optional (phase: the kernel's phase in periods, to show a chosen frame when paused). Throws bcs::Error (one line) for a bad value; then nothing changes.
+  // is optional (phase: the kernel's phase in periods, to show a chosen frame when paused).
+  // Throws bcs::Error (one line) for a bad value; then nothing changes.
   nlohmann::json apply(const nlohmann::json& args);
   nlohmann::json facts() const;  // for App::state()
 
@@ -54,8 +61,8 @@ class LicView {
 
  private:
   struct Built {
-    std::string field;  // "" = nothing built
-    int N = 0;
+    LicField field = LicField::parallels;
+    int N = 0;  // 0: nothing built
   };
   void build(const SurfaceMesh& mesh);
 

@@ -1,180 +1,169 @@
-// SceneView: the overlay glyphs (singularities, ramification points, cut graphs, loops,
-// construction steps, per-face directions, the fiber).
-#include "web/scene/scene_view.h"
+#include "web/scene/scene_overlay.h"
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
-#include <exception>
-#include <numeric>
-#include <set>
-#include <utility>
+#include <cstdlib>
 
-#include <glm/gtc/matrix_transform.hpp>
-
-#include "core/common/error.h"
-#include "core/cover/cover_layout.h"
 #include "core/cover/edit_cut_graph.h"
 #include "core/field/rosy_field.h"
+#include "core/field/singularity_edits.h"
 #include "core/mesh/geometry.h"
+#include "web/render/glm_vec.h"
 #include "web/render/palette.h"
-#include "web/scene/scene_view_detail.h"
+#include "web/scene/scene_view.h"
 
 namespace bcs::web {
 
-using namespace scene_detail;
+int direction_face_stride(int faces) { return std::max(1, (faces + kMaxDirectionFaces - 1) / kMaxDirectionFaces); }
 
-void SceneView::overlay_base(OverlayBatch& b) const {
-  const FieldStage& fs = scene_->field();
-  const SurfaceMesh& fm = fs.mesh;
-  auto line = [&](const Vec3& p, const Vec3& q, glm::vec4 colour) {
-    b.lines.push_back({gl(p), colour, 1});
-    b.lines.push_back({gl(q), colour, 1});
-  };
-  const SurfaceMesh& bm = base();
-  const CutGraph& cut = scene_->cover().cut;
-  if (show_cut_graph && step < 0)
-    for (int e : cut_graph_edges(bm, cut)) {
-      const int h = bm.edge_halfedge(e);
-      line(bm.position(bm.tail(h)), bm.position(bm.head(h)), {0.35f, 0.35f, 0.40f, 1.0f});
-    }
-  if (show_essential && step < 0)
-    for (int e : essential_cut_graph_edges(cut)) {
-      const int h = bm.edge_halfedge(e);
-      line(bm.position(bm.tail(h)), bm.position(bm.head(h)), {0.80f, 0.10f, 0.45f, 1.0f});
-    }
-  if (show_generators && step < 0)
-    for (size_t i = 0; i < fs.generators.size(); ++i) {
-      const glm::vec4 colour(layer_colour(int(i) + 2), 1.0f);
-      for (int h : fs.generators[i].halfedges) {
-        const Vec3 mid = 0.5 * (fm.position(fm.tail(h)) + fm.position(fm.head(h)));
-        line(face_centroid(fm, SurfaceMesh::face_of(h)), mid, colour);
-        line(mid, face_centroid(fm, SurfaceMesh::face_of(fm.twin(h))), colour);
-      }
-    }
-  if (show_glyphs)
-    for (const auto& s : fs.analysis.singularities) {
-      glm::vec4 colour = sign_colour(s.k);
-      if (drag_at_ == s.vertex && drag_to_ != drag_at_) colour.w = 0.35f;  // the move waits for the release
-      b.points.push_back({gl(fm.position(s.vertex)), colour, order_size(s.k)});
-    }
-  if (dragging() && drag_to_ >= 0 && drag_to_ != drag_at_ && drag_to_ < fm.num_vertices())
-    b.points.push_back({gl(fm.position(drag_to_)), sign_colour(k_at(scene_->params().singularities, drag_at_)), 14});
-  if (pending_ && *pending_ < fm.num_vertices())
-    b.points.push_back({gl(fm.position(*pending_)), {0.94f, 0.89f, 0.26f, 1.0f}, 14});
+namespace {
+
+// Index sign colours (Okabe-Ito): positive vermillion, negative blue; bigger for higher order.
+constexpr glm::vec4 kPositive{0.835f, 0.369f, 0.0f, 1.0f}, kNegative{0.0f, 0.447f, 0.698f, 1.0f};
+glm::vec4 sign_colour(int k) { return k > 0 ? kPositive : kNegative; }
+float order_size(int k) { return 9.0f + 4.0f * float(std::min(std::abs(k), 4)); }
+constexpr glm::vec4 kCutGraph{0.35f, 0.35f, 0.40f, 1.0f}, kEssential{0.80f, 0.10f, 0.45f, 1.0f};
+constexpr glm::vec4 kStitched{0.0f, 0.62f, 0.45f, 1.0f}, kInk{0.12f, 0.12f, 0.14f, 1.0f}, kArrow{0.05f, 0.05f, 0.05f, 1.0f};
+
+void line(OverlayBatch& b, const glm::vec3& p, const glm::vec3& q, const glm::vec4& colour) {
+  b.lines.push_back({p, colour, 1});
+  b.lines.push_back({q, colour, 1});
+}
+void edge_line(OverlayBatch& b, const SurfaceMesh& m, int e, const glm::vec4& colour) {
+  const int h = m.edge_halfedge(e);
+  line(b, to_glm(m.position(m.tail(h))), to_glm(m.position(m.head(h))), colour);
 }
 
-void SceneView::overlay_steps(OverlayBatch& b) const {
-  ensure_steps();
-  const SurfaceMesh& bm = base();
+// The finished cover's glyphs on the base: cut graphs, loops, singularities, drag and pending.
+void base_glyphs(const SceneView& sv, OverlayBatch& b) {
+  const Scene& scene = sv.scene();
+  const FieldStage& fs = scene.field();
+  const SurfaceMesh& fm = fs.mesh;
+  const SurfaceMesh& bm = scene.cover_base();
+  const CutGraph& cut = scene.cover().cut;
+  const bool finished = sv.construction().step < 0;
+  if (sv.overlay.cut_graph && finished)
+    for (int e : cut_graph_edges(bm, cut)) edge_line(b, bm, e, kCutGraph);
+  if (sv.overlay.essential && finished)
+    for (int e : essential_cut_graph_edges(cut)) edge_line(b, bm, e, kEssential);
+  if (sv.overlay.generators && finished)
+    for (size_t i = 0; i < fs.generators.size(); ++i) {
+      const glm::vec4 colour(palette_colour(int(i) + 2), 1.0f);
+      for (int h : fs.generators[i].halfedges) {
+        const glm::vec3 mid = to_glm(0.5 * (fm.position(fm.tail(h)) + fm.position(fm.head(h))));
+        line(b, to_glm(face_centroid(fm, SurfaceMesh::face_of(h))), mid, colour);
+        line(b, mid, to_glm(face_centroid(fm, SurfaceMesh::face_of(fm.twin(h)))), colour);
+      }
+    }
+  const SingularityDrag& drag = sv.drag();
+  if (sv.overlay.glyphs)
+    for (const auto& s : fs.analysis.singularities) {
+      glm::vec4 colour = sign_colour(s.k);
+      if (drag.at() == s.vertex && drag.target() != drag.at()) colour.w = 0.35f;  // the move waits for the release
+      b.points.push_back({to_glm(fm.position(s.vertex)), colour, order_size(s.k)});
+    }
+  if (drag.previewing() && drag.target() < fm.num_vertices())
+    b.points.push_back({to_glm(fm.position(drag.target())), sign_colour(k_at(scene.params().singularities, drag.at())), 14});
+  if (const auto& pending = sv.picks().pending; pending && *pending < fm.num_vertices())
+    b.points.push_back({to_glm(fm.position(*pending)), {0.94f, 0.89f, 0.26f, 1.0f}, 14});
+}
+
+// A construction step up to cutting open, on the base: growth, then the cut graphs.
+void step_glyphs(const SceneView& sv, OverlayBatch& b) {
+  const ConstructionView& cv = sv.construction();
+  const ConstructionSteps& steps = cv.steps(sv.scene());
+  const SurfaceMesh& bm = sv.scene().cover_base();
   const int F = bm.num_faces();
-  auto edge_line = [&](int e, glm::vec4 colour) {
-    const int h = bm.edge_halfedge(e);
-    b.lines.push_back({gl(bm.position(bm.tail(h))), colour, 1});
-    b.lines.push_back({gl(bm.position(bm.head(h))), colour, 1});
-  };
-  if (step <= kGrowthChunks) {
-    const int reached = step == 0 ? static_cast<int>(steps_.seeds.size())
-                                  : static_cast<int>(std::ceil(double(F) * step / kGrowthChunks));
+  if (cv.step < ConstructionView::kCutGraphStep) {
+    const int reached = cv.faces_reached(static_cast<int>(steps.seeds.size()), F);
     for (int i = 0; i < std::min(reached, F); ++i) {
-      const int f = steps_.growth_order[i];
-      const bool seed = std::find(steps_.seeds.begin(), steps_.seeds.end(), f) != steps_.seeds.end();
-      b.points.push_back({gl(face_centroid(bm, f)), glm::vec4(layer_colour(steps_.offset[f]), 1.0f), seed ? 16.0f : 5.0f});
+      const int f = steps.growth_order[i];
+      const bool seed = std::find(steps.seeds.begin(), steps.seeds.end(), f) != steps.seeds.end();
+      b.points.push_back({to_glm(face_centroid(bm, f)), glm::vec4(palette_colour(steps.offset[f]), 1.0f), seed ? 16.0f : 5.0f});
     }
     return;
   }
-  const int s = step - kGrowthChunks;
-  if (s == 1)
-    for (int e : steps_.cut_edges) edge_line(e, {0.35f, 0.35f, 0.40f, 1.0f});
-  if (s >= 2)
-    for (int e : steps_.essential_edges) edge_line(e, {0.80f, 0.10f, 0.45f, 1.0f});
+  if (cv.step == ConstructionView::kCutGraphStep)
+    for (int e : steps.cut_edges) edge_line(b, bm, e, kCutGraph);
+  else
+    for (int e : steps.essential_edges) edge_line(b, bm, e, kEssential);
 }
 
-int SceneView::direction_face_stride() const {
-  return std::max(1, (base().num_faces() + kMaxDirectionFaces - 1) / kMaxDirectionFaces);
+// Stitching (from the replicate step on): essential edges on every layer, stitched ones green.
+void stitch_glyphs(const SceneView& sv, std::vector<OverlayBatch>& layers) {
+  const ConstructionSteps& steps = sv.construction().steps(sv.scene());
+  const SurfaceMesh& bm = sv.scene().cover_base();
+  const int total = static_cast<int>(steps.stitch_order.size());
+  const int done = sv.construction().edges_stitched(total);
+  for (int i = 0; i < total; ++i)
+    for (auto& lb : layers) edge_line(lb, bm, steps.stitch_order[i], i < done ? kStitched : kEssential);
 }
 
-void SceneView::overlay_directions(OverlayBatch& base_batch, std::vector<OverlayBatch>& layer_batches) const {
-  const SurfaceMesh& bm = base();
-  const VerifiedCover& cs = scene_->cover();
-  const BranchedCover& c = cs.cover;
+void direction_glyphs(const SceneView& sv, OverlayBatch& base_batch, std::vector<OverlayBatch>& layers) {
+  const VerifiedCover& vc = sv.scene().cover();
+  const SurfaceMesh& bm = vc.safe.mesh;
+  const BranchedCover& c = vc.cover;
+  const FaceFrames& frames = sv.surfaces().frames();
   const float len = 0.35f * static_cast<float>(mean_edge_length(bm));
-  const int stride = direction_face_stride();
-  const bool cover_built = step < 0 || step > kGrowthChunks + 3;
-  const bool base_shown = arrangement != Arrangement::cover_only || !cover_built;
-  const bool cover_shown = arrangement != Arrangement::base_only && cover_built;
-  const glm::vec4 ink(0.12f, 0.12f, 0.14f, 1.0f);
+  const bool built = sv.construction().cover_built();
+  const bool base_shown = sv.layout().base_drawn(built), cover_shown = sv.layout().cover_drawn(built);
+  const int stride = direction_face_stride(bm.num_faces());
   for (int f = 0; f < bm.num_faces(); f += stride) {
-    const glm::vec3 centre = gl(face_centroid(bm, f));
+    const glm::vec3 centre = to_glm(face_centroid(bm, f));
     if (base_shown)
-      for (int j = 0; j < c.N; ++j) {
-        base_batch.lines.push_back({centre, ink, 1});
-        base_batch.lines.push_back({centre + len * gl(rosy_direction(frames_, cs.safe.field, f, j)), ink, 1});
-      }
+      for (int j = 0; j < c.N; ++j) line(base_batch, centre, centre + len * to_glm(rosy_direction(frames, vc.safe.field, f, j)), kInk);
     if (cover_shown)
       for (int l = 0; l < c.N; ++l) {
-        const glm::vec3 tip = centre + len * gl(rosy_direction(frames_, cs.safe.field, f, c.direction(c.cover_face(l, f))));
-        layer_batches[l].lines.push_back({centre, ink, 1});
-        layer_batches[l].lines.push_back({tip, ink, 1});
-        layer_batches[l].points.push_back({tip, ink, 3});  // the head: a lifted field has one direction
+        const glm::vec3 tip = centre + len * to_glm(rosy_direction(frames, vc.safe.field, f, c.direction(c.cover_face(l, f))));
+        line(layers[l], centre, tip, kInk);
+        layers[l].points.push_back({tip, kInk, 3});  // the head: a lifted field has one direction
       }
   }
 }
 
-void SceneView::draw_overlay(OverlayPass& pass, const FrameView& view) const {
-  if (!base_gpu_) return;
-  std::vector<OverlayBatch> batches;
-  const bool cover_built = step < 0 || step > kGrowthChunks + 3;
+// The fiber: its points, and on cover points an arrow along the direction they carry.
+void fiber_glyphs(const SceneView& sv, const Fiber& fb, bool pinned, float d, OverlayBatch& base_batch,
+                  std::vector<OverlayBatch>& layers) {
+  const VerifiedCover& vc = sv.scene().cover();
+  const glm::vec4 mark(0.95f, 0.95f, 0.95f, pinned ? 1.0f : 0.8f);
+  for (const FiberPoint& p : fb.points) {
+    OverlayBatch& tb = p.layer < 0 ? base_batch : layers[p.layer];
+    const glm::vec3 at = fiber_point_position(vc, fb, p);
+    tb.points.push_back({at, mark, 12});
+    if (p.layer >= 0 && p.direction >= 0) {
+      const glm::vec3 tip = at + 0.06f * d * to_glm(rosy_direction(sv.surfaces().frames(), vc.safe.field, p.base_face, p.direction));
+      line(tb, at, tip, kArrow);
+      tb.points.push_back({tip, kArrow, 5});
+    }
+  }
+}
+
+}  // namespace
+
+void draw_scene_overlay(const SceneView& sv, OverlayPass& pass, const FrameView& view) {
+  if (sv.surfaces().empty()) return;
+  const ConstructionView& cv = sv.construction();
+  const bool built = cv.cover_built();
+  const int N = sv.scene().cover().cover.N;
   OverlayBatch base_batch;
-  base_batch.model = model(0);
-  if (arrangement != Arrangement::cover_only || !cover_built) {
-    overlay_base(base_batch);
-    if (step >= 0) overlay_steps(base_batch);
+  base_batch.model = sv.model(0);
+  if (sv.layout().base_drawn(built)) {
+    base_glyphs(sv, base_batch);
+    if (cv.step >= 0) step_glyphs(sv, base_batch);
   }
-  const BranchedCover& c = scene_->cover().cover;
-  const float d = 2.0f * bounding_sphere(base()).radius;
-  std::vector<OverlayBatch> layer_batches(c.N);
-  for (int l = 0; l < c.N; ++l) layer_batches[l].model = model(1 + l);
-  if (cover_built && arrangement != Arrangement::base_only) {
-    // Ramification points: each lift on one layer holding it.
-    if (show_glyphs && step < 0)
-      for (const auto& g : ramification_glyphs())
-        layer_batches[g.layer].points.push_back({g.local, sign_colour(g.k), order_size(g.k)});
-    // Stitching: essential edges on every layer, stitched ones green.
-    if (step > kGrowthChunks + 3) {
-      ensure_steps();
-      const int s = step - kGrowthChunks - 4;
-      const int total = static_cast<int>(steps_.stitch_order.size());
-      const int done = static_cast<int>(std::ceil(double(total) * s / kStitchChunks));
-      const SurfaceMesh& bm = base();
-      for (int i = 0; i < total; ++i) {
-        const int h = bm.edge_halfedge(steps_.stitch_order[i]);
-        const glm::vec4 colour = i < done ? glm::vec4(0.0f, 0.62f, 0.45f, 1.0f) : glm::vec4(0.80f, 0.10f, 0.45f, 1.0f);
-        for (auto& lb : layer_batches) {
-          lb.lines.push_back({gl(bm.position(bm.tail(h))), colour, 1});
-          lb.lines.push_back({gl(bm.position(bm.head(h))), colour, 1});
-        }
-      }
-    }
+  std::vector<OverlayBatch> layers(N);
+  for (int l = 0; l < N; ++l) layers[l].model = sv.model(1 + l);
+  if (sv.layout().cover_drawn(built)) {
+    if (sv.overlay.glyphs && cv.step < 0)  // ramification points: each lift on one layer holding it
+      for (const auto& g : sv.ramification_glyphs()) layers[g.layer].points.push_back({g.local, sign_colour(g.k), order_size(g.k)});
+    if (cv.step >= ConstructionView::kReplicateStep) stitch_glyphs(sv, layers);
   }
-  if (show_directions) overlay_directions(base_batch, layer_batches);
-  // The fiber: points, and on cover points an arrow along the direction they carry.
-  if (const std::optional<Fiber>& shown = fiber_ ? fiber_ : hover_fiber_) {
-    const glm::vec4 mark(0.95f, 0.95f, 0.95f, fiber_ ? 1.0f : 0.8f);
-    for (const auto& p : shown->points) {
-      OverlayBatch& tb = p.layer < 0 ? base_batch : layer_batches[p.layer];
-      tb.points.push_back({p.local, mark, 12});
-      if (p.layer >= 0 && p.direction >= 0) {
-        const Vec3 dir = rosy_direction(frames_, scene_->cover().safe.field, p.face, p.direction);
-        const glm::vec3 tip = p.local + 0.06f * d * gl(dir);
-        tb.lines.push_back({p.local, {0.05f, 0.05f, 0.05f, 1.0f}, 1});
-        tb.lines.push_back({tip, {0.05f, 0.05f, 0.05f, 1.0f}, 1});
-        tb.points.push_back({tip, {0.05f, 0.05f, 0.05f, 1.0f}, 5});
-      }
-    }
-  }
+  if (sv.overlay.directions) direction_glyphs(sv, base_batch, layers);
+  const float d = 2.0f * bounding_sphere(sv.scene().cover_base()).radius;
+  if (const auto& shown = sv.picks().shown_fiber()) fiber_glyphs(sv, *shown, sv.picks().fiber.has_value(), d, base_batch, layers);
+  std::vector<OverlayBatch> batches;
   batches.push_back(std::move(base_batch));
-  for (auto& lb : layer_batches) batches.push_back(std::move(lb));
+  for (auto& lb : layers) batches.push_back(std::move(lb));
   pass.draw(batches, view, 0.004f * d);
 }
 

@@ -29,7 +29,7 @@ void surface_section(App& app, SceneView& sv) {
     for (const char* n : names)
       if (ImGui::Selectable(n, primitive && p.mesh.name == n)) {
         const std::string name = n;
-        sv.start([&](Scene& s) { s.set_mesh({MeshSourceKind::primitive, name, faces, nullptr}); }, [ap = &app] { ap->reset_camera(); });
+        sv.jobs().start([&](Scene& s) { s.set_mesh({MeshSourceKind::primitive, name, faces, nullptr}); }, [ap = &app] { ap->reset_camera(); });
       }
     ImGui::EndCombo();
   }
@@ -54,25 +54,25 @@ void field_section(SceneView& sv) {
   ImGui::PopItemWidth();
   if ((slider_done || N != p.N) && !ImGui::IsAnyItemActive() && N != p.N) {
     const int target = N;
-    sv.start([&](Scene& s) { s.set_n(target); });
+    sv.jobs().start([&](Scene& s) { s.set_n(target); });
   }
   ImGui::PopItemWidth();
-  if (ImGui::Button("Smoothest field")) sv.start([](Scene& s) { s.set_field_mode(FieldMode::smoothest); });
+  if (ImGui::Button("Smoothest field")) sv.jobs().start([](Scene& s) { s.set_field_mode(FieldMode::smoothest); });
   note_ui_item("Smoothest field");
   ImGui::SameLine();
-  if (ImGui::Button("Designed")) sv.run([](Scene& s) { s.set_field_mode(FieldMode::prescribed); });
+  if (ImGui::Button("Designed")) sv.jobs().run([](Scene& s) { s.set_field_mode(FieldMode::prescribed); });
   ImGui::SameLine();
   ImGui::BeginDisabled(!sv.scene().can_undo());
-  if (ImGui::Button("Undo")) sv.run([](Scene& s) { s.undo(); });
+  if (ImGui::Button("Undo")) sv.jobs().run([](Scene& s) { s.undo(); });
   note_ui_item("Undo");
   ImGui::EndDisabled();
   ImGui::SameLine();
   ImGui::BeginDisabled(!sv.scene().can_redo());
-  if (ImGui::Button("Redo")) sv.run([](Scene& s) { s.redo(); });
+  if (ImGui::Button("Redo")) sv.jobs().run([](Scene& s) { s.redo(); });
   note_ui_item("Redo");
   ImGui::EndDisabled();
 
-  int tool = static_cast<int>(sv.tool);
+  int tool = static_cast<int>(sv.tool());
   ImGui::TextUnformatted("Click on the base to:");
   ImGui::RadioButton("see fibers", &tool, 0);
   ImGui::SameLine();
@@ -82,9 +82,9 @@ void field_section(SceneView& sv) {
   ImGui::RadioButton("merge", &tool, 3);
   ImGui::SameLine();
   ImGui::RadioButton("split", &tool, 4);
-  if (tool != static_cast<int>(sv.tool)) sv.set_tool(static_cast<SceneTool>(tool));
-  if (sv.tool != SceneTool::fibers && sv.tool != SceneTool::edit_cut)
-    ImGui::TextDisabled(sv.pending_vertex() ? "now click the second vertex" : "click the first vertex");
+  if (tool != static_cast<int>(sv.tool())) sv.set_tool(static_cast<SceneTool>(tool));  // radio buttons in SceneTool order
+  if (two_click_tool(sv.tool()))
+    ImGui::TextDisabled(sv.picks().pending ? "now click the second vertex" : "click the first vertex");
   ImGui::TextDisabled("Drag a singularity glyph to move it.");
 
   const auto& fa = sv.scene().field().analysis;
@@ -97,46 +97,48 @@ void field_section(SceneView& sv) {
   for (size_t i = 0; i < fa.holonomy.size(); ++i) {
     ImGui::PushID(static_cast<int>(i));
     const bool fixed = i < p.holonomy.size() && p.holonomy[i].has_value();
-    ImGui::TextColored(ImVec4(layer_colour(int(i) + 2).x, layer_colour(int(i) + 2).y, layer_colour(int(i) + 2).z, 1),
-                       "loop %zu: holonomy %d%s", i, fa.holonomy[i], fixed ? "" : " (smoothest)");
+    const glm::vec3 loop_colour = palette_colour(int(i) + 2);  // as the overlay draws the loop
+    ImGui::TextColored(ImVec4(loop_colour.x, loop_colour.y, loop_colour.z, 1), "loop %zu: holonomy %d%s", i, fa.holonomy[i], fixed ? "" : " (smoothest)");
     ImGui::SameLine();
     const int h = fa.holonomy[i];
-    if (ImGui::SmallButton("-")) sv.run([&](Scene& s) { s.set_holonomy(int(i), (h - 1 + p.N) % p.N); });
+    if (ImGui::SmallButton("-")) sv.jobs().run([&](Scene& s) { s.set_holonomy(int(i), (h - 1 + p.N) % p.N); });
     ImGui::SameLine();
-    if (ImGui::SmallButton("+")) sv.run([&](Scene& s) { s.set_holonomy(int(i), (h + 1) % p.N); });
+    if (ImGui::SmallButton("+")) sv.jobs().run([&](Scene& s) { s.set_holonomy(int(i), (h + 1) % p.N); });
     ImGui::SameLine();
-    if (ImGui::SmallButton("auto")) sv.run([&](Scene& s) { s.set_holonomy(int(i), std::nullopt); });
+    if (ImGui::SmallButton("auto")) sv.jobs().run([&](Scene& s) { s.set_holonomy(int(i), std::nullopt); });
     ImGui::PopID();
   }
 }
 
 void layers_section(App& app, SceneView& sv) {
-  int arr = static_cast<int>(sv.arrangement);
+  SceneLayout& layout = sv.layout();
+  int arr = static_cast<int>(layout.arrangement);  // the combo lists Arrangement in order
   ImGui::PushItemWidth(140);
   if (ImGui::Combo("Show", &arr, "base | cover\0overlaid\0base only\0cover only\0")) {
-    sv.arrangement = static_cast<Arrangement>(arr);
+    layout.arrangement = static_cast<Arrangement>(arr);
     app.reset_camera();
   }
-  int stacked = sv.layout.realization == RealizationMode::stacked;
+  LayerLayout& layers = layout.layers;
+  int stacked = layers.realization == RealizationMode::stacked;
   bool changed = ImGui::RadioButton("colocated", &stacked, 0);
   ImGui::SameLine();
   changed = ImGui::RadioButton("stacked", &stacked, 1) || changed;
   if (changed) {
-    sv.layout.realization = stacked ? RealizationMode::stacked : RealizationMode::colocated;
+    layers.realization = stacked ? RealizationMode::stacked : RealizationMode::colocated;
     sv.commit_layout();
     app.reset_camera();
   }
-  float explode = static_cast<float>(sv.layout.explode);
-  if (ImGui::SliderFloat("explode", &explode, 0, 2)) sv.layout.explode = explode;
+  float explode = static_cast<float>(layers.explode);
+  if (ImGui::SliderFloat("explode", &explode, 0, 2)) layers.explode = explode;
   if (ImGui::IsItemDeactivatedAfterEdit()) sv.commit_layout(), app.reset_camera();
   const int N = sv.scene().params().N;
   if (ImGui::TreeNode("Layer transforms")) {
     for (int l = 0; l < std::min(N, 16); ++l) {
       ImGui::PushID(l);
-      const glm::vec3 c = layer_colour(l);
+      const glm::vec3 c = palette_colour(l);
       ImGui::TextColored(ImVec4(c.x, c.y, c.z, 1), "layer %d", l);
-      if (static_cast<int>(sv.layout.transforms.size()) <= l) sv.layout.transforms.resize(l + 1);
-      LayerTransform& t = sv.layout.transforms[l];
+      if (static_cast<int>(layers.transforms.size()) <= l) layers.transforms.resize(l + 1);
+      LayerTransform& t = layers.transforms[l];
       float tr[3] = {float(t.translate[0]), float(t.translate[1]), float(t.translate[2])};
       float rot[3] = {float(t.rotate_deg[0]), float(t.rotate_deg[1]), float(t.rotate_deg[2])};
       float sc = float(t.scale);
@@ -153,8 +155,8 @@ void layers_section(App& app, SceneView& sv) {
     ImGui::TreePop();
   }
   if (ImGui::Button("Reset layers")) {
-    sv.layout.transforms.clear();
-    sv.layout.explode = 0;
+    layers.transforms.clear();
+    layers.explode = 0;
     sv.commit_layout();
     app.reset_camera();
   }
@@ -162,7 +164,7 @@ void layers_section(App& app, SceneView& sv) {
 }
 
 void cut_edit_section(SceneView& sv) {
-  bool editing = sv.tool == SceneTool::edit_cut;
+  bool editing = sv.tool() == SceneTool::edit_cut;
   if (ImGui::Checkbox("click edits the cut graph", &editing)) sv.set_tool(editing ? SceneTool::edit_cut : SceneTool::fibers);
   note_ui_item("click edits the cut graph");
   if (editing) ImGui::TextDisabled("Click beside a magenta edge to move it across its face,\nor beside the free edge of a face with two.");
@@ -171,43 +173,45 @@ void cut_edit_section(SceneView& sv) {
   ImGui::Text("%d edit%s; cover chi %d, %d component%s (unchanged by edits)", edits, edits == 1 ? "" : "s",
               s.cover().report.chi_cover, s.cover().report.components, s.cover().report.components == 1 ? "" : "s");
   ImGui::BeginDisabled(edits == 0);
-  if (ImGui::SmallButton("undo all cut edits")) sv.run([](Scene& sc) { sc.clear_cut_edits(); });
+  if (ImGui::SmallButton("undo all cut edits")) sv.jobs().run([](Scene& sc) { sc.clear_cut_edits(); });
   ImGui::EndDisabled();
 }
 
 void construction_section(App& app, SceneView& sv, double time_s) {
   cut_edit_section(sv);
-  ImGui::Checkbox("cut graph", &sv.show_cut_graph);
+  OverlayOptions& o = sv.overlay;
+  ImGui::Checkbox("cut graph", &o.cut_graph);
   ImGui::SameLine();
-  ImGui::Checkbox("essential", &sv.show_essential);
+  ImGui::Checkbox("essential", &o.essential);
   ImGui::SameLine();
-  ImGui::Checkbox("loops", &sv.show_generators);
+  ImGui::Checkbox("loops", &o.generators);
   ImGui::SameLine();
-  ImGui::Checkbox("glyphs", &sv.show_glyphs);
-  ImGui::Checkbox("directions", &sv.show_directions);
+  ImGui::Checkbox("glyphs", &o.glyphs);
+  ImGui::Checkbox("directions", &o.directions);
   note_ui_item("directions");
-  const int last = sv.num_steps() - 1;
-  int step = sv.step < 0 ? last + 1 : sv.step;
+  ConstructionView& cv = sv.construction();
+  const int last = ConstructionView::num_steps() - 1;
+  int step = cv.step < 0 ? last + 1 : cv.step;
   ImGui::PushItemWidth(160);
-  if (ImGui::SliderInt("step", &step, 0, last + 1, "")) sv.step = step > last ? -1 : step;
+  if (ImGui::SliderInt("step", &step, 0, last + 1, "")) cv.step = step > last ? -1 : step;
   ImGui::PopItemWidth();
-  ImGui::TextUnformatted(sv.step_name().c_str());
-  if (ImGui::Button("<")) sv.step = sv.step < 0 ? last : std::max(0, sv.step - 1);
+  ImGui::TextUnformatted(cv.step_name().c_str());
+  if (ImGui::Button("<")) cv.step = cv.step < 0 ? last : std::max(0, cv.step - 1);
   ImGui::SameLine();
   if (ImGui::Button(g_playing ? "pause" : "play")) {
     g_playing = !g_playing;
-    if (g_playing && sv.step < 0) sv.step = 0;
+    if (g_playing && cv.step < 0) cv.step = 0;
   }
   ImGui::SameLine();
-  if (ImGui::Button(">")) sv.step = sv.step < 0 ? -1 : (sv.step >= last ? -1 : sv.step + 1);
+  if (ImGui::Button(">")) cv.step = cv.step < 0 ? -1 : (cv.step >= last ? -1 : cv.step + 1);
   ImGui::SameLine();
-  if (ImGui::Button("cover")) sv.step = -1, g_playing = false;
+  if (ImGui::Button("cover")) cv.step = -1, g_playing = false;
   if (g_playing) {
     if (g_play_last < 0) g_play_last = time_s;
     if (time_s - g_play_last > 0.6) {
       g_play_last = time_s;
-      sv.step = sv.step < 0 || sv.step >= last ? -1 : sv.step + 1;
-      if (sv.step < 0) g_playing = false;
+      cv.step = cv.step < 0 || cv.step >= last ? -1 : cv.step + 1;
+      if (cv.step < 0) g_playing = false;
     }
     app.request_frames(2);
   } else {
@@ -230,19 +234,19 @@ void draw_scene_panel(App& app) {
     ImGui::End();
     return;
   }
-  if (const SceneJob* job = sv.job()) {
+  if (const SceneJob* job = sv.jobs().job()) {
     ImGui::TextColored(ImVec4(0.8f, 0.4f, 0, 1), "working: %s", job->step_name().c_str());
     ImGui::ProgressBar(static_cast<float>(job->progress()), ImVec2(200, 0));
     note_ui_item("progress");
     ImGui::SameLine();
-    if (ImGui::SmallButton("cancel")) sv.cancel_job();
+    if (ImGui::SmallButton("cancel")) sv.jobs().cancel();
   }
-  if (!sv.last_error().empty()) {
+  if (!sv.jobs().last_error().empty()) {
     ImGui::PushTextWrapPos(330);
-    ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", sv.last_error().c_str());
+    ImGui::TextColored(ImVec4(0.8f, 0.15f, 0.1f, 1), "%s", sv.jobs().last_error().c_str());
     ImGui::PopTextWrapPos();
   }
-  ImGui::BeginDisabled(sv.busy());  // one edit at a time; the view stays live meanwhile
+  ImGui::BeginDisabled(sv.jobs().busy());  // one edit at a time; the view stays live meanwhile
   if (ImGui::CollapsingHeader("Surface")) surface_section(app, sv);
   if (ImGui::CollapsingHeader("Field", ImGuiTreeNodeFlags_DefaultOpen)) field_section(sv);
   if (ImGui::CollapsingHeader("Layers")) layers_section(app, sv);

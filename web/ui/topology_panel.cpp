@@ -1,6 +1,5 @@
-#include <map>
-#include <sstream>
-
+// The "Topology" window: the cover report's numbers, Riemann-Hurwitz filled in, every check.
+#include "core/cover/cover_report_summary.h"
 #include "imgui.h"
 #include "web/platform/ui_items.h"
 #include "web/scene/scene_view.h"
@@ -9,31 +8,11 @@
 
 namespace bcs::web {
 
-std::string riemann_hurwitz_line(const CoverReport& r) {
-  // Terms N - gcd(k, N) grouped by value: "2*(2-1)" for two first-order singularities.
-  std::map<int, int> groups;  // gcd -> count
-  for (const auto& rc : r.ramification)
-    if (rc.expected_preimages != r.N) ++groups[rc.expected_preimages];
-  std::ostringstream s;
-  s << r.riemann_hurwitz_lhs << " = " << r.N << "*" << r.chi_base;
-  bool first = true;
-  for (const auto& [g, count] : groups) {
-    s << (first ? " - " : " - ");
-    if (count > 1) s << count << "*";
-    s << "(" << r.N << "-" << g << ")";
-    first = false;
-  }
-  if (groups.empty()) s << " - 0";
-  return s.str();
-}
-
 namespace {
 void check_row(const char* name, bool ok) {
   ImGui::TextColored(ok ? ImVec4(0.0f, 0.55f, 0.35f, 1) : ImVec4(0.8f, 0.2f, 0.1f, 1), "%s %s", ok ? "ok " : "FAIL", name);
 }
-}  // namespace
 
-namespace {
 void topology_details(const Scene& s, const CoverReport& r, const SurfaceMesh& b) {
   if (ImGui::BeginTable("counts", 5, ImGuiTableFlags_SizingFixedFit)) {
     for (const char* h : {"", "V", "E", "F", "chi"}) {
@@ -54,16 +33,12 @@ void topology_details(const Scene& s, const CoverReport& r, const SurfaceMesh& b
     ImGui::EndTable();
   }
   ImGui::Text("N = %d sheets", r.N);
-  std::string genus;
-  for (size_t i = 0; i < r.components_genus.size(); ++i) genus += (i ? ", " : "") + std::to_string(r.components_genus[i]);
-  ImGui::Text("cover: %d component%s, genus %s", r.components, r.components == 1 ? "" : "s", genus.c_str());
+  ImGui::Text("cover: %d component%s, genus %s", r.components, r.components == 1 ? "" : "s", components_genus_text(r).c_str());
   ImGui::Separator();
   ImGui::TextUnformatted("Riemann-Hurwitz:");
-  ImGui::TextUnformatted("chi(B) = N chi(S) - sum (N - gcd(k, N))");
-  ImGui::Text("%s  %s", riemann_hurwitz_line(r).c_str(), r.riemann_hurwitz_holds ? "holds" : "FAILS");
+  ImGui::TextUnformatted(kRiemannHurwitzFormula);
+  ImGui::Text("%s  %s", riemann_hurwitz_text(r).c_str(), r.riemann_hurwitz_holds ? "holds" : "FAILS");
   ImGui::Separator();
-  bool preimages = true;
-  for (const auto& rc : r.ramification) preimages = preimages && rc.preimages == rc.expected_preimages;
   check_row("closed", r.closed);
   ImGui::SameLine();
   check_row("manifold", r.manifold);
@@ -72,7 +47,7 @@ void topology_details(const Scene& s, const CoverReport& r, const SurfaceMesh& b
   check_row("covering map", r.covering_map);
   ImGui::SameLine();
   check_row("Riemann-Hurwitz", r.riemann_hurwitz_holds);
-  check_row("preimages gcd(k,N)", preimages);
+  check_row("preimages gcd(k,N)", preimages_as_expected(r));
   ImGui::SameLine();
   check_row("lifted indices", r.lifted_indices);
   const auto& fa = s.field().analysis;
@@ -84,15 +59,10 @@ void topology_details(const Scene& s, const CoverReport& r, const SurfaceMesh& b
 // Two lines for a small screen: both Euler characteristics and the cover's shape, then
 // Riemann-Hurwitz with its numbers and whether every check holds.
 void topology_summary(const CoverReport& r, const SurfaceMesh& b) {
-  std::string genus;
-  for (size_t i = 0; i < r.components_genus.size(); ++i) genus += (i ? "," : "") + std::to_string(r.components_genus[i]);
   ImGui::Text("chi(S) %d, N %d: chi(B) %d, %d comp., genus %s", b.euler_characteristic(), r.N, r.chi_cover, r.components,
-              genus.c_str());
-  bool preimages = true;
-  for (const auto& rc : r.ramification) preimages = preimages && rc.preimages == rc.expected_preimages;
-  const bool all = r.closed && r.manifold && r.orientable && r.covering_map && r.riemann_hurwitz_holds && preimages &&
-                   r.lifted_indices;
-  ImGui::Text("RH %s", riemann_hurwitz_line(r).c_str());
+              components_genus_text(r, ",").c_str());
+  const bool all = all_checks_hold(r);
+  ImGui::Text("RH %s", riemann_hurwitz_text(r).c_str());
   ImGui::SameLine();
   check_row(all ? "all checks" : "a check", all);
 }

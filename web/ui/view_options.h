@@ -5,6 +5,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/common/enum_names.h"
 #include "web/render/camera.h"
 
 namespace bcs::web {
@@ -12,6 +13,8 @@ namespace bcs::web {
 // How surfaces are drawn: opaque, translucent by dual depth peeling (order-independent), or
 // translucent by plain blending in submission order (the fallback; order-dependent).
 enum class SurfaceMode { opaque, peeling, blending };
+inline constexpr EnumName<SurfaceMode> kSurfaceModeNames[] = {
+    {SurfaceMode::opaque, "opaque"}, {SurfaceMode::peeling, "peeling"}, {SurfaceMode::blending, "blending"}};
 
 struct ViewOptions {
   SurfaceMode mode = SurfaceMode::opaque;

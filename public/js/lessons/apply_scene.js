@@ -10,9 +10,9 @@ let stepNames = null;  // construction step names, read from the app once
 export function stepIndex(bcs, step) {
   if (typeof step === 'number') return step;
   if (!stepNames) {
-    const n = bcs.sceneState().steps;
+    const n = bcs.sceneState().constructionSteps;
     stepNames = [];
-    for (let i = 0; i < n; ++i) stepNames.push(bcs.setStep(i).stepName);
+    for (let i = 0; i < n; ++i) stepNames.push(bcs.setConstructionStep(i).constructionStepName);
   }
   const want = step.toLowerCase();
   const i = stepNames.findIndex((s) => s.toLowerCase() === want);
@@ -38,7 +38,7 @@ export async function applyScene(bcs, s, { reducedMotion = false } = {}) {
   }
   bcs.setSceneOverlay(s.overlays);
   bcs.setLic({ on: false, animate: false, ...s.lic, ...(reducedMotion ? { animate: false } : {}) });
-  bcs.setStep(stepIndex(bcs, s.step));
+  bcs.setConstructionStep(stepIndex(bcs, s.step));
   const { mode, ...options } = s.surfaceMode;
   bcs.setSurfaceMode(mode, options);
   bcs.setTool(s.tool);

@@ -12,8 +12,9 @@ export const STATE_PATHS = [
   'lic.on', 'lic.animate', 'lic.N',
   'scene.visible', 'scene.revision', 'scene.mesh.kind', 'scene.mesh.name', 'scene.mesh.faces',
   'scene.N', 'scene.fieldMode',
-  'scene.base.V', 'scene.base.E', 'scene.base.F', 'scene.base.chi',
-  'scene.baseAsRead.V', 'scene.baseAsRead.E', 'scene.baseAsRead.F', 'scene.baseAsRead.chi',
+  'scene.inputMesh.V', 'scene.inputMesh.E', 'scene.inputMesh.F', 'scene.inputMesh.chi',
+  'scene.fieldMesh.V', 'scene.fieldMesh.E', 'scene.fieldMesh.F', 'scene.fieldMesh.chi',
+  'scene.coverBase.V', 'scene.coverBase.E', 'scene.coverBase.F', 'scene.coverBase.chi',
   'scene.cover.V', 'scene.cover.E', 'scene.cover.F', 'scene.cover.chi', 'scene.cover.components',
   'scene.cover.genus', 'scene.cover.componentsGenus', 'scene.cover.componentsGenus[]',
   'scene.cover.riemannHurwitz.lhs', 'scene.cover.riemannHurwitz.rhs', 'scene.cover.riemannHurwitz.holds',
@@ -29,8 +30,8 @@ export const STATE_PATHS = [
   'scene.ramification[].baseAngle',
   'scene.poincareHopf.sumK', 'scene.poincareHopf.Nchi', 'scene.poincareHopf.holds',
   'scene.holonomy', 'scene.holonomy[]', 'scene.generators',
-  'scene.layers', 'scene.explode', 'scene.arrangement',
-  'scene.step', 'scene.steps', 'scene.stepName',
+  'scene.realization.mode', 'scene.explode', 'scene.arrangement',
+  'scene.constructionStep', 'scene.constructionSteps', 'scene.constructionStepName',
   'scene.fiber', 'scene.fiber.from', 'scene.fiber.baseFace', 'scene.fiber.baseVertex', 'scene.fiber.k',
   'scene.fiber.count', 'scene.fiber.points', 'scene.fiber.points[]', 'scene.fiber.points[].layer',
   'scene.fiber.points[].face', 'scene.fiber.points[].coverVertex', 'scene.fiber.points[].direction',
@@ -41,9 +42,18 @@ export const STATE_PATHS = [
   'scene.overlay.directions',
 ];
 
-// Renamed state keys: lesson path prefix -> where state() keeps it now. When a state key is
-// renamed, add one line here and every lesson keeps working.
+// Renamed state keys: lesson path prefix -> where state() keeps it now (both when a lesson is
+// checked and when it is evaluated). When a state key is renamed, add one line here and every
+// lesson keeps working. Empty: the renames of the vocabulary (web/README.md) came with the
+// lessons updated, so the old keys are gone.
 export const STATE_ALIASES = {};
+
+// `path` ("scene.base.chi") with a renamed prefix replaced by its new place.
+function aliased(path) {
+  for (const [from, to] of Object.entries(STATE_ALIASES))
+    if (path === from || path.startsWith(from + '.') || path.startsWith(from + '[')) return to + path.slice(from.length);
+  return path;
+}
 
 const ROOTS = new Set(STATE_PATHS.map((p) => p.split(/[.[]/)[0]));
 // Field names a function's result may be read at (where(...)[0].k): those of the state paths.
@@ -141,7 +151,7 @@ function checkNode(node, refs) {
       let prefix = [];
       for (let i = 0; i < parts.length; ++i) {
         const p = parts[i];
-        const here = pathText(prefix);
+        const here = aliased(pathText(prefix));
         if (p.index !== undefined) {
           if (!LISTS.has(here)) throw new ExpressionError(`'${here}' is not a list, so it has no [index]`);
           checkNode(p.index, refs);
@@ -149,11 +159,11 @@ function checkNode(node, refs) {
           break;
         }
         prefix = [...prefix, p];
-        const text = pathText(prefix);
+        const text = aliased(pathText(prefix));
         if (i > 0 && !ALLOWED.has(text) && !STATE_PATHS.some((s) => s.startsWith(text + '.') || s.startsWith(text + '[')))
           throw new ExpressionError(`'${text}' is not a state path a lesson may read (lessons/README.md lists them)`);
       }
-      const full = pathText(prefix);
+      const full = aliased(pathText(prefix));
       if (!ALLOWED.has(full)) throw new ExpressionError(`'${full}' is not a value a lesson may read; use one of its fields`);
       refs.add(full);
       return;
@@ -196,9 +206,7 @@ function readPath(state, parts, evaluate) {
   const keys = [];
   let i = 0;
   for (; i < parts.length && parts[i].key !== undefined; ++i) keys.push(parts[i].key);
-  let lead = keys.join('.');
-  for (const [from, to] of Object.entries(STATE_ALIASES))
-    if (lead === from || lead.startsWith(from + '.')) { lead = to + lead.slice(from.length); break; }
+  const lead = aliased(keys.join('.'));
   let value = state;
   for (const k of lead.split('.')) value = value == null ? null : Object.hasOwn(value, k) ? value[k] : null;
   for (; i < parts.length; ++i) {

@@ -18,7 +18,7 @@ const intOf = (input) => Number.parseInt(input.value, 10);
 
 // Base vertices that carry no singularity, spread over the mesh, for the pair suggestions.
 function freeVertices(scene, count) {
-  const V = scene.baseAsRead.V;
+  const V = scene.inputMesh.V;
   const used = new Set(scene.singularities.map((x) => x.vertex));
   const out = [];
   for (let i = 1; out.length < count && i < 4 * count + 8; ++i) {
@@ -42,8 +42,8 @@ const BUILDERS = {
   },
   addPair: (id, { state, bcs, act }) => {
     const [a, b] = freeVertices(state.scene, 2);
-    const plus = numberInput(`${id}-plus`, a, 0, state.scene.baseAsRead.V - 1);
-    const minus = numberInput(`${id}-minus`, b, 0, state.scene.baseAsRead.V - 1);
+    const plus = numberInput(`${id}-plus`, a, 0, state.scene.inputMesh.V - 1);
+    const minus = numberInput(`${id}-minus`, b, 0, state.scene.inputMesh.V - 1);
     return row(...labelled(plus.id, t('controls.plus'), plus), ...labelled(minus.id, t('controls.minus'), minus),
       button(`${id}-apply`, t('controls.addPair'), () => act(() => bcs.addPair(intOf(plus), intOf(minus)))));
   },
@@ -57,7 +57,7 @@ const BUILDERS = {
   },
   moveSingularity: (id, { state, bcs, act }) => {
     const from = select(`${id}-from`, state.scene.singularities.map((x) => [x.vertex, `${x.vertex} (${sign(x.k)}/${state.scene.N})`]));
-    const to = numberInput(`${id}-to`, freeVertices(state.scene, 1)[0] ?? 0, 0, state.scene.baseAsRead.V - 1);
+    const to = numberInput(`${id}-to`, freeVertices(state.scene, 1)[0] ?? 0, 0, state.scene.inputMesh.V - 1);
     return row(...labelled(from.id, t('controls.moveFrom'), from), ...labelled(to.id, t('controls.moveTo'), to),
       button(`${id}-apply`, t('controls.move'), () => act(() => bcs.moveSingularity(intOf(from), intOf(to)))));
   },
@@ -66,13 +66,13 @@ const BUILDERS = {
     const input = el('input', { type: 'range', id: `${id}-value`, min: '0', max: '1', step: '0.05', value: String(state.scene.explode) });
     input.addEventListener('input', () => act(() => {
       out.textContent = Number(input.value).toFixed(2);
-      return bcs.setSceneLayers({ explode: Number(input.value) });
+      return bcs.setRealization({ explode: Number(input.value) });
     }));
     return row(...labelled(input.id, t('controls.explode'), input), out);
   },
   layers: (id, { state, bcs, act }) => {
-    const s = select(`${id}-value`, [['colocated', t('controls.colocated')], ['stacked', t('controls.stacked')]], state.scene.layers);
-    s.addEventListener('change', () => act(() => bcs.setSceneLayers({ layers: s.value })));
+    const s = select(`${id}-value`, [['colocated', t('controls.colocated')], ['stacked', t('controls.stacked')]], state.scene.realization.mode);
+    s.addEventListener('change', () => act(() => bcs.setRealization({ mode: s.value })));
     return row(...labelled(s.id, t('controls.layers'), s));
   },
   arrangement: (id, { state, bcs, act }) => {
@@ -81,15 +81,15 @@ const BUILDERS = {
     return row(...labelled(s.id, t('controls.arrangement'), s));
   },
   step: (id, { state, bcs, act }) => {
-    const n = state.scene.steps;  // slider n means the finished cover (step -1)
-    const pos = state.scene.step < 0 ? n : state.scene.step;
-    const out = el('output', { for: `${id}-value` }, state.scene.stepName);
+    const n = state.scene.constructionSteps;  // slider n means the finished cover (step -1)
+    const pos = state.scene.constructionStep < 0 ? n : state.scene.constructionStep;
+    const out = el('output', { for: `${id}-value` }, state.scene.constructionStepName);
     const input = el('input', { type: 'range', id: `${id}-value`, min: '0', max: String(n), step: '1', value: String(pos) });
     const go = (p) => act(() => {
       const clamped = Math.max(0, Math.min(n, p));
       input.value = String(clamped);
-      const s = bcs.setStep(clamped === n ? -1 : clamped);
-      out.textContent = s.stepName;
+      const s = bcs.setConstructionStep(clamped === n ? -1 : clamped);
+      out.textContent = s.constructionStepName;
       return s;
     });
     input.addEventListener('input', () => go(intOf(input)));
@@ -109,7 +109,7 @@ const BUILDERS = {
       ...state.scene.singularities.map((x) => [x.vertex, t('controls.fiberVertex', { vertex: x.vertex, k: sign(x.k), N: state.scene.N })])];
     const s = select(`${id}-where`, options);
     return row(...labelled(s.id, t('controls.fiber'), s), button(`${id}-apply`, t('controls.fiberShow'), () => act(() => {
-      if (s.value === 'face') return bcs.fiberAt({ face: Math.floor(state.scene.base.F / 3) });
+      if (s.value === 'face') return bcs.fiberAt({ face: Math.floor(state.scene.coverBase.F / 3) });
       return bcs.fiberAt({ vertex: intOf(s) });
     })));
   },

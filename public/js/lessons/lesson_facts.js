@@ -7,8 +7,8 @@ const fact = (label, expr, term, format = 'number') => ({ label, value: compileE
 
 export const FACTS = {
   N: fact('fact.N', 'scene.N', 'sheet'),
-  baseChi: fact('fact.baseChi', 'scene.base.chi', 'chi'),
-  baseGenus: fact('fact.baseGenus', 'genusOf(scene.base.chi)', 'genus'),
+  baseChi: fact('fact.baseChi', 'scene.coverBase.chi', 'chi'),
+  baseGenus: fact('fact.baseGenus', 'genusOf(scene.coverBase.chi)', 'genus'),
   coverChi: fact('fact.coverChi', 'scene.cover.chi', 'chi'),
   coverGenus: fact('fact.coverGenus', 'scene.cover.genus', 'genus'),
   components: fact('fact.components', 'scene.cover.components', 'component'),
@@ -19,7 +19,7 @@ export const FACTS = {
   coneAngles: fact('fact.coneAngles', 'scene.ramification', 'cone-angle', 'cone'),
   fiberCount: fact('fact.fiberCount', 'scene.fiber.count', 'fiber'),
   fiberIndex: fact('fact.fiberIndex', 'scene.fiber.k', 'index', 'fiberIndex'),
-  step: fact('fact.step', 'scene.stepName', 'construction', 'text'),
+  step: fact('fact.step', 'scene.constructionStepName', 'construction', 'text'),
   essentialEdges: fact('fact.essentialEdges', 'scene.essentialEdges', 'essential-cut-graph'),
   cutEdits: fact('fact.cutEdits', 'scene.cutEdits', 'cut-graph'),
   holonomy: fact('fact.holonomy', 'scene.holonomy', 'holonomy', 'list'),
@@ -47,10 +47,10 @@ export function formatFact(f, state, t) {
     }
     case 'rh': {
       const rh = s.cover.riemannHurwitz;
-      const sum = rh.rhs === s.N * s.base.chi ? '0' : minus(s.N * s.base.chi - rh.rhs);
-      return `${minus(rh.lhs)} = ${s.N} \u00b7 ${minus(s.base.chi)} \u2212 ${sum} ${rh.holds ? '\u2713' : '\u2717'}`;
+      const sum = rh.rhs === s.N * s.coverBase.chi ? '0' : minus(s.N * s.coverBase.chi - rh.rhs);
+      return `${minus(rh.lhs)} = ${s.N} \u00b7 ${minus(s.coverBase.chi)} \u2212 ${sum} ${rh.holds ? '\u2713' : '\u2717'}`;
     }
-    case 'ph': return `${minus(s.poincareHopf.sumK)} = ${s.N} \u00b7 ${minus(s.baseAsRead.chi)} ${v ? '\u2713' : '\u2717'}`;
+    case 'ph': return `${minus(s.poincareHopf.sumK)} = ${s.N} \u00b7 ${minus(s.inputMesh.chi)} ${v ? '\u2713' : '\u2717'}`;
     default: return v === null || v === undefined ? '\u2014' : minus(Math.round(v * 1e6) / 1e6);
   }
 }

@@ -29,7 +29,7 @@ export const CONTROLS = ['N', 'addPair', 'removePair', 'moveSingularity', 'explo
 // Bridge calls a solution may make (each entry `- method: args`; a list is the arguments).
 export const SOLUTION_METHODS = ['setN', 'smoothest', 'prescribed', 'addPair', 'moveSingularity', 'removePair',
   'mergeSingularities', 'splitSingularity', 'setHolonomy', 'setSeedFace', 'undo', 'redo', 'setArrangement',
-  'setSceneLayers', 'setLayerTransform', 'resetLayerTransforms', 'setStep', 'setTool', 'editCutGraph',
+  'setRealization', 'setLayerTransform', 'resetLayerTransforms', 'setConstructionStep', 'setTool', 'editCutGraph',
   'clearCutEdits', 'setSceneOverlay', 'setLic', 'setCamera', 'resetCamera', 'fiberAt', 'clearFiber'];
 
 const ID = /^[a-z0-9][a-z0-9-]*$/;

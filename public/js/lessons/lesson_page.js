@@ -231,7 +231,7 @@ class LessonPage {
     r.on('shown', () => {
       this.ui.step.removeAttribute('aria-busy');
       this.update();
-      // For tests/browser/lessons_bench.mjs: when the first step's scene was drawn.
+      // For bench/browser/lessons_bench.mjs: when the first step's scene was drawn.
       if (!performance.getEntriesByName('bcs-first-step-shown').length) performance.mark('bcs-first-step-shown');
     });
     r.on('task', () => this.refreshBar());

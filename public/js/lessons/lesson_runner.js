@@ -216,7 +216,7 @@ export class LessonRunner {
     const task = this.currentTask(id, 'do');
     if (!this.taskRec(this.lesson.id, id).done) this.updateTask(id, (r) => { r.usedSolution = true; });
     for (const { method, args } of task.solution)
-      await this.bcs[method](...(method === 'setStep' ? [stepIndex(this.bcs, args[0])] : args));
+      await this.bcs[method](...(method === 'setConstructionStep' ? [stepIndex(this.bcs, args[0])] : args));
     await this.bcs.waitFrames(1);
     this.checkTasks();
     return { done: this.taskRec(this.lesson.id, id).done };

@@ -63,7 +63,7 @@ function doForm(task, ctx) {
   const controls = el('div', { class: 'task-controls-slot' });
   let builtFor = null;
   const buildFor = (state) => {
-    const key = `${state.scene.revision}:${state.scene.step}:${state.scene.explode}:${state.scene.layers}`;
+    const key = `${state.scene.revision}:${state.scene.constructionStep}:${state.scene.explode}:${state.scene.realization.mode}`;
     if (key === builtFor) return;
     builtFor = key;
     const active = document.activeElement;

@@ -14,12 +14,12 @@ export function describeScene(state) {
   const points = (s.ramification ?? []).filter((r) => r.e > 1).reduce((n, r) => n + r.preimages, 0);
   const text = t('scene.description', {
     N: s.N,
-    surface: surfaceName(s.baseAsRead.chi),
+    surface: surfaceName(s.inputMesh.chi),
     ramification: points === 1 ? t('scene.ramificationOne') : t('scene.ramification', { n: points }),
     connected: s.cover.components === 1 ? t('scene.connected') : t('scene.pieces', { n: s.cover.components }),
     genus: s.cover.genus === null ? '' : t('scene.genus', { g: s.cover.genus }),
   });
-  const step = s.step >= 0 ? t('scene.step', { step: s.stepName }) : '';
+  const step = s.constructionStep >= 0 ? t('scene.step', { step: s.constructionStepName }) : '';
   const fiber = s.fiber ? t('scene.fiber', { n: s.fiber.count }) : '';
   return text + step + fiber;
 }

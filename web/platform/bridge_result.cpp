@@ -1,0 +1,21 @@
+#include "web/platform/bridge_result.h"
+
+#include <exception>
+
+#include "core/common/error.h"
+#include "web/platform/app.h"
+
+namespace bcs::web {
+
+std::string bridge_result(const std::function<nlohmann::json(App&)>& fn) {
+  App* a = app();
+  try {
+    if (!a) throw Error("the 3D view did not start (see the message above the canvas)");
+    return nlohmann::json{{"ok", true}, {"value", fn(*a)}}.dump();
+  } catch (const std::exception& e) {
+    if (a) a->report_error(e.what());
+    return nlohmann::json{{"ok", false}, {"error", e.what()}}.dump();
+  }
+}
+
+}  // namespace bcs::web

@@ -1,0 +1,53 @@
+#include "web/scene/drawn_surfaces.h"
+
+#include <GLES3/gl3.h>
+
+#include <chrono>
+
+#include "core/common/stopwatch.h"
+#include "core/field/rosy_field.h"
+#include "core/mesh/geometry.h"
+
+namespace bcs::web {
+
+bool DrawnSurfaces::sync(const VerifiedCover& vc) {
+  if (shown_ == &vc && base_) return false;
+  shown_ = &vc;
+  const auto t0 = std::chrono::steady_clock::now();
+  const BranchedCover& c = vc.cover;
+  base_ = std::make_unique<GpuMesh>(vc.safe.mesh);
+  const std::vector<Vec3>& positions = c.mesh.positions();  // a realization's positions go here
+  const std::vector<Vec3> normals = vertex_normals(c.mesh);
+  layers_.clear();
+  for (int l = 0; l < c.N; ++l)
+    layers_.push_back(std::make_unique<GpuMesh>(c.mesh, positions, normals, l * c.base_faces, c.base_faces));
+  frames_ = face_frames(vc.safe.mesh);
+  ++generation_;
+  glFinish();  // the upload is part of the measured edit
+  upload_ms_ = ms_since(t0);
+  return true;
+}
+
+void DrawnSurfaces::show_lic_fields(LicView& lic) {
+  if (!base_ || !shown_ || lic_generation_ == generation_) return;
+  lic_generation_ = generation_;
+  lic.clear_fields();
+  const VerifiedCover& vc = *shown_;
+  const BranchedCover& c = vc.cover;
+  lic.show_field(base_.get(), vc.safe.mesh, rosy_vectors(frames_, vc.safe.field), c.N);
+  for (int l = 0; l < num_layers(); ++l) {
+    // Layer l alone (its faces, the cover's vertex ids), with the lifted vector field.
+    std::vector<std::array<int, 3>> tris(c.mesh.triangles().begin() + l * c.base_faces,
+                                         c.mesh.triangles().begin() + (l + 1) * c.base_faces);
+    std::vector<Vec3> vectors(c.base_faces);
+    for (int f = 0; f < c.base_faces; ++f) {
+      const int cf = c.cover_face(l, f);
+      vectors[f] = rosy_direction(frames_, vc.safe.field, c.base_face(cf), c.direction(cf));
+    }
+    const SurfaceMesh layer = SurfaceMesh::from_gluing(c.mesh.positions(), std::move(tris),
+                                                       std::vector<int>(3 * c.base_faces, -1));
+    lic.show_field(layers_[l].get(), layer, vectors, 1);
+  }
+}
+
+}  // namespace bcs::web

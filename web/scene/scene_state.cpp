@@ -1,0 +1,140 @@
+#include "web/scene/scene_state.h"
+
+#include <cmath>
+
+#include "core/cover/cover_report_summary.h"
+#include "core/cover/edit_cut_graph.h"
+#include "core/mesh/geometry.h"
+#include "web/scene/scene_view.h"
+
+namespace bcs::web {
+
+namespace {
+using nlohmann::json;
+
+json counts(const SurfaceMesh& m) {
+  return {{"V", m.num_vertices()}, {"E", m.num_edges()}, {"F", m.num_faces()}, {"chi", m.euler_characteristic()}};
+}
+
+json cover_json(const VerifiedCover& vc) {
+  const CoverReport& r = vc.report;
+  return {{"V", r.vertices}, {"E", r.edges}, {"F", r.faces}, {"chi", r.chi_cover}, {"components", r.components},
+          {"genus", r.genus ? json(*r.genus) : json(nullptr)}, {"componentsGenus", r.components_genus},
+          {"riemannHurwitz", {{"lhs", r.riemann_hurwitz_lhs}, {"rhs", r.riemann_hurwitz_rhs}, {"holds", r.riemann_hurwitz_holds}}},
+          {"checks",
+           {{"closed", r.closed}, {"manifold", r.manifold}, {"orientable", r.orientable}, {"coveringMap", r.covering_map},
+            {"riemannHurwitz", r.riemann_hurwitz_holds}, {"preimages", preimages_as_expected(r)},
+            {"liftedIndices", r.lifted_indices}}},
+          {"buildMs", vc.build_ms}, {"verifyMs", vc.verify_ms}};
+}
+
+// Per singular vertex of the cover base: its lifts, ramification index, the lifted index
+// measured at each lift, and each lift's cone angle summed from the cover's own corners.
+json ramification_json(const VerifiedCover& vc) {
+  json out = json::array();
+  const SurfaceMesh& cm = vc.cover.mesh;
+  for (const auto& rc : vc.report.ramification) {
+    json cones = json::array();
+    for (int cv : rc.cover_vertices) {
+      double a = 0;
+      for (int h : cm.outgoing_halfedges(cv)) a += corner_angle(cm, h);
+      cones.push_back(a);
+    }
+    out.push_back({{"vertex", rc.base_vertex}, {"k", rc.k}, {"preimages", rc.preimages}, {"e", rc.e},
+                   {"coverVertices", rc.cover_vertices}, {"lifted", rc.lifted_index},
+                   {"expectedLifted", rc.expected_lifted_index}, {"coneAngle", cones},
+                   {"baseAngle", 2 * M_PI - angle_defect(vc.safe.mesh, rc.base_vertex)}});
+  }
+  return out;
+}
+
+json fiber_json(const SceneView& sv, const Fiber& fb) {
+  json pts = json::array();
+  for (const FiberPoint& p : fb.points) {
+    const glm::vec3 w = sv.fiber_point_world(fb, p);
+    pts.push_back({{"layer", p.layer}, {"face", p.base_face}, {"coverVertex", p.cover_vertex},
+                   {"direction", p.direction}, {"world", {w.x, w.y, w.z}}});
+  }
+  return {{"from", enum_name(kFiberOriginNames, fb.from)}, {"baseFace", fb.base_face}, {"baseVertex", fb.base_vertex},
+          {"k", fb.k}, {"bary", fb.bary}, {"points", pts}, {"count", fb.count()}};
+}
+
+json hover_json(const SceneView& sv, const Hover& h) {
+  return {{"kind", enum_name(kHoverKindNames, h.kind)}, {"layer", h.surface}, {"vertex", h.vertex}, {"k", h.k},
+          {"coverVertex", h.cover_vertex}, {"e", h.e}, {"lifted", h.lifted}, {"edge", h.edge}, {"face", h.face},
+          {"gap", h.gap}, {"click", h.click}, {"text", sv.hover_text()}};
+}
+
+json field_json(const Scene& s) {
+  const SceneParams& p = s.params();
+  json sing = json::array();
+  for (const auto& x : s.field().analysis.singularities)
+    sing.push_back({{"vertex", x.vertex}, {"k", x.k}, {"index", double(x.k) / p.N}});
+  return {{"singularities", sing},
+          {"poincareHopf", {{"sumK", s.field().analysis.sum_k}, {"Nchi", (long long)p.N * s.input_mesh().euler_characteristic()},
+                            {"holds", s.field().analysis.poincare_hopf}}},
+          {"holonomy", s.field().analysis.holonomy},
+          {"generators", static_cast<int>(s.field().generators.size())}};
+}
+
+json jobs_json(const SceneJobs& jobs) {
+  const SceneJob* job = jobs.job();
+  const JobFigures& last = jobs.last();
+  return {{"job", job ? json{{"stepName", job->step_name()}, {"progress", job->progress()}, {"steps", jobs.running().step_ms.size()}}
+                      : json(nullptr)},
+          {"lastJob", {{"ok", last.ok}, {"error", last.error}, {"steps", last.step_ms.size()},
+                       {"longestStepMs", last.longest_step_ms()}, {"totalMs", last.total_ms()}, {"stepMs", last.step_ms}}},
+          {"error", jobs.last_error()},
+          {"editMs", jobs.last_edit_ms()}};
+}
+
+json view_json(const SceneView& sv) {
+  const PickState& picks = sv.picks();
+  const OverlayOptions& o = sv.overlay;
+  const ConstructionView& cv = sv.construction();
+  const std::optional<Fiber>& hf = picks.hover_fiber;
+  return {{"realization", {{"mode", enum_name(kRealizationModeNames, sv.scene().params().realization)}}},
+          {"explode", sv.scene().params().explode},
+          {"arrangement", enum_name(kArrangementNames, sv.layout().arrangement)},
+          {"constructionStep", cv.step},
+          {"constructionSteps", ConstructionView::num_steps()},
+          {"constructionStepName", cv.step_name()},
+          {"fiber", picks.fiber ? fiber_json(sv, *picks.fiber) : json(nullptr)},
+          {"pending", picks.pending ? json(*picks.pending) : json(nullptr)},
+          {"hover", picks.hover ? hover_json(sv, *picks.hover) : json(nullptr)},
+          {"hoverFiberCount", hf && hf->from == FiberOrigin::base ? hf->count() : 0},
+          {"tool", enum_name(kSceneToolNames, sv.tool())},
+          {"overlay", {{"cutGraph", o.cut_graph}, {"essential", o.essential}, {"loops", o.generators}, {"glyphs", o.glyphs},
+                       {"directions", o.directions},
+                       {"directionStride", direction_face_stride(sv.scene().cover_base().num_faces())}}}};
+}
+}  // namespace
+
+json scene_state_json(const SceneView& sv) {
+  const Scene& s = sv.scene();
+  const VerifiedCover& vc = s.cover();
+  const SceneParams& p = s.params();
+  json out = {
+      {"visible", sv.visible()},
+      {"revision", s.revision()},
+      {"mesh", {{"kind", enum_name(kMeshSourceKindNames, p.mesh.kind)}, {"name", p.mesh.name}, {"faces", p.mesh.faces}}},
+      {"N", p.N},
+      {"fieldMode", enum_name(kFieldModeNames, p.field_mode)},
+      {"inputMesh", counts(s.input_mesh())},
+      {"fieldMesh", counts(s.field_mesh())},
+      {"coverBase", counts(s.cover_base())},
+      {"cover", cover_json(vc)},
+      {"ramification", ramification_json(vc)},
+      {"canUndo", s.can_undo()},
+      {"canRedo", s.can_redo()},
+      {"cutEdits", static_cast<int>(p.cut_edits.size())},
+      {"essentialEdges", static_cast<int>(essential_cut_graph_edges(vc.cut).size())},
+      {"uploadMs", sv.surfaces().upload_ms()},
+  };
+  out.update(field_json(s));
+  out.update(view_json(sv));
+  out.update(jobs_json(sv.jobs()));
+  return out;
+}
+
+}  // namespace bcs::web
