@@ -1,21 +1,25 @@
 #pragma once
 // Verification of a branched cover against its base and field (always on, cheap). Every
 // figure on the cover side is measured from the cover's own halfedges and per-face
-// directions, never taken from the formula it is compared with:
-//  - structure: sizes, closed (every halfedge glued), orientable (twins run opposite),
-//    manifold (each cover vertex's corners form exactly one fan);
+// directions, never taken from the formula it is compared with. The checks, in the order
+// they run (one function each in verify_cover.cpp; a failed one stops those that need it):
+//  - sizes: the field, the cover and the map agree in their counts, every id is in range;
+//  - closed (every halfedge glued) and orientable (twins run opposite);
 //  - covering map face for face: corner i of a cover face lies over corner i of its base face,
 //    each glued cover edge lies over the base edge, the directions across it differ by that
 //    base edge's matching, and the N faces over a base face carry each direction once;
+//  - manifold: each cover vertex's corners form exactly one fan;
 //  - topology: chi, components (faces joined through glued edges) and the genus of each;
-//    Riemann-Hurwitz chi(B) = N chi(S) - sum_v (N - gcd(k_v, N)) (both sides reported);
-//    for a connected cover of a connected base with first-order singularities also the
-//    paper's g(B) = N g(S) + (S/2 - 1)(N - 1);
-//  - lifts: each base vertex has gcd(k_v, N) preimages, each with e * valence corners; the
-//    lifted N = 1 field (each cover face carries its direction, converted through 3D vectors)
-//    has, at every cover vertex over v, the index (k_v - N)/gcd(k_v, N) + 1 (0 over regular
-//    vertices), measured with principal matching on the cover (Poincare-Hopf on the cover is
-//    checked with it).
+//  - preimages: each base vertex has gcd(k_v, N) lifts, each with e * valence corners;
+//  - Riemann-Hurwitz chi(B) = N chi(S) - sum_v (N - gcd(k_v, N)) (both sides reported); for
+//    a connected cover of a connected base with first-order singularities also the paper's
+//    g(B) = N g(S) + (S/2 - 1)(N - 1);
+//  - lifted indices (the second half): the lifted N = 1 field (each cover face carries its
+//    direction, pushed forward onto the cover's own geometry: lifted_field.h) has, at every
+//    cover vertex over v, the index (k_v - N)/gcd(k_v, N) + 1 (0 over regular vertices),
+//    measured with principal matching on the cover (Poincare-Hopf on the cover is checked
+//    with it). The formulas: docs/math.md, sections 5 to 7.
+// At most 20 failures are listed, then one line with how many more.
 #include <memory>
 #include <optional>
 #include <string>

@@ -1,10 +1,8 @@
 #pragma once
 // The lifted field (the N = 1 field a cover carries: on each cover face its direction of the
-// base's N-RoSy field) on a realization. Each face's vector is pushed forward through the
-// affine map from its base face onto the realized face, so it turns with a turned layer and
-// shears with a smoothed face: the field the realized surface really carries. Projecting the
-// base's 3D vector onto the moved face instead (as the cover check does for moved
-// positions) is meaningless once a face turns, and its measured indices fail.
+// base's N-RoSy field) on a realization, pushed forward onto each realized face as the cover
+// check does for moved positions (core/cover/lifted_field.h): it turns with a turned layer
+// and shears with a smoothed face, the field the realized surface really carries.
 #include <vector>
 
 #include "core/cover/branched_cover.h"

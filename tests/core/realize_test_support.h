@@ -29,17 +29,18 @@ inline bcs::CoverReport check_realized(const bcs::VerifiedCover& c, const std::v
   return bcs::check_cover(c.safe.mesh, c.safe.field, realized, base_face, direction, c.cover.base_vertex);
 }
 
-// Topology measured on a realization: the structural half of the existing check (geometry
-// free: sizes, gluing, manifold, chi, genus, Riemann-Hurwitz) must hold as on the cover; the
-// lifted indices are measured on the realized geometry with the field pushed forward.
+// The whole check on a realization: the structural half (geometry free: sizes, gluing,
+// manifold, chi, genus, Riemann-Hurwitz) as on the cover, and the lifted indices measured on
+// the realized geometry with the field pushed forward (core/cover/lifted_field.h); then the
+// same indices again through realized_lifted_indices, against the formula computed here.
 inline void expect_cover_topology(const bcs::VerifiedCover& c, const std::vector<bcs::Vec3>& positions) {
   const bcs::CoverReport r = check_realized(c, positions);
   EXPECT_TRUE(r.closed && r.orientable && r.manifold && r.covering_map && r.riemann_hurwitz_holds);
+  EXPECT_TRUE(r.lifted_indices);
+  EXPECT_TRUE(r.ok()) << (r.failures.empty() ? "" : r.failures.front());
   EXPECT_EQ(r.chi_cover, c.report.chi_cover);
   EXPECT_EQ(r.components, c.report.components);
   EXPECT_EQ(r.components_genus, c.report.components_genus);
-  for (const std::string& f : r.failures)  // the check's own lifted half projects, see realized_field.h
-    EXPECT_TRUE(f.find("lifted index") != std::string::npos || f.find("more failures") != std::string::npos) << f;
   bcs::SurfaceMesh realized = c.cover.mesh;
   realized.positions() = positions;
   const std::vector<int> index = bcs::realized_lifted_indices(c.cover, c.safe.mesh, c.safe.field, realized);
