@@ -70,18 +70,42 @@ std::vector<bool> degenerate_face_mask(const TriangleSoup& s) {
   return mask;
 }
 
-ValidationReport validate(const TriangleSoup& s) {
-  ValidationReport r;
-  r.name = s.name;
-  const int nv = static_cast<int>(s.positions.size());
-  const int nf = static_cast<int>(s.triangles.size());
+namespace {
+
+// The soup being validated, what the checks share, and the report they fill.
+struct SoupCheck {
+  const TriangleSoup& s;
+  ValidationReport& r;
+  int nv, nf;
+  SoupEdges se;
+  std::vector<bool> proper;  // per face: three in-range, distinct vertex ids
+  int proper_faces = 0;
+  std::vector<int> comp_id;  // per proper face: its component (index into r.component_reports)
+
+  SoupCheck(const TriangleSoup& soup, ValidationReport& report)
+      : s(soup), r(report), nv(static_cast<int>(soup.positions.size())), nf(static_cast<int>(soup.triangles.size())),
+        se(build_soup_edges(soup)) {}
+  int component_of_edge(int e) const { return comp_id[*se.begin(e) / 3]; }
+
+  void count_vertices_and_faces();
+  void count_duplicate_faces();
+  void label_components();
+  void count_component_vertices();
+  void check_edges();
+  void measure_boundary_loops(UnionFind& boundary_graph);
+  void check_pinch_vertices();
+  void check_orientation();
+  void measure_euler_and_genus();
+};
+
+// Sizes, non-finite vertices, proper / invalid / degenerate faces, unused vertices.
+void SoupCheck::count_vertices_and_faces() {
   r.V = nv;
   r.F = nf;
+  r.E = se.num_edges();
   for (const auto& p : s.positions) r.nonfinite_vertices += finite(p) ? 0 : 1;
-
-  std::vector<bool> proper(nf);
+  proper.assign(nf, false);
   std::vector<bool> used(nv, false);
-  int proper_faces = 0;
   for (int f = 0; f < nf; ++f) {
     const auto& t = s.triangles[f];
     proper[f] = is_proper_face(t, nv);
@@ -95,10 +119,10 @@ ValidationReport validate(const TriangleSoup& s) {
   }
   for (int v = 0; v < nv; ++v) r.unused_vertices += used[v] ? 0 : 1;
   for (bool d : degenerate_face_mask(s)) r.degenerate_faces += d ? 1 : 0;
-  const SoupEdges se = build_soup_edges(s);
-  r.E = se.num_edges();
+}
 
-  // Duplicates share every edge, so compare only the faces on each face's first edge.
+// Duplicates share every edge, so compare only the faces on each face's first edge.
+void SoupCheck::count_duplicate_faces() {
   for (int f = 0; f < nf; ++f) {
     if (!proper[f]) continue;
     auto key = s.triangles[f];
@@ -113,12 +137,14 @@ ValidationReport validate(const TriangleSoup& s) {
       }
     }
   }
+}
 
-  // Components: faces joined through shared edges.
+// Components: faces joined through shared edges, with their face counts.
+void SoupCheck::label_components() {
   UnionFind comp(nf);
   for (int e = 0; e < se.num_edges(); ++e)
     for (const int* h = se.begin(e) + 1; h != se.end(e); ++h) comp.unite(*se.begin(e) / 3, *h / 3);
-  std::vector<int> comp_id(nf, -1);
+  comp_id.assign(nf, -1);
   std::vector<int> root_to_comp(nf, -1);
   for (int f = 0; f < nf; ++f) {
     if (!proper[f]) continue;
@@ -130,141 +156,157 @@ ValidationReport validate(const TriangleSoup& s) {
     comp_id[f] = root_to_comp[root];
     ++r.component_reports[comp_id[f]].faces;
   }
-  auto comp_of_edge = [&](int e) { return comp_id[*se.begin(e) / 3]; };
+}
+
+// Vertices per component. A vertex normally touches one; the rare vertex shared by several
+// (a pinch between components) is counted once in each.
+void SoupCheck::count_component_vertices() {
   auto& cr = r.component_reports;
+  std::vector<int> vertex_comp(nv, -1);  // -2: several components
+  for (int f = 0; f < nf; ++f)
+    if (proper[f])
+      for (int v : s.triangles[f]) vertex_comp[v] = vertex_comp[v] == -1 || vertex_comp[v] == comp_id[f] ? comp_id[f] : -2;
+  std::vector<std::pair<int, int>> shared;  // (component, vertex) for the rare ones
+  for (int f = 0; f < nf; ++f)
+    if (proper[f])
+      for (int v : s.triangles[f])
+        if (vertex_comp[v] == -2) shared.emplace_back(comp_id[f], v);
+  std::sort(shared.begin(), shared.end());
+  shared.erase(std::unique(shared.begin(), shared.end()), shared.end());
+  for (int v = 0; v < nv; ++v)
+    if (vertex_comp[v] >= 0) ++cr[vertex_comp[v]].vertices;
+  for (const auto& [c, v] : shared) ++cr[c].vertices;
+}
 
-  // Vertices per component. A vertex normally touches one; the rare vertex shared by
-  // several (a pinch between components) is counted once in each.
-  {
-    std::vector<int> vertex_comp(nv, -1);  // -2: several components
-    for (int f = 0; f < nf; ++f)
-      if (proper[f])
-        for (int v : s.triangles[f])
-          vertex_comp[v] = vertex_comp[v] == -1 || vertex_comp[v] == comp_id[f] ? comp_id[f] : -2;
-    std::vector<std::pair<int, int>> shared;  // (component, vertex) for the rare ones
-    for (int f = 0; f < nf; ++f)
-      if (proper[f])
-        for (int v : s.triangles[f])
-          if (vertex_comp[v] == -2) shared.emplace_back(comp_id[f], v);
-    std::sort(shared.begin(), shared.end());
-    shared.erase(std::unique(shared.begin(), shared.end()), shared.end());
-    for (int v = 0; v < nv; ++v)
-      if (vertex_comp[v] >= 0) ++cr[vertex_comp[v]].vertices;
-    for (const auto& [c, v] : shared) ++cr[c].vertices;
-  }
-
-  // Edges: manifoldness and boundary.
+// Edges per component, non-manifold edges (more than two faces), boundary edges and loops.
+void SoupCheck::check_edges() {
+  auto& cr = r.component_reports;
   UnionFind boundary_graph(nv);
-  std::vector<int> boundary_degree(nv, 0);
   for (int e = 0; e < se.num_edges(); ++e) {
-    ++cr[comp_of_edge(e)].edges;
+    ++cr[component_of_edge(e)].edges;
     const int k = se.num_faces_on(e);
     if (k > 2) {
       ++r.nonmanifold_edges;
-      cr[comp_of_edge(e)].manifold = false;
+      cr[component_of_edge(e)].manifold = false;
     } else if (k == 1) {
       ++r.boundary_edges;
       boundary_graph.unite(se.vertices[e][0], se.vertices[e][1]);
-      ++boundary_degree[se.vertices[e][0]];
-      ++boundary_degree[se.vertices[e][1]];
     }
   }
-  {
-    // Loop lengths: boundary edges per connected piece of the boundary graph.
-    std::vector<int> loop_of_root(nv, -1);
-    std::vector<int> loop_comp;
-    for (int e = 0; e < se.num_edges(); ++e) {
-      if (se.num_faces_on(e) != 1) continue;
-      const int root = boundary_graph.find(se.vertices[e][0]);
-      if (loop_of_root[root] < 0) {
-        loop_of_root[root] = static_cast<int>(r.boundary_loop_lengths.size());
-        r.boundary_loop_lengths.push_back(0);
-        ++cr[comp_of_edge(e)].boundary_loops;
-      }
-      ++r.boundary_loop_lengths[loop_of_root[root]];
-    }
-    std::sort(r.boundary_loop_lengths.rbegin(), r.boundary_loop_lengths.rend());
-  }
+  measure_boundary_loops(boundary_graph);
+}
 
-  // Pinch vertices. A component is non-manifold only where one vertex has several fans
-  // inside it (two spheres touching at a point are two manifold components and one pinch).
-  {
-    const std::vector<int> fan_roots = fan_root_corners(s, se);
-    std::vector<int> fans(nv, 0);
-    std::vector<std::pair<int, int>> vertex_comp;  // (vertex, component) per fan
-    for (int c : fan_roots) {
-      const int v = s.triangles[c / 3][c % 3];
-      ++fans[v];
-      vertex_comp.emplace_back(v, comp_id[c / 3]);
+// Loop lengths: boundary edges per connected piece of the boundary graph, longest first.
+void SoupCheck::measure_boundary_loops(UnionFind& boundary_graph) {
+  std::vector<int> loop_of_root(nv, -1);
+  for (int e = 0; e < se.num_edges(); ++e) {
+    if (se.num_faces_on(e) != 1) continue;
+    const int root = boundary_graph.find(se.vertices[e][0]);
+    if (loop_of_root[root] < 0) {
+      loop_of_root[root] = static_cast<int>(r.boundary_loop_lengths.size());
+      r.boundary_loop_lengths.push_back(0);
+      ++r.component_reports[component_of_edge(e)].boundary_loops;
     }
-    for (int v = 0; v < nv; ++v) r.nonmanifold_vertices += fans[v] > 1 ? 1 : 0;
-    std::sort(vertex_comp.begin(), vertex_comp.end());
-    for (size_t i = 1; i < vertex_comp.size(); ++i)
-      if (vertex_comp[i] == vertex_comp[i - 1]) cr[vertex_comp[i].second].manifold = false;
+    ++r.boundary_loop_lengths[loop_of_root[root]];
   }
+  std::sort(r.boundary_loop_lengths.rbegin(), r.boundary_loop_lengths.rend());
+}
 
-  // Orientation: propagate a sign per face over two-face edges (BFS); a conflict means a
-  // non-orientable component, a flipped neighbour an inconsistent one.
-  {
-    std::vector<int> sign(nf, 0);
-    // Adjacency through two-face edges: (neighbour, same_direction).
-    std::vector<int> adj_first(nf + 1, 0);
-    std::vector<std::pair<int, bool>> adj_list;
-    {
-      std::vector<std::array<int, 3>> links;  // (f, g, same)
-      for (int e = 0; e < se.num_edges(); ++e) {
-        if (se.num_faces_on(e) != 2) continue;
-        const int h0 = se.begin(e)[0], h1 = se.begin(e)[1];
-        const bool same = soup_tail(s, h0) == soup_tail(s, h1);
-        if (same) {
-          r.consistently_oriented = false;
-          cr[comp_of_edge(e)].consistently_oriented = false;
+// Pinch vertices. A component is non-manifold only where one vertex has several fans inside
+// it (two spheres touching at a point are two manifold components and one pinch).
+void SoupCheck::check_pinch_vertices() {
+  const std::vector<int> fan_roots = fan_root_corners(s, se);
+  std::vector<int> fans(nv, 0);
+  std::vector<std::pair<int, int>> vertex_comp;  // (vertex, component) per fan
+  for (int c : fan_roots) {
+    const int v = s.triangles[c / 3][c % 3];
+    ++fans[v];
+    vertex_comp.emplace_back(v, comp_id[c / 3]);
+  }
+  for (int v = 0; v < nv; ++v) r.nonmanifold_vertices += fans[v] > 1 ? 1 : 0;
+  std::sort(vertex_comp.begin(), vertex_comp.end());
+  for (size_t i = 1; i < vertex_comp.size(); ++i)
+    if (vertex_comp[i] == vertex_comp[i - 1]) r.component_reports[vertex_comp[i].second].manifold = false;
+}
+
+// Orientation: propagate a sign per face over two-face edges (BFS); a conflict means a
+// non-orientable component, a flipped neighbour an inconsistent one.
+void SoupCheck::check_orientation() {
+  auto& cr = r.component_reports;
+  // Adjacency through two-face edges (CSR): (neighbour, same direction along the edge).
+  std::vector<int> adj_first(nf + 1, 0);
+  std::vector<std::pair<int, bool>> adj_list;
+  std::vector<std::array<int, 3>> links;  // (f, g, same)
+  for (int e = 0; e < se.num_edges(); ++e) {
+    if (se.num_faces_on(e) != 2) continue;
+    const int h0 = se.begin(e)[0], h1 = se.begin(e)[1];
+    const bool same = soup_tail(s, h0) == soup_tail(s, h1);
+    if (same) {
+      r.consistently_oriented = false;
+      cr[component_of_edge(e)].consistently_oriented = false;
+    }
+    links.push_back({h0 / 3, h1 / 3, same});
+    links.push_back({h1 / 3, h0 / 3, same});
+  }
+  for (const auto& l : links) ++adj_first[l[0] + 1];
+  for (int f = 0; f < nf; ++f) adj_first[f + 1] += adj_first[f];
+  adj_list.resize(links.size());
+  std::vector<int> fill(adj_first.begin(), adj_first.end() - 1);
+  for (const auto& l : links) adj_list[fill[l[0]]++] = {l[1], l[2] != 0};
+
+  std::vector<int> sign(nf, 0);
+  std::deque<int> queue;
+  for (int f0 = 0; f0 < nf; ++f0) {
+    if (!proper[f0] || sign[f0] != 0) continue;
+    sign[f0] = 1;
+    queue.push_back(f0);
+    while (!queue.empty()) {
+      const int f = queue.front();
+      queue.pop_front();
+      for (int i = adj_first[f]; i < adj_first[f + 1]; ++i) {
+        const auto [g, same] = adj_list[i];
+        const int want = same ? -sign[f] : sign[f];
+        if (sign[g] == 0) {
+          sign[g] = want;
+          queue.push_back(g);
+        } else if (sign[g] != want) {
+          r.orientable = false;
+          cr[comp_id[f]].orientable = false;
         }
-        links.push_back({h0 / 3, h1 / 3, same});
-        links.push_back({h1 / 3, h0 / 3, same});
-      }
-      for (const auto& l : links) ++adj_first[l[0] + 1];
-      for (int f = 0; f < nf; ++f) adj_first[f + 1] += adj_first[f];
-      adj_list.resize(links.size());
-      std::vector<int> fill(adj_first.begin(), adj_first.end() - 1);
-      for (const auto& l : links) adj_list[fill[l[0]]++] = {l[1], l[2] != 0};
-    }
-    std::deque<int> queue;
-    for (int f0 = 0; f0 < nf; ++f0) {
-      if (!proper[f0] || sign[f0] != 0) continue;
-      sign[f0] = 1;
-      queue.push_back(f0);
-      while (!queue.empty()) {
-        const int f = queue.front();
-        queue.pop_front();
-        for (int i = adj_first[f]; i < adj_first[f + 1]; ++i) {
-          const auto [g, same] = adj_list[i];
-          const int want = same ? -sign[f] : sign[f];
-          if (sign[g] == 0) {
-            sign[g] = want;
-            queue.push_back(g);
-          } else if (sign[g] != want) {
-            r.orientable = false;
-            cr[comp_id[f]].orientable = false;
-          }
-        }
       }
     }
   }
+}
 
-  // Euler characteristic and genus, whole and per component.
-  const int used_vertices = nv - r.unused_vertices;
-  r.chi = used_vertices - r.E + proper_faces;
+// Euler characteristic and genus, whole and per component (largest component first).
+void SoupCheck::measure_euler_and_genus() {
+  auto& cr = r.component_reports;
+  r.chi = (nv - r.unused_vertices) - r.E + proper_faces;
   for (auto& c : cr) {
     c.chi = c.vertices - c.edges + c.faces;
-    if (c.manifold && c.orientable && (2 - c.chi - c.boundary_loops) % 2 == 0)
-      c.genus = (2 - c.chi - c.boundary_loops) / 2;
+    if (c.manifold && c.orientable && (2 - c.chi - c.boundary_loops) % 2 == 0) c.genus = (2 - c.chi - c.boundary_loops) / 2;
   }
   std::stable_sort(cr.begin(), cr.end(), [](const auto& a, const auto& b) { return a.faces > b.faces; });
   r.components = static_cast<int>(cr.size());
-  if (r.components == 1 && r.closed() && r.manifold() && r.orientable && r.invalid_faces == 0 &&
-      r.nonfinite_vertices == 0 && cr[0].genus)
+  if (r.components == 1 && r.closed() && r.manifold() && r.orientable && r.invalid_faces == 0 && r.nonfinite_vertices == 0 &&
+      cr[0].genus)
     r.genus = cr[0].genus;
+}
+
+}  // namespace
+
+ValidationReport validate(const TriangleSoup& s) {
+  ValidationReport r;
+  r.name = s.name;
+  SoupCheck check(s, r);
+  check.count_vertices_and_faces();
+  check.count_duplicate_faces();
+  check.label_components();
+  check.count_component_vertices();
+  check.check_edges();
+  check.check_pinch_vertices();
+  check.check_orientation();
+  check.measure_euler_and_genus();
   return r;
 }
 

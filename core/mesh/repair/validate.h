@@ -1,16 +1,22 @@
 #pragma once
 // Validation report for ANY triangle soup (open, non-manifold, inconsistent, with NaNs):
-// what a person needs to know before asking for a field or a cover.
-//
-// Conventions: only proper faces (three in-range, distinct vertex ids) enter connectivity;
-// faces with an out-of-range id are `invalid_faces`, faces repeating an id count among the
-// `degenerate_faces` (with zero-area ones). E counts distinct vertex pairs of proper faces;
-// chi = (used vertices) - E + (proper faces), so unused vertices are reported apart and do
-// not change chi. Components are faces joined through shared edges. Boundary loops are the
-// connected pieces of the boundary edges (edges with one face): exact for a manifold mesh,
-// a lower bound where loops touch at a pinch vertex. A non-manifold (pinch) vertex is one
-// whose faces form more than one fan (faces joined through edges at that vertex).
-// Orientability and consistency are judged over edges with exactly two faces.
+// what a person needs to know before asking for a field or a cover. The checks, in the order
+// validate runs them (one function each in validate.cpp), with their conventions:
+//  - vertices and faces: only proper faces (three in-range, distinct vertex ids) enter
+//    connectivity; faces with an out-of-range id are `invalid_faces`, faces repeating an id
+//    count among the `degenerate_faces` (with zero-area ones); unused vertices are counted
+//    apart; E counts distinct vertex pairs of proper faces;
+//  - duplicate faces: the same vertex set as an earlier face;
+//  - components: faces joined through shared edges, and their vertices (a vertex shared by
+//    several components, a pinch between them, counts in each);
+//  - edges: non-manifold (more than two faces) and boundary (one face) edges; boundary loops
+//    are the connected pieces of the boundary edges: exact for a manifold mesh, a lower bound
+//    where loops touch at a pinch vertex;
+//  - pinch vertices: a non-manifold vertex is one whose faces form more than one fan (faces
+//    joined through edges at that vertex);
+//  - orientation: orientability and consistency, judged over edges with exactly two faces;
+//  - Euler characteristic and genus: chi = (used vertices) - E + (proper faces), so unused
+//    vertices do not change it; the genus per component and of the whole soup.
 #include <optional>
 #include <string>
 #include <vector>
