@@ -8,6 +8,7 @@
 #include "cli/commands.h"
 #include "cli/cover_report_json.h"
 #include "cli/field_input.h"
+#include "cli/json_report.h"
 #include "cli/mesh_input.h"
 #include "core/common/error.h"
 #include "core/common/stopwatch.h"
@@ -69,17 +70,10 @@ void write_text(const std::string& path, const std::string& text, const char* wh
 }  // namespace
 
 int run_cover(const std::vector<std::string>& argv) {
-  std::set<std::string> with_value = {"out", "map", "base-out", "field-out", "cut-graph", "report", "realization", "layers",
-                                      "max-memory", "seed"},
-                        flags = {"json", "help"};
-  add_mesh_input_options(with_value, flags);
-  add_field_input_options(with_value, flags);
-  const Args args(argv, with_value, flags);
-  if (args.has("help")) {
-    std::printf("%s\n%s\n%s", kHelp, field_input_help(), mesh_input_help());
-    return 0;
-  }
-  if (args.positional().size() != 1) throw Error("bcs cover needs exactly one MESH file (see bcs cover --help)");
+  const std::optional<Args> parsed = parse_field_command(
+      argv, {"out", "map", "base-out", "field-out", "cut-graph", "realization", "layers", "max-memory", "seed"}, {}, "cover", kHelp);
+  if (!parsed) return 0;
+  const Args& args = *parsed;
   const auto out = args.value("out");
   if (!out) throw Error("--out COVER.obj|.ply|.glb is required");
   const MeshFormat out_format = mesh_format_from_path(*out);
@@ -152,11 +146,7 @@ int run_cover(const std::vector<std::string>& argv) {
   j["repairs"] = loaded.input.report;
   j["timings_ms"] = {{"load", load_ms},          {"field", in.solve_ms}, {"safe_base", safe_ms},
                      {"construction", build_ms}, {"verification", verify_ms}, {"output", out_ms}};
-  if (auto r = args.value("report")) write_text(*r, j.dump(2) + "\n", "report");
-  if (args.has("json")) {
-    std::printf("%s\n", j.dump(2).c_str());
-    return 0;
-  }
+  if (write_json_report(args, j)) return 0;
   for (const auto& line : loaded.input.report) std::printf("repair: %s\n", line.c_str());
   std::printf("%d-fold branched cover of %d faces (chi %d, %d faces added by refinement): %d faces, %d vertices\n", N,
               safe.mesh.num_faces(), report.chi_base, in.faces_added + safe.faces_added, report.faces, report.vertices);

@@ -7,6 +7,7 @@
 
 #include "cli/commands.h"
 #include "cli/field_input.h"
+#include "cli/json_report.h"
 #include "cli/mesh_input.h"
 #include "core/common/error.h"
 #include "core/common/stopwatch.h"
@@ -17,6 +18,9 @@
 namespace bcs::cli {
 
 namespace {
+
+// The text report lists this many singularities (--json lists all).
+constexpr size_t kSingularitiesListed = 20;
 
 const char* kHelp =
     "usage: bcs field MESH --n N (--smoothest | --singularities SPEC [--holonomy H] | --field IN.rosy)\n"
@@ -34,15 +38,9 @@ const char* kHelp =
 }  // namespace
 
 int run_field(const std::vector<std::string>& argv) {
-  std::set<std::string> with_value = {"out", "mesh-out", "report"}, flags = {"json", "help"};
-  add_mesh_input_options(with_value, flags);
-  add_field_input_options(with_value, flags);
-  const Args args(argv, with_value, flags);
-  if (args.has("help")) {
-    std::printf("%s\n%s\n%s", kHelp, field_input_help(), mesh_input_help());
-    return 0;
-  }
-  if (args.positional().size() != 1) throw Error("bcs field needs exactly one MESH file (see bcs field --help)");
+  const std::optional<Args> parsed = parse_field_command(argv, {"out", "mesh-out"}, {}, "field", kHelp);
+  if (!parsed) return 0;
+  const Args& args = *parsed;
   const auto t_load = std::chrono::steady_clock::now();
   ClosedMeshInput loaded = load_closed_manifold(args.positional()[0], args);
   const double load_ms = ms_since(t_load);
@@ -85,17 +83,10 @@ int run_field(const std::vector<std::string>& argv) {
   j["energy"] = a.energy;
   j["repairs"] = loaded.input.report;
   j["timings_ms"] = {{"load", load_ms}, {"solve", in.solve_ms}, {"write", write_ms}, {"analyse", analyse_ms}};
-  if (auto r = args.value("report")) {
-    std::ofstream f(*r);
-    if (!(f << j.dump(2) << "\n")) throw Error(*r + ": cannot write the report");
-  }
   if (in.faces_added > 0 && args.has("out") && !args.has("mesh-out"))
     std::fprintf(stderr, "bcs: note: the mesh was refined (%d faces added) and the field refers to the refined mesh: write it with --mesh-out\n",
                  in.faces_added);
-  if (args.has("json")) {
-    std::printf("%s\n", j.dump(2).c_str());
-    return 0;
-  }
+  if (write_json_report(args, j)) return 0;
   for (const auto& line : loaded.input.report) std::printf("repair: %s\n", line.c_str());
   std::printf("%d-RoSy field (%s) on %d vertices, %d faces (chi %d)%s\n", a.N, in.source.c_str(), in.mesh.num_vertices(),
               in.mesh.num_faces(), chi,
@@ -104,8 +95,8 @@ int run_field(const std::vector<std::string>& argv) {
               a.poincare_hopf ? "holds" : "FAILS");
   size_t shown = 0;
   for (const auto& s : a.singularities) {
-    if (++shown > 20) {
-      std::printf("  ... (%zu more; --json lists all)\n", a.singularities.size() - 20);
+    if (++shown > kSingularitiesListed) {
+      std::printf("  ... (%zu more; --json lists all)\n", a.singularities.size() - kSingularitiesListed);
       break;
     }
     std::printf("  vertex %d: index %s\n", s.vertex, index_string(s.k, a.N).c_str());

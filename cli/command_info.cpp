@@ -4,6 +4,7 @@
 
 #include "cli/args.h"
 #include "cli/commands.h"
+#include "cli/json_report.h"
 #include "cli/mesh_input.h"
 #include "core/common/error.h"
 #include "core/mesh/io/mesh_io.h"
@@ -57,16 +58,7 @@ int run_info(const std::vector<std::string>& argv) {
     write_mesh(*out, in.soup);
     j["written"] = *out;
   }
-  if (auto file = args.value("report")) {
-    std::ofstream f(*file);
-    if (!f) throw Error("cannot write the report to " + *file);
-    f << j.dump(2) << "\n";
-    if (!f) throw Error("cannot write the report to " + *file);
-  }
-  if (args.has("json")) {
-    std::printf("%s\n", j.dump(2).c_str());
-    return 0;
-  }
+  if (write_json_report(args, j)) return 0;
   for (const auto& line : in.report) std::printf("%s\n", line.c_str());
   std::printf("%s", report_text(report).c_str());
   if (auto out = args.value("out"))

@@ -1,8 +1,10 @@
 #include "cli/field_input.h"
 
 #include <chrono>
+#include <cstdio>
 #include <optional>
 
+#include "cli/mesh_input.h"
 #include "core/common/error.h"
 #include "core/field/designed_field.h"
 #include "core/field/rosy_file.h"
@@ -70,6 +72,22 @@ std::vector<std::pair<int, int>> parse_holonomy_spec(const std::string& spec, in
       throw Error("--holonomy: generator " + std::to_string(g) + " does not exist (this surface has " +
                   std::to_string(ng) + " generators" + (ng ? ", 0.." + std::to_string(ng - 1) : "") + ")");
   return pairs;
+}
+
+std::optional<Args> parse_field_command(const std::vector<std::string>& argv, std::set<std::string> with_value,
+                                        std::set<std::string> flags, const char* command, const char* help) {
+  with_value.insert("report");
+  flags.insert({"json", "help"});
+  add_mesh_input_options(with_value, flags);
+  add_field_input_options(with_value, flags);
+  Args args(argv, with_value, flags);
+  if (args.has("help")) {
+    std::printf("%s\n%s\n%s", help, field_input_help(), mesh_input_help());
+    return std::nullopt;
+  }
+  if (args.positional().size() != 1)
+    throw Error(std::string("bcs ") + command + " needs exactly one MESH file (see bcs " + command + " --help)");
+  return args;
 }
 
 FieldInput field_from_args(SurfaceMesh input, const Args& args) {

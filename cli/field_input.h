@@ -2,6 +2,7 @@
 // The field options shared by `bcs field` and `bcs cover`: --n N with one of --smoothest,
 // --singularities SPEC [--holonomy H], --field IN.rosy; and --no-refine. One parser, one help
 // text, so both commands accept exactly the same field requests.
+#include <optional>
 #include <set>
 #include <string>
 #include <vector>
@@ -15,6 +16,13 @@ namespace bcs::cli {
 
 void add_field_input_options(std::set<std::string>& with_value, std::set<std::string>& flags);
 const char* field_input_help();
+
+// The start `bcs field` and `bcs cover` share: `with_value` and `flags` are the command's own
+// options; --json, --report FILE, --help and the mesh and field options are added. Prints
+// `help` followed by the field and mesh option texts for --help (then nullopt); throws Error
+// unless exactly one MESH is given.
+std::optional<Args> parse_field_command(const std::vector<std::string>& argv, std::set<std::string> with_value,
+                                        std::set<std::string> flags, const char* command, const char* help);
 
 // SPEC = comma-separated VERTEX:K (0-based ids), e.g. "12:1,873:-1"; H = GENERATOR:K.
 std::vector<Singularity> parse_singularity_spec(const std::string& spec, int num_vertices);

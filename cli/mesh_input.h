@@ -20,10 +20,10 @@ void add_mesh_input_options(std::set<std::string>& with_value, std::set<std::str
 const char* mesh_input_help();
 
 struct MeshInput {
-  TriangleSoup soup;                 // as read, then repaired
-  std::vector<RepairReport> repairs;   // what each requested repair did
-  std::vector<std::string> report;   // one line per repair, for people
-  bool renumbered = false;           // some repair (or welding) changed vertex ids
+  TriangleSoup soup;                  // as read, then repaired
+  std::vector<RepairReport> repairs;  // what each requested repair did
+  std::vector<std::string> report;    // one line per repair, for people
+  bool renumbered = false;            // some repair (or welding) changed vertex ids
 };
 
 // Reads `path` (throws ParseError for an unreadable file) and applies the requested repairs.

@@ -77,7 +77,7 @@ TEST(InfoCli, BrokenButReadableMeshesExitZeroAndSaySo) {
   EXPECT_EQ(j.at("boundary_loops"), 1);
   r = bcs("info " + data("bad_nonmanifold_vertex_hourglass_ico.obj"));
   ASSERT_EQ(r.status, 0) << r.err;
-  EXPECT_NE(r.out.find("1 non-manifold (pinch) vertex"), std::string::npos) << r.out;
+  EXPECT_NE(r.out.find("1 non-manifold vertex (pinch points"), std::string::npos) << r.out;
 }
 
 TEST(InfoCli, UnreadableFilesExitNonZeroWithOneLine) {

@@ -5,6 +5,7 @@
 #include <limits>
 
 #include "core/mesh/primitives.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 #include "core/mesh/repair/validation_report_format.h"
 #include "tests/core/soup_builders.h"
 
@@ -151,4 +152,29 @@ TEST(ValidationReportFormat, TextNamesProblemsAndFixes) {
   EXPECT_NE(t.find("boundary loops 1 (edges: 3)"), std::string::npos) << t;
   EXPECT_NE(t.find("--fill-holes"), std::string::npos) << t;
   EXPECT_NE(report_text(validate(make_icosphere(80))).find("genus 0"), std::string::npos);
+}
+
+TEST(ValidationReportFormat, TextListsEveryProblemTheGateSeesInItsOrderThenDuplicates) {
+  auto s = test::tetrahedron();
+  s.triangles.pop_back();                   // open
+  s.triangles.push_back(s.triangles[0]);    // a duplicate face
+  s.positions.push_back(Vec3(5, 5, 5));     // an unused vertex
+  const ValidationReport r = validate(s);
+  const std::vector<std::string> gate = closed_manifold_problems(r);
+  // The removed face's edge with face 0 now has face 0 and its copy, running the same way.
+  ASSERT_EQ(gate.size(), 4u);
+  EXPECT_EQ(gate[0].rfind("mesh has 2 non-manifold edges (edges with more than two faces)", 0), 0u) << gate[0];
+  EXPECT_EQ(gate[1], "mesh has 1 boundary loop (2 edges): branched covers need a closed surface; add --fill-holes");
+  EXPECT_EQ(gate[2].rfind("mesh faces are not consistently oriented", 0), 0u) << gate[2];
+  EXPECT_EQ(gate[3], "mesh has 1 unused vertex (in no face): add --drop-unused (it renumbers the vertices)");
+  EXPECT_EQ(closed_manifold_problem(r), gate[0]);
+  const std::string t = report_text(r);
+  size_t at = 0;
+  for (const std::string& line : gate) {
+    const size_t found = t.find("  problem: " + line + "\n", at);
+    ASSERT_NE(found, std::string::npos) << line << "\n" << t;
+    at = found;
+  }
+  EXPECT_NE(t.find("  problem: 1 duplicate face", at), std::string::npos) << t;
+  EXPECT_EQ(t.find("ok: a closed"), std::string::npos) << t;
 }

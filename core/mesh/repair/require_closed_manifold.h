@@ -5,6 +5,7 @@
 // and which repair option fixes it (or that none can), e.g.
 //   mesh has 1 boundary loop (56 edges): branched covers need a closed surface; add --fill-holes
 #include <string>
+#include <vector>
 
 #include "core/mesh/repair/validate.h"
 #include "core/mesh/surface_mesh.h"
@@ -12,7 +13,10 @@
 
 namespace bcs {
 
-// The first problem that rules the mesh out, as that one line; empty when it is acceptable.
+// Every problem that rules the mesh out, one line each, the one to fix first first (the text
+// report of validation_report_format.h lists them all).
+std::vector<std::string> closed_manifold_problems(const ValidationReport& r);
+// The first of them; empty when the mesh is acceptable.
 std::string closed_manifold_problem(const ValidationReport& r);
 
 // Throws MeshError with closed_manifold_problem(validate(soup)) unless it is empty.

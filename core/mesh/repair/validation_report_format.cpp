@@ -3,9 +3,9 @@
 #include <sstream>
 
 #include "core/common/plural.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 
 namespace bcs {
-
 
 std::string report_text(const ValidationReport& r) {
   std::ostringstream o;
@@ -37,27 +37,11 @@ std::string report_text(const ValidationReport& r) {
     if (r.component_reports.size() > 8) o << " ...";
     o << "\n";
   }
-  // Problems, each with what to do about it.
-  std::vector<std::string> problems;
-  if (r.invalid_faces)
-    problems.push_back(count_noun(r.invalid_faces, "face refers", "faces refer") + " to vertices that do not exist");
-  if (r.nonfinite_vertices)
-    problems.push_back(count_noun(r.nonfinite_vertices, "vertex has", "vertices have") + " NaN or infinite coordinates");
-  if (r.nonmanifold_edges)
-    problems.push_back(count_noun(r.nonmanifold_edges, "non-manifold edge", "non-manifold edges") +
-                       " (more than two faces): repair the mesh in a modelling tool");
-  if (r.nonmanifold_vertices)
-    problems.push_back(count_noun(r.nonmanifold_vertices, "non-manifold (pinch) vertex", "non-manifold (pinch) vertices") +
-                       ": repair the mesh in a modelling tool");
-  if (!r.orientable) problems.push_back("not orientable (a Moebius-like band)");
-  else if (!r.consistently_oriented) problems.push_back("faces are not consistently oriented: add --orient");
-  if (r.boundary_loops()) problems.push_back("open surface: add --fill-holes for a closed one");
-  if (r.degenerate_faces)
-    problems.push_back(count_noun(r.degenerate_faces, "degenerate face", "degenerate faces") + ": add --remove-degenerate");
-  if (r.duplicate_faces) problems.push_back(count_noun(r.duplicate_faces, "duplicate face", "duplicate faces"));
-  if (r.unused_vertices)
-    problems.push_back(count_noun(r.unused_vertices, "unused vertex", "unused vertices") + ": add --drop-unused");
-  if (r.components > 1) problems.push_back("several components: add --largest-component to keep one");
+  // Problems, each with what to do about it: those that rule out fields and covers (the
+  // gate's lines), then duplicates, which only a repair tool cares about.
+  std::vector<std::string> problems = closed_manifold_problems(r);
+  if (r.duplicate_faces)
+    problems.push_back(count_noun(r.duplicate_faces, "duplicate face", "duplicate faces") + " (the vertices of an earlier face)");
   if (problems.empty()) o << "  ok: a closed, connected, orientable manifold\n";
   for (const auto& p : problems) o << "  problem: " << p << "\n";
   return o.str();
