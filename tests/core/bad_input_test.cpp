@@ -14,6 +14,7 @@
 #include "core/mesh/io/mesh_io.h"
 #include "core/mesh/primitives.h"
 #include "tests/core/io_test_files.h"
+#include "tests/core/test_meshes.h"
 
 using namespace bcs;
 using bcs::test::file_bytes;
@@ -262,7 +263,7 @@ TEST(BadInput, GeneratedHugeCasesFailFastOrLoad) {
 TEST(BadInput, FuzzedFilesGiveOnlyParseErrorsOrWellFormedMeshes) {
   std::vector<std::pair<std::string, std::vector<std::uint8_t>>> seeds;
   for (const char* f : {"genus0_tet.obj", "genus1_bob_small.ply", "genus0_box_khronos.gltf"})
-    seeds.emplace_back(f, file_bytes(kData + "/" + f));
+    seeds.emplace_back(f, file_bytes(bcs_test::test_mesh(f).path()));
   const TriangleSoup ico = make_icosphere(80);
   const std::string obj = obj_string(ico);
   seeds.emplace_back("ico.obj", std::vector<std::uint8_t>(obj.begin(), obj.end()));

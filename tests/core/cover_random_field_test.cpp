@@ -54,6 +54,8 @@ TEST(CoverRandomField, EveryCoverPassesVerificationOnPrimitives) {
       ASSERT_NO_THROW(b = build_and_verify(m, field)) << soup.name << " N=" << N;
       long long rhs = static_cast<long long>(N) * m.euler_characteristic();
       for (int x : b.k) rhs -= N - std::gcd(x, N);
+      const SurfaceMesh& c = b.cover.mesh;
+      EXPECT_EQ(c.num_vertices() - c.num_edges() + c.num_faces(), rhs) << soup.name << " N=" << N;
       EXPECT_EQ(b.report.chi_cover, rhs) << soup.name << " N=" << N;
       EXPECT_EQ(b.cover.mesh.num_faces(), N * m.num_faces());
       EXPECT_EQ(b.report.components, b.cover.num_components) << soup.name << " N=" << N;

@@ -1,4 +1,4 @@
-// The sanity figures of math.md with prescribed fields, and the paper's property 8: a 2-RoSy
+// The sanity figures of docs/math.md (section 9) with prescribed fields, and the paper's property 8: a 2-RoSy
 // on the sphere with 2g + 2 singularities has a genus-g cover.
 #include <gtest/gtest.h>
 
@@ -32,8 +32,16 @@ std::vector<Singularity> place(const SurfaceMesh& m, const std::vector<int>& ks,
   return s;
 }
 
-CoverReport cover_of(const SurfaceMesh& m, int N, const std::vector<int>& ks, unsigned seed = 1,
-                     const std::vector<std::optional<int>>& holonomy = {}) {
+// A verified cover, with what the test measures itself: the indices k as principal matching
+// reads the field (on the field mesh, whose vertices keep their ids in the cover base), and
+// the lifts of each cover-base vertex counted from the cover's vertex map.
+struct Sanity {
+  CoverReport report;
+  std::vector<int> k, lifts;
+};
+
+Sanity cover_of(const SurfaceMesh& m, int N, const std::vector<int>& ks, unsigned seed = 1,
+                const std::vector<std::optional<int>>& holonomy = {}) {
   // Designed with refinement where the field would turn by pi/N or more across an edge (index
   // 1 at a valence-6 vertex already needs it for N = 3), so it reads back exactly.
   const auto gens = homology_generators(m).dual_loops;
@@ -44,7 +52,9 @@ CoverReport cover_of(const SurfaceMesh& m, int N, const std::vector<int>& ks, un
   EXPECT_EQ(static_cast<int>(singularities(k).size()), static_cast<int>(ks.size()));
   const VerifiedCover built = build_verified_cover(d.mesh, d.field, k);
   EXPECT_TRUE(singular_edges(built.safe.mesh, built.safe.k).empty());
-  return built.report;
+  std::vector<int> lifts(built.safe.mesh.num_vertices(), 0);
+  for (int v : built.cover.base_vertex) ++lifts[v];
+  return {built.report, k, lifts};
 }
 
 std::vector<int> repeat(int n, int k) { return std::vector<int>(n, k); }
@@ -55,7 +65,7 @@ std::vector<int> join(std::vector<int> a, const std::vector<int>& b) {
 
 }  // namespace
 
-TEST(CoverSanity, MathNotesTable) {
+TEST(CoverSanity, TheSanityFiguresOfDocsMath) {
   const SurfaceMesh sphere = SurfaceMesh::from_soup(make_icosphere(1280));
   const SurfaceMesh torus = SurfaceMesh::from_soup(make_torus(2400));
   struct Row {
@@ -82,15 +92,23 @@ TEST(CoverSanity, MathNotesTable) {
   };
   for (const Row& row : rows) {
     for (unsigned seed : {1u, 2u}) {
-      const CoverReport r = cover_of(*row.base, row.N, row.ks, seed, row.holonomy);
-      EXPECT_EQ(r.chi_cover, row.chi) << "N=" << row.N << " S=" << row.ks.size();
-      EXPECT_EQ(r.components_genus, row.genus) << "N=" << row.N << " S=" << row.ks.size();
+      const Sanity x = cover_of(*row.base, row.N, row.ks, seed, row.holonomy);
+      const CoverReport& r = x.report;
+      SCOPED_TRACE("N=" + std::to_string(row.N) + " S=" + std::to_string(row.ks.size()));
+      EXPECT_EQ(r.chi_cover, row.chi);
+      EXPECT_EQ(r.components_genus, row.genus);
       EXPECT_EQ(r.riemann_hurwitz_rhs, row.chi);
       if (row.genus.size() == 1 && std::abs(row.ks[0]) == 1) EXPECT_EQ(r.handles_formula, row.genus[0]);
+      // gcd(k, N) lifts over each singular vertex, and the lifted index (k - N)/gcd(k, N) + 1,
+      // from the test's own k and count.
+      for (size_t v = 0; v < x.k.size(); ++v)
+        if (x.k[v] != 0) EXPECT_EQ(x.lifts[v], std::gcd(x.k[v], row.N)) << "vertex " << v;
       for (const auto& c : r.ramification) {
-        EXPECT_EQ(c.preimages, std::gcd(c.k, row.N));
-        if (c.k % row.N == 0) EXPECT_EQ(c.e, 1);
-        for (int i : c.lifted_index) EXPECT_EQ(i, c.expected_lifted_index);
+        const int k = x.k[c.base_vertex], d = std::gcd(k, row.N);
+        EXPECT_EQ(c.k, k);
+        if (k % row.N == 0) EXPECT_EQ(c.e, 1);
+        ASSERT_EQ(c.lifted_index.size(), static_cast<size_t>(d));
+        for (int i : c.lifted_index) EXPECT_EQ(i, (k - row.N) / d + 1);
       }
     }
   }
@@ -99,7 +117,7 @@ TEST(CoverSanity, MathNotesTable) {
 TEST(CoverSanity, SphereTwoFoldCoversGiveEveryGenus) {
   const SurfaceMesh sphere = SurfaceMesh::from_soup(make_icosphere(1280));
   for (int g = 1; g <= 8; ++g) {
-    const CoverReport r = cover_of(sphere, 2, join(repeat(g + 3, 1), repeat(g - 1, -1)), 10 + g);
+    const CoverReport r = cover_of(sphere, 2, join(repeat(g + 3, 1), repeat(g - 1, -1)), 10 + g).report;
     EXPECT_EQ(r.components, 1);
     EXPECT_EQ(r.genus, g);
     EXPECT_EQ(r.handles_formula, g);

@@ -5,6 +5,7 @@
 
 #include <cstdint>
 #include <numbers>
+#include <numeric>
 #include <random>
 #include <span>
 
@@ -28,11 +29,14 @@ inline bcs::RosyField random_rosy_field(int num_faces, int N, unsigned seed) {
 }
 
 // Safe base, cover, verification, then the cover written as OBJ text + map text, read back
-// and checked again from the files alone. Returns the report of the built cover.
+// and checked again from the files alone; Riemann-Hurwitz is checked here too, on the file's
+// own V - E + F against N chi(S) - sum (N - gcd(k, N)) from the field's indices. Returns the
+// report of the built cover.
 inline bcs::CoverReport cover_round_trip(const bcs::SurfaceMesh& mesh, const bcs::RosyField& field) {
   using namespace bcs;
   const EdgeMatching mt = principal_matching(mesh, edge_transport(mesh, face_frames(mesh)), field);
-  const VerifiedCover built = build_verified_cover(mesh, field, vertex_index_k(mesh, mt, angle_defects(mesh)));
+  const std::vector<int> k = vertex_index_k(mesh, mt, angle_defects(mesh));
+  const VerifiedCover built = build_verified_cover(mesh, field, k);
   const SafeBase& safe = built.safe;
   const BranchedCover& cover = built.cover;
   const CoverReport& r = built.report;
@@ -44,6 +48,10 @@ inline bcs::CoverReport cover_round_trip(const bcs::SurfaceMesh& mesh, const bcs
   EXPECT_TRUE(again.ok()) << (again.failures.empty() ? "" : again.failures[0]);
   EXPECT_EQ(again.chi_cover, r.chi_cover);
   EXPECT_EQ(again.components_genus, r.components_genus);
+  const int N = field.N;
+  long long rhs = static_cast<long long>(N) * (mesh.num_vertices() - mesh.num_edges() + mesh.num_faces());
+  for (int kv : k) rhs -= N - std::gcd(kv, N);
+  EXPECT_EQ(read.num_vertices() - read.num_edges() + read.num_faces(), rhs) << "Riemann-Hurwitz on the written cover";
   return r;
 }
 

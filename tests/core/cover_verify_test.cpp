@@ -3,6 +3,7 @@
 #include <gtest/gtest.h>
 
 #include <numbers>
+#include <numeric>
 #include <random>
 
 #include "core/common/error.h"
@@ -53,19 +54,35 @@ CoverReport check(const Fixture& x, const SurfaceMesh& mesh) {
 
 }  // namespace
 
-TEST(CoverVerify, TheBuiltCoverPasses) {
+// check_cover reports rather than throws, so each figure here can fail; Riemann-Hurwitz, the
+// preimages and the lifted indices are computed in the test from the cover mesh and the k's.
+TEST(CoverVerify, TheBuiltCoverPassesWithTheFiguresOfTheFormulas) {
   const Fixture x = make(4);
-  const CoverReport r = verify_cover(x.base, x.field, x.cover);
-  EXPECT_TRUE(r.ok());
+  const CoverReport r = check(x, x.cover.mesh);
+  EXPECT_TRUE(r.ok()) << (r.failures.empty() ? "" : r.failures[0]);
   EXPECT_TRUE(r.closed && r.orientable && r.manifold && r.covering_map && r.lifted_indices);
+  const SurfaceMesh& c = x.cover.mesh;
+  const int chi = c.num_vertices() - c.num_edges() + c.num_faces();
+  long long rhs = 4LL * (x.base.num_vertices() - x.base.num_edges() + x.base.num_faces());
+  for (int k : x.k) rhs -= 4 - std::gcd(k, 4);
+  EXPECT_EQ(chi, rhs);
+  EXPECT_EQ(r.riemann_hurwitz_lhs, chi);
+  EXPECT_EQ(r.riemann_hurwitz_rhs, rhs);
   EXPECT_TRUE(r.riemann_hurwitz_holds);
-  EXPECT_EQ(r.riemann_hurwitz_lhs, r.riemann_hurwitz_rhs);
-  EXPECT_FALSE(r.ramification.empty());
-  for (const auto& c : r.ramification) {
-    EXPECT_EQ(c.preimages, c.expected_preimages);
-    ASSERT_EQ(c.lifted_index.size(), c.cover_vertices.size());
-    for (int i : c.lifted_index) EXPECT_EQ(i, c.expected_lifted_index);
+  std::vector<int> over(x.base.num_vertices(), 0);
+  for (int v : x.cover.base_vertex) ++over[v];
+  int singular = 0;
+  for (int k : x.k) singular += k != 0;
+  ASSERT_EQ(static_cast<int>(r.ramification.size()), singular);
+  for (const auto& ram : r.ramification) {
+    const int k = x.k[ram.base_vertex], d = std::gcd(k, 4);
+    EXPECT_EQ(ram.k, k);
+    EXPECT_EQ(ram.preimages, over[ram.base_vertex]);
+    EXPECT_EQ(over[ram.base_vertex], d);
+    ASSERT_EQ(ram.lifted_index.size(), ram.cover_vertices.size());
+    for (int i : ram.lifted_index) EXPECT_EQ(i, (k - 4) / d + 1);
   }
+  EXPECT_NO_THROW(verify_cover(x.base, x.field, x.cover));  // the throwing form agrees
 }
 
 // The colocated cover's lifted indices come from the base's geometry (each cover face is its
@@ -128,8 +145,8 @@ TEST(CoverVerify, AnOpenCoverIsRejected) {
   EXPECT_TRUE(mentions(r, "not closed"));
 }
 
-TEST(CoverVerify, MergedSheetsAreRejected) {
-  // Relabel one sheet of a regular base vertex as another: the twins still pair the same
+TEST(CoverVerify, MergedLiftsAreRejected) {
+  // Relabel one lift of a regular base vertex as another: the twins still pair the same
   // vertices, but that cover vertex now has two fans and the base vertex too few preimages.
   const Fixture x = make(4);
   int v = 0;

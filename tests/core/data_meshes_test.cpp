@@ -1,5 +1,5 @@
-// Validation, repairs and homology over every mesh of tests/data, with the figures of
-// tests/data/CREDITS.md.
+// Validation, repairs and homology over every mesh of tests/data (tests/core/test_meshes.h),
+// with the figures of tests/data/CREDITS.md.
 #include <gtest/gtest.h>
 
 #include <filesystem>
@@ -13,93 +13,78 @@
 #include "core/mesh/repair/require_closed_manifold.h"
 #include "core/mesh/repair/validate.h"
 #include "tests/core/homology_checks.h"
+#include "tests/core/test_meshes.h"
 
 using namespace bcs;
+using bcs_test::TestMesh;
 
 namespace {
 
-struct Expected {
-  int V, F;
-  std::optional<int> genus;  // whole-mesh genus (closed connected orientable manifold)
-  int boundary_loops, nonmanifold_edges, nonmanifold_vertices;
-  bool orientable;
-};
+std::string data(const std::string& name) { return bcs_test::test_mesh(name).path(); }
 
-const std::map<std::string, Expected>& expected() {
-  static const std::map<std::string, Expected> table = {
-      {"genus0_tet.obj", {4, 4, 0, 0, 0, 0, true}},
-      {"genus0_bunny.off", {3485, 6966, 0, 0, 0, 0, true}},
-      {"genus0_box_khronos.gltf", {8, 12, 0, 0, 0, 0, true}},  // welded on load
-      {"genus1_torus.obj", {576, 1152, 1, 0, 0, 0, true}},
-      {"genus1_bob_small.ply", {250, 500, 1, 0, 0, 0, true}},
-      {"genus2_eight.off", {5544, 11092, 2, 0, 0, 0, true}},
-      {"genus3_3holes.off", {3596, 7200, 3, 0, 0, 0, true}},
-      {"genus4_fertility.off", {4494, 9000, 4, 0, 0, 0, true}},
-      {"genus4_thingi_1146164.off", {2056, 4124, 4, 0, 0, 0, true}},
-      {"open_camelhead.off", {11381, 22704, std::nullopt, 1, 0, 0, true}},
-      {"open_chipped-torus.obj", {560, 1102, std::nullopt, 1, 0, 0, true}},
-      {"bad_nonmanifold_edges_triple_vierbein.obj", {75, 108, std::nullopt, 1, 20, 0, true}},
-      {"bad_nonmanifold_vertex_hourglass_ico.obj", {23, 40, std::nullopt, 0, 0, 1, true}},
-      {"bad_nonorientable_moebius.obj", {280, 448, std::nullopt, 1, 0, 0, false}},
-  };
-  return table;
+// The gate's one line for a file, or "accepted".
+std::string gate_message(const std::string& path) {
+  try {
+    require_closed_manifold(read_mesh(path));
+  } catch (const MeshError& e) {
+    return std::string(e.what());
+  }
+  return std::string("accepted");
 }
 
-std::string data(const std::string& name) { return std::string(BCS_TEST_DATA_DIR) + "/" + name; }
+class DataMesh : public ::testing::TestWithParam<TestMesh> {};
+class ClosedDataMesh : public ::testing::TestWithParam<TestMesh> {};
 
 }  // namespace
 
-TEST(DataMeshes, EveryFileHasItsExpectedFigures) {
+TEST(DataMeshes, EveryFileInTheFolderIsListed) {
   int seen = 0;
   for (const auto& entry : std::filesystem::directory_iterator(BCS_TEST_DATA_DIR)) {
     const std::string name = entry.path().filename().string();
     if (entry.path().extension() == ".md") continue;
-    SCOPED_TRACE(name);
-    ASSERT_TRUE(expected().count(name)) << "a test mesh without expected figures";
-    const Expected& x = expected().at(name);
-    const ValidationReport r = validate(read_mesh(entry.path().string()));
-    EXPECT_EQ(r.V, x.V);
-    EXPECT_EQ(r.F, x.F);
-    EXPECT_EQ(r.genus, x.genus);
-    EXPECT_EQ(r.boundary_loops(), x.boundary_loops);
-    EXPECT_EQ(r.nonmanifold_edges, x.nonmanifold_edges);
-    EXPECT_EQ(r.nonmanifold_vertices, x.nonmanifold_vertices);
-    EXPECT_EQ(r.orientable, x.orientable);
-    if (x.genus) {
-      EXPECT_EQ(r.chi, 2 - 2 * *x.genus);
-      EXPECT_EQ(closed_manifold_problem(r), "");
-    } else {
-      EXPECT_NE(closed_manifold_problem(r), "");
-    }
+    EXPECT_NO_THROW(bcs_test::test_mesh(name)) << name << ": a test mesh without expected figures";
     ++seen;
   }
-  EXPECT_EQ(seen, static_cast<int>(expected().size()));
+  EXPECT_EQ(seen, static_cast<int>(bcs_test::test_meshes().size()));
+  EXPECT_EQ(bcs_test::closed_test_meshes().size(), 9u);
+}
+
+TEST_P(DataMesh, ValidationGivesItsCreditedFigures) {
+  const TestMesh& x = GetParam();
+  const ValidationReport r = validate(read_mesh(x.path()));
+  EXPECT_EQ(r.V, x.V);
+  EXPECT_EQ(r.F, x.F);
+  EXPECT_EQ(r.genus, x.genus);
+  EXPECT_EQ(r.boundary_loops(), x.boundary_loops);
+  EXPECT_EQ(r.nonmanifold_edges, x.nonmanifold_edges);
+  EXPECT_EQ(r.nonmanifold_vertices, x.nonmanifold_vertices);
+  EXPECT_EQ(r.orientable, x.orientable);
+  if (x.genus) {
+    EXPECT_EQ(r.chi, 2 - 2 * *x.genus);
+    EXPECT_EQ(closed_manifold_problem(r), "");
+  } else {
+    EXPECT_NE(closed_manifold_problem(r), "");
+  }
+}
+
+TEST_P(DataMesh, GateMessageIsOneLine) {
+  const std::string m = gate_message(GetParam().path());
+  EXPECT_EQ(m.find('\n'), std::string::npos) << m;
+  EXPECT_EQ(m == "accepted", GetParam().genus.has_value()) << m;
 }
 
 TEST(DataMeshes, GateMessagesSayWhatIsWrongAndWhatToDo) {
-  auto message = [](const std::string& file) {
-    try {
-      require_closed_manifold(read_mesh(data(file)));
-    } catch (const MeshError& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
-  EXPECT_EQ(message("open_camelhead.off"),
+  EXPECT_EQ(gate_message(data("open_camelhead.off")),
             "mesh has 1 boundary loop (56 edges): branched covers need a closed surface; add --fill-holes");
-  EXPECT_EQ(message("open_chipped-torus.obj"),
+  EXPECT_EQ(gate_message(data("open_chipped-torus.obj")),
             "mesh has 1 boundary loop (20 edges): branched covers need a closed surface; add --fill-holes");
-  EXPECT_NE(message("bad_nonmanifold_edges_triple_vierbein.obj")
+  EXPECT_NE(gate_message(data("bad_nonmanifold_edges_triple_vierbein.obj"))
                 .find("mesh has 20 non-manifold edges (edges with more than two faces)"),
             std::string::npos);
-  EXPECT_NE(message("bad_nonmanifold_vertex_hourglass_ico.obj").find("1 non-manifold vertex"), std::string::npos);
-  EXPECT_NE(message("bad_nonorientable_moebius.obj").find("mesh is not orientable (a Moebius-like band)"),
+  EXPECT_NE(gate_message(data("bad_nonmanifold_vertex_hourglass_ico.obj")).find("1 non-manifold vertex"), std::string::npos);
+  EXPECT_NE(gate_message(data("bad_nonorientable_moebius.obj")).find("mesh is not orientable (a Moebius-like band)"),
             std::string::npos);
-  EXPECT_EQ(message("genus2_eight.off"), "accepted");
-  for (const auto& [file, x] : expected()) {
-    const std::string m = message(file);
-    EXPECT_EQ(m.find('\n'), std::string::npos) << file << ": one line";
-  }
+  EXPECT_EQ(gate_message(data("genus2_eight.off")), "accepted");
 }
 
 TEST(DataMeshes, FillingHolesClosesTheOpenMeshes) {
@@ -131,11 +116,11 @@ TEST(DataMeshes, LargestComponentOfTheHourglassIsASphere) {
   EXPECT_EQ(validate(s).genus, 0);
 }
 
-TEST(DataMeshes, HomologyGeneratorsOnEveryClosedMesh) {
-  for (const auto& [file, x] : expected()) {
-    if (!x.genus) continue;
-    SCOPED_TRACE(file);
-    const SurfaceMesh m = require_closed_manifold(read_mesh(data(file)));
-    test::expect_homology_basis(m, *x.genus);
-  }
+TEST_P(ClosedDataMesh, HasAHomologyBasisOfItsGenus) {
+  const SurfaceMesh m = require_closed_manifold(read_mesh(GetParam().path()));
+  test::expect_homology_basis(m, *GetParam().genus);
 }
+
+INSTANTIATE_TEST_SUITE_P(DataMeshes, DataMesh, ::testing::ValuesIn(bcs_test::test_meshes()), bcs_test::test_mesh_name);
+INSTANTIATE_TEST_SUITE_P(DataMeshes, ClosedDataMesh, ::testing::ValuesIn(bcs_test::closed_test_meshes()),
+                         bcs_test::test_mesh_name);

@@ -74,7 +74,7 @@ TEST(DesignedField, LargeNOnTheTorusRefinesUntilRepresentable) {
   EXPECT_LT(d.analysis.max_rotation_over_bound, 1.0);
 }
 
-TEST(DesignedField, RandomSetsOnAGenusTwoSurfaceAndHighN) {
+TEST(DesignedField, RandomSetsOnATorusUpToN20) {
   FieldSetup s(make_torus(800));
   std::mt19937 rng(11);
   for (int N : {1, 2, 5, 8, 20}) {

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include "tests/core/cover_test_support.h"
+#include "tests/core/test_meshes.h"
 
 #include <Eigen/Dense>
 #include <algorithm>
@@ -26,16 +27,6 @@
 using namespace bcs;
 
 namespace {
-
-std::vector<std::string> closed_files() {
-  std::vector<std::string> out;
-  for (const auto& e : std::filesystem::directory_iterator(BCS_TEST_DATA_DIR)) {
-    const std::string n = e.path().filename().string();
-    if (n.rfind("genus", 0) == 0) out.push_back(e.path().string());
-  }
-  std::sort(out.begin(), out.end());
-  return out;
-}
 
 SurfaceMesh load(const std::string& path) { return require_closed_manifold(read_mesh(path)); }
 
@@ -63,32 +54,43 @@ std::vector<Singularity> random_set(int nv, int N, int chi, int count, unsigned 
   return normalized(s);
 }
 
-}  // namespace
-
-TEST(FieldProperties, PoincareHopfOnEveryClosedMeshSmoothestAndRandom) {
-  const std::vector<int> Ns = {1, 2, 3, 4, 5, 6, 8, 20, 100};
-  std::vector<SurfaceMesh> meshes;
-  for (const auto& f : closed_files()) meshes.push_back(load(f));
-  for (const char* p : {"icosphere", "torus", "genus3"}) meshes.push_back(SurfaceMesh::from_soup(make_primitive(p, 1500)));
-  ASSERT_GE(meshes.size(), 12u);
-  for (const auto& m : meshes) {
-    const FaceFrames fr = face_frames(m);
-    const auto t = edge_transport(m, fr);
-    const auto K = angle_defects(m);
-    for (int N : Ns) {
-      for (const RosyField& f : {random_field(m.num_faces(), N, 17 * N), smoothest_field(m, fr, t, m.num_faces() > 5000 && N > 4 ? 4 : N)}) {
-        long long s = 0;
-        for (int x : vertex_index_k(m, principal_matching(m, t, f), K)) s += x;  // throws on failure
-        EXPECT_EQ(s, static_cast<long long>(f.N) * m.euler_characteristic());
-      }
+// Poincare-Hopf for a random and the smoothest field of every N (the smoothest at most N = 4
+// on meshes over 5000 faces, for time): the indices sum to N chi.
+void expect_poincare_hopf_for_every_n(const SurfaceMesh& m) {
+  const FaceFrames fr = face_frames(m);
+  const auto t = edge_transport(m, fr);
+  const auto K = angle_defects(m);
+  for (int N : {1, 2, 3, 4, 5, 6, 8, 20, 100}) {
+    for (const RosyField& f : {random_field(m.num_faces(), N, 17 * N), smoothest_field(m, fr, t, m.num_faces() > 5000 && N > 4 ? 4 : N)}) {
+      long long s = 0;
+      for (int x : vertex_index_k(m, principal_matching(m, t, f), K)) s += x;  // throws on failure
+      EXPECT_EQ(s, static_cast<long long>(f.N) * m.euler_characteristic()) << "N = " << f.N;
     }
   }
 }
 
+class FieldOnDataMesh : public ::testing::TestWithParam<bcs_test::TestMesh> {};
+
+}  // namespace
+
+TEST_P(FieldOnDataMesh, PoincareHopfSmoothestAndRandomForEveryN) {
+  expect_poincare_hopf_for_every_n(load(GetParam().path()));
+}
+
+TEST(FieldProperties, PoincareHopfOnPrimitivesSmoothestAndRandomForEveryN) {
+  for (const char* p : {"icosphere", "torus", "genus3"}) {
+    SCOPED_TRACE(p);
+    expect_poincare_hopf_for_every_n(SurfaceMesh::from_soup(make_primitive(p, 1500)));
+  }
+}
+
+INSTANTIATE_TEST_SUITE_P(DataMeshes, FieldOnDataMesh, ::testing::ValuesIn(bcs_test::closed_test_meshes()),
+                         bcs_test::test_mesh_name);
+
 TEST(FieldProperties, PrescribedSetsReadBackOnRealMeshes) {
   int cases = 0;
   for (const char* name : {"genus1_torus.obj", "genus1_bob_small.ply", "genus0_tet.obj", "genus4_thingi_1146164.off"}) {
-    const SurfaceMesh m = load(std::string(BCS_TEST_DATA_DIR) + "/" + name);
+    const SurfaceMesh m = load(bcs_test::test_mesh(name).path());
     const auto loops = homology_generators(m).dual_loops;
     PrescribedFieldSolver solver(m, loops);
     const int chi = m.euler_characteristic();
@@ -123,7 +125,7 @@ TEST(FieldProperties, PrescribedSetsReadBackOnRealMeshes) {
 }
 
 TEST(FieldProperties, SharpVertexAtLargeNIsRefusedWithTheFigure) {
-  const SurfaceMesh m = load(std::string(BCS_TEST_DATA_DIR) + "/genus1_bob_small.ply");
+  const SurfaceMesh m = load(bcs_test::test_mesh("genus1_bob_small.ply").path());
   const auto loops = homology_generators(m).dual_loops;
   PrescribedFieldSolver solver(m, loops);
   try {
@@ -193,7 +195,7 @@ TEST(FieldProperties, EnergyEqualsIndependentDenseMinimalNormSolve) {
 }
 
 TEST(FieldProperties, RigidMotionAndRenumberingKeepPrescribedSingularities) {
-  const TriangleSoup soup = read_mesh(std::string(BCS_TEST_DATA_DIR) + "/genus1_bob_small.ply");
+  const TriangleSoup soup = read_mesh(bcs_test::test_mesh("genus1_bob_small.ply").path());
   const std::vector<Singularity> req = {{7, 1}, {120, -1}, {200, 2}, {33, -2}};
   auto measured = [&](const TriangleSoup& s, const std::vector<Singularity>& r) {
     const SurfaceMesh m = SurfaceMesh::from_soup(s);

@@ -15,12 +15,15 @@ inline std::vector<std::uint8_t> file_bytes(const std::string& path) {
   return {std::istreambuf_iterator<char>(in), {}};
 }
 
-// /tmp/bcs_io_test_SEED_TESTNAME, created; the test removes it when done.
+// /tmp/bcs_io_test_SEED_TESTNAME, created; the test removes it when done. A parametrised
+// test's '/' become '_', so the folder is one level.
 inline std::filesystem::path temp_dir() {
   const auto* unit = ::testing::UnitTest::GetInstance();
-  const auto dir = std::filesystem::temp_directory_path() /
-                   ("bcs_io_test_" + std::to_string(unit->random_seed()) + "_" +
-                    unit->current_test_info()->test_suite_name() + "_" + unit->current_test_info()->name());
+  std::string name = "bcs_io_test_" + std::to_string(unit->random_seed()) + "_" +
+                     unit->current_test_info()->test_suite_name() + "_" + unit->current_test_info()->name();
+  for (char& c : name)
+    if (c == '/') c = '_';
+  const auto dir = std::filesystem::temp_directory_path() / name;
   std::filesystem::create_directories(dir);
   return dir;
 }

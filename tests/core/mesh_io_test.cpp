@@ -16,6 +16,7 @@
 #include "core/mesh/repair/weld.h"
 #include "core/mesh/surface_mesh.h"
 #include "tests/core/io_test_files.h"
+#include "tests/core/test_meshes.h"
 
 using namespace bcs;
 using bcs::test::file_bytes;
@@ -24,33 +25,6 @@ using bcs::test::temp_dir;
 namespace {
 
 const std::string kData = BCS_TEST_DATA_DIR;
-
-struct Expected {
-  const char* file;
-  int vertices;
-  int faces;  // triangles after fan triangulation
-};
-
-// From tests/data/CREDITS.md (the Moebius strip's 224 quads are 448 triangles; the glTF box
-// is welded by default).
-const Expected kExpected[] = {
-    {"genus0_tet.obj", 4, 4},
-    {"genus0_bunny.off", 3485, 6966},
-    {"genus0_box_khronos.gltf", 8, 12},
-    {"genus1_torus.obj", 576, 1152},
-    {"genus1_bob_small.ply", 250, 500},
-    {"genus2_eight.off", 5544, 11092},
-    {"genus3_3holes.off", 3596, 7200},
-    {"genus4_fertility.off", 4494, 9000},
-    {"genus4_thingi_1146164.off", 2056, 4124},
-    {"open_camelhead.off", 11381, 22704},
-    {"open_chipped-torus.obj", 560, 1102},
-    {"bad_nonmanifold_edges_triple_vierbein.obj", 75, 108},
-    {"bad_nonmanifold_vertex_hourglass_ico.obj", 23, 40},
-    {"bad_nonorientable_moebius.obj", 280, 448},
-};
-
-
 
 std::span<const std::uint8_t> as_bytes(const std::string& s) {
   return {reinterpret_cast<const std::uint8_t*>(s.data()), s.size()};
@@ -96,26 +70,25 @@ void append(std::vector<std::uint8_t>& out, T v) {
 
 // ---- test data ---------------------------------------------------------------------------
 
-TEST(MeshIo, EveryTestFileLoadsWithCreditedCounts) {
-  for (const auto& e : kExpected) {
-    SCOPED_TRACE(e.file);
-    const TriangleSoup s = read_mesh(kData + "/" + e.file);
-    EXPECT_EQ(static_cast<int>(s.positions.size()), e.vertices);
-    EXPECT_EQ(static_cast<int>(s.triangles.size()), e.faces);
-    EXPECT_EQ(s.name, std::filesystem::path(e.file).stem().string());
-    for (const auto& t : s.triangles)
-      for (int c : t) ASSERT_TRUE(c >= 0 && c < e.vertices);
-  }
+class MeshIoDataFile : public ::testing::TestWithParam<bcs_test::TestMesh> {};
+class MeshIoClosedDataFile : public ::testing::TestWithParam<bcs_test::TestMesh> {};
+
+// Counts from tests/data/CREDITS.md (the Moebius strip's 224 quads are 448 triangles; the glTF
+// box is welded by default). DataMeshes.EveryFileInTheFolderIsListed checks every file has them.
+TEST_P(MeshIoDataFile, LoadsWithCreditedCounts) {
+  const bcs_test::TestMesh& e = GetParam();
+  const TriangleSoup s = read_mesh(e.path());
+  EXPECT_EQ(static_cast<int>(s.positions.size()), e.V);
+  EXPECT_EQ(static_cast<int>(s.triangles.size()), e.F);
+  EXPECT_EQ(s.name, std::filesystem::path(e.file).stem().string());
+  for (const auto& t : s.triangles)
+    for (int c : t) ASSERT_TRUE(c >= 0 && c < e.V);
 }
 
-TEST(MeshIo, EveryTestFileIsCovered) {
-  for (const auto& entry : std::filesystem::directory_iterator(kData)) {
-    const std::string name = entry.path().filename().string();
-    if (name == "CREDITS.md") continue;
-    bool found = false;
-    for (const auto& e : kExpected) found = found || name == e.file;
-    EXPECT_TRUE(found) << name << " has no expected counts in this test";
-  }
+TEST_P(MeshIoClosedDataFile, BuildsAClosedSurfaceOfItsGenus) {
+  const SurfaceMesh m = SurfaceMesh::from_soup(read_mesh(GetParam().path()));
+  EXPECT_EQ(m.euler_characteristic(), 2 - 2 * *GetParam().genus);
+  for (int h = 0; h < m.num_halfedges(); ++h) ASSERT_GE(m.twin(h), 0);
 }
 
 TEST(MeshIo, MoebiusQuadsAreFanTriangulatedIntoConsecutiveFaces) {
@@ -126,20 +99,6 @@ TEST(MeshIo, MoebiusQuadsAreFanTriangulatedIntoConsecutiveFaces) {
     const auto& t1 = s.triangles[2 * q + 1];
     ASSERT_EQ(t0[0], t1[0]);
     ASSERT_EQ(t0[2], t1[1]);
-  }
-}
-
-TEST(MeshIo, ClosedTestMeshesBuildClosedSurfacesOfTheirGenus) {
-  const std::pair<const char*, int> genus[] = {{"genus0_tet.obj", 0},           {"genus0_bunny.off", 0},
-                                               {"genus0_box_khronos.gltf", 0},  {"genus1_torus.obj", 1},
-                                               {"genus1_bob_small.ply", 1},     {"genus2_eight.off", 2},
-                                               {"genus3_3holes.off", 3},        {"genus4_fertility.off", 4},
-                                               {"genus4_thingi_1146164.off", 4}};
-  for (const auto& [file, g] : genus) {
-    SCOPED_TRACE(file);
-    const SurfaceMesh m = SurfaceMesh::from_soup(read_mesh(kData + "/" + file));
-    EXPECT_EQ(m.euler_characteristic(), 2 - 2 * g);
-    for (int h = 0; h < m.num_halfedges(); ++h) ASSERT_GE(m.twin(h), 0);
   }
 }
 
@@ -165,28 +124,22 @@ TEST(MeshIo, GltfBoxIsSixSquaresAsStoredAndAClosedCubeWelded) {
     for (int c = 0; c < 3; ++c) EXPECT_DOUBLE_EQ(std::abs(p[c]), 0.5);
 }
 
-TEST(MeshIo, MemoryLoadEqualsFileLoad) {
-  for (const auto& e : kExpected) {
-    SCOPED_TRACE(e.file);
-    const std::string path = kData + "/" + e.file;
-    const auto bytes = file_bytes(path);
-    const TriangleSoup a = read_mesh(path);
-    const TriangleSoup b = read_mesh_from_memory(bytes, mesh_format_from_path(path), e.file);
-    expect_same(a, b);
-    EXPECT_EQ(a.name, b.name);
-  }
+TEST_P(MeshIoDataFile, MemoryLoadEqualsFileLoad) {
+  const std::string path = GetParam().path();
+  const auto bytes = file_bytes(path);
+  const TriangleSoup a = read_mesh(path);
+  const TriangleSoup b = read_mesh_from_memory(bytes, mesh_format_from_path(path), GetParam().file);
+  expect_same(a, b);
+  EXPECT_EQ(a.name, b.name);
 }
 
-TEST(MeshIo, ObjAndPlyRoundTripsKeepIdsAndPositionsExactly) {
+TEST_P(MeshIoDataFile, ObjAndPlyRoundTripsKeepIdsAndPositionsExactly) {
   const auto dir = temp_dir();
-  for (const auto& e : kExpected) {
-    SCOPED_TRACE(e.file);
-    const TriangleSoup in = read_mesh(kData + "/" + e.file);
-    for (const char* ext : {".obj", ".ply"}) {
-      const auto out = dir / (std::string("round") + ext);
-      write_mesh(out.string(), in);
-      expect_same(in, read_mesh(out.string()));
-    }
+  const TriangleSoup in = read_mesh(GetParam().path());
+  for (const char* ext : {".obj", ".ply"}) {
+    const auto out = dir / (std::string("round") + ext);
+    write_mesh(out.string(), in);
+    expect_same(in, read_mesh(out.string()));
   }
   std::filesystem::remove_all(dir);
 }
@@ -572,3 +525,7 @@ TEST(MeshIo, WeldOptionAppliesToOtherFormats) {
   EXPECT_EQ(s.positions.size(), 4u);
   EXPECT_EQ(s.triangles[1], (std::array<int, 3>{1, 3, 2}));
 }
+
+INSTANTIATE_TEST_SUITE_P(DataMeshes, MeshIoDataFile, ::testing::ValuesIn(bcs_test::test_meshes()), bcs_test::test_mesh_name);
+INSTANTIATE_TEST_SUITE_P(DataMeshes, MeshIoClosedDataFile, ::testing::ValuesIn(bcs_test::closed_test_meshes()),
+                         bcs_test::test_mesh_name);

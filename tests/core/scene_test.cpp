@@ -11,16 +11,21 @@
 
 using namespace bcs;
 
-TEST(Scene, DefaultSceneIsAVerifiedGenusTwoCoverOfTheTorus) {
-  Scene s;
+namespace {
+int chi_of(const SurfaceMesh& m) { return m.num_vertices() - m.num_edges() + m.num_faces(); }
+}  // namespace
+
+TEST(Scene, DefaultSceneIsAGenusTwoCoverOfTheTorus) {
+  Scene s;  // a scene holds only verified covers: it throws otherwise
   EXPECT_EQ(s.params().N, 2);
   EXPECT_EQ(s.input_mesh().euler_characteristic(), 0);
+  EXPECT_EQ(s.params().singularities.size(), 2u);
   const CoverReport& r = s.cover().report;
-  EXPECT_TRUE(r.ok());
   EXPECT_EQ(r.chi_cover, -2);  // sanity table: torus, N = 2, (+1, -1)
+  // Riemann-Hurwitz from the cover mesh itself: 2 x 0 - 2 x (2 - gcd(1, 2)) = -2.
+  EXPECT_EQ(chi_of(s.cover().cover.mesh), -2);
   ASSERT_TRUE(r.genus.has_value());
   EXPECT_EQ(*r.genus, 2);
-  EXPECT_TRUE(r.riemann_hurwitz_holds);
 }
 
 TEST(Scene, EditsUndoRedoAndFailedEditsKeepTheScene) {
@@ -79,7 +84,7 @@ TEST(Scene, UserFileMeshAndSmoothestMode) {
   p.field_mode = FieldMode::smoothest;
   Scene s(p);
   EXPECT_EQ(s.field().analysis.sum_k, 2);
-  EXPECT_TRUE(s.cover().report.ok());
+  EXPECT_EQ(chi_of(s.cover().cover.mesh), 2);  // N = 1: the cover is the tetrahedron again
   s.set_field_mode(FieldMode::prescribed);  // continues from the measured singularities
   EXPECT_EQ(s.params().singularities, s.field().analysis.singularities);
   // A broken file is refused and the scene stays.
@@ -141,7 +146,7 @@ TEST(Scene, CutGraphEditsKeepTheTopologyUndoAndSurviveTheJson) {
   EXPECT_EQ(s.cover().cut.layer_gap[edit->edge], 0);  // the edge left the essential cut graph
   EXPECT_NE(essential_cut_graph_edges(s.cover().cut), essential_before);
   EXPECT_TRUE(topology_of(s.cover().report) == topology);
-  EXPECT_TRUE(s.cover().report.ok());
+  EXPECT_EQ(chi_of(s.cover().cover.mesh), topology.chi);
 
   // The click form: next to the (now free) edge, whose face's other two edges carry the same gap.
   s.edit_cut_graph_at(edit->face, edit->edge);
