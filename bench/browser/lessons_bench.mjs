@@ -4,7 +4,7 @@
 // - a step change (goal <= 300 ms): openLesson(id, step) resolving, which waits for the
 //   step's scene to be applied and a frame drawn, over every step of every lesson;
 // - the scripted run of all lessons (every task answered or solved, as the tests do).
-// Usage: node tests/browser/lessons_bench.mjs   (the app must be built)
+// Usage: node bench/browser/lessons_bench.mjs   (the app must be built)
 import { launch, waitForReady } from '../../tests/browser/harness.mjs';
 import { readLessons } from '../../scripts/lesson_checks.mjs';
 import { buildWeb } from '../../scripts/build_web.mjs';

@@ -1,8 +1,10 @@
 #pragma once
 // One name table per enum: the spelling that scene JSON, the CLI and the JS bridge use for
 // each value. Declare the table next to the enum as
-//   inline constexpr EnumName<FieldMode> kFieldModeNames[] = {{FieldMode::prescribed, "prescribed"}, ...};
-// and convert with enum_name(kFieldModeNames, m) / parse_enum(kFieldModeNames, text, "field mode").
+//   inline constexpr EnumName<FieldMode> kFieldModeNames[] = {
+//       {FieldMode::prescribed, "prescribed"}, ...};
+// and convert with enum_name(kFieldModeNames, m) and
+// parse_enum(kFieldModeNames, text, "field mode").
 // parse_enum throws Error (one line, listing the accepted names) for anything else.
 #include <string>
 #include <string_view>

@@ -1,5 +1,6 @@
 #include "core/cover/branched_cover.h"
 
+#include <array>
 #include <numeric>
 #include <string>
 
@@ -63,24 +64,18 @@ std::vector<int> BranchedCover::cover_vertices_over(int v) const {
   return out;
 }
 
-BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const std::vector<int>& k) {
-  const int N = cut.N, nf = base.num_faces(), nv = base.num_vertices(), nh = base.num_halfedges();
-  if (static_cast<int>(cut.offset.size()) != nf || static_cast<int>(cut.layer_gap.size()) != base.num_edges() ||
-      static_cast<int>(k.size()) != nv)
-    throw InternalError("build_cover: the cut graph or the indices do not belong to this mesh");
-  if (static_cast<long long>(N) * nh >= (1LL << 31) || static_cast<long long>(N) * nv >= (1LL << 31))
-    throw CoverError("a " + std::to_string(N) + "-fold cover of " + std::to_string(nf) +
-                     " faces has more halfedges than 32-bit ids can count: lower N or use a coarser mesh");
+namespace {
 
-  BranchedCover cover;
-  cover.N = N;
-  cover.base_faces = nf;
-  cover.offset = cut.offset;
+// The steps of build_cover: the fans' shifts and lift counts, the vertex layout of the header,
+// the layers stitched, the positions, the ramification list. `gap` and `shift` are per base
+// halfedge.
 
-  // Per base halfedge: its layer gap, and the layer shift accumulated walking the fan of its
-  // tail from vertex_halfedge(tail).
-  std::vector<int> gap(nh), shift(nh, -1);
-  for (int h = 0; h < nh; ++h) gap[h] = cut.crossing_layer_gap(base, h);
+// Per base halfedge: the layer shift accumulated walking the fan of its tail from
+// vertex_halfedge(tail), and per base vertex its lift count gcd(shift around it, N).
+std::vector<int> fan_shifts(const SurfaceMesh& base, const std::vector<int>& gap, const std::vector<int>& k,
+                            BranchedCover& cover) {
+  const int N = cover.N, nv = base.num_vertices(), nh = base.num_halfedges();
+  std::vector<int> shift(nh, -1);
   cover.lift_count.assign(nv, 0);
   for (int v = 0; v < nv; ++v) {
     const int h0 = base.vertex_halfedge(v);
@@ -102,6 +97,13 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
     if (shift[h] < 0)
       throw CoverError("base vertex " + std::to_string(base.tail(h)) +
                        " has more than one fan of faces (a pinch vertex): the base must be a manifold");
+  return shift;
+}
+
+// The vertex layout: regular vertices first, lift-major, then the lifts of each ramified one.
+// Returns the number of cover vertices.
+int lay_out_vertices(BranchedCover& cover) {
+  const int N = cover.N, nv = static_cast<int>(cover.lift_count.size());
   cover.regular_rank.assign(nv, -1);
   cover.ramified_first.assign(nv, -1);
   int R = 0;
@@ -114,7 +116,14 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
       cover.ramified_first[v] = ncv;
       ncv += cover.lift_count[v];
     }
+  return ncv;
+}
 
+// The faces of every layer with the lifts of their corners, and the twin of every cover
+// halfedge (layer l glued to layer l + gap of the neighbouring face).
+void stitch_layers(const SurfaceMesh& base, const std::vector<int>& gap, const std::vector<int>& shift,
+                   const BranchedCover& cover, std::vector<std::array<int, 3>>& tris, std::vector<int>& twin) {
+  const int N = cover.N, nf = base.num_faces(), nh = base.num_halfedges(), R = cover.regular_count;
   // Per base corner: the cover vertex it lifts to in the current layer, stepped once per
   // layer (lift + 1, wrapping after the vertex's lift count), cheaper than divisions.
   struct Corner {
@@ -129,8 +138,6 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
     corner[h] = {(regular ? cover.regular_rank[v] : cover.ramified_first[v]) + lift * stride, stride, lift, d};
   }
   const long long ncf = static_cast<long long>(N) * nf;
-  std::vector<std::array<int, 3>> tris;
-  std::vector<int> twin;
   tris.reserve(ncf);
   twin.reserve(3 * ncf);
   const auto& btwin = base.twins();
@@ -153,9 +160,14 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
       tris.push_back(t);
     }
   }
-  std::vector<Vec3> positions(ncv);
-  cover.base_vertex.resize(ncv);
-  for (int v = 0; v < nv; ++v) {
+}
+
+// Every cover vertex at its base vertex, with its base vertex recorded.
+std::vector<Vec3> colocated_positions(const SurfaceMesh& base, int num_cover_vertices, BranchedCover& cover) {
+  const int N = cover.N, R = cover.regular_count;
+  std::vector<Vec3> positions(num_cover_vertices);
+  cover.base_vertex.resize(num_cover_vertices);
+  for (int v = 0; v < base.num_vertices(); ++v) {
     if (cover.regular_rank[v] < 0) continue;
     for (int c = 0; c < N; ++c) {
       const int p = c * R + cover.regular_rank[v];
@@ -163,23 +175,53 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
       cover.base_vertex[p] = v;
     }
   }
-  for (int v = 0; v < nv; ++v)
+  for (int v = 0; v < base.num_vertices(); ++v)
     for (int c = 0; cover.regular_rank[v] < 0 && c < cover.lift_count[v]; ++c) {
       positions[cover.ramified_first[v] + c] = base.position(v);
       cover.base_vertex[cover.ramified_first[v] + c] = v;
     }
-  // The gluing is checked once, by verify_cover (mutual, opposite twins), not also here.
-  cover.mesh = SurfaceMesh::from_gluing(std::move(positions), std::move(tris), std::move(twin), /*check_gluing=*/false);
-  for (int v = 0; v < nv; ++v) {
+  return positions;
+}
+
+void list_ramification(const std::vector<int>& k, BranchedCover& cover) {
+  for (int v = 0; v < static_cast<int>(k.size()); ++v) {
     if (k[v] == 0) continue;
     Ramification r;
     r.base_vertex = v;
     r.k = k[v];
     r.preimages = cover.lift_count[v];
-    r.e = N / cover.lift_count[v];
+    r.e = cover.N / cover.lift_count[v];
     r.cover_vertices = cover.cover_vertices_over(v);
     cover.ramification.push_back(std::move(r));
   }
+}
+
+}  // namespace
+
+BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const std::vector<int>& k) {
+  const int N = cut.N, nf = base.num_faces(), nv = base.num_vertices(), nh = base.num_halfedges();
+  if (static_cast<int>(cut.offset.size()) != nf || static_cast<int>(cut.layer_gap.size()) != base.num_edges() ||
+      static_cast<int>(k.size()) != nv)
+    throw InternalError("build_cover: the cut graph or the indices do not belong to this mesh");
+  if (static_cast<long long>(N) * nh >= (1LL << 31) || static_cast<long long>(N) * nv >= (1LL << 31))
+    throw CoverError("a " + std::to_string(N) + "-fold cover of " + std::to_string(nf) +
+                     " faces has more halfedges than 32-bit ids can count: lower N or use a coarser mesh");
+
+  BranchedCover cover;
+  cover.N = N;
+  cover.base_faces = nf;
+  cover.offset = cut.offset;
+  std::vector<int> gap(nh);
+  for (int h = 0; h < nh; ++h) gap[h] = cut.crossing_layer_gap(base, h);
+  const std::vector<int> shift = fan_shifts(base, gap, k, cover);
+  const int ncv = lay_out_vertices(cover);
+  std::vector<std::array<int, 3>> tris;
+  std::vector<int> twin;
+  stitch_layers(base, gap, shift, cover, tris, twin);
+  std::vector<Vec3> positions = colocated_positions(base, ncv, cover);
+  // The gluing is checked once, by verify_cover (mutual, opposite twins), not also here.
+  cover.mesh = SurfaceMesh::from_gluing(std::move(positions), std::move(tris), std::move(twin), /*check_gluing=*/false);
+  list_ramification(k, cover);
   label_components(base, cut, cover);
   return cover;
 }

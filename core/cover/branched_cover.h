@@ -1,6 +1,7 @@
 #pragma once
 // The branched covering space of a closed base mesh for an N-RoSy field, built from the
-// combing offsets and layer gaps of a cut graph (cut_graph.h, paper section 4, math.md).
+// combing offsets and layer gaps of a cut graph (cut_graph.h, paper section 4, docs/math.md
+// sections 4 and 5).
 //
 // Layout (a contract: the map file and the UI rely on it):
 //  - cover face id = layer * F_base + base face; layer l of base face f carries direction

@@ -2,7 +2,7 @@
 // Where to put a cover's vertices and which colour each layer gets, for files and viewers.
 // Colocated (the default) keeps every cover vertex at its base vertex, so OBJ/PLY carry the
 // exact topology over the base geometry. Stacked lifts layer l by l * spacing along +z, a
-// first look at the sheets; a cover vertex shared by several layers (along the essential
+// first look at the layers; a cover vertex shared by several layers (along the essential
 // cut graph, at ramification points) sits at the mean height of the layers of its corners.
 #include <array>
 #include <vector>

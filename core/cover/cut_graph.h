@@ -1,5 +1,5 @@
 #pragma once
-// The cut graph of a base mesh for an N-RoSy field (paper section 4.1, math.md).
+// The cut graph of a base mesh for an N-RoSy field (paper section 4.1, docs/math.md section 4).
 //
 // Region growing: a breadth-first spanning tree of the dual graph from a seed face (by
 // default the face farthest, in dual-graph steps, from every face touching a singular

@@ -1,10 +1,10 @@
 #pragma once
-// Making the base safe for a simplicial cover (math.md): the N lifts of an edge that joins
-// two singular vertices would join the same two cover vertices (multi-edges), so every such
-// edge is split at its midpoint first. The split is exact for the field: sub-faces are
-// coplanar with their parent and take its vector (converted through 3D, re-measured in the
-// sub-face's frame), the midpoint gets index 0 and no other index changes. Original vertex
-// ids are kept and midpoints appended; an unsplit face keeps its id (split_edges.h).
+// Making the base safe for a simplicial cover (docs/math.md section 5): the N lifts of an edge
+// that joins two singular vertices would join the same two cover vertices (multi-edges), so
+// every such edge is split at its midpoint first. The split is exact for the field: sub-faces
+// are coplanar with their parent and take its vector (converted through 3D, re-measured in the
+// sub-face's frame), the midpoint gets index 0 and no other index changes. Original vertex ids
+// are kept and midpoints appended; an unsplit face keeps its id (split_edges.h).
 #include <vector>
 
 #include "core/field/rosy_field.h"

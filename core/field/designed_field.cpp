@@ -74,7 +74,7 @@ DualLoop carry(const SurfaceMesh& coarse, const SurfaceMesh& fine, const std::ve
   return out;
 }
 
-// Which edges to split where the designed field turns too much (math.md):
+// Which edges to split where the designed field turns too much (docs/math.md, "Valence bound"):
 // - a vertex whose own constraint needs more than half the bound per incident edge
 //   (|2 pi k/N - K| / valence: high order, sharp, low valence) cannot be fixed by subdividing
 //   (1-to-4 keeps old valences); split the edges opposite it, which raises its valence, and

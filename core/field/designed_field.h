@@ -1,9 +1,9 @@
 #pragma once
-// The whole "design a field" step: solve for prescribed singularities and holonomies and,
-// when the result would not read back with principal matching (some edge turns by pi/N or
-// more: large N, crowded singularities, sharp low-valence vertices; math.md), refine the mesh
-// around the offending edges and re-solve on it with the same singularities and holonomies,
-// until every edge is below the bound or a size cap is reached.
+// Designing a field: solve for prescribed singularities and holonomies and, when the result
+// would not read back with principal matching (some edge turns by pi/N or more: large N,
+// crowded singularities, sharp low-valence vertices; docs/math.md, "Valence bound"), refine the
+// mesh around the offending edges and re-solve on it with the same singularities and
+// holonomies, until every edge is below the bound or a size cap is reached.
 //
 // The refined mesh keeps the original vertex ids (new vertices appended) and, for unsplit
 // faces, the original face ids; generator loops are carried over to the refined mesh so the
@@ -33,7 +33,7 @@ struct DesignedField {
 
 // Throws FieldError for an impossible request, and when the field is not representable and
 // refinement is off or hits the cap (the message gives the figure and the fix).
-// `solver` must have been built on `mesh` with `generators` (it is reused, no refactoring).
+// `solver` must have been built on `mesh` with `generators` (it is reused: nothing is factorised again).
 DesignedField design_field(const SurfaceMesh& mesh, const std::vector<DualLoop>& generators,
                            const PrescribedFieldSolver& solver, int N,
                            const std::vector<Singularity>& singularities,

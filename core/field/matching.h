@@ -1,5 +1,5 @@
 #pragma once
-// Principal matching of an N-RoSy field across every interior edge (math.md conventions).
+// Principal matching of an N-RoSy field across every interior edge (docs/math.md section 2).
 // For edge e with canonical halfedge h (f = face(h) -> g = face(twin(h))):
 //   raw rotation d = angle_g - (angle_f + transport[e]), reduced to (-pi, pi];
 //   turns = round(d * N / (2 pi))  (half away from zero, so the reverse crossing is exact);
@@ -30,7 +30,7 @@ EdgeMatching principal_matching(const SurfaceMesh& mesh, const std::vector<doubl
 // Largest |principal rotation| divided by pi/N: a field reads back with principal matching
 // (is representable) when this is below 1 - kRepresentabilityMargin * N / pi.
 double max_rotation_over_bound(const EdgeMatching& matching);
-constexpr double kRepresentabilityMargin = 1e-6;  // radians, math.md
+constexpr double kRepresentabilityMargin = 1e-6;  // radians (docs/math.md section 2)
 bool is_representable(const EdgeMatching& matching);
 
 }  // namespace bcs

@@ -22,7 +22,7 @@ std::vector<int> vertex_index_k(const SurfaceMesh& mesh, const EdgeMatching& mat
                                 const std::vector<double>& angle_defects);
 // The vertices with k != 0, in vertex order.
 std::vector<Singularity> singularities(const std::vector<int>& k);
-// "k/N" reduced, e.g. "1/4", "-1/2", "2" (for k = 2N... "2").
+// "k/N" reduced: "1/4", "-1/2", and "2" for k = 2N.
 std::string index_string(int k, int N);
 
 }  // namespace bcs

@@ -31,6 +31,133 @@ void tree_path(int a, int b, const std::vector<int>& depth, Parent parent, std::
   }
 }
 
+// The cotree C: a shortest-path tree of the faces (centroid distances) from the root face;
+// up[f] has face f and crosses into its parent.
+struct FaceTree {
+  std::vector<Vec3> centroid;
+  std::vector<int> up, depth;
+  std::vector<double> dist;
+  std::vector<bool> has_edge;  // per edge: crossed by the tree
+  double crossing(const SurfaceMesh& m, int h) const {
+    return (centroid[SurfaceMesh::face_of(h)] - centroid[SurfaceMesh::face_of(m.twin(h))]).norm();
+  }
+};
+
+FaceTree dual_cotree(const SurfaceMesh& m, int root_face) {
+  const int nf = m.num_faces();
+  FaceTree C;
+  C.centroid.resize(nf);
+  for (int f = 0; f < nf; ++f)
+    C.centroid[f] = (m.position(m.triangle(f)[0]) + m.position(m.triangle(f)[1]) + m.position(m.triangle(f)[2])) / 3.0;
+  C.up.assign(nf, -1);
+  C.depth.assign(nf, -1);
+  C.dist.assign(nf, std::numeric_limits<double>::infinity());
+  std::vector<bool> done(nf, false);
+  using Item = std::pair<double, int>;
+  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
+  C.dist[root_face] = 0;
+  C.depth[root_face] = 0;
+  heap.push({0.0, root_face});
+  while (!heap.empty()) {
+    const int f = heap.top().second;
+    heap.pop();
+    if (done[f]) continue;
+    done[f] = true;
+    if (C.up[f] >= 0) C.depth[f] = C.depth[SurfaceMesh::face_of(m.twin(C.up[f]))] + 1;
+    for (int c = 0; c < 3; ++c) {
+      const int h = SurfaceMesh::halfedge(f, c), g = SurfaceMesh::face_of(m.twin(h));
+      const double d = C.dist[f] + C.crossing(m, h);
+      if (!done[g] && d < C.dist[g]) {
+        C.dist[g] = d;
+        C.up[g] = m.twin(h);
+        heap.push({d, g});
+      }
+    }
+  }
+  C.has_edge.assign(m.num_edges(), false);
+  for (int f = 0; f < nf; ++f)
+    if (C.up[f] >= 0) C.has_edge[m.edge(C.up[f])] = true;
+  return C;
+}
+
+// The tree T: a maximum spanning tree of the edges C does not cross, weighted by the length of
+// the dual loop each would close, so the leftover edges close the shortest dual loops
+// (Erickson & Whittlesey's greedy system, on the dual). up[v] runs from v to its parent;
+// depth is -1 at unused vertices.
+struct VertexTree {
+  std::vector<int> up, depth;
+  std::vector<bool> has_edge;
+};
+
+VertexTree primal_tree(const SurfaceMesh& m, const FaceTree& C, int root_vertex) {
+  const int nv = m.num_vertices(), nh = m.num_halfedges();
+  // Vertex adjacency over all halfedges (a pinch vertex has several fans).
+  std::vector<int> first(nv + 1, 0), out(nh);
+  for (int h = 0; h < nh; ++h) ++first[m.tail(h) + 1];
+  for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
+  std::vector<int> fill(first.begin(), first.end() - 1);
+  for (int h = 0; h < nh; ++h) out[fill[m.tail(h)]++] = h;
+  if (first[root_vertex] == first[root_vertex + 1]) throw Error("homology root vertex is unused");
+
+  std::vector<std::pair<double, int>> candidates;
+  for (int e = 0; e < m.num_edges(); ++e) {
+    if (C.has_edge[e]) continue;
+    const int h = m.edge_halfedge(e);
+    candidates.emplace_back(C.dist[SurfaceMesh::face_of(h)] + C.dist[SurfaceMesh::face_of(m.twin(h))] + C.crossing(m, h), e);
+  }
+  std::sort(candidates.begin(), candidates.end(), std::greater<>());
+  VertexTree T;
+  T.has_edge.assign(m.num_edges(), false);
+  UnionFind uf(nv);
+  for (const auto& [w, e] : candidates) {
+    const int h = m.edge_halfedge(e);
+    if (uf.unite(m.tail(h), m.head(h))) T.has_edge[e] = true;
+  }
+  T.up.assign(nv, -1);
+  T.depth.assign(nv, -1);
+  std::deque<int> queue{root_vertex};
+  T.depth[root_vertex] = 0;
+  while (!queue.empty()) {
+    const int v = queue.front();
+    queue.pop_front();
+    for (int i = first[v]; i < first[v + 1]; ++i) {
+      const int h = out[i], w = m.head(h);
+      if (!T.has_edge[m.edge(h)] || T.depth[w] >= 0) continue;
+      T.depth[w] = T.depth[v] + 1;
+      T.up[w] = m.twin(h);
+      queue.push_back(w);
+    }
+  }
+  return T;
+}
+
+// One generator per edge in neither tree: the dual loop crosses it and returns through C, the
+// primal loop runs along it and returns through T.
+HomologyBasis generators_of(const SurfaceMesh& m, const FaceTree& C, const VertexTree& T) {
+  HomologyBasis basis;
+  std::vector<int> pa, pb;
+  for (int e = 0; e < m.num_edges(); ++e) {
+    if (T.has_edge[e] || C.has_edge[e]) continue;
+    const int h = m.edge_halfedge(e);
+    basis.generator_edges.push_back(e);
+    // Dual: cross h from f1 into f2, then through C from f2 back to f1.
+    DualLoop d;
+    d.halfedges.push_back(h);
+    const int f1 = SurfaceMesh::face_of(h), f2 = SurfaceMesh::face_of(m.twin(h));
+    tree_path(f2, f1, C.depth, [&](int f) { return SurfaceMesh::face_of(m.twin(C.up[f])); }, pa, pb);
+    for (int f : pa) d.halfedges.push_back(C.up[f]);
+    for (auto it = pb.rbegin(); it != pb.rend(); ++it) d.halfedges.push_back(m.twin(C.up[*it]));
+    basis.dual_loops.push_back(std::move(d));
+    // Primal: along h from u to w, then through T from w back to u.
+    std::vector<int> p{h};
+    tree_path(m.head(h), m.tail(h), T.depth, [&](int v) { return m.head(T.up[v]); }, pa, pb);
+    for (int v : pa) p.push_back(T.up[v]);
+    for (auto it = pb.rbegin(); it != pb.rend(); ++it) p.push_back(m.twin(T.up[*it]));
+    basis.primal_loops.push_back(std::move(p));
+  }
+  return basis;
+}
+
 }  // namespace
 
 HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex, int root_face) {
@@ -44,108 +171,12 @@ HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex, int roo
   if (root_vertex >= m.num_vertices() || root_face < 0 || root_face >= m.num_faces())
     throw Error("homology root out of range");
 
-  const int nv = m.num_vertices(), nf = m.num_faces(), nh = m.num_halfedges();
-  // Vertex adjacency over all halfedges (a pinch vertex has several fans).
-  std::vector<int> first(nv + 1, 0), out(nh);
-  for (int h = 0; h < nh; ++h) ++first[m.tail(h) + 1];
-  for (int v = 0; v < nv; ++v) first[v + 1] += first[v];
-  {
-    std::vector<int> fill(first.begin(), first.end() - 1);
-    for (int h = 0; h < nh; ++h) out[fill[m.tail(h)]++] = h;
-  }
-  if (first[root_vertex] == first[root_vertex + 1]) throw Error("homology root vertex is unused");
-
-  // Dual cotree first, as a shortest-path tree of the faces (centroid distances) from the
-  // root face: fup[f] has face f and crosses into its parent.
-  std::vector<Vec3> centroid(nf);
-  for (int f = 0; f < nf; ++f)
-    centroid[f] = (m.position(m.triangle(f)[0]) + m.position(m.triangle(f)[1]) + m.position(m.triangle(f)[2])) / 3.0;
-  auto crossing = [&](int h) { return (centroid[SurfaceMesh::face_of(h)] - centroid[SurfaceMesh::face_of(m.twin(h))]).norm(); };
-  std::vector<int> fup(nf, -1), fdepth(nf, -1);
-  std::vector<double> fdist(nf, std::numeric_limits<double>::infinity());
-  std::vector<bool> done(nf, false);
-  using Item = std::pair<double, int>;
-  std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-  fdist[root_face] = 0;
-  fdepth[root_face] = 0;
-  heap.push({0.0, root_face});
-  while (!heap.empty()) {
-    const int f = heap.top().second;
-    heap.pop();
-    if (done[f]) continue;
-    done[f] = true;
-    if (fup[f] >= 0) fdepth[f] = fdepth[SurfaceMesh::face_of(m.twin(fup[f]))] + 1;
-    for (int c = 0; c < 3; ++c) {
-      const int h = SurfaceMesh::halfedge(f, c), g = SurfaceMesh::face_of(m.twin(h));
-      const double d = fdist[f] + crossing(h);
-      if (!done[g] && d < fdist[g]) {
-        fdist[g] = d;
-        fup[g] = m.twin(h);
-        heap.push({d, g});
-      }
-    }
-  }
-  std::vector<bool> in_cotree(m.num_edges(), false);
-  for (int f = 0; f < nf; ++f)
-    if (fup[f] >= 0) in_cotree[m.edge(fup[f])] = true;
-
-  // Primal tree: a maximum spanning tree of the other edges, weighted by the length of the
-  // dual loop each would close, so the leftover edges close the shortest dual loops
-  // (Erickson & Whittlesey's greedy system, on the dual). vup[v] runs from v to its parent.
-  std::vector<std::pair<double, int>> candidates;
-  for (int e = 0; e < m.num_edges(); ++e) {
-    if (in_cotree[e]) continue;
-    const int h = m.edge_halfedge(e);
-    candidates.emplace_back(fdist[SurfaceMesh::face_of(h)] + fdist[SurfaceMesh::face_of(m.twin(h))] + crossing(h), e);
-  }
-  std::sort(candidates.begin(), candidates.end(), std::greater<>());
-  std::vector<bool> in_tree(m.num_edges(), false);
-  {
-    UnionFind uf(nv);
-    for (const auto& [w, e] : candidates) {
-      const int h = m.edge_halfedge(e);
-      if (uf.unite(m.tail(h), m.head(h))) in_tree[e] = true;
-    }
-  }
-  std::vector<int> vup(nv, -1), vdepth(nv, -1);
-  std::deque<int> queue{root_vertex};
-  vdepth[root_vertex] = 0;
-  while (!queue.empty()) {
-    const int v = queue.front();
-    queue.pop_front();
-    for (int i = first[v]; i < first[v + 1]; ++i) {
-      const int h = out[i], w = m.head(h);
-      if (!in_tree[m.edge(h)] || vdepth[w] >= 0) continue;
-      vdepth[w] = vdepth[v] + 1;
-      vup[w] = m.twin(h);
-      queue.push_back(w);
-    }
-  }
-
-  HomologyBasis basis;
-  std::vector<int> pa, pb;
-  for (int e = 0; e < m.num_edges(); ++e) {
-    if (in_tree[e] || in_cotree[e]) continue;
-    const int h = m.edge_halfedge(e);
-    basis.generator_edges.push_back(e);
-    // Dual: cross h from f1 into f2, then through C from f2 back to f1.
-    DualLoop d;
-    d.halfedges.push_back(h);
-    const int f1 = SurfaceMesh::face_of(h), f2 = SurfaceMesh::face_of(m.twin(h));
-    tree_path(f2, f1, fdepth, [&](int f) { return SurfaceMesh::face_of(m.twin(fup[f])); }, pa, pb);
-    for (int f : pa) d.halfedges.push_back(fup[f]);
-    for (auto it = pb.rbegin(); it != pb.rend(); ++it) d.halfedges.push_back(m.twin(fup[*it]));
-    basis.dual_loops.push_back(std::move(d));
-    // Primal: along h from u to w, then through T from w back to u.
-    std::vector<int> p{h};
-    tree_path(m.head(h), m.tail(h), vdepth, [&](int v) { return m.head(vup[v]); }, pa, pb);
-    for (int v : pa) p.push_back(vup[v]);
-    for (auto it = pb.rbegin(); it != pb.rend(); ++it) p.push_back(m.twin(vup[*it]));
-    basis.primal_loops.push_back(std::move(p));
-  }
+  const FaceTree C = dual_cotree(m, root_face);
+  const VertexTree T = primal_tree(m, C, root_vertex);
+  HomologyBasis basis = generators_of(m, C, T);
   // Euler's formula over the used vertices: exactly 2 - chi edges are left.
-  const int used = static_cast<int>(std::count_if(vdepth.begin(), vdepth.end(), [](int d) { return d >= 0; }));
-  const int chi = used - m.num_edges() + nf;
+  const int used = static_cast<int>(std::count_if(T.depth.begin(), T.depth.end(), [](int d) { return d >= 0; }));
+  const int chi = used - m.num_edges() + m.num_faces();
   if (static_cast<int>(basis.dual_loops.size()) != 2 - chi)
     throw InternalError("tree-cotree left " + std::to_string(basis.dual_loops.size()) +
                         " edges on a surface of Euler characteristic " + std::to_string(chi));

@@ -1,7 +1,7 @@
 #pragma once
 // An indexed triangle list exactly as read from a file, before any connectivity is built.
 // Loaders produce it; validation inspects it (it may be non-manifold, open, inconsistent);
-// SurfaceMesh::from_triangles turns a well-formed one into a halfedge mesh.
+// SurfaceMesh::from_soup turns a well-formed one into a halfedge mesh.
 #include <array>
 #include <string>
 #include <vector>

@@ -1,10 +1,10 @@
 #pragma once
 // A bounding-volume hierarchy of axis-aligned boxes (one per item: triangles, tube
 // segments...): the items sorted along a Z-order (Morton) curve of their box centres, then
-// halved recursively, with pair queries that visit only overlapping boxes. Boxes are closed and stored in floats
-// rounded outwards, so they contain what they bound exactly and boxes that only touch
-// overlap: a query never misses items that touch. Compact on purpose (28 bytes per item,
-// 40 per node): fresh memory costs page faults, a large share of a build otherwise.
+// halved recursively, with pair queries that visit only overlapping boxes. Boxes are closed and
+// stored in floats rounded outwards, so they contain what they bound exactly and boxes that
+// only touch overlap: a query never misses items that touch. Compact on purpose (28 bytes per
+// item, 40 per node): fresh memory costs page faults, a large share of a build otherwise.
 #include <array>
 #include <utility>
 #include <vector>

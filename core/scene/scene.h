@@ -26,7 +26,7 @@ constexpr long long kMaxSceneCoverFaces = 4'000'000;
 // memory stops at 2 GB (-sMAXIMUM_MEMORY in cmake/wasm_flags.cmake); the other 512 MB hold
 // the rest while a cover is built: the mesh stage with its factorised solvers, the scene's
 // current cover (kept until the new one replaces it) and the buffers uploaded to the GPU.
-// The native tools share the limit, so a scene behaves the same in tests and in the app.
+// Native scenes (tests, benchmarks) use the same limit, so a scene behaves there as in the app.
 constexpr std::int64_t kSceneCoverMemoryLimitMB = 1536;
 
 // One scene change, computed in steps (read, validate, generators, factorise ~30 ms at a

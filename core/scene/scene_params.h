@@ -48,7 +48,7 @@ struct SceneParams {
   MeshSource mesh;
   int N = 2;
   FieldMode field_mode = FieldMode::prescribed;
-  SingularitySet singularities;           // prescribed mode (vertex ids of the mesh as read)
+  SingularitySet singularities;           // prescribed mode (vertex ids of the input mesh)
   std::vector<std::optional<int>> holonomy;  // per generator; empty entry = smoothest choice
   int seed_face = -1;                     // -1: automatic (farthest from singularities)
   // Cut-graph edits, replayed in order on the grown cut graph; ids of the cover base (the
@@ -65,7 +65,7 @@ struct SceneParams {
 
 // JSON with "schema": 1 (a user's mesh file goes in mesh.data_base64, binary or not); the
 // layer layout is written under "realization" and read from it or from the "layers" key of
-// older files and links (same fields). from_json throws Error (one line: which key is wrong
+// older files and links (same fields). scene_from_json throws Error (one line: which key is wrong
 // and why); it never returns partial parameters.
 std::string scene_to_json(const SceneParams& p, bool include_mesh_data = true);
 SceneParams scene_from_json(const std::string& json);

@@ -1,5 +1,5 @@
-// The sanity figures of docs/math.md (section 9) with prescribed fields, and the paper's property 8: a 2-RoSy
-// on the sphere with 2g + 2 singularities has a genus-g cover.
+// The sanity figures of docs/math.md (section 9) with prescribed fields, and the paper's
+// property 8: a 2-RoSy on the sphere with 2g + 2 singularities has a genus-g cover.
 #include <gtest/gtest.h>
 
 #include <algorithm>

@@ -98,7 +98,7 @@ TEST(FieldProperties, PrescribedSetsReadBackOnRealMeshes) {
       for (bool first : {true, false}) {
         if (N == 100 && m.num_faces() > 4000) continue;  // the refinement grows big: slow suite
         // bob has a vertex with angle defect 2.9 rad and valence 7: at N = 100 it needs
-        // valence > N K / pi = 92 (math.md), beyond the refinement cap: refused (below).
+        // valence > N K / pi = 92 (docs/math.md, "Valence bound"), beyond the refinement cap: refused (below).
         if (N == 100 && std::string(name) == "genus1_bob_small.ply") continue;
         const auto req = random_set(m.num_vertices(), N, chi, std::min(4, m.num_vertices() / 2), N * 31 + first, first);
         SCOPED_TRACE(std::string(name) + " N=" + std::to_string(N) + (first ? " first order" : " higher order"));

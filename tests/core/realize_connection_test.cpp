@@ -69,7 +69,7 @@ TEST(RealizeConnection, RealizedMeshHasTheCoversTopology) {
     bcs_test::expect_cover_topology(c, lc.realize(layer_placement(c.safe.mesh, N, t)).positions);
     bcs_test::expect_cover_topology(c, lc.realize(layer_placement(c.safe.mesh, N, {}, 0.6)).positions);
   }
-  // A ramification point of order 3 (index 1/3 on the sphere): sheets meet there.
+  // A ramification point of order 3 (index 1/3 on the sphere): three layers meet there.
   const Scene s = bcs_test::realize_scene("icosphere", 1280, 3, {{0, 1}, {5, 1}, {20, 1}, {40, 1}, {60, 1}, {100, 1}});
   const LaplacianConnection lc(s.cover().cover, s.cover().safe.mesh, 0.3);
   bcs_test::expect_cover_topology(s.cover(), lc.realize(layer_placement(s.cover().safe.mesh, 3, kTurned)).positions);

@@ -1,6 +1,6 @@
 #pragma once
-// Shared by the realization tests: verified covers of small scenes, and a cover mesh with
-// other positions (a realization) for the existing verification.
+// Shared by the realization tests: verified covers of small scenes, and the cover check
+// (check_cover) on the cover's connectivity with other positions (a realization).
 #include <numeric>
 #include <string>
 
@@ -11,7 +11,7 @@
 namespace bcs_test {
 
 // A scene on a primitive with the given N and index-numerator singularities (vertex ids of
-// the mesh as read); its cover is verified by construction (the scene throws otherwise).
+// the input mesh); its cover is verified by construction (the scene throws otherwise).
 inline bcs::Scene realize_scene(const std::string& primitive, int faces, int N,
                                 const bcs::SingularitySet& singularities) {
   bcs::SceneParams p;
@@ -21,7 +21,7 @@ inline bcs::Scene realize_scene(const std::string& primitive, int faces, int N,
   return bcs::Scene(p);
 }
 
-// The existing check, run on the cover's connectivity with `positions` instead of its own.
+// check_cover on the cover's connectivity with `positions` instead of its own.
 inline bcs::CoverReport check_realized(const bcs::VerifiedCover& c, const std::vector<bcs::Vec3>& positions) {
   bcs::SurfaceMesh realized = c.cover.mesh;
   realized.positions() = positions;

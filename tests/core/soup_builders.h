@@ -7,7 +7,7 @@
 
 namespace bcs::test {
 
-// Regular-ish tetrahedron, outward oriented; `offset` shifts it (and its ids by `first_id`).
+// Regular-ish tetrahedron, outward oriented; `offset` shifts it (concatenate renumbers its ids).
 inline TriangleSoup tetrahedron(Vec3 offset = Vec3::Zero()) {
   TriangleSoup s;
   s.name = "tet";

@@ -1,7 +1,8 @@
 #pragma once
 // The meshes of tests/data with the figures tests/data/CREDITS.md gives them: the one list
 // every per-mesh suite runs over, as a parametrised test:
-//   INSTANTIATE_TEST_SUITE_P(DataMeshes, Suite, ::testing::ValuesIn(bcs_test::closed_test_meshes()),
+//   INSTANTIATE_TEST_SUITE_P(DataMeshes, Suite,
+//                            ::testing::ValuesIn(bcs_test::closed_test_meshes()),
 //                            bcs_test::test_mesh_name);
 // DataMeshes.EveryFileInTheFolderIsListed keeps the list and the folder in step.
 #include <gtest/gtest.h>

@@ -13,8 +13,8 @@
 
 namespace bcs {
 
-// Every problem that rules the mesh out, one line each, the one to fix first first (the text
-// report of validation_report_format.h lists them all).
+// Every problem that rules the mesh out, one line each, the most basic first (the text report
+// of validation_report_format.h lists them all).
 std::vector<std::string> closed_manifold_problems(const ValidationReport& r);
 // The first of them; empty when the mesh is acceptable.
 std::string closed_manifold_problem(const ValidationReport& r);
