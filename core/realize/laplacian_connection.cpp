@@ -2,30 +2,20 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <string>
 
 #include "core/common/error.h"
+#include "core/common/number_text.h"
 #include "core/realize/cotan_laplacian.h"
 #include "core/realize/edge_distances.h"
 
 namespace bcs {
 
-namespace {
-
-std::string radii(double x) {
-  char buf[32];
-  std::snprintf(buf, sizeof buf, "%.3g", x);
-  return buf;
-}
-
-}  // namespace
-
 LaplacianConnection::LaplacianConnection(const BranchedCover& cover, const SurfaceMesh& base, double threshold_radii,
                                          Factorise when)
     : N_(cover.N), layers_(vertex_layers(cover)), base_vertex_(cover.base_vertex), base_positions_(base.positions()) {
   if (!(threshold_radii >= 0) || !std::isfinite(threshold_radii))
-    throw CoverError("connection threshold " + radii(threshold_radii) + " is not a finite number >= 0 (in bounding radii)");
+    throw CoverError("connection threshold " + short_number(threshold_radii) + " is not a finite number >= 0 (in bounding radii)");
   const int nv = cover.mesh.num_vertices();
   const double radius = bounds_of(base.positions()).radius;
   threshold_ = threshold_radii * radius;
@@ -51,9 +41,9 @@ LaplacianConnection::LaplacianConnection(const BranchedCover& cover, const Surfa
   }
   if (!any_layer && nv > 0) {
     const double far = *std::max_element(distance_.begin(), distance_.end());
-    throw CoverError("the connection threshold " + radii(threshold_radii) +
+    throw CoverError("the connection threshold " + short_number(threshold_radii) +
                      " radii holds no vertex at its layer (the farthest vertex from the essential cut graph is " +
-                     radii(far / radius) + " radii away): choose a smaller threshold");
+                     short_number(far / radius) + " radii away): choose a smaller threshold");
   }
   solver_.emplace(cover_cotan_laplacian(cover, base), held, when);
 }
