@@ -1,14 +1,11 @@
 #include "core/animate/cylinder_parametrisation.h"
 
-#include <algorithm>
-#include <chrono>
 #include <limits>
 #include <string>
 
 #include "core/animate/chart_weights.h"
 #include "core/animate/region_patch.h"
 #include "core/common/error.h"
-#include "core/common/stopwatch.h"
 #include "core/mesh/topology.h"
 #include "core/realize/cotan_laplacian.h"
 #include "core/realize/edge_distances.h"
@@ -46,10 +43,8 @@ CylinderParametrisation::CylinderParametrisation(const SurfaceMesh& annulus, Fac
   set_boundary_values(annulus, loops, length);
   const std::vector<double> cot = positive_cotangents(annulus);
   set_jump(annulus, cot);
-  const Eigen::SparseMatrix<double> K = cotan_laplacian(annulus, cot);
-  x_solver_.emplace(K, on_loops_, when);
-  y_solver_.emplace(K, on_loops_or_cut_, when);
-  if (x_solver_->ready() && y_solver_->ready()) prepare(0);
+  solver_.emplace(cotan_laplacian(annulus, cot), on_loops_, when);
+  if (solver_->ready()) prepare(0);
 }
 
 // P: Dijkstra from loop A, then back from the nearest vertex of loop B. A shortest path from
@@ -80,8 +75,6 @@ void CylinderParametrisation::find_cut(const SurfaceMesh& annulus, const std::ve
     path.push_back(v = best);
   }
   cut_.assign(path.rbegin(), path.rend());
-  on_loops_or_cut_ = on_loops_;
-  for (int v : cut_) on_loops_or_cut_[v] = 1;
 }
 
 // corner_shift = 1 at the cut's vertices of the faces on its right: at an inner vertex of P
@@ -122,14 +115,11 @@ void CylinderParametrisation::shift_right_of_cut(const SurfaceMesh& annulus) {
   }
 }
 
-// x = 0 on loop A and 1 on loop B; y by arc length from the cut's ends (against A's
-// boundary direction, along B's, so that y increases to the left of x) and 0 along P. The
-// second column of y's values is x by arc length along P, for the case that needs it.
+// x = 0 on loop A and 1 on loop B; y by arc length from the cut's ends, against A's
+// boundary direction and along B's, so that y increases to the left of x.
 void CylinderParametrisation::set_boundary_values(const SurfaceMesh& annulus, const std::vector<std::vector<int>>& loops,
                                                   const std::vector<double>& length) {
-  const int n = annulus.num_vertices();
-  x_values_.setZero(n, 1);
-  y_values_.setZero(n, 2);
+  values_.setZero(annulus.num_vertices(), 2);
   const auto walk = [&](const std::vector<int>& loop, int start, int direction, double x, std::vector<int>& order) {
     const int k = static_cast<int>(loop.size());
     int i = 0;
@@ -140,8 +130,7 @@ void CylinderParametrisation::set_boundary_values(const SurfaceMesh& annulus, co
     for (int step = 0; step < k; ++step) {
       const int v = annulus.tail(loop[i]);
       order.push_back(v);
-      x_values_(v, 0) = y_values_(v, 1) = x;
-      y_values_(v, 0) = arc / total;
+      values_.row(v) << x, arc / total;
       const int next = (i + direction + k) % k;
       arc += length[direction > 0 ? loop[i] : loop[next]];
       i = next;
@@ -149,38 +138,29 @@ void CylinderParametrisation::set_boundary_values(const SurfaceMesh& annulus, co
   };
   walk(loops[0], cut_.front(), -1, 0.0, loop_a_);
   walk(loops[1], cut_.back(), +1, 1.0, loop_b_);
-  double total = 0, arc = 0;
-  for (size_t i = 1; i < cut_.size(); ++i) total += (annulus.position(cut_[i]) - annulus.position(cut_[i - 1])).norm();
-  for (size_t i = 0; i < cut_.size(); ++i) {
-    if (i > 0) arc += (annulus.position(cut_[i]) - annulus.position(cut_[i - 1])).norm();
-    y_values_(cut_[i], 1) = arc / total;
-  }
 }
 
 // The energy sum_h w_h (y_tail + s_tail - y_head - s_head)^2 / 2 with the corner shifts s:
 // its gradient is K y minus this right-hand side.
 void CylinderParametrisation::set_jump(const SurfaceMesh& annulus, const std::vector<double>& cot) {
-  y_rhs_.setZero(annulus.num_vertices(), 2);
+  rhs_.setZero(annulus.num_vertices(), 2);
   for (int f = 0; f < annulus.num_faces(); ++f)
     for (int c = 0; c < 3; ++c) {
       const int d = shift_[f][c] - shift_[f][(c + 1) % 3];
       if (d == 0) continue;
       const int h = SurfaceMesh::halfedge(f, c);
       const double w = 0.5 * cot[h] * d;
-      y_rhs_(annulus.head(h), 0) += w;
-      y_rhs_(annulus.tail(h), 0) -= w;
+      rhs_(annulus.head(h), 1) += w;
+      rhs_(annulus.tail(h), 1) -= w;
     }
 }
 
 bool CylinderParametrisation::prepare(double budget_ms) {
   if (ready()) return true;
-  const auto start = std::chrono::steady_clock::now();
-  if (!x_solver_->prepare(budget_ms)) return false;
-  if (!y_solver_->prepare(std::max(budget_ms - ms_since(start), 0.0))) return false;
-  const Eigen::MatrixXd x = x_solver_->solve(x_values_), y = y_solver_->solve(y_values_, &y_rhs_);
-  for (size_t i = 1; i < cut_.size(); ++i) harmonic_x_ = harmonic_x_ && x(cut_[i], 0) > x(cut_[i - 1], 0);
+  if (!solver_->prepare(budget_ms)) return false;
+  const Eigen::MatrixXd x = solver_->solve(values_, &rhs_);
   xy_.resize(x.rows());
-  for (Eigen::Index v = 0; v < x.rows(); ++v) xy_[v] = {harmonic_x_ ? x(v, 0) : y(v, 1), y(v, 0)};
+  for (Eigen::Index v = 0; v < x.rows(); ++v) xy_[v] = {x(v, 0), x(v, 1)};
   return true;
 }
 

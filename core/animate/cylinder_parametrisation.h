@@ -1,23 +1,22 @@
 #pragma once
-// An annulus patch (region_patch.h) unfolded onto the rectangle [0, 1] x [0, 1] as in the
-// paper's section 7: a shortest edge path P (the cut) joins the two boundary loops; the left
-// and right sides are the loops, the bottom and top sides the two sides of the cut.
-//  - x is the harmonic function with x = 0 on loop A and x = 1 on loop B, solved on the
-//    whole annulus (the cut plays no part in it), so each vertex of P has one x, the same on
-//    the top and the bottom, and x has no seam. Should x not increase along P (P is nearly a
-//    gradient line of x, so it does), x is solved like y instead, by arc length along P.
-//  - y runs once round: on the loops by arc length from the cut's ends, 0 on the bottom side
-//    of the cut and 1 on its top side, harmonic inside.
-// Both are harmonic with the same positive cotangent weights (chart_weights.h), so (x, y) is
-// Tutte's embedding of the cut-open disk with its boundary on the rectangle's outline, in
-// order: one-to-one (Tutte 1963, Floater 2003).
+// An annulus patch (region_patch.h) unfolded onto the flat cylinder [0, 1] x (R mod 1), the
+// paper's rectangle with its top and bottom glued, as in section 7: a shortest edge path P
+// (the cut) joins the two boundary loops; the left and right sides are the loops, the
+// bottom and top the two sides of the cut, each vertex of P with one x on both.
+//  - x: harmonic, 0 on loop A and 1 on loop B.
+//  - y: once round, by arc length on the loops from the cut's ends (y = 0 there), harmonic
+//    inside, and 1 more on the top side of the cut than on its bottom side: a harmonic
+//    function with period 1 round the annulus. The cut's vertices are not held (their y
+//    stays near 0), so the unfolding has no seam: the cut only says where the period is.
+// Both are harmonic with the same positive cotangent weights (chart_weights.h) and the same
+// held vertices (one factorisation): lifted to the infinite strip, (x, y) is a Tutte
+// embedding with both boundary lines held monotonically, one-to-one.
 //
-// The patch is not cut: every vertex keeps one (x, y), a vertex of P its bottom value y = 0,
-// and a face on the right of P (walking from A to B) sees y + 1 at its corners on P
-// (corner_shift). The jump enters y's system as a right-hand side, so no vertex is doubled.
-// y increases to the left of x: (x, y) has the surface's orientation, and a map that is
-// periodic in y (the half torus) sees one continuous chart. Two factorisations (x's and
-// y's), stepped if asked; the chart is computed when both are done.
+// The patch is not cut: every vertex keeps one (x, y), and a face on the right of P (walking
+// from A to B) sees y + 1 at its corners on P (corner_shift). The jump enters the system as a
+// right-hand side, so no vertex is doubled. y increases to the left of x: (x, y) has the
+// surface's orientation, and a map that is periodic in y (the half torus) sees one
+// continuous chart. Factorised once (stepped if asked); the chart is computed when it is done.
 #include <array>
 #include <optional>
 #include <string>
@@ -40,18 +39,17 @@ class CylinderParametrisation {
   CylinderParametrisation(const SurfaceMesh& annulus, Factorise when = Factorise::now);
 
   bool prepare(double budget_ms);
-  double prepare_progress() const { return 0.5 * (x_solver_->prepare_progress() + y_solver_->prepare_progress()); }
+  double prepare_progress() const { return solver_->prepare_progress(); }
   bool ready() const { return !xy_.empty(); }
 
-  // Per patch vertex: (x, y) in [0, 1] x [0, 1). InternalError before prepare() finished.
+  // Per patch vertex: (x, y), x in [0, 1], y modulo 1 (in [0, 1) on the loops). InternalError
+  // before prepare() finished.
   const std::vector<Eigen::Vector2d>& xy() const;
   // Per patch face and corner: 1 where the corner's y is read as y + 1 (on the cut, right of it).
   const std::vector<std::array<char, 3>>& corner_shift() const { return shift_; }
   const std::vector<int>& cut() const { return cut_; }        // patch vertices of P, from A to B
   const std::vector<int>& loop_a() const { return loop_a_; }  // patch vertices, in increasing y from the cut
   const std::vector<int>& loop_b() const { return loop_b_; }
-  // Whether x is the annulus's own harmonic function (it increased along P), not the fallback.
-  bool harmonic_x() const { return harmonic_x_; }
 
  private:
   void find_cut(const SurfaceMesh& annulus, const std::vector<double>& length);
@@ -62,11 +60,10 @@ class CylinderParametrisation {
 
   std::vector<int> cut_, loop_a_, loop_b_;
   std::vector<std::array<char, 3>> shift_;
-  std::vector<char> on_loops_, on_loops_or_cut_;  // held by x's system, by y's
-  Eigen::MatrixXd x_values_, y_values_, y_rhs_;   // n x 1
-  std::optional<DirichletSolver> x_solver_, y_solver_;
+  std::vector<char> on_loops_;      // the held vertices
+  Eigen::MatrixXd values_, rhs_;    // n x 2: x and y
+  std::optional<DirichletSolver> solver_;
   std::vector<Eigen::Vector2d> xy_;
-  bool harmonic_x_ = true;
 };
 
 }  // namespace bcs

@@ -90,15 +90,14 @@ TEST(AnimateCharts, DiskChartRefusesACentreOnItsBoundary) {
 }
 
 // On a round annulus the chart is known: x = log(r / r0) / log(r1 / r0) (harmonic, 0 and 1
-// on the circles) and y the angle from the cut over 2 pi (harmonic, and by arc length on the
-// circles), up to the discretisation.
+// on the circles) and y the angle from the cut over 2 pi (harmonic with period 1, and by arc
+// length on the circles), up to the discretisation.
 TEST(AnimateCharts, CylinderChartUnfoldsARoundAnnulusOntoTheRectangle) {
   const SurfaceMesh annulus = bcs_test::polar_mesh(1, 2, 12, 64);
   ASSERT_EQ(region_shape_problem(annulus, 0, 2), "");
   ASSERT_EQ(boundary_face_problem(annulus), "");
   const CylinderParametrisation chart(annulus);
   const std::vector<Eigen::Vector2d>& xy = chart.xy();
-  EXPECT_TRUE(chart.harmonic_x());
   for (int v : chart.loop_a()) EXPECT_EQ(xy[v].x(), 0);
   for (int v : chart.loop_b()) EXPECT_EQ(xy[v].x(), 1);
   EXPECT_EQ(chart.loop_a().size(), 64u);
@@ -106,7 +105,7 @@ TEST(AnimateCharts, CylinderChartUnfoldsARoundAnnulusOntoTheRectangle) {
   const bool a_inside = annulus.position(chart.loop_a()[0]).norm() < 1.5;
   ASSERT_GE(chart.cut().size(), 13u);  // 12 rings: at least 12 steps across
   for (size_t i = 0; i < chart.cut().size(); ++i) {
-    EXPECT_EQ(xy[chart.cut()[i]].y(), 0);
+    EXPECT_LT(std::abs(wrap(xy[chart.cut()[i]].y())), 0.01);  // free, near the loops' 0
     if (i > 0) EXPECT_GT(xy[chart.cut()[i]].x(), xy[chart.cut()[i - 1]].x());
   }
   const Vec3 c0 = annulus.position(chart.cut()[0]);
