@@ -24,12 +24,13 @@
 
 #include <Eigen/Dense>
 
+#include "core/animate/stepped_chart.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/realize/dirichlet_solver.h"
 
 namespace bcs {
 
-class CylinderParametrisation {
+class CylinderParametrisation : public SteppedChart {
  public:
   // `annulus`: a patch with region_shape_problem(annulus, 0, 2) == "". Loop A is the boundary
   // loop with the smallest halfedge id. Throws CoverError for a boundary_face_problem
@@ -38,9 +39,9 @@ class CylinderParametrisation {
   // degenerate face.
   CylinderParametrisation(const SurfaceMesh& annulus, Factorise when = Factorise::now);
 
-  bool prepare(double budget_ms);
-  double prepare_progress() const { return solver_->prepare_progress(); }
-  bool ready() const { return !xy_.empty(); }
+  bool prepare(double budget_ms) override;
+  double prepare_progress() const override { return solver_->prepare_progress(); }
+  bool ready() const override { return !xy_.empty(); }
 
   // Per patch vertex: (x, y), x in [0, 1], y modulo 1 (in [0, 1) on the loops). InternalError
   // before prepare() finished.

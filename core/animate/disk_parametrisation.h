@@ -12,21 +12,22 @@
 
 #include <Eigen/Dense>
 
+#include "core/animate/stepped_chart.h"
 #include "core/mesh/surface_mesh.h"
 #include "core/realize/dirichlet_solver.h"
 
 namespace bcs {
 
-class DiskParametrisation {
+class DiskParametrisation : public SteppedChart {
  public:
   // `disk`: a patch that is a disk (region_shape_problem(disk, 1, 1) == ""); `centre`: one
   // of its interior vertices. Throws CoverError when `centre` lies on the boundary (the disk
   // does not surround it) and MeshError for a degenerate face.
   DiskParametrisation(const SurfaceMesh& disk, int centre, Factorise when = Factorise::now);
 
-  bool prepare(double budget_ms);
-  double prepare_progress() const { return solver_->prepare_progress(); }
-  bool ready() const { return !uv_.empty(); }
+  bool prepare(double budget_ms) override;
+  double prepare_progress() const override { return solver_->prepare_progress(); }
+  bool ready() const override { return !uv_.empty(); }
 
   // Per patch vertex: its point of the closed unit disk; the centre at exactly 0, the boundary
   // on the circle. InternalError before prepare() finished.

@@ -49,7 +49,7 @@ HandleInflation::HandleInflation(const BranchedCover& cover, const SurfaceMesh& 
       part[v] = MorphPart::transition;
   chart_.emplace(band_.mesh, when);
   a_on_left_ = loop_has_loop_a_on_its_left(cover, halfedges);
-  set_morph(cover, base, std::move(part), when);
+  set_morph(cover, base, *chart_, std::move(part), when);
   resolve_target();
   if (when == Factorise::now) prepare(std::numeric_limits<double>::infinity());
 }
@@ -188,15 +188,7 @@ bool HandleInflation::retarget(const InflationParams& p) {
   if (p.kind != InflationKind::handle || q.loop != index_) return false;
   const double width = q.width.value_or(auto_width_);
   if (width != *params_.width || q.transition.value_or(width) != *params_.transition) return false;
-  const HandleInflationParams old = user_;
-  user_ = q;
-  try {
-    resolve_target();
-  } catch (...) {
-    user_ = old;
-    throw;
-  }
-  if (charted_and_factorised()) pose();
+  replace_user_params(user_, q);
   return true;
 }
 

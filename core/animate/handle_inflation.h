@@ -61,9 +61,6 @@ class HandleInflation : public Inflation {
   bool swapped() const { return swap_; }
 
  private:
-  bool prepare_chart(double budget_ms) override { return chart_->prepare(budget_ms); }
-  bool chart_ready() const override { return chart_->ready(); }
-  double chart_progress() const override { return chart_->prepare_progress(); }
   void resolve_target() override;
   std::vector<Vec3> place() const override;
   void choose_band(const BranchedCover& cover, const SurfaceMesh& base, const std::vector<double>& distance);

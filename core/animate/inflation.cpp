@@ -22,7 +22,9 @@ Inflation::Inflation(std::vector<Vec3> rest, const SurfaceMesh& cover_mesh, cons
                         std::to_string(cover_mesh.num_vertices()) + " cover vertices");
 }
 
-void Inflation::set_morph(const BranchedCover& cover, const SurfaceMesh& base, std::vector<MorphPart> part, Factorise when) {
+void Inflation::set_morph(const BranchedCover& cover, const SurfaceMesh& base, SteppedChart& chart,
+                          std::vector<MorphPart> part, Factorise when) {
+  stepped_chart_ = &chart;
   face_part_ = bcs::face_parts(*triangles_, part);
   morph_.emplace(cover_cotan_laplacian(cover, base), std::move(part), when);
 }
@@ -30,7 +32,7 @@ void Inflation::set_morph(const BranchedCover& cover, const SurfaceMesh& base, s
 bool Inflation::prepare(double budget_ms) {
   if (ready()) return true;
   const auto start = std::chrono::steady_clock::now();
-  if (!prepare_chart(budget_ms)) return false;
+  if (!stepped_chart_->prepare(budget_ms)) return false;
   if (!morph_->prepare(std::max(budget_ms - ms_since(start), 0.0))) return false;
   pose();
   return true;
@@ -38,7 +40,7 @@ bool Inflation::prepare(double budget_ms) {
 
 double Inflation::prepare_progress() const {
   if (ready()) return 1;
-  return 0.5 * chart_progress() + 0.5 * morph_->prepare_progress();
+  return 0.5 * stepped_chart_->prepare_progress() + 0.5 * morph_->prepare_progress();
 }
 
 std::vector<Vec3> Inflation::positions(double t) const {

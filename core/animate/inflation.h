@@ -14,6 +14,7 @@
 #include <vector>
 
 #include "core/animate/inflation_params.h"
+#include "core/animate/stepped_chart.h"
 #include "core/animate/region_morph.h"
 #include "core/cover/branched_cover.h"
 
@@ -29,6 +30,8 @@ inline constexpr double kMinAutomaticRings = 3;
 class Inflation {
  public:
   virtual ~Inflation() = default;
+  Inflation(const Inflation&) = delete;  // it points into itself (its chart)
+  Inflation& operator=(const Inflation&) = delete;
 
   bool prepare(double budget_ms);
   double prepare_progress() const;
@@ -58,26 +61,39 @@ class Inflation {
 
  protected:
   Inflation(std::vector<Vec3> rest, const SurfaceMesh& cover_mesh, const SurfaceMesh& base);
-  // Steps the chart's factorisation; true once the chart is computed.
-  virtual bool prepare_chart(double budget_ms) = 0;
-  virtual bool chart_ready() const = 0;
-  virtual double chart_progress() const = 0;
   // The target shape's frame and sizes from the user's parameters and rest_ (automatic values
   // filled in); throws CoverError for bad values. Called on construction, retarget, set_rest.
   virtual void resolve_target() = 0;
   // Targets of the region's vertices (per cover vertex; rest elsewhere) from the chart and the
   // resolved target; only once the chart is ready.
   virtual std::vector<Vec3> place() const = 0;
-  // Sets the morph and the face parts; the derived constructor calls it once its parts are known.
-  void set_morph(const BranchedCover& cover, const SurfaceMesh& base, std::vector<MorphPart> part, Factorise when);
+  // The derived constructor calls this once its chart and parts are known: the morph (its
+  // factorisation) and the face parts. `chart` must live as long as this inflation.
+  void set_morph(const BranchedCover& cover, const SurfaceMesh& base, SteppedChart& chart,
+                 std::vector<MorphPart> part, Factorise when);
   void pose();  // targets, then the morph's back-substitution; only once prepared
-  bool charted_and_factorised() const { return morph_->factorised() && chart_ready(); }
+  bool charted_and_factorised() const { return morph_->factorised() && stepped_chart_->ready(); }
+  // Takes `next` as the user's parameters and places the target anew (posed once prepared);
+  // when that throws, the old ones are kept and the error goes on.
+  template <class Params>
+  void replace_user_params(Params& user, const Params& next) {
+    const Params old = user;
+    user = next;
+    try {
+      resolve_target();
+    } catch (...) {
+      user = old;
+      throw;
+    }
+    if (charted_and_factorised()) pose();
+  }
 
   std::vector<Vec3> rest_;
   double radius_ = 1;  // the base's bounding radius: params in radii times this
 
  private:
   const std::vector<std::array<int, 3>>* triangles_;
+  SteppedChart* stepped_chart_ = nullptr;  // the derived class's chart
   std::optional<RegionMorph> morph_;
   std::vector<MorphPart> face_part_;
   std::vector<Vec3> target_;

@@ -74,7 +74,7 @@ RamificationInflation::RamificationInflation(const BranchedCover& cover, const S
     else if (*params_.transition > 0 && distance[v] <= reach)
       part[v] = MorphPart::transition;
   chart_.emplace(region_.mesh, region_.local[vertex_], when);
-  set_morph(cover, base, std::move(part), when);
+  set_morph(cover, base, *chart_, std::move(part), when);
   resolve_target();
   if (when == Factorise::now) prepare(std::numeric_limits<double>::infinity());
 }
@@ -179,15 +179,7 @@ bool RamificationInflation::retarget(const InflationParams& p) {
   if (p.kind != InflationKind::ramification || q.vertex != vertex_) return false;
   const double size = q.size.value_or(auto_size_);
   if (size != *params_.size || q.transition.value_or(size) != *params_.transition) return false;
-  const RamificationInflationParams old = user_;
-  user_ = q;
-  try {
-    resolve_target();
-  } catch (...) {
-    user_ = old;
-    throw;
-  }
-  if (charted_and_factorised()) pose();
+  replace_user_params(user_, q);
   return true;
 }
 

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <set>
 
 #include "core/animate/handle_inflation.h"
@@ -19,8 +20,6 @@ namespace {
 Scene torus_pair() { return bcs_test::realize_scene("torus", 1200, 2, {{10, 1}, {300, -1}}); }
 Scene sphere_thirds() { return bcs_test::realize_scene("icosphere", 1280, 3, {{0, 1}, {5, 1}, {20, 1}, {40, 1}, {60, 1}, {100, 1}}); }
 
-const std::vector<double> kSampled{0, 0.1, 0.25, 0.5, 0.75, 0.9, 1};
-
 // Pairs of band faces that cross (the band on its own).
 long long band_crossings(const std::vector<Vec3>& x, const HandleInflation& h) {
   std::vector<Vec3> on_band(h.band().vertex.size());
@@ -28,19 +27,28 @@ long long band_crossings(const std::vector<Vec3>& x, const HandleInflation& h) {
   return count_self_intersections(on_band, h.band().mesh.triangles());
 }
 
+// The morph's contract, and at t = 1 the band on the half torus.
 void expect_inflation_contract(const VerifiedCover& c, const HandleInflation& h) {
-  EXPECT_EQ(h.positions(0), h.rest());  // exactly
-  for (double t : kSampled) {
-    SCOPED_TRACE("t = " + std::to_string(t));
-    const std::vector<Vec3> x = h.positions(t);
-    bcs_test::expect_sound_frame(c, x);
-    for (size_t v = 0; v < x.size(); ++v)
-      if (h.vertex_parts()[v] == MorphPart::fixed) ASSERT_EQ(x[v], h.rest()[v]) << v;  // exactly
-  }
+  bcs_test::expect_morph_contract(c, h);
   const std::vector<Vec3> x = h.positions(1);
   double worst = 0;
   for (int v : h.band().vertex) worst = std::max(worst, half_torus_distance(h.frame(), h.major_radius(), h.minor_radius(), x[v]));
   EXPECT_LT(worst, 1e-12 * h.major_radius());
+}
+
+// Each handle loop of both scenes, inflated with the automatic values.
+void for_default_handles(const std::function<void(const VerifiedCover&, const HandleInflation&)>& check) {
+  for (const Scene& s : {torus_pair(), sphere_thirds()}) {
+    const VerifiedCover& c = s.cover();
+    const std::vector<std::vector<int>> loops = cover_handle_loops(c.cover, c.safe.mesh);
+    for (int i = 0; i < static_cast<int>(loops.size()); ++i) {
+      SCOPED_TRACE("N = " + std::to_string(c.cover.N) + ", loop " + std::to_string(i));
+      HandleInflationParams p;
+      p.loop = i;
+      const HandleInflation h(c.cover, c.safe.mesh, c.cover.mesh.positions(), loops, p);
+      check(c, h);
+    }
+  }
 }
 
 // Band faces at t = 1 whose normal does not point out of the tube: compared with the torus's
@@ -61,13 +69,7 @@ int inward_faces(const HandleInflation& h) {
     const Vec3 on = half_torus_point(f, h.major_radius(), h.minor_radius(), q.x(), q.y());
     const double around = 2 * std::numbers::pi * q.y();
     const Vec3 core = f.centre + h.major_radius() * (std::cos(around) * f.u + std::sin(around) * f.v);
-    const bool bad = !((p[1] - p[0]).cross(p[2] - p[0]).dot(on - core) > 0);
-    if (bad) {
-      std::printf("face %d swap %d:", j, (int)h.swapped());
-      for (int k = 0; k < 3; ++k) std::printf(" (%.4f, %.4f + %d)", h.chart().xy()[band.triangle(j)[k]].x(), h.chart().xy()[band.triangle(j)[k]].y(), (int)h.chart().corner_shift()[j][k]);
-      std::printf(" dot %g\n", (p[1] - p[0]).cross(p[2] - p[0]).normalized().dot((on - core).normalized()));
-    }
-    inward += bad;
+    inward += !((p[1] - p[0]).cross(p[2] - p[0]).dot(on - core) > 0);
   }
   return inward;
 }
@@ -88,19 +90,11 @@ TEST(AnimateHandle, CoverLoopsAreSimpleClosedGeneratorsOfEveryComponent) {
 }
 
 TEST(AnimateHandle, FramesAreManifoldFixedStaysAndTheHalfTorusIsReached) {
-  for (const Scene& s : {torus_pair(), sphere_thirds()}) {
-    const VerifiedCover& c = s.cover();
-    const std::vector<std::vector<int>> loops = cover_handle_loops(c.cover, c.safe.mesh);
-    for (int i = 0; i < static_cast<int>(loops.size()); ++i) {
-      SCOPED_TRACE("N = " + std::to_string(c.cover.N) + ", loop " + std::to_string(i));
-      HandleInflationParams p;
-      p.loop = i;
-      const HandleInflation h(c.cover, c.safe.mesh, c.cover.mesh.positions(), loops, p);
-      ASSERT_TRUE(h.ready());
-      EXPECT_GT(h.num_transition(), 0);
-      expect_inflation_contract(c, h);
-    }
-  }
+  for_default_handles([](const VerifiedCover& c, const HandleInflation& h) {
+    ASSERT_TRUE(h.ready());
+    EXPECT_GT(h.num_transition(), 0);
+    expect_inflation_contract(c, h);
+  });
 }
 
 // What is checked of the automatic choice, on both scenes and every loop: the band is a
@@ -109,44 +103,36 @@ TEST(AnimateHandle, FramesAreManifoldFixedStaysAndTheHalfTorusIsReached) {
 // surface's orientation; the half torus is embedded (tube radius below the centre circle's)
 // and the band lies on it at t = 1 without two faces crossing, every face facing outwards.
 TEST(AnimateHandle, DefaultsAreSensibleOnATorusPairAndOnASphereWithThirds) {
-  for (const Scene& s : {torus_pair(), sphere_thirds()}) {
-    const VerifiedCover& c = s.cover();
+  for_default_handles([](const VerifiedCover& c, const HandleInflation& h) {
     const double rho = bounds_of(c.safe.mesh.positions()).radius;
     const std::vector<double> length = cover_halfedge_lengths(c.cover, c.safe.mesh);
-    const std::vector<std::vector<int>> loops = cover_handle_loops(c.cover, c.safe.mesh);
-    for (int i = 0; i < static_cast<int>(loops.size()); ++i) {
-      SCOPED_TRACE("N = " + std::to_string(c.cover.N) + ", loop " + std::to_string(i));
-      HandleInflationParams p;
-      p.loop = i;
-      const HandleInflation h(c.cover, c.safe.mesh, c.cover.mesh.positions(), loops, p);
-      const HandleInflationParams r = h.resolved().handle;
-      ASSERT_TRUE(r.width && r.transition && r.outer_radius && r.inner_radius && r.centre && r.axis);
-      EXPECT_EQ(*r.transition, *r.width);
-      EXPECT_GT(*r.inner_radius, 0);
-      EXPECT_LT(h.minor_radius(), h.major_radius());
-      const SurfaceMesh& band = h.band().mesh;
-      EXPECT_EQ(region_shape_problem(band, 0, 2), "");
-      for (int v : h.loop()) {
-        ASSERT_GE(h.band().local[v], 0);
-        EXPECT_FALSE(band.is_boundary_vertex(h.band().local[v]));
-      }
-      const std::vector<double> d = edge_distances(c.cover.mesh, length, h.loop());
-      double longest = 0;
-      for (int e : loops[i]) longest = std::max(longest, length[e]);
-      for (int v : h.chart().loop_a()) EXPECT_TRUE(d[h.band().vertex[v]] > 0 && d[h.band().vertex[v]] <= 0.5 * *r.width * rho + 2 * longest);
-      for (int v : h.chart().loop_b()) EXPECT_TRUE(d[h.band().vertex[v]] > 0 && d[h.band().vertex[v]] <= 0.5 * *r.width * rho + 2 * longest);
-      const std::vector<Eigen::Vector2d>& xy = h.chart().xy();
-      int folded = 0;
-      for (int f = 0; f < band.num_faces(); ++f) {
-        Eigen::Vector2d q[3];
-        for (int k = 0; k < 3; ++k) q[k] = xy[band.triangle(f)[k]] + Eigen::Vector2d(0, h.chart().corner_shift()[f][k]);
-        folded += !(bcs_test::signed_area(q[0], q[1], q[2]) > 0);
-      }
-      EXPECT_EQ(folded, 0);
-      EXPECT_EQ(band_crossings(h.positions(1), h), 0);
-      EXPECT_EQ(inward_faces(h), 0);
+    const HandleInflationParams r = h.resolved().handle;
+    ASSERT_TRUE(r.width && r.transition && r.outer_radius && r.inner_radius && r.centre && r.axis);
+    EXPECT_EQ(*r.transition, *r.width);
+    EXPECT_GT(*r.inner_radius, 0);
+    EXPECT_LT(h.minor_radius(), h.major_radius());
+    const SurfaceMesh& band = h.band().mesh;
+    EXPECT_EQ(region_shape_problem(band, 0, 2), "");
+    for (int v : h.loop()) {
+      ASSERT_GE(h.band().local[v], 0);
+      EXPECT_FALSE(band.is_boundary_vertex(h.band().local[v]));
     }
-  }
+    const std::vector<double> d = edge_distances(c.cover.mesh, length, h.loop());
+    double longest = 0;
+    for (double l : length) longest = std::max(longest, l);
+    for (const std::vector<int>* side : {&h.chart().loop_a(), &h.chart().loop_b()})
+      for (int v : *side) EXPECT_TRUE(d[h.band().vertex[v]] > 0 && d[h.band().vertex[v]] <= 0.5 * *r.width * rho + longest);
+    const std::vector<Eigen::Vector2d>& xy = h.chart().xy();
+    int folded = 0;
+    for (int f = 0; f < band.num_faces(); ++f) {
+      Eigen::Vector2d q[3];
+      for (int k = 0; k < 3; ++k) q[k] = xy[band.triangle(f)[k]] + Eigen::Vector2d(0, h.chart().corner_shift()[f][k]);
+      folded += !(bcs_test::signed_area(q[0], q[1], q[2]) > 0);
+    }
+    EXPECT_EQ(folded, 0);
+    EXPECT_EQ(band_crossings(h.positions(1), h), 0);
+    EXPECT_EQ(inward_faces(h), 0);
+  });
 }
 
 TEST(AnimateHandle, BadLoopsAndValuesAreRefused) {

@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <functional>
 #include <numeric>
 
 #include "core/animate/ramification_inflation.h"
@@ -21,8 +22,6 @@ namespace {
 Scene torus_pair() { return bcs_test::realize_scene("torus", 1200, 2, {{10, 1}, {300, -1}}); }
 Scene sphere_thirds() { return bcs_test::realize_scene("icosphere", 1280, 3, {{0, 1}, {5, 1}, {20, 1}, {40, 1}, {60, 1}, {100, 1}}); }
 
-const std::vector<double> kSampled{0, 0.1, 0.25, 0.5, 0.75, 0.9, 1};
-
 std::vector<int> faces_of(const std::vector<MorphPart>& part, MorphPart which) {
   std::vector<int> out;
   for (size_t f = 0; f < part.size(); ++f)
@@ -38,17 +37,9 @@ int crossings(const std::vector<Vec3>& x, const SurfaceMesh& m, const std::vecto
   return n;
 }
 
+// The morph's contract, and at t = 1 R on the hemisphere with its point at the pole.
 void expect_inflation_contract(const VerifiedCover& c, const RamificationInflation& inf) {
-  const std::vector<Vec3>& rest = inf.rest();
-  EXPECT_EQ(inf.positions(0), rest);  // exactly
-  for (double t : kSampled) {
-    SCOPED_TRACE("t = " + std::to_string(t));
-    const std::vector<Vec3> x = inf.positions(t);
-    bcs_test::expect_sound_frame(c, x);
-    for (size_t v = 0; v < x.size(); ++v)
-      if (inf.vertex_parts()[v] == MorphPart::fixed) ASSERT_EQ(x[v], rest[v]) << v;  // exactly
-  }
-  // t = 1: R on the hemisphere, its point at the pole.
+  bcs_test::expect_morph_contract(c, inf);
   const std::vector<Vec3> x = inf.positions(1);
   const double r = inf.hemisphere_radius();
   double worst = 0;
@@ -57,49 +48,53 @@ void expect_inflation_contract(const VerifiedCover& c, const RamificationInflati
   EXPECT_LT((x[inf.vertex()] - inf.frame().centre - r * inf.frame().axis).norm(), 1e-12 * r);
 }
 
-}  // namespace
-
-TEST(AnimateRamification, FramesAreManifoldFixedStaysAndTheTargetIsReached) {
+// Each ramification point of both scenes, inflated with the automatic values.
+void for_default_points(const std::function<void(const VerifiedCover&, const RamificationInflation&)>& check) {
   for (const Scene& s : {torus_pair(), sphere_thirds()}) {
     const VerifiedCover& c = s.cover();
     for (int p : ramification_points(c.cover)) {
       SCOPED_TRACE("N = " + std::to_string(c.cover.N) + ", point " + std::to_string(p));
       const RamificationInflation inf(c.cover, c.safe.mesh, c.cover.mesh.positions(), {p});
-      ASSERT_TRUE(inf.ready());
-      EXPECT_GT(inf.num_transition(), 0);
-      expect_inflation_contract(c, inf);
+      check(c, inf);
     }
   }
 }
 
+}  // namespace
+
+TEST(AnimateRamification, FramesAreManifoldFixedStaysAndTheTargetIsReached) {
+  for_default_points([](const VerifiedCover& c, const RamificationInflation& inf) {
+    ASSERT_TRUE(inf.ready());
+    EXPECT_GT(inf.num_transition(), 0);
+    expect_inflation_contract(c, inf);
+  });
+}
+
 TEST(AnimateRamification, TheHemisphereIsEmbeddedAndCarriesTheLiftedIndexAtItsPole) {
-  for (const Scene& s : {torus_pair(), sphere_thirds()}) {
-    const VerifiedCover& c = s.cover();
-    const int N = c.cover.N;
-    for (const Ramification& ram : c.cover.ramification) {
-      const int p = ram.cover_vertices[0];
-      SCOPED_TRACE("N = " + std::to_string(N) + ", k = " + std::to_string(ram.k));
-      const RamificationInflation inf(c.cover, c.safe.mesh, c.cover.mesh.positions(), {p});
-      const std::vector<Vec3> x = inf.positions(1);
-      // No two faces of R cross, and every one faces outwards.
-      EXPECT_EQ(crossings(x, c.cover.mesh, inf.face_parts(), MorphPart::region, MorphPart::region), 0);
-      for (int f : inf.region().face) {
-        const auto& t = c.cover.mesh.triangle(f);
-        const Vec3 n = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]), m = (x[t[0]] + x[t[1]] + x[t[2]]) / 3;
-        EXPECT_GT(n.dot(m - inf.frame().centre), 0) << f;
-      }
-      // The lifted field pushed forward onto the inflated cover: index (k - N) / gcd + 1 at
-      // the pole (N I - (N - 1) for first order), 0 elsewhere on the hemisphere.
-      SurfaceMesh realized = c.cover.mesh;
-      realized.positions() = x;
-      const std::vector<int> index = realized_lifted_indices(c.cover, c.safe.mesh, c.safe.field, realized);
-      EXPECT_EQ(index[p], (ram.k - N) / std::gcd(ram.k, N) + 1);
-      for (size_t i = 0; i < inf.region().vertex.size(); ++i) {
-        const int v = inf.region().vertex[i];
-        if (v != p && !inf.region().mesh.is_boundary_vertex(static_cast<int>(i))) EXPECT_EQ(index[v], 0) << v;
-      }
+  for_default_points([](const VerifiedCover& c, const RamificationInflation& inf) {
+    const int N = c.cover.N, p = inf.vertex();
+    const std::vector<Vec3> x = inf.positions(1);
+    // No two faces of R cross, and every one faces outwards.
+    EXPECT_EQ(crossings(x, c.cover.mesh, inf.face_parts(), MorphPart::region, MorphPart::region), 0);
+    for (int f : inf.region().face) {
+      const auto& t = c.cover.mesh.triangle(f);
+      const Vec3 n = (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]), m = (x[t[0]] + x[t[1]] + x[t[2]]) / 3;
+      EXPECT_GT(n.dot(m - inf.frame().centre), 0) << f;
     }
-  }
+    // The lifted field pushed forward onto the inflated cover: index (k - N) / gcd + 1 at
+    // the pole (N I - (N - 1) for first order), 0 elsewhere on the hemisphere.
+    int k = 0;
+    for (const Ramification& ram : c.cover.ramification)
+      if (ram.base_vertex == c.cover.base_vertex[p]) k = ram.k;
+    SurfaceMesh realized = c.cover.mesh;
+    realized.positions() = x;
+    const std::vector<int> index = realized_lifted_indices(c.cover, c.safe.mesh, c.safe.field, realized);
+    EXPECT_EQ(index[p], (k - N) / std::gcd(k, N) + 1);
+    for (size_t i = 0; i < inf.region().vertex.size(); ++i) {
+      const int v = inf.region().vertex[i];
+      if (v != p && !inf.region().mesh.is_boundary_vertex(static_cast<int>(i))) EXPECT_EQ(index[v], 0) << v;
+    }
+  });
 }
 
 // What is checked of the automatic choice, on both scenes and every point: R is a disk round
@@ -107,32 +102,28 @@ TEST(AnimateRamification, TheHemisphereIsEmbeddedAndCarriesTheLiftedIndexAtItsPo
 // cover's metric); H's axis is the base's normal side at p (the rest pose is the colocated
 // cover); and at t = 1 no face of H crosses a fixed face.
 TEST(AnimateRamification, DefaultsAreSensibleOnATorusPairAndOnASphereWithThirds) {
-  for (const Scene& s : {torus_pair(), sphere_thirds()}) {
-    const VerifiedCover& c = s.cover();
+  for_default_points([](const VerifiedCover& c, const RamificationInflation& inf) {
     const double rho = bounds_of(c.safe.mesh.positions()).radius;
-    for (int p : ramification_points(c.cover)) {
-      SCOPED_TRACE("N = " + std::to_string(c.cover.N) + ", point " + std::to_string(p));
-      const RamificationInflation inf(c.cover, c.safe.mesh, c.cover.mesh.positions(), {p});
-      const RamificationInflationParams r = inf.resolved().ramification;
-      ASSERT_TRUE(r.size && r.transition && r.radius && r.centre && r.axis);
-      EXPECT_EQ(*r.transition, *r.size);
-      EXPECT_LE(*r.size, 0.5);
-      const SurfaceMesh& R = inf.region().mesh;
-      EXPECT_EQ(region_shape_problem(R, 1, 1), "");
-      for (int h : c.cover.mesh.outgoing_halfedges(p)) {
-        const int local = inf.region().local[c.cover.mesh.head(h)];
-        ASSERT_GE(local, 0);
-        EXPECT_FALSE(R.is_boundary_vertex(local));  // a second ring at least
-      }
-      for (int q : ramification_points(c.cover)) EXPECT_TRUE(q == p || inf.region().local[q] < 0);
-      double area = 0;
-      for (int f = 0; f < R.num_faces(); ++f) area += face_area(R, f);
-      EXPECT_NEAR(2 * std::numbers::pi * std::pow(*r.radius * rho, 2), area, 1e-12 * area);
-      const Vec3 base_normal = vertex_normals(c.safe.mesh)[c.cover.base_vertex[p]];
-      EXPECT_GT(Vec3((*r.axis)[0], (*r.axis)[1], (*r.axis)[2]).dot(base_normal), 0.95);
-      EXPECT_EQ(crossings(inf.positions(1), c.cover.mesh, inf.face_parts(), MorphPart::region, MorphPart::fixed), 0);
+    const int p = inf.vertex();
+    const RamificationInflationParams r = inf.resolved().ramification;
+    ASSERT_TRUE(r.size && r.transition && r.radius && r.centre && r.axis);
+    EXPECT_EQ(*r.transition, *r.size);
+    EXPECT_LE(*r.size, 0.5);
+    const SurfaceMesh& R = inf.region().mesh;
+    EXPECT_EQ(region_shape_problem(R, 1, 1), "");
+    for (int h : c.cover.mesh.outgoing_halfedges(p)) {
+      const int local = inf.region().local[c.cover.mesh.head(h)];
+      ASSERT_GE(local, 0);
+      EXPECT_FALSE(R.is_boundary_vertex(local));  // a second ring at least
     }
-  }
+    for (int q : ramification_points(c.cover)) EXPECT_TRUE(q == p || inf.region().local[q] < 0);
+    double area = 0;
+    for (int f = 0; f < R.num_faces(); ++f) area += face_area(R, f);
+    EXPECT_NEAR(2 * std::numbers::pi * std::pow(*r.radius * rho, 2), area, 1e-12 * area);
+    const Vec3 base_normal = vertex_normals(c.safe.mesh)[c.cover.base_vertex[p]];
+    EXPECT_GT(Vec3((*r.axis)[0], (*r.axis)[1], (*r.axis)[2]).dot(base_normal), 0.95);
+    EXPECT_EQ(crossings(inf.positions(1), c.cover.mesh, inf.face_parts(), MorphPart::region, MorphPart::fixed), 0);
+  });
 }
 
 TEST(AnimateRamification, OnlyRamificationPointsAndGoodValuesAreAccepted) {

@@ -8,6 +8,7 @@
 #include <numbers>
 #include <string>
 
+#include "core/animate/inflation.h"
 #include "core/common/error.h"
 #include "core/cover/verify_cover.h"
 #include "core/mesh/geometry.h"
@@ -81,6 +82,19 @@ inline void expect_sound_frame(const bcs::VerifiedCover& c, const std::vector<bc
     smallest = std::min(smallest, 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm());
   EXPECT_GT(smallest, 1e-8 * rho * rho);
   expect_cover_structure(c, x);
+}
+
+// The morph's contract at sampled times: t = 0 is the rest pose bit for bit, every frame is
+// sound, and the fixed vertices never move (bit for bit).
+inline void expect_morph_contract(const bcs::VerifiedCover& c, const bcs::Inflation& inf) {
+  EXPECT_EQ(inf.positions(0), inf.rest());
+  for (double t : {0.0, 0.1, 0.25, 0.5, 0.75, 0.9, 1.0}) {
+    SCOPED_TRACE("t = " + std::to_string(t));
+    const std::vector<bcs::Vec3> x = inf.positions(t);
+    expect_sound_frame(c, x);
+    for (size_t v = 0; v < x.size(); ++v)
+      if (inf.vertex_parts()[v] == bcs::MorphPart::fixed) ASSERT_EQ(x[v], inf.rest()[v]) << v;
+  }
 }
 
 }  // namespace bcs_test
