@@ -3,7 +3,8 @@
 // singularity, and the scene's whole "move a singularity" edit (field + verified cover);
 // then the realizations (issue 10): Laplacian layer connection and deformation on the cover
 // of a 40k-face torus at N = 4 (factorisation, re-solve), and the self-intersection count of
-// a 200k-triangle realization.
+// a 200k-triangle realization; the inflation animations (issue 10, section 7) on the 2-fold
+// cover of a 10k-face torus (20k cover faces): preparation, frames, a retarget.
 // Each figure is the median of several runs after a warm-up run (V8 optimises late).
 // Usage: pipeline_timings [--quick]
 #include <algorithm>
@@ -12,9 +13,13 @@
 #include <cstdio>
 #include <cstring>
 #include <functional>
+#include <memory>
 #include <string>
 #include <vector>
 
+#include "core/animate/handle_inflation.h"
+#include "core/animate/handle_loops.h"
+#include "core/animate/ramification_inflation.h"
 #include "core/field/designed_field.h"
 #include "core/field/singularity_edits.h"
 #include "core/field/smoothest_field.h"
@@ -95,6 +100,44 @@ void realization_timings(int runs) {
   std::printf("%-52s               %lld intersecting pairs\n", "", pairs);
 }
 
+// One inflation: its preparation, frames (positions(t) into a kept buffer) and a retarget.
+void inflation_timing(const char* what, const VerifiedCover& c, const std::vector<std::vector<int>>& loops,
+                      InflationParams p, int runs) {
+  const int F = c.cover.mesh.num_faces();
+  const std::vector<Vec3>& rest = c.cover.mesh.positions();
+  report((std::string(what) + ": preparation").c_str(), F, median_ms(runs, [&] { make_inflation(c.cover, c.safe.mesh, rest, p, loops); }));
+  const std::unique_ptr<Inflation> inf = make_inflation(c.cover, c.safe.mesh, rest, p, loops);
+  std::vector<Vec3> x;
+  int frame = 0;
+  // A frame takes microseconds: time a thousand (t from 0 to 1 and again), one ms is a us each.
+  report((std::string(what) + ": 1000 frames").c_str(), F, median_ms(runs, [&] {
+           for (int i = 0; i < 1000; ++i) inf->positions((frame++ % 101) / 100.0, x);
+         }));
+  InflationParams q = inf->resolved();
+  report((std::string(what) + ": retarget (new spin)").c_str(), F, median_ms(runs * 3, [&] {
+           q.ramification.spin_deg += 1;
+           q.handle.spin_deg += 1;
+           inf->retarget(q);
+         }));
+  int region = 0;
+  for (MorphPart m : inf->vertex_parts()) region += m == MorphPart::region;
+  std::printf("%-52s               %d region and %d ring vertices\n", "", region, inf->num_transition());
+}
+
+void inflation_timings(int runs) {
+  const Scene scene = torus_scene(10000, 2);
+  const VerifiedCover& c = scene.cover();
+  std::vector<std::vector<int>> loops;
+  report("handle loops of the cover (tree-cotree)", c.cover.mesh.num_faces(),
+         median_ms(runs, [&] { loops = cover_handle_loops(c.cover, c.safe.mesh); }));
+  InflationParams p;
+  p.kind = InflationKind::ramification;
+  p.ramification.vertex = ramification_points(c.cover)[0];
+  inflation_timing("ramification inflation", c, loops, p, runs);
+  p.kind = InflationKind::handle;
+  inflation_timing("handle inflation", c, loops, p, runs);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -145,5 +188,6 @@ int main(int argc, char** argv) {
     std::printf("%-52s               cover build %.2f ms, verification %.2f ms (means)\n", "", build / count, verify / count);
   }
   realization_timings(runs);
+  inflation_timings(runs);
   return 0;
 }

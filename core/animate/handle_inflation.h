@@ -14,10 +14,11 @@
 //   band's boundary) are trimmed, and no face may have its three corners on one boundary
 //   (boundary_face_problem).
 // - The ring: the vertices within width / 2 + transition not in the band (automatic
-//   transition = width).
-// - The chart: the band unfolded onto a rectangle (cylinder_parametrisation.h): x across
-//   the band, y along the loop; then onto the half torus (target_surfaces.h), x from the
-//   inner equator over the top to the outer one, y once round the axis.
+//   transition = width; 0: no ring).
+// - The chart: the band unfolded onto the flat cylinder, the paper's rectangle with its top
+//   and bottom glued (cylinder_parametrisation.h): x across the band, y along the loop; then
+//   onto the half torus (target_surfaces.h), x from the inner equator over the top to the
+//   outer one, y once round the axis.
 // - The half torus: automatic centre circle radius (outer + inner) / 2 = the loop's length
 //   over 2 pi, tube radius (outer - inner) / 2 = width / pi (at most 0.6 of the other), so
 //   lengths along and across the band are kept; automatic axis the normal of the loop's

@@ -16,7 +16,7 @@
 namespace bcs {
 
 Inflation::Inflation(std::vector<Vec3> rest, const SurfaceMesh& cover_mesh, const SurfaceMesh& base)
-    : rest_(std::move(rest)), radius_(bounds_of(base.positions()).radius), triangles_(&cover_mesh.triangles()) {
+    : rest_(std::move(rest)), radius_(bounds_of(base.positions()).radius) {
   if (static_cast<int>(rest_.size()) != cover_mesh.num_vertices())
     throw InternalError("Inflation: " + std::to_string(rest_.size()) + " rest positions for " +
                         std::to_string(cover_mesh.num_vertices()) + " cover vertices");
@@ -25,7 +25,7 @@ Inflation::Inflation(std::vector<Vec3> rest, const SurfaceMesh& cover_mesh, cons
 void Inflation::set_morph(const BranchedCover& cover, const SurfaceMesh& base, SteppedChart& chart,
                           std::vector<MorphPart> part, Factorise when) {
   stepped_chart_ = &chart;
-  face_part_ = bcs::face_parts(*triangles_, part);
+  face_part_ = bcs::face_parts(cover.mesh.triangles(), part);
   morph_.emplace(cover_cotan_laplacian(cover, base), std::move(part), when);
 }
 

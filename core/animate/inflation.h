@@ -1,7 +1,7 @@
 #pragma once
 // What the two inflations of the paper's section 7 share (ramification_inflation.h,
 // handle_inflation.h): a region of the cover is charted onto a flat domain (a disk, a
-// rectangle), the chart is placed on a target surface (a hemisphere, a half torus) in the
+// flat cylinder), the chart is placed on a target surface (a hemisphere, a half torus) in the
 // space of the rest pose, and the region morphs there while a transition ring follows
 // (region_morph.h). Construct once per choice of region and ring (charts and ring
 // factorised, in steps if asked), then:
@@ -9,13 +9,14 @@
 //  - retarget(params): a new target shape on the same regions, one back-substitution;
 //  - set_rest(rest): a new rest pose (the realization changed), one back-substitution.
 // The cover's connectivity is never touched: every frame is a realization of the same cover.
+// Nothing is kept of the cover and base passed in: they need not outlive the object.
 #include <memory>
 #include <optional>
 #include <vector>
 
 #include "core/animate/inflation_params.h"
-#include "core/animate/stepped_chart.h"
 #include "core/animate/region_morph.h"
+#include "core/animate/stepped_chart.h"
 #include "core/cover/branched_cover.h"
 
 namespace bcs {
@@ -92,7 +93,6 @@ class Inflation {
   double radius_ = 1;  // the base's bounding radius: params in radii times this
 
  private:
-  const std::vector<std::array<int, 3>>* triangles_;
   SteppedChart* stepped_chart_ = nullptr;  // the derived class's chart
   std::optional<RegionMorph> morph_;
   std::vector<MorphPart> face_part_;

@@ -182,7 +182,7 @@ TEST(AnimateCharts, TargetSurfacesAreOrientedOutwards) {
   EXPECT_NEAR(f.u.cross(f.v).dot(f.axis), 1, 1e-12);
   EXPECT_NEAR(f.u.dot(f.axis), 0, 1e-12);
   const double r = 0.7, major = 2, minor = 0.5, h = 1e-4;
-  for (const Eigen::Vector2d q : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.5, 0.2), Eigen::Vector2d(-0.3, -0.6)}) {
+  for (const Eigen::Vector2d& q : {Eigen::Vector2d(0, 0), Eigen::Vector2d(0.5, 0.2), Eigen::Vector2d(-0.3, -0.6)}) {
     const Vec3 p = hemisphere_point(f, r, q);
     EXPECT_NEAR(hemisphere_distance(f, r, p), 0, 1e-12);
     const Vec3 n = (hemisphere_point(f, r, q + Eigen::Vector2d(h, 0)) - p).cross(hemisphere_point(f, r, q + Eigen::Vector2d(0, h)) - p);

@@ -29,6 +29,13 @@ std::vector<int> faces_of(const std::vector<MorphPart>& part, MorphPart which) {
   return out;
 }
 
+// The parameters that choose point v and leave everything else automatic.
+RamificationInflationParams at(int v) {
+  RamificationInflationParams p;
+  p.vertex = v;
+  return p;
+}
+
 // Pairs of crossing faces with one face in `a` and the other in `b`.
 int crossings(const std::vector<Vec3>& x, const SurfaceMesh& m, const std::vector<MorphPart>& part, MorphPart a, MorphPart b) {
   int n = 0;
@@ -54,7 +61,7 @@ void for_default_points(const std::function<void(const VerifiedCover&, const Ram
     const VerifiedCover& c = s.cover();
     for (int p : ramification_points(c.cover)) {
       SCOPED_TRACE("N = " + std::to_string(c.cover.N) + ", point " + std::to_string(p));
-      const RamificationInflation inf(c.cover, c.safe.mesh, c.cover.mesh.positions(), {p});
+      const RamificationInflation inf(c.cover, c.safe.mesh, c.cover.mesh.positions(), at(p));
       check(c, inf);
     }
   }
@@ -136,13 +143,13 @@ TEST(AnimateRamification, OnlyRamificationPointsAndGoodValuesAreAccepted) {
   const auto refused = [&](RamificationInflationParams p) {
     return bcs_test::cover_error_of([&] { RamificationInflation(c.cover, c.safe.mesh, rest, p); });
   };
-  EXPECT_EQ(refused({0}), "cover vertex 0 is not a ramification point: choose one of the cover vertices " + which +
+  EXPECT_EQ(refused(at(0)), "cover vertex 0 is not a ramification point: choose one of the cover vertices " + which +
                               " (the lifts with ramification index > 1)");
-  EXPECT_EQ(refused({-3}), "cover vertex -3 does not exist: choose one of the cover vertices " + which +
+  EXPECT_EQ(refused(at(-3)), "cover vertex -3 does not exist: choose one of the cover vertices " + which +
                                " (the lifts with ramification index > 1)");
-  RamificationInflationParams p{points[0]};
+  RamificationInflationParams p = at(points[0]);
   p.size = 3;
-  const RamificationInflation automatic(c.cover, c.safe.mesh, rest, {points[0]});
+  const RamificationInflation automatic(c.cover, c.safe.mesh, rest, at(points[0]));
   const std::string size = short_number(*automatic.resolved().ramification.size);
   EXPECT_EQ(refused(p).substr(0, 60), "the neighbourhood of size 3 radii round cover vertex " + std::to_string(points[0]) + " is");
   EXPECT_NE(refused(p).find("choose a smaller size (the automatic one is " + size + " radii)"), std::string::npos) << refused(p);
@@ -169,14 +176,14 @@ TEST(AnimateRamification, OnlyRamificationPointsAndGoodValuesAreAccepted) {
   EXPECT_EQ(bcs_test::cover_error_of([&] { automatic.positions(NAN); }), "the animation time t = nan is not between 0 and 1");
   // A cover without ramification points: a torus with no singularity gives two tori.
   const Scene plain = bcs_test::realize_scene("torus", 600, 2, {});
-  EXPECT_EQ(bcs_test::cover_error_of([&] { RamificationInflation(plain.cover().cover, plain.cover().safe.mesh, plain.cover().cover.mesh.positions(), {0}); }),
+  EXPECT_EQ(bcs_test::cover_error_of([&] { RamificationInflation(plain.cover().cover, plain.cover().safe.mesh, plain.cover().cover.mesh.positions(), at(0)); }),
             "this cover has no ramification point (no singular base vertex has ramification index > 1): there is nothing to inflate");
 }
 
 TEST(AnimateRamification, ATransitionOfZeroMovesROnItsOwn) {
   const Scene s = sphere_thirds();
   const VerifiedCover& c = s.cover();
-  RamificationInflationParams p{ramification_points(c.cover)[0]};
+  RamificationInflationParams p = at(ramification_points(c.cover)[0]);
   p.transition = 0;
   const RamificationInflation inf(c.cover, c.safe.mesh, c.cover.mesh.positions(), p);
   EXPECT_EQ(inf.num_transition(), 0);
@@ -236,7 +243,7 @@ TEST(AnimateRamification, RetargetAndNewRestPosesMatchFreshInflations) {
 TEST(AnimateRamification, SteppedPreparationEqualsOneShot) {
   const Scene s = sphere_thirds();
   const VerifiedCover& c = s.cover();
-  const RamificationInflationParams p{ramification_points(c.cover)[2]};
+  const RamificationInflationParams p = at(ramification_points(c.cover)[2]);
   const RamificationInflation now(c.cover, c.safe.mesh, c.cover.mesh.positions(), p);
   RamificationInflation steps(c.cover, c.safe.mesh, c.cover.mesh.positions(), p, Factorise::in_steps);
   EXPECT_FALSE(steps.ready());
