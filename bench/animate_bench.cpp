@@ -21,8 +21,9 @@ namespace {
 const Scene& torus_scene() {
   static std::unique_ptr<Scene> s;
   if (!s) {
-    SceneParams p;
-    p.mesh = {"primitive", "torus", 10000, nullptr};
+    SceneParams p;  // a primitive by default
+    p.mesh.name = "torus";
+    p.mesh.faces = 10000;
     p.N = 2;
     p.singularities = {{10, 1}, {10000 / 4 + 13, -1}};
     s = std::make_unique<Scene>(p);

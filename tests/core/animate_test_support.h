@@ -4,7 +4,6 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
-#include <functional>
 #include <numbers>
 #include <string>
 
@@ -45,15 +44,6 @@ inline bcs::SurfaceMesh polar_mesh(double r0, double r1, int rings, int sectors)
 inline double signed_area(const Eigen::Vector2d& a, const Eigen::Vector2d& b, const Eigen::Vector2d& c) {
   const Eigen::Vector2d u = b - a, v = c - a;
   return u.x() * v.y() - u.y() * v.x();
-}
-
-inline std::string cover_error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const bcs::CoverError& e) {
-    return e.what();
-  }
-  return "";
 }
 
 // The structural half of the existing cover check (geometry free) on the cover's

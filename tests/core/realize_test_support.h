@@ -1,14 +1,26 @@
 #pragma once
 // Shared by the realization tests: verified covers of small scenes, and a cover mesh with
 // other positions (a realization) for the existing verification.
+#include <functional>
 #include <numeric>
 #include <string>
 
+#include "core/common/error.h"
 #include "core/cover/verify_cover.h"
 #include "core/realize/realized_field.h"
 #include "core/scene/scene.h"
 
 namespace bcs_test {
+
+// The CoverError message `f` throws ("" when it throws none).
+inline std::string cover_error_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const bcs::CoverError& e) {
+    return e.what();
+  }
+  return "";
+}
 
 // A scene on a primitive with the given N and index-numerator singularities (vertex ids of
 // the mesh as read); its cover is verified by construction (the scene throws otherwise).
