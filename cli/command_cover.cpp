@@ -9,6 +9,7 @@
 #include "cli/cover_report_json.h"
 #include "cli/field_input.h"
 #include "cli/mesh_input.h"
+#include "cli/realize_cover.h"
 #include "core/common/error.h"
 #include "core/common/stopwatch.h"
 #include "core/cover/branched_cover.h"
@@ -34,6 +35,7 @@ const char* kHelp =
     "usage: bcs cover MESH --n N (--smoothest | --singularities SPEC [--holonomy H] | --field FIELD.rosy)\n"
     "                 --out COVER.obj|.ply|.glb [--map COVER.map] [--base-out BASE.obj] [--field-out FIELD.rosy]\n"
     "                 [--cut-graph EDGES.txt] [--json] [--report FILE] [--realization colocated|stacked]\n"
+    "                 [--realize colocated|stacked|laplacian|tubes]\n"
     "                 [--max-memory MB] [--seed FACE] [--no-refine] [repair options]\n\n"
     "Builds the N-sheeted branched cover of a closed orientable mesh for an N-RoSy field (the\n"
     "surface on which the field lifts to an ordinary vector field), checks it (closed manifold,\n"
@@ -47,6 +49,13 @@ const char* kHelp =
     "  --cut-graph EDGES     one line `u w gap essential(0/1)` per cut-graph edge\n"
     "  --realization MODE    colocated (default: every cover vertex at its base vertex) or stacked\n"
     "                        (layer l lifted by l x spacing); --layers is its older name\n"
+    "  --realize MODE        write the cover realized as the app shows it (docs/realization.md):\n"
+    "                        colocated, stacked (1.5 radii apart), laplacian (layers joined by\n"
+    "                        Laplacian smoothing) or tubes (layers joined by tubes to docking\n"
+    "                        stations; the cover is rebuilt on a refined base, which the map,\n"
+    "                        --base-out, --field-out and --cut-graph then describe); --json adds\n"
+    "                        realization {mode, chi, components, genus, self_intersections}\n"
+    "                        measured on the written mesh\n"
     "  --max-memory MB       refuse covers estimated above MB (default 2048)\n"
     "  --seed FACE           seed face of the region growing (default: farthest from singularities)\n"
     "  --json                print the JSON report on stdout; --report FILE writes it to FILE\n";
@@ -70,7 +79,7 @@ void write_text(const std::string& path, const std::string& text, const char* wh
 
 int run_cover(const std::vector<std::string>& argv) {
   std::set<std::string> with_value = {"out", "map", "base-out", "field-out", "cut-graph", "report", "realization", "layers",
-                                      "max-memory", "seed"},
+                                      "realize", "max-memory", "seed"},
                         flags = {"json", "help"};
   add_mesh_input_options(with_value, flags);
   add_field_input_options(with_value, flags);
@@ -87,6 +96,7 @@ int run_cover(const std::vector<std::string>& argv) {
     throw Error(*out + ": the cover is written as .obj, .ply or .glb");
   const RealizationMode realization =
       parse_scene_realization_mode(args.value_or("realization", args.value_or("layers", "colocated")), "--realization");
+  const std::optional<RealizationMode> realize = realize_option(args);
   const int max_memory = args.int_value("max-memory", static_cast<int>(kDefaultCoverMemoryLimitMB));
   if (max_memory < 1) throw Error("--max-memory must be a positive number of MB");
 
@@ -119,17 +129,23 @@ int run_cover(const std::vector<std::string>& argv) {
   const int seed = args.int_value("seed", -1);
   const double check_ms = ms_since(t_safe);
   // Safe base, memory check, cut graph, cover and verification (throws with the numbers).
-  const VerifiedCover built = build_verified_cover(in.mesh, in.field, k0, seed, max_memory);
-  const SafeBase& safe = built.safe;
-  const CutGraph& cut = built.cut;
-  const BranchedCover& cover = built.cover;
-  const CoverReport& report = built.report;
-  const double safe_ms = check_ms + built.safe_ms, build_ms = built.build_ms, verify_ms = built.verify_ms;
+  const auto built = std::make_shared<const VerifiedCover>(build_verified_cover(in.mesh, in.field, k0, seed, max_memory));
+  const auto t_realize = std::chrono::steady_clock::now();
+  const auto stage = realize ? realize_cover(*realize, in, built) : nullptr;
+  const double realize_ms = ms_since(t_realize);
+  // What is written: the cover, or the one the realization placed (tubes: on a refined base).
+  const VerifiedCover& written = stage ? *stage->cover : *built;
+  const SafeBase& safe = written.safe;
+  const CutGraph& cut = written.cut;
+  const BranchedCover& cover = written.cover;
+  const CoverReport& report = written.report;
+  const double safe_ms = check_ms + built->safe_ms, build_ms = built->build_ms, verify_ms = built->verify_ms;
 
   const auto t_out = std::chrono::steady_clock::now();
   TriangleSoup soup = cover.mesh.to_soup();
   soup.name = "cover";
-  if (realization == RealizationMode::stacked) soup.positions = stacked_positions(cover, 0.6 * bounding_box_diagonal(safe.mesh.positions()));
+  if (stage) soup.positions = stage->positions;
+  else if (realization == RealizationMode::stacked) soup.positions = stacked_positions(cover, 0.6 * bounding_box_diagonal(safe.mesh.positions()));
   write_mesh(*out, soup, out_format == MeshFormat::glb ? layer_colors(cover) : std::vector<std::array<float, 3>>{});
   if (auto p = args.value("map")) write_cover_map(*p, cover_map_of(cover, safe.mesh.num_vertices()));
   if (auto p = args.value("base-out")) write_mesh(*p, safe.mesh.to_soup());
@@ -152,6 +168,10 @@ int run_cover(const std::vector<std::string>& argv) {
   j["repairs"] = loaded.input.report;
   j["timings_ms"] = {{"load", load_ms},          {"field", in.solve_ms}, {"safe_base", safe_ms},
                      {"construction", build_ms}, {"verification", verify_ms}, {"output", out_ms}};
+  if (stage) {
+    j["realization"] = realization_report_json(*stage);
+    j["timings_ms"]["realization"] = realize_ms;
+  }
   if (auto r = args.value("report")) write_text(*r, j.dump(2) + "\n", "report");
   if (args.has("json")) {
     std::printf("%s\n", j.dump(2).c_str());
@@ -169,6 +189,7 @@ int run_cover(const std::vector<std::string>& argv) {
               report.ramification.size());
   std::printf("cut graph %zu edges, essential %zu; timings: construction %.1f ms, verification %.1f ms, output %.1f ms\n",
               cut_graph_edges(safe.mesh, cut).size(), essential_cut_graph_edges(cut).size(), build_ms, verify_ms, out_ms);
+  if (stage) std::printf("%s\n", realization_report_line(*stage).c_str());
   return 0;
 }
 

@@ -43,6 +43,15 @@ class AabbTree {
   // The same pairs as positions x, y in leaf_order() (for data laid out in that order).
   template <class Visit>
   void for_each_overlapping_slot_pair(Visit&& visit) const;
+  // The same in pieces, for a caller that spreads the work over frames: `walk` keeps where it
+  // stopped; each call takes at most `max_nodes` node pairs off its stack and returns true
+  // once every pair was visited.
+  struct PairWalk {
+    std::vector<std::pair<int, int>> stack;
+    bool started = false;
+  };
+  template <class Visit>
+  bool walk_overlapping_slot_pairs(PairWalk& walk, long long max_nodes, Visit&& visit) const;
   // visit(i) for every item whose box overlaps `query`.
   template <class Visit>
   void for_each_overlapping(const Aabb& query, Visit&& visit) const;
@@ -73,10 +82,17 @@ void AabbTree::leaf_pairs(const Node& a, const Node& b, Visit& visit) const {
 
 template <class Visit>
 void AabbTree::for_each_overlapping_slot_pair(Visit&& visit) const {
-  if (nodes_.empty()) return;
+  PairWalk walk;
+  walk_overlapping_slot_pairs(walk, -1, visit);
+}
+
+template <class Visit>
+bool AabbTree::walk_overlapping_slot_pairs(PairWalk& walk, long long max_nodes, Visit&& visit) const {
+  if (nodes_.empty()) return true;
   // A pair (a, a) stands for the pairs inside a's subtree.
-  std::vector<std::pair<int, int>> stack{{0, 0}};
-  while (!stack.empty()) {
+  std::vector<std::pair<int, int>>& stack = walk.stack;
+  if (!walk.started) stack = {{0, 0}}, walk.started = true;
+  for (long long taken = 0; !stack.empty() && taken != max_nodes; ++taken) {
     const auto [ia, ib] = stack.back();
     stack.pop_back();
     const Node &a = nodes_[ia], &b = nodes_[ib];
@@ -101,6 +117,7 @@ void AabbTree::for_each_overlapping_slot_pair(Visit&& visit) const {
       stack.push_back({ia, b.right});
     }
   }
+  return stack.empty();
 }
 
 template <class Visit>

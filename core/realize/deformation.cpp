@@ -48,14 +48,7 @@ Deformation::Deformation(const BranchedCover& cover, const SurfaceMesh& base, st
   if (!(follow >= 0) || !std::isfinite(follow))
     throw CoverError("handle follow " + std::to_string(follow) + " is not a finite number >= 0");
   handle_of_ = handle_vertices(cover.mesh, handles_);
-  centroid_.assign(handles_.size(), Vec3::Zero());
-  std::vector<int> count(handles_.size(), 0);
-  for (int v = 0; v < nv; ++v)
-    if (handle_of_[v] >= 0) {
-      centroid_[handle_of_[v]] += rest_[v];
-      ++count[handle_of_[v]];
-    }
-  for (size_t h = 0; h < handles_.size(); ++h) centroid_[h] /= count[h];
+  centroid_ = centroids(rest_);
   find_weights(cover, base);
   face_terms(cover, base);
   const double radius = bounds_of(base.positions()).radius;
@@ -97,7 +90,7 @@ void Deformation::find_weights(const BranchedCover& cover, const SurfaceMesh& ba
 void Deformation::face_terms(const BranchedCover& cover, const SurfaceMesh& base) {
   const int nf = cover.mesh.num_faces();
   mass_.assign(cover.mesh.num_vertices(), 0.0);
-  rest_term_.resize(nf);
+  stiffness_.resize(nf);
   for (int cf = 0; cf < nf; ++cf) {
     const auto& bt = base.triangle(cover.base_face(cf));
     const Vec3 b[3] = {base.position(bt[0]), base.position(bt[1]), base.position(bt[2])};
@@ -107,20 +100,34 @@ void Deformation::face_terms(const BranchedCover& cover, const SurfaceMesh& base
     // Hat-function gradients in the base face: corner i's points across the opposite edge.
     Vec3 grad[3];
     for (int i = 0; i < 3; ++i) grad[i] = n.cross(b[(i + 2) % 3] - b[(i + 1) % 3]) / (2 * area);
-    const auto& t = triangles_[cf];
     for (int i = 0; i < 3; ++i) {
-      Vec3 term = Vec3::Zero();  // A (grad X) grad phi_i = A sum_j X_j (grad phi_j . grad phi_i)
-      for (int j = 0; j < 3; ++j) term += rest_[t[j]] * grad[j].dot(grad[i]);
-      rest_term_[cf][i] = area * term;
-      mass_[t[i]] += area / 3;
+      for (int j = 0; j < 3; ++j) stiffness_[cf][3 * i + j] = area * grad[j].dot(grad[i]);
+      mass_[triangles_[cf][i]] += area / 3;
     }
   }
 }
 
-std::vector<Vec3> Deformation::deform(const std::vector<HandleMotion>& motions) const {
+std::vector<Vec3> Deformation::centroids(const std::vector<Vec3>& rest) const {
+  std::vector<Vec3> c(handles_.size(), Vec3::Zero());
+  std::vector<int> count(handles_.size(), 0);
+  for (size_t v = 0; v < rest.size(); ++v)
+    if (handle_of_[v] >= 0) {
+      c[handle_of_[v]] += rest[v];
+      ++count[handle_of_[v]];
+    }
+  for (size_t h = 0; h < handles_.size(); ++h) c[h] /= count[h];
+  return c;
+}
+
+std::vector<Vec3> Deformation::deform(const std::vector<HandleMotion>& motions) const { return deform(motions, rest_); }
+
+std::vector<Vec3> Deformation::deform(const std::vector<HandleMotion>& motions, const std::vector<Vec3>& rest) const {
   const int nh = num_handles(), nv = static_cast<int>(rest_.size());
   if (static_cast<int>(motions.size()) != nh)
     throw CoverError(std::to_string(motions.size()) + " handle motions given for " + std::to_string(nh) + " handles");
+  if (static_cast<int>(rest.size()) != nv)
+    throw InternalError("Deformation::deform: " + std::to_string(rest.size()) + " rest positions for " + std::to_string(nv) + " vertices");
+  const std::vector<Vec3> centroid = rest.data() == rest_.data() ? centroid_ : centroids(rest);
   std::vector<Eigen::Matrix3d> R(nh);
   std::vector<Eigen::Quaterniond> q(nh);
   std::vector<Vec3> shift(nh);  // M_h(p) = R_h p + shift_h
@@ -128,14 +135,14 @@ std::vector<Vec3> Deformation::deform(const std::vector<HandleMotion>& motions) 
     R[h] = layer_rotation(LayerTransform{motions[h].translate, motions[h].rotate_deg, 1});
     q[h] = Eigen::Quaterniond(R[h]);
     if (q[h].w() < 0) q[h].coeffs() *= -1;  // one hemisphere, so blends take the short way
-    shift[h] = centroid_[h] + Vec3(motions[h].translate[0], motions[h].translate[1], motions[h].translate[2]) - R[h] * centroid_[h];
+    shift[h] = centroid[h] + Vec3(motions[h].translate[0], motions[h].translate[1], motions[h].translate[2]) - R[h] * centroid[h];
   }
   std::vector<Vec3> values(nv), rhs(nv, Vec3::Zero());
   for (int v = 0; v < nv; ++v) {
     Vec3 y = Vec3::Zero();
     for (int h = 0; h < nh; ++h)
-      if (weight_(v, h) != 0) y += weight_(v, h) * (R[h] * rest_[v] + shift[h]);
-    values[v] = handle_of_[v] >= 0 ? R[handle_of_[v]] * rest_[v] + shift[handle_of_[v]] : y;
+      if (weight_(v, h) != 0) y += weight_(v, h) * (R[h] * rest[v] + shift[h]);
+    values[v] = handle_of_[v] >= 0 ? R[handle_of_[v]] * rest[v] + shift[handle_of_[v]] : y;
     rhs[v] = mass_[v] * y;
   }
   for (size_t cf = 0; cf < triangles_.size(); ++cf) {
@@ -143,7 +150,10 @@ std::vector<Vec3> Deformation::deform(const std::vector<HandleMotion>& motions) 
     Eigen::Vector4d blend = Eigen::Vector4d::Zero();
     for (int h = 0; h < nh; ++h) blend += (weight_(t[0], h) + weight_(t[1], h) + weight_(t[2], h)) * q[h].coeffs();
     const Eigen::Matrix3d Rf = Eigen::Quaterniond(blend.normalized()).toRotationMatrix();
-    for (int i = 0; i < 3; ++i) rhs[t[i]] += Rf * rest_term_[cf][i];
+    // A (grad X) grad phi_i = A sum_j X_j (grad phi_j . grad phi_i), turned by the blend.
+    const std::array<double, 9>& S = stiffness_[cf];
+    for (int i = 0; i < 3; ++i)
+      rhs[t[i]] += Rf * (S[3 * i] * rest[t[0]] + S[3 * i + 1] * rest[t[1]] + S[3 * i + 2] * rest[t[2]]);
   }
   return solver_->solve(values, &rhs);
 }

@@ -38,6 +38,7 @@ namespace bcs {
 struct HandleMotion {
   std::array<double, 3> translate{0, 0, 0};
   std::array<double, 3> rotate_deg{0, 0, 0};
+  bool operator==(const HandleMotion&) const = default;
 };
 
 inline constexpr double kDefaultHandleFollow = 4.0;
@@ -63,10 +64,15 @@ class Deformation {
   // One motion per handle (CoverError otherwise); all identity gives the rest pose back.
   // InternalError before prepare() finished.
   std::vector<Vec3> deform(const std::vector<HandleMotion>& motions) const;
+  // The same from another rest pose of the same cover (a layer moved since): the handles,
+  // weights and factorisation do not depend on the rest pose, so nothing is refactorised;
+  // centroids are those of `rest`.
+  std::vector<Vec3> deform(const std::vector<HandleMotion>& motions, const std::vector<Vec3>& rest) const;
 
  private:
   void find_weights(const BranchedCover& cover, const SurfaceMesh& base);
   void face_terms(const BranchedCover& cover, const SurfaceMesh& base);
+  std::vector<Vec3> centroids(const std::vector<Vec3>& rest) const;
 
   std::vector<Vec3> rest_;
   std::vector<std::vector<int>> handles_;
@@ -75,7 +81,7 @@ class Deformation {
   std::vector<Vec3> centroid_;    // per handle
   Eigen::MatrixXd weight_;        // vertices x handles (rows sum to 1)
   std::vector<double> mass_;      // per vertex, times follow / rho^2
-  std::vector<std::array<Vec3, 3>> rest_term_;  // per face, corner i: A_f (grad X_f) (grad phi_i)
+  std::vector<std::array<double, 9>> stiffness_;  // per face, 3 i + j: A_f (grad phi_j . grad phi_i) in its base face
   std::optional<DirichletSolver> solver_;
 };
 

@@ -14,6 +14,7 @@ struct LayerTransform {
   std::array<double, 3> rotate_deg{0, 0, 0};  // about x, y, z, applied in that order
   double scale = 1;
   bool is_identity() const;
+  bool operator==(const LayerTransform&) const = default;
 };
 
 // The rotation part R (orthonormal).

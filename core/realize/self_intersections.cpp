@@ -5,6 +5,7 @@
 #include <string>
 
 #include "core/common/error.h"
+#include "core/common/stopwatch.h"
 #include "core/realize/aabb_tree.h"
 #include "core/realize/triangle_intersection.h"
 
@@ -20,36 +21,65 @@ bool share_vertex(const std::array<int, 3>& a, const std::array<int, 3>& b) {
   return false;
 }
 
-// visit(i, j) for each intersecting non-adjacent pair. The candidates' data is laid out in
-// the tree's leaf order, so the scan reads memory mostly in sequence.
-template <class Visit>
-void for_each_intersection(const std::vector<Vec3>& p, const std::vector<std::array<int, 3>>& t, Visit&& visit) {
+void check_input(const std::vector<Vec3>& p, const std::vector<std::array<int, 3>>& t) {
   const int n = static_cast<int>(p.size());
   for (const Vec3& x : p)
     if (!x.allFinite()) throw MeshError("a vertex position is not finite: the realization cannot be checked for self-intersections");
-  std::vector<Aabb> boxes(t.size());
-  for (size_t f = 0; f < t.size(); ++f) {
+  for (size_t f = 0; f < t.size(); ++f)
     for (int c : t[f])
       if (c < 0 || c >= n)
         throw MeshError("triangle " + std::to_string(f) + " names vertex " + std::to_string(c) + " of " + std::to_string(n));
-    boxes[f] = Aabb::around(p[t[f][0]], p[t[f][1]], p[t[f][2]]);
+}
+
+std::vector<Aabb> boxes_of(const std::vector<Vec3>& p, const std::vector<std::array<int, 3>>& t) {
+  check_input(p, t);
+  std::vector<Aabb> boxes(t.size());
+  for (size_t f = 0; f < t.size(); ++f) boxes[f] = Aabb::around(p[t[f][0]], p[t[f][1]], p[t[f][2]]);
+  return boxes;
+}
+
+}  // namespace
+
+// The candidates' data is laid out in the tree's leaf order, so the scan reads memory mostly
+// in sequence; projection axes only for triangles that meet a non-adjacent candidate (most
+// never do).
+struct IntersectionScan {
+  std::vector<Vec3> p;
+  AabbTree tree;
+  std::vector<std::array<int, 3>> tri;
+  std::vector<signed char> axis;
+  AabbTree::PairWalk walk;
+
+  IntersectionScan(std::vector<Vec3> positions, const std::vector<std::array<int, 3>>& t)
+      : p(std::move(positions)), tree(boxes_of(p, t)) {
+    const std::vector<int>& order = tree.leaf_order();
+    tri.resize(order.size());
+    for (size_t x = 0; x < order.size(); ++x) tri[x] = t[order[x]];
+    axis.assign(order.size(), kAxisUnknown);
   }
-  const AabbTree tree(boxes);
-  const std::vector<int>& order = tree.leaf_order();
-  std::vector<std::array<int, 3>> tri(order.size());
-  for (size_t x = 0; x < order.size(); ++x) tri[x] = t[order[x]];
-  // Projection axes only for triangles that meet a non-adjacent candidate (most never do).
-  std::vector<signed char> axis(order.size(), kAxisUnknown);
-  const auto axis_of = [&](int x) {
+  int axis_of(int x) {
     if (axis[x] == kAxisUnknown) axis[x] = static_cast<signed char>(projection_axis({&p[tri[x][0]], &p[tri[x][1]], &p[tri[x][2]]}));
     return static_cast<int>(axis[x]);
-  };
-  tree.for_each_overlapping_slot_pair([&](int x, int y) {
-    const std::array<int, 3>&a = tri[x], &b = tri[y];
-    if (share_vertex(a, b)) return;
-    if (triangles_intersect({&p[a[0]], &p[a[1]], &p[a[2]]}, axis_of(x), {&p[b[0]], &p[b[1]], &p[b[2]]}, axis_of(y)))
-      visit(order[x], order[y]);
-  });
+  }
+  // visit(i, j) for each intersecting non-adjacent pair met in the next `max_nodes` node
+  // pairs of the walk (-1: all); true once the walk is over.
+  template <class Visit>
+  bool scan(long long max_nodes, Visit&& visit) {
+    const std::vector<int>& order = tree.leaf_order();
+    return tree.walk_overlapping_slot_pairs(walk, max_nodes, [&](int x, int y) {
+      const std::array<int, 3>&a = tri[x], &b = tri[y];
+      if (share_vertex(a, b)) return;
+      if (triangles_intersect({&p[a[0]], &p[a[1]], &p[a[2]]}, axis_of(x), {&p[b[0]], &p[b[1]], &p[b[2]]}, axis_of(y)))
+        visit(order[x], order[y]);
+    });
+  }
+};
+
+namespace {
+
+template <class Visit>
+void for_each_intersection(const std::vector<Vec3>& p, const std::vector<std::array<int, 3>>& t, Visit&& visit) {
+  IntersectionScan(p, t).scan(-1, visit);
 }
 
 }  // namespace
@@ -68,6 +98,22 @@ std::vector<std::pair<int, int>> self_intersecting_pairs(const std::vector<Vec3>
   for_each_intersection(positions, triangles, [&](int i, int j) { pairs.emplace_back(std::min(i, j), std::max(i, j)); });
   std::sort(pairs.begin(), pairs.end());
   return pairs;
+}
+
+SelfIntersectionCount::SelfIntersectionCount(std::vector<Vec3> positions, const std::vector<std::array<int, 3>>& triangles)
+    : scan_(std::make_unique<IntersectionScan>(std::move(positions), triangles)) {}
+
+SelfIntersectionCount::~SelfIntersectionCount() = default;
+
+bool SelfIntersectionCount::step(double budget_ms) {
+  // Node pairs per slice between looks at the clock: a few hundred microseconds of work.
+  constexpr long long kSlice = 4096;
+  const auto t0 = std::chrono::steady_clock::now();
+  while (!done_) {
+    done_ = scan_->scan(kSlice, [&](int, int) { ++count_; });
+    if (ms_since(t0) >= budget_ms) break;
+  }
+  return done_;
 }
 
 }  // namespace bcs

@@ -7,6 +7,7 @@
 // same place (lifts of one base vertex on different layers) do not make triangles adjacent.
 // Exact (triangle_intersection.h): no tolerance; an AABB tree finds the candidate pairs.
 #include <array>
+#include <memory>
 #include <utility>
 #include <vector>
 
@@ -20,5 +21,24 @@ long long count_self_intersections(const SurfaceMesh& mesh);
 // The pairs themselves (i < j), sorted.
 std::vector<std::pair<int, int>> self_intersecting_pairs(const std::vector<Vec3>& positions,
                                                          const std::vector<std::array<int, 3>>& triangles);
+
+// The count in pieces, for a caller that spreads it over frames (a scene job): the
+// constructor builds the tree (throws as count_self_intersections); each step() counts for
+// about `budget_ms` and returns true once every pair was decided. count() is the number so
+// far, the full count once done().
+struct IntersectionScan;
+class SelfIntersectionCount {
+ public:
+  SelfIntersectionCount(std::vector<Vec3> positions, const std::vector<std::array<int, 3>>& triangles);
+  ~SelfIntersectionCount();
+  bool step(double budget_ms);
+  bool done() const { return done_; }
+  long long count() const { return count_; }
+
+ private:
+  std::unique_ptr<IntersectionScan> scan_;
+  long long count_ = 0;
+  bool done_ = false;
+};
 
 }  // namespace bcs

@@ -361,8 +361,8 @@ void check_tube_singularities(int N, const std::vector<int>& k) {
                        "stacked or colocated realization");
 }
 
-TubeBase build_tube_base(const SurfaceMesh& field_mesh, const RosyField& field, const std::vector<int>& k,
-                         const TubeOptions& options) {
+TubeBaseBuild refine_tube_base(const SurfaceMesh& field_mesh, const RosyField& field, const std::vector<int>& k,
+                               const TubeOptions& options) {
   check_tube_singularities(field.N, k);
   const SafeBase safe = split_singular_edges(field_mesh, field, k);
   Working w;
@@ -377,7 +377,8 @@ TubeBase build_tube_base(const SurfaceMesh& field_mesh, const RosyField& field, 
   } else {
     regions_by_distance(w.mesh, {}, {}, {}, w.regions);
   }
-  CoverBuild b;
+  TubeBaseBuild out;
+  CoverBuild& b = out.cover;
   VerifiedCover& v = b.result;  // what the cover pipeline's steps fill
   const auto t0 = std::chrono::steady_clock::now();
   if (w.rounds == 0) {
@@ -406,15 +407,31 @@ TubeBase build_tube_base(const SurfaceMesh& field_mesh, const RosyField& field, 
       throw InternalError("the tube base has an essential edge outside its components' paths (edge " + std::to_string(e) + ")");
   v.cover = build_cover(m, v.cut, v.safe.k);
   v.build_ms = ms_since(t0);
-  cover_verify_structure_step(b);
-  cover_verify_lifted_step(b);
-  TubeBase out;
-  out.verified = std::move(v);
   out.regions = std::move(w.regions);
   out.tube_s = std::move(w.s);
   out.tube_theta = std::move(w.theta);
   out.refine_rounds = w.rounds;
   return out;
+}
+
+TubeBase finish_tube_base(TubeBaseBuild&& b) {
+  if (b.cover.check || b.cover.result.report.faces != b.cover.result.cover.mesh.num_faces())
+    throw InternalError("finish_tube_base: the tube base's cover was not verified");
+  TubeBase out;
+  out.verified = std::move(b.cover.result);
+  out.regions = std::move(b.regions);
+  out.tube_s = std::move(b.tube_s);
+  out.tube_theta = std::move(b.tube_theta);
+  out.refine_rounds = b.refine_rounds;
+  return out;
+}
+
+TubeBase build_tube_base(const SurfaceMesh& field_mesh, const RosyField& field, const std::vector<int>& k,
+                         const TubeOptions& options) {
+  TubeBaseBuild b = refine_tube_base(field_mesh, field, k, options);
+  cover_verify_structure_step(b.cover);
+  cover_verify_lifted_step(b.cover);
+  return finish_tube_base(std::move(b));
 }
 
 }  // namespace bcs

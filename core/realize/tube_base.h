@@ -45,6 +45,21 @@ struct TubeBase {
 TubeBase build_tube_base(const SurfaceMesh& field_mesh, const RosyField& field, const std::vector<int>& k,
                          const TubeOptions& options = {});
 
+// build_tube_base in steps, for a caller that shows progress between them (a scene job): the
+// refinement with the cover built on it (throws what build_tube_base throws), then the cover
+// pipeline's two verification steps on `cover` (cover_verify_structure_step and
+// cover_verify_lifted_step, verified_cover.h), then finish_tube_base (InternalError if the
+// verification was left half done).
+struct TubeBaseBuild {
+  CoverBuild cover;  // cover.result: the refined base, its cut graph and its cover
+  TubeRegions regions;
+  std::vector<double> tube_s, tube_theta;
+  int refine_rounds = 0;
+};
+TubeBaseBuild refine_tube_base(const SurfaceMesh& field_mesh, const RosyField& field, const std::vector<int>& k,
+                               const TubeOptions& options = {});
+TubeBase finish_tube_base(TubeBaseBuild&& b);
+
 // Generator holonomies (0..N-1, one per loop of `generators`) under which the tube
 // realization applies to `field`'s singularities grouped as `groups` (empty: automatic): a
 // loop that avoids the groups' paths then brings every layer back to itself. Holonomy 0 on

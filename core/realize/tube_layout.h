@@ -23,12 +23,14 @@ namespace bcs {
 struct TubePath {
   double leave = 0, arrive = 0;  // straight run out of the layer / into the station; 0 = a third of the span
   std::vector<Vec3> via;         // further control points between them (world coordinates)
+  bool operator==(const TubePath&) const = default;
 };
 
 struct TubeLayout {
   std::vector<LayerTransform> layers;    // per layer, about the base's bounding-box centre
   std::vector<LayerTransform> stations;  // per component, about the origin (scale = radius)
   std::vector<TubePath> tubes;           // per component i and layer l at i * N + l
+  bool operator==(const TubeLayout&) const = default;
 };
 
 // The path's Bezier control points: start, start + leave * start_direction, via...,

@@ -15,28 +15,28 @@ namespace {
 
 const std::vector<Vec3>& base_positions(const TubeRealization& r) { return r.base.verified.safe.mesh.positions(); }
 
-void place_layer(TubeRealization& r, int l) {
+void place_layer(const TubeRealization& r, const TubeLayout& layout, int l, std::vector<Vec3>& positions) {
   const std::vector<int>& base_vertex = r.base.verified.cover.base_vertex;
   for (int v : r.layer_vertices[l])
-    r.realization.positions[v] = apply_layer_transform(r.layout.layers[l], r.centre, base_positions(r)[base_vertex[v]]);
+    positions[v] = apply_layer_transform(layout.layers[l], r.centre, base_positions(r)[base_vertex[v]]);
 }
 
-void place_station(TubeRealization& r, int i) {
+void place_station(const TubeRealization& r, const TubeLayout& layout, int i, std::vector<Vec3>& positions) {
   const StationShape& s = r.stations[i];
   for (size_t j = 0; j < s.vertices.size(); ++j)
-    r.realization.positions[s.vertices[j]] = apply_layer_transform(r.layout.stations[i], Vec3::Zero(), s.local[j]);
+    positions[s.vertices[j]] = apply_layer_transform(layout.stations[i], Vec3::Zero(), s.local[j]);
 }
 
-void place_tube(TubeRealization& r, int i, int l) {
-  const TubeEnds ends = tube_ends(r.tubes[i], l, r.realization.positions);
-  sweep_tube(r.tubes[i], l, tube_control_points(ends, r.layout.tubes[i * r.N() + l]), r.realization.positions);
+void place_tube(const TubeRealization& r, const TubeLayout& layout, int i, int l, std::vector<Vec3>& positions) {
+  const TubeEnds ends = tube_ends(r.tubes[i], l, positions);
+  sweep_tube(r.tubes[i], l, tube_control_points(ends, layout.tubes[i * r.N() + l]), positions);
 }
 
 void place_all(TubeRealization& r) {
-  for (int l = 0; l < r.N(); ++l) place_layer(r, l);
-  for (int i = 0; i < r.components(); ++i) place_station(r, i);
+  for (int l = 0; l < r.N(); ++l) place_layer(r, r.layout, l, r.realization.positions);
+  for (int i = 0; i < r.components(); ++i) place_station(r, r.layout, i, r.realization.positions);
   for (int i = 0; i < r.components(); ++i)
-    for (int l = 0; l < r.N(); ++l) place_tube(r, i, l);
+    for (int l = 0; l < r.N(); ++l) place_tube(r, r.layout, i, l, r.realization.positions);
 }
 
 // Per cover face its part, component and layer; per layer the vertices its transform places
@@ -93,75 +93,152 @@ void check_path(const TubePath& p) {
 
 Vec3 centroid(const std::vector<Vec3>& p, const std::array<int, 3>& t) { return (p[t[0]] + p[t[1]] + p[t[2]]) / 3; }
 
-// Tubes that cross something get a via point at the middle of their path (if they have
-// none) and their via points pushed away from what they cross, across the path; then the
-// count again, at most `rounds` times. A station's own self-intersections (larger groups)
-// are nothing a tube can route around and are left alone.
-void route_tubes(TubeRealization& r, int rounds) {
+// One routing round: tubes that cross something get a via point at the middle of their path
+// (if they have none) and their via points pushed away from what they cross, across the
+// path. A station's own self-intersections (larger groups) are nothing a tube can route
+// around and are left alone. False when no tube crosses anything (nothing was moved).
+bool push_crossing_tubes(TubeRealization& r, const std::vector<std::pair<int, int>>& pairs) {
   const auto& tri = r.cover_mesh().triangles();
-  for (r.routing_rounds = 0;; ++r.routing_rounds) {
-    const auto pairs = self_intersecting_pairs(r.realization.positions, tri);
-    r.self_intersections = static_cast<long long>(pairs.size());
-    if (pairs.empty() || r.routing_rounds == rounds) return;
-    std::vector<Vec3> away(r.tubes.size() * r.N(), Vec3::Zero());
-    bool any = false;
-    for (const auto& [a, b] : pairs)
-      for (const auto& [x, y] : {std::pair(a, b), std::pair(b, a)}) {
-        if (r.face_part[x] != RealizedPart::tube) continue;
-        const Vec3 d = centroid(r.realization.positions, tri[x]) - centroid(r.realization.positions, tri[y]);
-        away[r.face_component[x] * r.N() + r.face_layer[x]] += d.norm() > 0 ? d.normalized() : Vec3::UnitZ();
-        any = true;
-      }
-    if (!any) return;
-    for (size_t t = 0; t < away.size(); ++t) {
-      if (away[t].norm() == 0) continue;
-      const int i = static_cast<int>(t) / r.N(), l = static_cast<int>(t) % r.N();
-      const TubeEnds ends = tube_ends(r.tubes[i], l, r.realization.positions);
-      TubePath& path = r.layout.tubes[t];
-      const std::vector<Vec3> control = tube_control_points(ends, path);
-      if (path.via.empty()) path.via.push_back(bezier_point(control, 0.5));
-      const Vec3 along = (ends.end - ends.start).normalized();
-      Vec3 push = away[t] - away[t].dot(along) * along;
-      if (push.norm() < 1e-9) push = away[t];
-      for (Vec3& v : path.via) v += 0.6 * std::max(ends.start_radius, ends.end_radius) * push.normalized();
-      place_tube(r, i, l);
+  std::vector<Vec3> away(r.tubes.size() * r.N(), Vec3::Zero());
+  bool any = false;
+  for (const auto& [a, b] : pairs)
+    for (const auto& [x, y] : {std::pair(a, b), std::pair(b, a)}) {
+      if (r.face_part[x] != RealizedPart::tube) continue;
+      const Vec3 d = centroid(r.realization.positions, tri[x]) - centroid(r.realization.positions, tri[y]);
+      away[r.face_component[x] * r.N() + r.face_layer[x]] += d.norm() > 0 ? d.normalized() : Vec3::UnitZ();
+      any = true;
     }
+  if (!any) return false;
+  for (size_t t = 0; t < away.size(); ++t) {
+    if (away[t].norm() == 0) continue;
+    const int i = static_cast<int>(t) / r.N(), l = static_cast<int>(t) % r.N();
+    const TubeEnds ends = tube_ends(r.tubes[i], l, r.realization.positions);
+    TubePath& path = r.layout.tubes[t];
+    const std::vector<Vec3> control = tube_control_points(ends, path);
+    if (path.via.empty()) path.via.push_back(bezier_point(control, 0.5));
+    const Vec3 along = (ends.end - ends.start).normalized();
+    Vec3 push = away[t] - away[t].dot(along) * along;
+    if (push.norm() < 1e-9) push = away[t];
+    for (Vec3& v : path.via) v += 0.6 * std::max(ends.start_radius, ends.end_radius) * push.normalized();
+    place_tube(r, r.layout, i, l, r.realization.positions);
   }
+  return true;
 }
 
 }  // namespace
 
-TubeRealization realize_tubes(const SurfaceMesh& field_mesh, const RosyField& field, const std::vector<int>& k,
-                              const TubeOptions& options) {
+TubeRealization start_tube_realization(TubeBase base) {
   TubeRealization r;
-  r.base = build_tube_base(field_mesh, field, k, options);
+  r.base = std::move(base);
   const BranchedCover& cover = r.base.verified.cover;
-  const SurfaceMesh& base = r.base.verified.safe.mesh;
+  const SurfaceMesh& mesh = r.base.verified.safe.mesh;
   for (const TubeComponent& c : r.base.regions.components) {
-    r.stations.push_back(docking_station(cover, base, c));
-    r.tubes.push_back(tube_geometry(cover, base, c, r.base.tube_s, r.base.tube_theta));
+    r.stations.push_back(docking_station(cover, mesh, c));
+    r.tubes.push_back(tube_geometry(cover, mesh, c, r.base.tube_s, r.base.tube_theta));
   }
   classify(r);
-  r.centre = bounds_of(base.positions()).centre;
+  r.centre = bounds_of(mesh.positions()).centre;
   r.realization.mode = RealizationMode::tubes;
   r.realization.positions = cover.mesh.positions();
   LayoutInput in;
   in.N = cover.N;
-  in.base_points = base.positions();
+  in.base_points = mesh.positions();
   in.hole_half_angle = station_hole_half_angle(cover.N);
   for (const TubeGeometry& g : r.tubes) in.openings.push_back(tube_ends(g, 0, r.realization.positions));
   r.layout = default_tube_layout(in);
   place_all(r);
-  route_tubes(r, options.routing_rounds);
   return r;
 }
 
-void set_station_placement(TubeRealization& r, int component, const LayerTransform& placement) {
+bool route_tubes_round(TubeRealization& r, int max_rounds) {
+  const auto pairs = self_intersecting_pairs(r.realization.positions, r.cover_mesh().triangles());
+  r.self_intersections = static_cast<long long>(pairs.size());
+  if (pairs.empty() || r.routing_rounds >= max_rounds || !push_crossing_tubes(r, pairs)) return true;
+  ++r.routing_rounds;
+  return false;
+}
+
+TubeRealization realize_tubes(const SurfaceMesh& field_mesh, const RosyField& field, const std::vector<int>& k,
+                              const TubeOptions& options) {
+  TubeRealization r = start_tube_realization(build_tube_base(field_mesh, field, k, options));
+  while (!route_tubes_round(r, options.routing_rounds)) {
+  }
+  return r;
+}
+
+void check_tube_layout(const TubeRealization& r, const TubeLayout& layout) {
+  if (layout.layers.size() != static_cast<size_t>(r.N()) || layout.stations.size() != static_cast<size_t>(r.components()) ||
+      layout.tubes.size() != static_cast<size_t>(r.N() * r.components()))
+    throw CoverError("a tube layout for " + std::to_string(layout.layers.size()) + " layers and " +
+                     std::to_string(layout.stations.size()) + " stations does not fit this realization (" +
+                     std::to_string(r.N()) + " and " + std::to_string(r.components()) + ")");
+  for (const LayerTransform& t : layout.layers) check_finite(t, "a layer's");
+  for (const LayerTransform& t : layout.stations) check_finite(t, "a docking station's");
+  for (const TubePath& p : layout.tubes) check_path(p);
+}
+
+TubeLayout station_placed(const TubeRealization& r, TubeLayout layout, int component, const LayerTransform& placement) {
   check_component(r, component);
   check_finite(placement, "a docking station's");
-  r.layout.stations[component] = placement;
-  place_station(r, component);
-  for (int l = 0; l < r.N(); ++l) place_tube(r, component, l);
+  layout.stations.at(component) = placement;
+  return layout;
+}
+
+TubeLayout layer_placed(const TubeRealization& r, TubeLayout layout, int layer, const LayerTransform& placement) {
+  check_layer(r, layer);
+  check_finite(placement, "a layer's");
+  // The via points of the layer's tubes move with it, so a route round the layer stays round it.
+  const LayerTransform& old = layout.layers.at(layer);
+  const Eigen::Matrix3d back = layer_rotation(old).transpose();
+  const Vec3 old_t(old.translate[0], old.translate[1], old.translate[2]);
+  for (int i = 0; i < r.components(); ++i)
+    for (Vec3& v : layout.tubes.at(i * r.N() + layer).via)
+      v = apply_layer_transform(placement, r.centre, r.centre + back * (v - r.centre - old_t) / old.scale);
+  layout.layers[layer] = placement;
+  return layout;
+}
+
+TubeLayout tube_routed(const TubeRealization& r, TubeLayout layout, int component, int layer, const TubePath& path) {
+  check_component(r, component);
+  check_layer(r, layer);
+  check_path(path);
+  layout.tubes.at(component * r.N() + layer) = path;
+  return layout;
+}
+
+void place_tube_layout(const TubeRealization& r, const TubeLayout& before, const TubeLayout& after,
+                       std::vector<Vec3>& positions) {
+  check_tube_layout(r, after);
+  check_tube_layout(r, before);
+  if (positions.size() != r.realization.positions.size())
+    throw InternalError("place_tube_layout: " + std::to_string(positions.size()) + " positions for " +
+                        std::to_string(r.realization.positions.size()) + " cover vertices");
+  const int N = r.N();
+  std::vector<char> tube(after.tubes.size(), 0);
+  for (int l = 0; l < N; ++l)
+    if (before.layers[l] != after.layers[l]) {
+      place_layer(r, after, l, positions);
+      for (int i = 0; i < r.components(); ++i) tube[i * N + l] = 1;
+    }
+  for (int i = 0; i < r.components(); ++i)
+    if (before.stations[i] != after.stations[i]) {
+      place_station(r, after, i, positions);
+      for (int l = 0; l < N; ++l) tube[i * N + l] = 1;
+    }
+  for (size_t t = 0; t < tube.size(); ++t)
+    if (tube[t] || before.tubes[t] != after.tubes[t])
+      place_tube(r, after, static_cast<int>(t) / N, static_cast<int>(t) % N, positions);
+}
+
+namespace {
+void adopt_layout(TubeRealization& r, TubeLayout next) {
+  place_tube_layout(r, r.layout, next, r.realization.positions);
+  r.layout = std::move(next);
+}
+}  // namespace
+
+void set_station_placement(TubeRealization& r, int component, const LayerTransform& placement) {
+  adopt_layout(r, station_placed(r, r.layout, component, placement));
 }
 
 void move_station(TubeRealization& r, int component, const Vec3& position) {
@@ -172,26 +249,11 @@ void move_station(TubeRealization& r, int component, const Vec3& position) {
 }
 
 void set_layer_placement(TubeRealization& r, int layer, const LayerTransform& placement) {
-  check_layer(r, layer);
-  check_finite(placement, "a layer's");
-  // The via points of the layer's tubes move with it, so a route round the layer stays round it.
-  const LayerTransform& old = r.layout.layers[layer];
-  const Eigen::Matrix3d back = layer_rotation(old).transpose();
-  const Vec3 old_t(old.translate[0], old.translate[1], old.translate[2]);
-  for (int i = 0; i < r.components(); ++i)
-    for (Vec3& v : r.layout.tubes[i * r.N() + layer].via)
-      v = apply_layer_transform(placement, r.centre, r.centre + back * (v - r.centre - old_t) / old.scale);
-  r.layout.layers[layer] = placement;
-  place_layer(r, layer);
-  for (int i = 0; i < r.components(); ++i) place_tube(r, i, layer);
+  adopt_layout(r, layer_placed(r, r.layout, layer, placement));
 }
 
 void set_tube_path(TubeRealization& r, int component, int layer, const TubePath& path) {
-  check_component(r, component);
-  check_layer(r, layer);
-  check_path(path);
-  r.layout.tubes[component * r.N() + layer] = path;
-  place_tube(r, component, layer);
+  adopt_layout(r, tube_routed(r, r.layout, component, layer, path));
 }
 
 void reroute_tube(TubeRealization& r, int component, int layer, const std::vector<Vec3>& stroke) {
@@ -203,14 +265,7 @@ void reroute_tube(TubeRealization& r, int component, int layer, const std::vecto
 }
 
 void set_tube_layout(TubeRealization& r, const TubeLayout& layout) {
-  if (layout.layers.size() != static_cast<size_t>(r.N()) || layout.stations.size() != static_cast<size_t>(r.components()) ||
-      layout.tubes.size() != static_cast<size_t>(r.N() * r.components()))
-    throw CoverError("a tube layout for " + std::to_string(layout.layers.size()) + " layers and " +
-                     std::to_string(layout.stations.size()) + " stations does not fit this realization (" +
-                     std::to_string(r.N()) + " and " + std::to_string(r.components()) + ")");
-  for (const LayerTransform& t : layout.layers) check_finite(t, "a layer's");
-  for (const LayerTransform& t : layout.stations) check_finite(t, "a docking station's");
-  for (const TubePath& p : layout.tubes) check_path(p);
+  check_tube_layout(r, layout);
   r.layout = layout;
   place_all(r);
 }

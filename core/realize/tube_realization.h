@@ -45,6 +45,13 @@ struct TubeRealization {
 TubeRealization realize_tubes(const SurfaceMesh& field_mesh, const RosyField& field, const std::vector<int>& k,
                               const TubeOptions& options = {});
 
+// realize_tubes in steps (a scene job): the parts charted and placed with the default layout
+// (not routed yet), then one routing round at a time: it counts the crossings
+// (self_intersections) and, unless nothing crosses, `max_rounds` rounds were made or no tube
+// crosses anything, moves the via points of the tubes that cross (true once routing is done).
+TubeRealization start_tube_realization(TubeBase base);
+bool route_tubes_round(TubeRealization& r, int max_rounds);
+
 // Edits (see the header comment). A layer's tubes keep their via points where they were
 // relative to the layer (they move with it); a station's tubes keep theirs where they are.
 void set_station_placement(TubeRealization& r, int component, const LayerTransform& placement);
@@ -55,6 +62,19 @@ void set_tube_path(TubeRealization& r, int component, int layer, const TubePath&
 void reroute_tube(TubeRealization& r, int component, int layer, const std::vector<Vec3>& stroke);
 // A whole layout (a loaded scene): sizes must match the realization's.
 void set_tube_layout(TubeRealization& r, const TubeLayout& layout);
+
+// The same edits as layout data, for a caller that keeps `r` as built and its own layout and
+// positions beside it (a scene, whose edits must be undoable): each returns `layout` with the
+// edit made (checked as the edits above), and place_tube_layout re-places in `positions`
+// (placed for `before`) only the layers, stations and tubes whose placement differs in
+// `after`: moving a station re-sweeps its N tubes and nothing else. check_tube_layout throws
+// as set_tube_layout does for a layout that does not fit.
+TubeLayout station_placed(const TubeRealization& r, TubeLayout layout, int component, const LayerTransform& placement);
+TubeLayout layer_placed(const TubeRealization& r, TubeLayout layout, int layer, const LayerTransform& placement);
+TubeLayout tube_routed(const TubeRealization& r, TubeLayout layout, int component, int layer, const TubePath& path);
+void check_tube_layout(const TubeRealization& r, const TubeLayout& layout);
+void place_tube_layout(const TubeRealization& r, const TubeLayout& before, const TubeLayout& after,
+                       std::vector<Vec3>& positions);
 
 // The cover mesh with the realized positions (what a file or a viewer shows).
 SurfaceMesh realized_mesh(const TubeRealization& r);

@@ -1,9 +1,12 @@
 #include "core/scene/scene.h"
 
+#include <algorithm>
+#include <cmath>
 #include <queue>
 
 #include "core/common/error.h"
 #include "core/mesh/primitives.h"
+#include "core/realize/tube_path.h"
 
 namespace bcs {
 
@@ -31,6 +34,27 @@ std::pair<int, int> far_pair(const SurfaceMesh& m) {
   return {0, last};
 }
 
+// The realization's parameters that name parts of a cover (groups, the tube layout, handles)
+// lose their meaning when what they name changes; the change's own new values are kept.
+void drop_stale_realization(const SceneParams& before, SceneParams& next, bool field_stale) {
+  TubeParams& t = next.tubes;
+  if (t.groups == before.tubes.groups) {
+    bool singular = true;  // in prescribed mode a group must name singular vertices
+    for (const auto& g : t.groups)
+      for (int v : g) singular = singular && k_at(next.singularities, v) != 0;
+    if (!same_mesh(next.mesh, before.mesh) || next.N != before.N ||
+        (next.field_mode == FieldMode::prescribed && !singular))
+      t.groups.clear();
+  }
+  const bool tube_base_stale = field_stale || t.groups != before.tubes.groups;
+  if (tube_base_stale && t.layout == before.tubes.layout) t.layout.reset();
+  const bool tubes = next.realization == RealizationMode::tubes, were = before.realization == RealizationMode::tubes;
+  const bool cover_stale = tubes != were || (tubes ? tube_base_stale
+                                                   : field_stale || next.seed_face != before.seed_face ||
+                                                         next.cut_edits != before.cut_edits);
+  if (cover_stale && next.deformation == before.deformation) next.deformation = {};
+}
+
 }  // namespace
 
 SceneParams default_scene_params() {
@@ -44,7 +68,13 @@ SceneParams default_scene_params() {
 }
 
 void SceneJob::advance_to_field() {
-  step_ = field_changed_ ? Step::field : cover_needed_ ? Step::safe_base : Step::done;
+  if (field_changed_) step_ = Step::field;
+  else if (cover_needed_) step_ = Step::safe_base;
+  else advance_to_realization();
+}
+
+void SceneJob::advance_to_realization() {
+  step_ = realization_needed_ ? Step::realize : measure_ ? Step::measure : Step::done;
 }
 
 void SceneJob::step() {
@@ -112,7 +142,27 @@ void SceneJob::step() {
                             " -> " + std::to_string(build_->result.report.chi_cover) + "): this is a bug");
       cover_ = std::make_shared<VerifiedCover>(std::move(build_->result));
       build_.reset();
-      step_ = Step::done;
+      advance_to_realization();
+      break;
+    case Step::realize:
+      if (!realize_)
+        realize_ = std::make_unique<RealizationBuild>(RealizationBuild::Input{
+            realization_params(next_), field_, cover_, realization_, same_parts_, same_deformation_});
+      realize_->step();
+      if (realize_->done()) {
+        realization_ = realize_->take();
+        realize_.reset();
+        step_ = measure_ ? Step::measure : Step::done;
+      }
+      break;
+    case Step::measure:
+      if (!measuring_) measuring_ = std::make_unique<RealizationMeasure>(realization_);
+      measuring_->step();
+      if (measuring_->done()) {
+        realization_ = measuring_->take();
+        measuring_.reset();
+        step_ = Step::done;
+      }
       break;
     case Step::done:
       break;
@@ -141,6 +191,8 @@ std::string SceneJob::step_name() const {
     case Step::stitch: return "growing the cut graph, stitching " + std::to_string(next_.N) + " layers";
     case Step::verify: return "verifying the cover: closed, manifold, Riemann-Hurwitz";
     case Step::verify_lifted: return "verifying the cover: lifted indices";
+    case Step::realize: return realize_ ? realize_->step_name() : "placing the realization";
+    case Step::measure: return measuring_ ? measuring_->step_name() : "measuring the realization: closed, manifold, genus";
     case Step::done: return "done";
   }
   return "";
@@ -150,7 +202,7 @@ double SceneJob::progress() const {
   return done() ? 1.0 : std::min(0.99, static_cast<double>(steps_run_) / steps_total_);
 }
 
-std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, History history) const {
+std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, History history, bool measure) const {
   check_rosy_n(next.N);
   auto job = std::make_unique<SceneJob>();
   job->history_ = history;
@@ -164,6 +216,12 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, History history) cons
   const bool cut_changed = next.cut_edits != params_.cut_edits;
   job->cover_needed_ = job->field_changed_ || next.seed_face != params_.seed_face || cut_changed || !cover_;
   job->cut_only_ = !job->field_changed_ && next.seed_face == params_.seed_face && cut_changed;
+  job->realization_ = realization_;
+  const RealizationParams before = realization_params(params_), after = realization_params(next);
+  job->realization_needed_ = job->cover_needed_ || !realization_ || before != after;
+  job->same_parts_ = realization_ && same_realization_parts(before, after, job->field_changed_, job->cover_needed_);
+  job->same_deformation_ = job->same_parts_ && same_deformation(before, after);
+  job->measure_ = measure;
   job->next_ = std::move(next);
   if (job->mesh_changed_) job->step_ = SceneJob::Step::read_mesh;
   else job->advance_to_field();
@@ -171,8 +229,12 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, History history) cons
   // most iterations for the smoothest), cover 4; a factorisation counts as 10 steps. A job
   // that runs longer than the estimate shows 99% until it is done.
   const int smoothest = job->next_.field_mode == FieldMode::smoothest ? 10 + SmoothestFieldSolver::kMaxIterations : 0;
+  int realize = 0;
+  if (job->realization_needed_)
+    realize = job->same_parts_ ? 1 : after.mode == RealizationMode::tubes ? 10 : after.mode == RealizationMode::laplacian ? 12 : 1;
+  if (job->realization_needed_ && !after.deformation.handles.empty() && !job->same_deformation_) realize += 12;
   job->steps_total_ = std::max(1, (job->mesh_changed_ ? 13 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
-                                      (job->cover_needed_ ? 4 : 0));
+                                      (job->cover_needed_ ? 4 : 0) + realize + (measure ? 3 : 0));
   return job;
 }
 
@@ -200,13 +262,14 @@ void Scene::finish(SceneJob& job) {
   mesh_ = std::move(job.mesh_);
   field_ = std::move(job.field_);
   cover_ = std::move(job.cover_);
+  realization_ = std::move(job.realization_);
   ++revision_;
   if (job.mesh_changed_) ++mesh_revision_;
   if (job.field_changed_) ++field_revision_;
 }
 
-void Scene::commit(SceneParams next, History history) {
-  std::unique_ptr<SceneJob> job = prepare(std::move(next), history);
+void Scene::commit(SceneParams next, History history, bool measure) {
+  std::unique_ptr<SceneJob> job = prepare(std::move(next), history, measure);
   if (!capture_.active) {
     finish(*job);
     return;
@@ -240,10 +303,12 @@ void Scene::edit(const std::function<void(SceneParams&)>& change) {
   change(next);
   // Cut edits name edges of the cover base and act on the grown cut graph: a new field or
   // seed leaves them stale, unless the change set new ones itself.
-  const bool stale = !same_mesh(next.mesh, params_.mesh) || next.N != params_.N || next.field_mode != params_.field_mode ||
-                     next.singularities != params_.singularities || next.holonomy != params_.holonomy ||
-                     next.seed_face != params_.seed_face;
+  const bool field_stale = !same_mesh(next.mesh, params_.mesh) || next.N != params_.N ||
+                           next.field_mode != params_.field_mode || next.singularities != params_.singularities ||
+                           next.holonomy != params_.holonomy;
+  const bool stale = field_stale || next.seed_face != params_.seed_face;
   if (stale && next.cut_edits == params_.cut_edits) next.cut_edits.clear();
+  drop_stale_realization(params_, next, field_stale);
   commit(std::move(next), History::record);
 }
 
@@ -256,6 +321,8 @@ void Scene::set_mesh(MeshSource source) {
   next.seed_face = -1;
   next.cut_edits.clear();
   next.layer_transforms.clear();
+  next.tubes = {};
+  next.deformation = {};
   commit(std::move(next), History::record);
 }
 
@@ -289,7 +356,11 @@ void Scene::add_pair(int plus, int minus) {
   edit([&](SceneParams& p) { p.field_mode = FieldMode::prescribed; p.singularities = bcs::add_pair(p.singularities, plus, minus); });
 }
 void Scene::move_singularity(int from, int to) {
-  edit([&](SceneParams& p) { p.singularities = bcs::move_singularity(p.singularities, from, to); });
+  edit([&](SceneParams& p) {
+    p.singularities = bcs::move_singularity(p.singularities, from, to);
+    for (auto& g : p.tubes.groups)  // a moved member stays in its group
+      std::replace(g.begin(), g.end(), from, to);
+  });
 }
 void Scene::remove_pair(int a, int b) {
   edit([&](SceneParams& p) { p.singularities = bcs::remove_pair(p.singularities, a, b); });
@@ -322,6 +393,110 @@ void Scene::edit_cut_graph_at(int face, int edge) {
 }
 void Scene::clear_cut_edits() {
   edit([](SceneParams& p) { p.cut_edits.clear(); });
+}
+
+const TubeRealization& Scene::tubes_or_throw(const char* what) const {
+  if (params_.realization != RealizationMode::tubes || !realization_ || !realization_->tubes)
+    throw CoverError(std::string(what) + " belong to the tube realization: set the realization to tubes first");
+  return *realization_->tubes;
+}
+
+void Scene::set_realization(RealizationMode mode) {
+  edit([&](SceneParams& p) { p.realization = mode; });
+}
+
+void Scene::set_explode(double explode) {
+  if (!(explode >= 0 && explode <= 4)) throw CoverError("explode must be a number from 0 (colocated) to 4");
+  edit([&](SceneParams& p) { p.explode = explode; });
+}
+
+void Scene::set_connection_threshold(double radii) {
+  if (!(radii >= 0) || !std::isfinite(radii))
+    throw CoverError("the connection threshold must be a finite number >= 0 (in bounding radii of the surface)");
+  edit([&](SceneParams& p) { p.connection_threshold = radii; });
+}
+
+void Scene::set_layer_transform(int layer, const LayerTransform& t) {
+  if (params_.realization == RealizationMode::tubes) {
+    const TubeLayout next = layer_placed(tubes_or_throw("tube layouts"), realization_->layout, layer, t);
+    edit([&](SceneParams& p) { p.tubes.layout = next; });
+    return;
+  }
+  if (layer < 0 || layer >= params_.N)
+    throw CoverError("layer " + std::to_string(layer) + " does not exist: this cover has " + std::to_string(params_.N) + " layers");
+  bool finite = std::isfinite(t.scale) && t.scale > 0;
+  for (int a = 0; a < 3; ++a) finite = finite && std::isfinite(t.translate[a]) && std::isfinite(t.rotate_deg[a]);
+  if (!finite) throw CoverError("a layer transform needs finite numbers and a positive scale");
+  edit([&](SceneParams& p) {
+    if (static_cast<int>(p.layer_transforms.size()) <= layer) p.layer_transforms.resize(layer + 1);
+    p.layer_transforms[layer] = t;
+  });
+}
+
+void Scene::set_tube_groups(std::vector<std::vector<int>> groups) {
+  edit([&](SceneParams& p) {
+    p.tubes.groups = std::move(groups);
+    p.tubes.layout.reset();
+  });
+}
+
+void Scene::set_station_placement(int component, const LayerTransform& placement) {
+  const TubeLayout next = station_placed(tubes_or_throw("docking stations"), realization_->layout, component, placement);
+  edit([&](SceneParams& p) { p.tubes.layout = next; });
+}
+
+void Scene::move_station(int component, const Vec3& position) {
+  const TubeRealization& r = tubes_or_throw("docking stations");
+  const std::vector<LayerTransform>& stations = realization_->layout.stations;
+  LayerTransform t = component >= 0 && component < static_cast<int>(stations.size()) ? stations[component] : LayerTransform{};
+  t.translate = {position.x(), position.y(), position.z()};
+  const TubeLayout next = station_placed(r, realization_->layout, component, t);
+  edit([&](SceneParams& p) { p.tubes.layout = next; });
+}
+
+void Scene::set_tube_path(int component, int layer, const TubePath& path) {
+  const TubeLayout next = tube_routed(tubes_or_throw("tubes"), realization_->layout, component, layer, path);
+  edit([&](SceneParams& p) { p.tubes.layout = next; });
+}
+
+void Scene::reroute_tube(int component, int layer, const std::vector<Vec3>& stroke) {
+  const TubeRealization& r = tubes_or_throw("tubes");
+  const std::vector<TubePath>& tubes = realization_->layout.tubes;
+  const int t = component * r.N() + layer;
+  TubePath path = layer >= 0 && layer < r.N() && t >= 0 && t < static_cast<int>(tubes.size()) ? tubes[t] : TubePath{};
+  path.via = filter_stroke(stroke);
+  set_tube_path(component, layer, path);
+}
+
+void Scene::reset_tube_layout() {
+  edit([](SceneParams& p) { p.tubes.layout.reset(); });
+}
+
+void Scene::set_deformation_handles(std::vector<std::vector<int>> handles) {
+  edit([&](SceneParams& p) {
+    p.deformation.motions.assign(handles.size(), HandleMotion{});
+    p.deformation.handles = std::move(handles);
+  });
+}
+
+void Scene::use_default_deformation_handles() {
+  set_deformation_handles(default_deformation_handles(realization_->cover->cover, realization_->cover->safe.mesh));
+}
+
+void Scene::set_handle_motion(int handle, const HandleMotion& motion) {
+  const int n = static_cast<int>(params_.deformation.handles.size());
+  if (handle < 0 || handle >= n)
+    throw CoverError("handle " + std::to_string(handle) + " does not exist (this deformation has " + std::to_string(n) +
+                     "): select handle triangles first");
+  for (int a = 0; a < 3; ++a)
+    if (!std::isfinite(motion.translate[a]) || !std::isfinite(motion.rotate_deg[a]))
+      throw CoverError("a handle motion needs finite numbers");
+  edit([&](SceneParams& p) { p.deformation.motions[handle] = motion; });
+}
+
+void Scene::measure_realization() {
+  if (realization_->measured()) return;
+  commit(params_, History::none, true);
 }
 
 void Scene::begin_gesture() { gesture_ = Gesture{params_, revision_}; }

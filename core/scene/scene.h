@@ -1,8 +1,9 @@
 #pragma once
 // A Scene owns the parameters of every stage of the pipeline (scene_params.h) and caches
-// each stage's result: mesh -> field -> cover. An edit recomputes only what follows it
-// (changing a singularity keeps the mesh and its factorised field solver; changing the layer
-// layout rebuilds nothing). Every edit is transactional: the new stages are computed first,
+// each stage's result: mesh -> field -> cover -> realization (realization_stage.h). An edit
+// recomputes only what follows it (changing a singularity keeps the mesh and its factorised
+// field solver; moving a layer, a docking station or a handle re-places the realization and
+// rebuilds nothing). Every edit is transactional: the new stages are computed first,
 // and if anything throws (an impossible singularity set, a broken file, a cover too large),
 // the scene is left exactly as it was and the error propagates with its one-line message.
 // Undo/redo restore parameter snapshots. No GL here: the web app reads the stages.
@@ -15,6 +16,7 @@
 
 #include "core/cover/verified_cover.h"
 #include "core/field/smoothest_field.h"
+#include "core/scene/realization_stage.h"
 #include "core/scene/scene_params.h"
 #include "core/scene/scene_stages.h"
 
@@ -31,7 +33,8 @@ constexpr std::int64_t kSceneCoverMemoryLimitMB = 1536;
 
 // One scene change, computed in steps (read, validate, generators, factorise ~30 ms at a
 // time, solve the field, one smoothest-field iteration each, safe base, stitch, verify in two
-// halves), so the app can run a few per frame and show progress. Scene::make_job makes one;
+// halves, then the realization's steps), so the app can run a few per frame and show
+// progress. Measuring the realization is a job of its own (Scene::measure_realization). Scene::make_job makes one;
 // Scene::finish commits it. A step that throws leaves the scene as it was (drop the job).
 class SceneJob {
  public:
@@ -49,20 +52,26 @@ class SceneJob {
     read_mesh, validate_mesh, generators, factorise,       // mesh
     field, smoothest_factorise, smoothest,                 // field
     safe_base, stitch, verify, verify_lifted,              // cover
+    realize, measure,                                      // realization
     done
   };
   static constexpr double kStepBudgetMs = 30;  // what a factorisation step computes for
   enum class History { none, record, undo, redo };
   void advance_to_field();
+  void advance_to_realization();
   SceneParams next_;
   History history_ = History::none;
   int start_revision_ = 0;  // the scene's revision the job was made from
   bool mesh_changed_ = false, field_changed_ = false, cover_needed_ = false, cut_only_ = false;
+  bool realization_needed_ = false, same_parts_ = false, same_deformation_ = false, measure_ = false;
   std::shared_ptr<MeshStage> mesh_;
   std::shared_ptr<FieldStage> field_;
   std::shared_ptr<VerifiedCover> cover_;  // the scene's until the last verify step replaces it
   std::unique_ptr<SmoothestFieldSolver> smoothest_;
   std::unique_ptr<CoverBuild> build_;
+  std::shared_ptr<const RealizationStage> realization_;  // the scene's until a realize or measure step replaces it
+  std::unique_ptr<RealizationBuild> realize_;
+  std::unique_ptr<RealizationMeasure> measuring_;
   Step step_ = Step::done;
   int steps_run_ = 0, steps_total_ = 1;
 };
@@ -78,6 +87,9 @@ class Scene {
   const MeshStage& mesh() const { return *mesh_; }
   const FieldStage& field() const { return *field_; }
   const VerifiedCover& cover() const { return *cover_; }
+  // The realization of the cover in the scene's mode (its own cover for tubes: realization().cover).
+  const RealizationStage& realization() const { return *realization_; }
+  std::shared_ptr<const RealizationStage> realization_ptr() const { return realization_; }
   // The three meshes (BRIEF vocabulary): the input mesh (as read, made a closed manifold), the
   // field mesh (the input, refined if the field needed it), the cover base (the field mesh
   // with edges between two singular vertices split; cut edits and cover ids refer to it).
@@ -125,6 +137,35 @@ class Scene {
   void edit_cut_graph_at(int face, int edge);
   void clear_cut_edits();
 
+  // Realization edits (docs/realization.md). Each is one undo step and throws CoverError (one
+  // line, the scene kept) when the realization cannot be built; the mode's refusals name
+  // what to do. Position-only edits (layer transforms, stations, tube paths, handle motions)
+  // re-place the realization and rebuild nothing.
+  void set_realization(RealizationMode mode);
+  void set_explode(double explode);  // 0 .. 4
+  void set_connection_threshold(double radii);
+  // The layer's placement: for tubes its place in the tube layout (its tubes' via points move
+  // with it), for the other modes its layer transform.
+  void set_layer_transform(int layer, const LayerTransform& t);
+  // Tubes only (CoverError otherwise): components and layers as the realization numbers them.
+  void set_tube_groups(std::vector<std::vector<int>> groups);  // input-mesh vertex ids; empty: automatic
+  void set_station_placement(int component, const LayerTransform& placement);
+  void move_station(int component, const Vec3& position);
+  void set_tube_path(int component, int layer, const TubePath& path);
+  // A stroke (3D points; unproject_stroke turns a screen stroke into them) filtered into the
+  // tube's via points (filter_stroke).
+  void reroute_tube(int component, int layer, const std::vector<Vec3>& stroke);
+  void reset_tube_layout();
+  // Handles: cover face ids of realization().cover; empty: no deformation. Motions start as
+  // the identity. default_deformation_handles gives section 6's seed triangles.
+  void set_deformation_handles(std::vector<std::vector<int>> handles);
+  void use_default_deformation_handles();
+  void set_handle_motion(int handle, const HandleMotion& motion);
+  // Measures the realization (realization_stage.h: structure, lifted indices, the
+  // self-intersection count) unless it is measured; no undo step. As a job (make_job) it
+  // runs in steps; edits do not measure, so they show at once.
+  void measure_realization();
+
   // A continuous edit (dragging a singularity): the edits made between begin_gesture() and
   // end_gesture() are shown as they happen but make one undo step (none if nothing changed).
   void begin_gesture();
@@ -137,13 +178,15 @@ class Scene {
 
  private:
   using History = SceneJob::History;
-  void commit(SceneParams next, History history);
-  std::unique_ptr<SceneJob> prepare(SceneParams next, History history) const;
+  void commit(SceneParams next, History history, bool measure = false);
+  std::unique_ptr<SceneJob> prepare(SceneParams next, History history, bool measure) const;
+  const TubeRealization& tubes_or_throw(const char* what) const;
 
   SceneParams params_;
   std::shared_ptr<MeshStage> mesh_;
   std::shared_ptr<FieldStage> field_;
   std::shared_ptr<VerifiedCover> cover_;
+  std::shared_ptr<const RealizationStage> realization_;
   std::vector<SceneParams> undo_, redo_;
   int revision_ = 0, mesh_revision_ = 0, field_revision_ = 0;
   // While make_job runs an edit, commit() leaves its job here instead of finishing it.

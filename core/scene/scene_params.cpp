@@ -4,10 +4,60 @@
 
 #include "core/common/error.h"
 #include "core/scene/base64.h"
+#include "core/scene/preset_scene.h"
 
 namespace bcs {
 
 using nlohmann::json;
+
+RealizationParams realization_params(const SceneParams& p) {
+  return {p.realization, p.explode, p.layer_transforms, p.connection_threshold, p.tubes, p.deformation};
+}
+
+namespace {
+
+json transform_json(const LayerTransform& t) { return {{"t", t.translate}, {"r", t.rotate_deg}, {"s", t.scale}}; }
+
+json transforms_json(const std::vector<LayerTransform>& ts) {
+  json out = json::array();
+  for (const auto& t : ts) out.push_back(transform_json(t));
+  return out;
+}
+
+json points_json(const std::vector<Vec3>& points) {
+  json out = json::array();
+  for (const Vec3& v : points) out.push_back({v.x(), v.y(), v.z()});
+  return out;
+}
+
+json tubes_json(const TubeParams& t) {
+  json j = {{"groups", t.groups}, {"routing_rounds", t.routing_rounds}};
+  if (t.layout) {
+    json paths = json::array();
+    for (const TubePath& p : t.layout->tubes) paths.push_back({{"leave", p.leave}, {"arrive", p.arrive}, {"via", points_json(p.via)}});
+    j["layout"] = {{"layers", transforms_json(t.layout->layers)}, {"stations", transforms_json(t.layout->stations)}, {"tubes", paths}};
+  }
+  return j;
+}
+
+json deformation_json(const DeformationParams& d) {
+  json motions = json::array();
+  for (const HandleMotion& m : d.motions) motions.push_back({{"t", m.translate}, {"r", m.rotate_deg}});
+  return {{"handles", d.handles}, {"motions", motions}};
+}
+
+json realization_json(const SceneParams& p) {
+  json j = {{"mode", enum_name(kRealizationModeNames, p.realization)},
+            {"explode", p.explode},
+            {"transforms", transforms_json(p.layer_transforms)},
+            {"threshold", p.connection_threshold}};
+  if (!p.tubes.groups.empty() || p.tubes.layout || p.tubes.routing_rounds != TubeParams{}.routing_rounds)
+    j["tubes"] = tubes_json(p.tubes);
+  if (!p.deformation.handles.empty()) j["deformation"] = deformation_json(p.deformation);
+  return j;
+}
+
+}  // namespace
 
 std::string scene_to_json(const SceneParams& p, bool include_mesh_data) {
   json j;
@@ -28,9 +78,7 @@ std::string scene_to_json(const SceneParams& p, bool include_mesh_data) {
   for (const auto& e : p.cut_edits)
     edits.push_back({enum_name(kCutGraphEditKindNames, e.kind), e.edge, e.face});
   j["cut_edits"] = edits;
-  json tr = json::array();
-  for (const auto& t : p.layer_transforms) tr.push_back({{"t", t.translate}, {"r", t.rotate_deg}, {"s", t.scale}});
-  j["realization"] = {{"mode", enum_name(kRealizationModeNames, p.realization)}, {"explode", p.explode}, {"transforms", tr}};
+  j["realization"] = realization_json(p);
   if (!p.view_json.empty()) j["view"] = json::parse(p.view_json, nullptr, false);
   return j.dump();
 }
@@ -49,11 +97,89 @@ T get(const json& j, const char* key, const std::string& where) {
 
 }  // namespace
 
+namespace {
+
+LayerTransform transform_from(const json& t, const std::string& where) {
+  LayerTransform lt;
+  lt.translate = get<std::array<double, 3>>(t, "t", where);
+  lt.rotate_deg = get<std::array<double, 3>>(t, "r", where);
+  lt.scale = get<double>(t, "s", where);
+  return lt;
+}
+
+std::vector<LayerTransform> transforms_from(const json& j, const char* key, const std::string& where) {
+  std::vector<LayerTransform> out;
+  const json list = get<json>(j, key, where);
+  if (!list.is_array()) throw Error("scene: " + where + "." + key + " must be an array of transforms");
+  for (const auto& t : list) out.push_back(transform_from(t, where + "." + key));
+  return out;
+}
+
+std::vector<Vec3> points_from(const json& j, const std::string& where) {
+  std::vector<Vec3> out;
+  for (const auto& a : get<std::vector<std::array<double, 3>>>(j, "via", where)) out.emplace_back(a[0], a[1], a[2]);
+  return out;
+}
+
+TubeParams tubes_from(const json& j) {
+  const std::string where = "realization.tubes";
+  TubeParams t;
+  if (j.contains("groups")) t.groups = get<std::vector<std::vector<int>>>(j, "groups", where);
+  if (j.contains("routing_rounds")) t.routing_rounds = get<int>(j, "routing_rounds", where);
+  if (t.routing_rounds < 0) throw Error("scene: " + where + ".routing_rounds must be 0 or more");
+  if (j.contains("layout")) {
+    const json l = get<json>(j, "layout", where);
+    TubeLayout layout;
+    layout.layers = transforms_from(l, "layers", where + ".layout");
+    layout.stations = transforms_from(l, "stations", where + ".layout");
+    for (const auto& p : get<json>(l, "tubes", where + ".layout"))
+      layout.tubes.push_back({get<double>(p, "leave", where + ".layout.tubes"), get<double>(p, "arrive", where + ".layout.tubes"),
+                              points_from(p, where + ".layout.tubes")});
+    t.layout = std::move(layout);
+  }
+  return t;
+}
+
+DeformationParams deformation_from(const json& j) {
+  const std::string where = "realization.deformation";
+  DeformationParams d;
+  d.handles = get<std::vector<std::vector<int>>>(j, "handles", where);
+  for (const auto& m : get<json>(j, "motions", where))
+    d.motions.push_back({get<std::array<double, 3>>(m, "t", where + ".motions"), get<std::array<double, 3>>(m, "r", where + ".motions")});
+  if (d.motions.size() != d.handles.size())
+    throw Error("scene: " + where + " has " + std::to_string(d.motions.size()) + " motions for " +
+                std::to_string(d.handles.size()) + " handles (give one per handle)");
+  return d;
+}
+
+// The layer layout and the realization; files written before the realization key have the
+// layout (mode, explode, transforms) as "layers".
+void read_realization(const json& j, SceneParams& p) {
+  const char* key = j.contains("realization") ? "realization" : "layers";
+  if (!j.contains(key)) return;
+  const std::string where = key;
+  const json l = get<json>(j, key, "scene");
+  if (l.contains("mode")) p.realization = parse_enum(kRealizationModeNames, get<std::string>(l, "mode", where), "scene: " + where + ".mode");
+  if (l.contains("explode")) p.explode = get<double>(l, "explode", where);
+  if (l.contains("transforms")) p.layer_transforms = transforms_from(l, "transforms", where);
+  if (l.contains("threshold")) p.connection_threshold = get<double>(l, "threshold", where);
+  if (l.contains("tubes")) p.tubes = tubes_from(get<json>(l, "tubes", where));
+  if (l.contains("deformation")) p.deformation = deformation_from(get<json>(l, "deformation", where));
+}
+
+}  // namespace
+
 SceneParams scene_from_json(const std::string& text) {
   json j = json::parse(text, nullptr, false);
   if (j.is_discarded() || !j.is_object()) throw Error("scene: not a JSON object (the scene file or link is damaged)");
   if (get<int>(j, "schema", "scene") != 1) throw Error("scene: unknown schema version (this app reads schema 1)");
   SceneParams p;
+  if (j.contains("preset")) {
+    p = preset_scene_params(get<std::string>(j, "preset", "scene"));
+    read_realization(j, p);
+    if (j.contains("view")) p.view_json = j.at("view").dump();
+    return p;
+  }
   const json m = get<json>(j, "mesh", "scene");
   p.mesh.kind = parse_enum(kMeshSourceKindNames, get<std::string>(m, "kind", "mesh"), "scene: mesh.kind");
   p.mesh.name = get<std::string>(m, "name", "mesh");
@@ -90,23 +216,7 @@ SceneParams scene_from_json(const std::string& text) {
                              e[1].get<int>(), e[2].get<int>()});
     }
   }
-  // The layer layout; files written before the realization key have the same object as "layers".
-  const char* layout_key = j.contains("realization") ? "realization" : "layers";
-  if (j.contains(layout_key)) {
-    const std::string where = layout_key;
-    const json l = get<json>(j, layout_key, "scene");
-    if (l.contains("mode"))
-      p.realization = parse_scene_realization_mode(get<std::string>(l, "mode", where), "scene: " + where + ".mode");
-    if (l.contains("explode")) p.explode = get<double>(l, "explode", where);
-    if (l.contains("transforms"))
-      for (const auto& t : l.at("transforms")) {
-        LayerTransform lt;
-        lt.translate = get<std::array<double, 3>>(t, "t", "layer transform");
-        lt.rotate_deg = get<std::array<double, 3>>(t, "r", "layer transform");
-        lt.scale = get<double>(t, "s", "layer transform");
-        p.layer_transforms.push_back(lt);
-      }
-  }
+  read_realization(j, p);
   if (j.contains("view")) p.view_json = j.at("view").dump();
   return p;
 }

@@ -13,8 +13,12 @@
 #include "core/cover/edit_cut_graph.h"
 #include "core/field/singularity_edits.h"
 #include "core/mesh/triangle_soup.h"
+#include "core/realize/deformation.h"
+#include "core/realize/laplacian_connection.h"
 #include "core/realize/layer_transform.h"
 #include "core/realize/realization.h"
+#include "core/realize/tube_base.h"
+#include "core/realize/tube_layout.h"
 
 namespace bcs {
 
@@ -44,6 +48,28 @@ inline constexpr EnumName<FieldMode> kFieldModeNames[] = {
     {FieldMode::smoothest, "smoothest"},
 };
 
+// The tube realization's choices (docs/realization.md, "Tubes and docking stations").
+struct TubeParams {
+  // Singular vertices per component of the essential cut graph (ids of the input mesh, which
+  // the field's refinement keeps); empty: the grouping rearrange_cut_graph chooses. Figure 12
+  // groups the same four two ways.
+  std::vector<std::vector<int>> groups;
+  int routing_rounds = TubeOptions{}.routing_rounds;  // of the default layout's tubes
+  // The user's layout (stations moved, tubes re-routed, layers dragged); none: the default
+  // one, routed. A change of field, N or groups makes it stale: Scene::edit drops it then.
+  std::optional<TubeLayout> layout;
+  bool operator==(const TubeParams&) const = default;
+};
+
+// A deformation of the realization by handles (deformation.h): cover face ids of the
+// realized cover per handle (for tubes, of the cover on the refined base) and one motion per
+// handle. Empty: no deformation. Stale (dropped) when the realized cover changes.
+struct DeformationParams {
+  std::vector<std::vector<int>> handles;
+  std::vector<HandleMotion> motions;
+  bool operator==(const DeformationParams&) const = default;
+};
+
 struct SceneParams {
   MeshSource mesh;
   int N = 2;
@@ -55,18 +81,39 @@ struct SceneParams {
   // field mesh with singular edges split). A change of field or seed makes them stale:
   // Scene::edit drops them then.
   std::vector<CutGraphEdit> cut_edits;
-  // The layer layout: the realization mode (colocated or stacked until the realization stage
-  // lands, parse_scene_realization_mode), the explode amount and the per-layer transforms.
+  // The layer layout: the realization mode, the explode amount and the per-layer transforms
+  // (for colocated, stacked and laplacian; the tube realization places its layers in its
+  // own layout, tubes.layout).
   RealizationMode realization = RealizationMode::colocated;
   double explode = 0;                     // 0 = colocated .. 1 = fully separated
   std::vector<LayerTransform> layer_transforms;  // per layer (missing = identity)
+  // The realization's own parameters (core/scene/realization_stage.h builds it from them).
+  double connection_threshold = kDefaultConnectionThreshold;  // laplacian: in bounding radii of the cover base
+  TubeParams tubes;
+  DeformationParams deformation;
   std::string view_json;                  // opaque camera/view state of the app, kept verbatim
 };
 
+// The realization's parameters in one value, as the realization stage reads them.
+struct RealizationParams {
+  RealizationMode mode = RealizationMode::colocated;
+  double explode = 0;
+  std::vector<LayerTransform> layer_transforms;
+  double threshold = kDefaultConnectionThreshold;
+  TubeParams tubes;
+  DeformationParams deformation;
+  bool operator==(const RealizationParams&) const = default;
+};
+RealizationParams realization_params(const SceneParams& p);
+
 // JSON with "schema": 1 (a user's mesh file goes in mesh.data_base64, binary or not); the
-// layer layout is written under "realization" and read from it or from the "layers" key of
-// older files and links (same fields). from_json throws Error (one line: which key is wrong
-// and why); it never returns partial parameters.
+// realization is written under "realization" (mode, explode, transforms, threshold, and
+// "tubes" and "deformation" when set) and read from it or from the "layers" key of older
+// files and links (mode, explode, transforms). A scene may instead name one of the
+// realization presets ("preset": "sphere-6", realization_presets.h): it loads as
+// preset_scene_params gives it, and a "realization" key beside it changes its realization.
+// from_json throws Error (one line: which key is wrong and why); it never returns partial
+// parameters.
 std::string scene_to_json(const SceneParams& p, bool include_mesh_data = true);
 SceneParams scene_from_json(const std::string& json);
 

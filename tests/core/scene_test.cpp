@@ -203,7 +203,10 @@ TEST(SceneJob, StagedEditsRunInStepsAndCommitLikeTheDirectOnes) {
   EXPECT_GE(job->steps_run(), 1 + 2 + 4);
   EXPECT_NE(std::find_if(stages.begin(), stages.end(), [](const std::string& s) { return s.find("iteration 2") != std::string::npos; }),
             stages.end());
-  EXPECT_EQ(stages.back(), "verifying the cover: lifted indices");
+  // The cover's last step, then the realization's (colocated: the layers placed).
+  ASSERT_GE(stages.size(), 2u);
+  EXPECT_EQ(stages[stages.size() - 2], "verifying the cover: lifted indices");
+  EXPECT_EQ(stages.back(), "placing the realization");
   staged.finish(*job);
   EXPECT_EQ(staged.params().field_mode, FieldMode::smoothest);
   EXPECT_EQ(staged.field().field.angle, direct.field().field.angle);
@@ -314,11 +317,11 @@ TEST(Scene, ModeNamesOutsideTheirTablesAreRefusedWithTheAcceptedOnes) {
   };
   const std::string head = R"({"schema":1,"mesh":{"kind":"primitive","name":"torus","faces":1200},"N":2,)";
   const std::string smoothest = R"("field":{"mode":"smoothest","singularities":[]})";
-  // Laplacian and tubes are realization modes, but a scene does not compute them yet.
-  EXPECT_EQ(message(head + smoothest + R"(,"realization":{"mode":"laplacian"}})"),
-            "scene: realization.mode must be colocated or stacked, got 'laplacian'");
-  EXPECT_EQ(message(head + smoothest + R"(,"layers":{"mode":"tubes"}})"),
-            "scene: layers.mode must be colocated or stacked, got 'tubes'");
+  // Every realization mode reads, from the realization key and the older layers key.
+  EXPECT_EQ(message(head + smoothest + R"(,"realization":{"mode":"laplacian"}})"), "accepted");
+  EXPECT_EQ(scene_from_json(head + smoothest + R"(,"layers":{"mode":"tubes"}})").realization, RealizationMode::tubes);
+  EXPECT_EQ(message(head + smoothest + R"(,"layers":{"mode":"exploded"}})"),
+            "scene: layers.mode must be colocated, stacked, laplacian or tubes, got 'exploded'");
   EXPECT_EQ(message(head + R"("field":{"mode":"designed","singularities":[]}})"),
             "scene: field.mode must be prescribed or smoothest, got 'designed'");
   EXPECT_EQ(message(head + smoothest + R"(,"cut_edits":[["edgeByTwo",1,2]]})"),

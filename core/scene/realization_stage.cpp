@@ -1,0 +1,294 @@
+#include "core/scene/realization_stage.h"
+
+#include <numeric>
+
+#include "core/common/error.h"
+#include "core/field/singularities.h"
+#include "core/realize/layer_placement.h"
+#include "core/realize/realized_field.h"
+
+namespace bcs {
+
+namespace {
+
+std::string percent(double progress) { return " (" + std::to_string(static_cast<int>(100 * progress)) + "%)"; }
+
+std::string holonomy_list(const std::vector<int>& h) {
+  std::string s = "(";
+  for (size_t i = 0; i < h.size(); ++i) s += (i ? ", " : "") + std::to_string(h[i]);
+  return s + ")";
+}
+
+// The refusals that need no construction: higher-order singularities, and generator
+// holonomies that join the layers round a handle (named with the ones that would not).
+void check_tubes_apply(const FieldStage& f, const TubeParams& t) {
+  const int N = f.field.N;
+  check_tube_singularities(N, f.analysis.k);
+  if (N == 1 || f.generators.empty()) return;
+  const std::vector<int> want = tube_holonomy(f.mesh, f.field, f.analysis.k, f.generators, t.groups);
+  if (want != f.analysis.holonomy)
+    throw CoverError("the field turns the layers round a handle (generator holonomies " + holonomy_list(f.analysis.holonomy) +
+                     "): the tube realization needs " + holonomy_list(want) +
+                     "; set the holonomies to those, or use the laplacian, stacked or colocated realization");
+}
+
+}  // namespace
+
+double layer_spacing_radii(RealizationMode mode, double explode) {
+  const double spread = (mode == RealizationMode::stacked || mode == RealizationMode::laplacian ? 1.0 : 0.0) + explode;
+  return kDefaultLayerSpacing * spread;
+}
+
+SurfaceMesh RealizationStage::mesh() const {
+  SurfaceMesh m = cover->cover.mesh;
+  m.positions() = positions;
+  return m;
+}
+
+bool same_realization_parts(const RealizationParams& before, const RealizationParams& after, bool field_changed,
+                            bool cover_rebuilt) {
+  if (before.mode != after.mode) return false;
+  switch (after.mode) {
+    case RealizationMode::tubes:
+      return !field_changed && before.tubes.groups == after.tubes.groups &&
+             before.tubes.routing_rounds == after.tubes.routing_rounds;
+    case RealizationMode::laplacian: return !cover_rebuilt && before.threshold == after.threshold;
+    case RealizationMode::colocated:
+    case RealizationMode::stacked: return !cover_rebuilt;
+  }
+  return false;
+}
+
+bool same_deformation(const RealizationParams& before, const RealizationParams& after) {
+  return before.deformation.handles == after.deformation.handles;
+}
+
+RealizationBuild::RealizationBuild(Input in) : in_(std::move(in)), out_(std::make_shared<RealizationStage>()) {
+  out_->mode = in_.next.mode;
+  if (in_.same_parts && in_.previous) {
+    out_->cover = in_.previous->cover;
+    out_->tubes = in_.previous->tubes;
+    out_->connection = in_.previous->connection;
+    step_ = Step::place;
+    return;
+  }
+  in_.same_deformation = false;
+  switch (in_.next.mode) {
+    case RealizationMode::tubes: step_ = Step::tube_check; break;
+    case RealizationMode::laplacian:
+      out_->cover = in_.cover;
+      step_ = Step::connect;
+      break;
+    case RealizationMode::colocated:
+    case RealizationMode::stacked:
+      out_->cover = in_.cover;
+      step_ = Step::place;
+      break;
+  }
+}
+
+RealizationBuild::~RealizationBuild() = default;
+
+bool RealizationBuild::done() const { return step_ == Step::done; }
+
+void RealizationBuild::step() {
+  const RealizationParams& p = in_.next;
+  switch (step_) {
+    case Step::tube_check:
+      check_tubes_apply(*in_.field, p.tubes);
+      step_ = Step::tube_refine;
+      break;
+    case Step::tube_refine: {
+      TubeOptions o;
+      o.groups = p.tubes.groups;
+      o.routing_rounds = p.tubes.routing_rounds;
+      tube_base_ = std::make_unique<TubeBaseBuild>(refine_tube_base(in_.field->mesh, in_.field->field, in_.field->analysis.k, o));
+      step_ = Step::tube_verify;
+      break;
+    }
+    case Step::tube_verify:
+      cover_verify_structure_step(tube_base_->cover);
+      step_ = Step::tube_verify_lifted;
+      break;
+    case Step::tube_verify_lifted:
+      cover_verify_lifted_step(tube_base_->cover);
+      step_ = Step::tube_start;
+      break;
+    case Step::tube_start:
+      tubes_ = std::make_shared<TubeRealization>(start_tube_realization(finish_tube_base(std::move(*tube_base_))));
+      tube_base_.reset();
+      step_ = Step::tube_route;
+      break;
+    case Step::tube_route:
+      if (route_tubes_round(*tubes_, p.tubes.routing_rounds)) {
+        out_->tubes = tubes_;
+        out_->cover = std::shared_ptr<const VerifiedCover>(tubes_, &tubes_->base.verified);
+        step_ = Step::place;
+      }
+      break;
+    case Step::connect:
+      connection_ = std::make_shared<LaplacianConnection>(in_.cover->cover, in_.cover->safe.mesh, p.threshold, Factorise::in_steps);
+      step_ = Step::connect_factorise;
+      break;
+    case Step::connect_factorise:
+      if (connection_->prepare(kStepBudgetMs)) {
+        out_->connection = connection_;
+        step_ = Step::place;
+      }
+      break;
+    case Step::place: place(); break;
+    case Step::deform_setup:
+      deformation_ = std::make_shared<Deformation>(out_->cover->cover, out_->cover->safe.mesh, out_->placed,
+                                                   p.deformation.handles, Factorise::in_steps);
+      step_ = Step::deform_factorise;
+      break;
+    case Step::deform_factorise:
+      if (deformation_->prepare(kStepBudgetMs)) {
+        out_->deformation = deformation_;
+        step_ = Step::deform;
+      }
+      break;
+    case Step::deform:
+      out_->positions = out_->deformation->deform(p.deformation.motions, out_->placed);
+      step_ = Step::done;
+      break;
+    case Step::done: break;
+  }
+}
+
+void RealizationBuild::place() {
+  const RealizationParams& p = in_.next;
+  const VerifiedCover& c = *out_->cover;
+  RealizationStage& s = *out_;
+  if (p.mode == RealizationMode::tubes) {
+    const TubeRealization& r = *s.tubes;
+    s.layout = p.tubes.layout.value_or(r.layout);
+    // Re-place from the previous stage's placement when it has the same parts: only what moved.
+    const bool from_previous = in_.previous && in_.previous->tubes == s.tubes && !in_.previous->placed.empty();
+    s.placed = from_previous ? in_.previous->placed : r.realization.positions;
+    place_tube_layout(r, from_previous ? in_.previous->layout : r.layout, s.layout, s.placed);
+  } else {
+    const LayerPlacement placement =
+        layer_placement(c.safe.mesh, c.cover.N, p.layer_transforms, layer_spacing_radii(p.mode, p.explode));
+    s.placed = p.mode == RealizationMode::laplacian ? s.connection->realize(placement).positions
+                                                    : placed_positions(c.cover, c.safe.mesh, placement);
+  }
+  if (p.deformation.handles.empty()) {
+    s.positions = s.placed;
+    step_ = Step::done;
+  } else if (in_.same_deformation && in_.previous && in_.previous->deformation) {
+    s.deformation = in_.previous->deformation;
+    step_ = Step::deform;
+  } else {
+    step_ = Step::deform_setup;
+  }
+}
+
+std::string RealizationBuild::step_name() const {
+  switch (step_) {
+    case Step::tube_check: return "tubes: checking the singularities and holonomies";
+    case Step::tube_refine: return "tubes: refining the base round each docking station";
+    case Step::tube_verify: return "tubes: verifying the refined cover: closed, manifold, Riemann-Hurwitz";
+    case Step::tube_verify_lifted: return "tubes: verifying the refined cover: lifted indices";
+    case Step::tube_start: return "tubes: charting the docking stations and tubes";
+    case Step::tube_route: return "tubes: routing round what they cross (round " + std::to_string(tubes_->routing_rounds + 1) + ")";
+    case Step::connect: return "Laplacian connection: distances to the essential cut graph";
+    case Step::connect_factorise: return "Laplacian connection: factorising" + percent(connection_->prepare_progress());
+    case Step::place: return "placing the layers";
+    case Step::deform_setup: return "deformation: handle weights";
+    case Step::deform_factorise: return "deformation: factorising" + percent(deformation_->prepare_progress());
+    case Step::deform: return "deformation: solving";
+    case Step::done: return "done";
+  }
+  return "";
+}
+
+int RealizationBuild::estimated_steps() const {
+  switch (step_) {
+    case Step::tube_check: return 6 + TubeOptions{}.routing_rounds / 2;
+    case Step::connect: return 12;
+    case Step::done: return 0;
+    default: return in_.next.deformation.handles.empty() ? 1 : 13;
+  }
+}
+
+std::shared_ptr<RealizationStage> RealizationBuild::take() {
+  if (!done()) throw InternalError("RealizationBuild::take before the last step: this is a bug");
+  return std::move(out_);
+}
+
+RealizationMeasure::RealizationMeasure(std::shared_ptr<const RealizationStage> stage)
+    : out_(std::make_shared<RealizationStage>(*stage)), realized_(out_->mesh()) {
+  base_face_ = cover_face_base_faces(out_->cover->cover);
+  direction_ = cover_face_directions(out_->cover->cover);
+}
+
+RealizationMeasure::~RealizationMeasure() = default;
+
+void RealizationMeasure::step() {
+  const VerifiedCover& c = *out_->cover;
+  switch (step_) {
+    case Step::structure: {
+      CoverCheck check(c.safe.mesh, c.safe.field, realized_, base_face_, direction_, c.cover.base_vertex);
+      check.check_structure();
+      out_->check.emplace();
+      out_->check->report = check.take_report();
+      step_ = Step::lifted;
+      break;
+    }
+    case Step::lifted: {
+      RealizationCheck& r = *out_->check;
+      try {
+        const std::vector<int> index = realized_lifted_indices(c.cover, c.safe.mesh, c.safe.field, realized_);
+        std::vector<int> k(c.safe.mesh.num_vertices(), 0);
+        for (const Ramification& ram : c.cover.ramification) k[ram.base_vertex] = ram.k;
+        const int N = c.cover.N;
+        for (int v = 0; v < realized_.num_vertices(); ++v) {
+          const int kv = k[c.cover.base_vertex[v]];
+          r.wrong_lifted_indices += index[v] != (kv - N) / std::gcd(kv, N) + 1;
+        }
+        r.lifts_checked = realized_.num_vertices();
+      } catch (const MeshError& e) {  // a degenerate realized face has no tangent plane
+        r.report.failures.push_back(std::string("lifted indices not measured: ") + e.what());
+      }
+      step_ = Step::count;
+      break;
+    }
+    case Step::count:
+      if (!count_) count_ = std::make_unique<SelfIntersectionCount>(out_->positions, realized_.triangles());
+      if (count_->step(kStepBudgetMs)) {
+        out_->self_intersections = count_->count();
+        count_.reset();
+        step_ = Step::done;
+      }
+      break;
+    case Step::done: break;
+  }
+}
+
+std::string RealizationMeasure::step_name() const {
+  switch (step_) {
+    case Step::structure: return "measuring the realization: closed, manifold, genus";
+    case Step::lifted: return "measuring the realization: lifted indices";
+    case Step::count:
+      return "counting self-intersections" + (count_ ? " (" + std::to_string(count_->count()) + " so far)" : std::string());
+    case Step::done: return "done";
+  }
+  return "";
+}
+
+std::shared_ptr<RealizationStage> RealizationMeasure::take() {
+  if (!done()) throw InternalError("RealizationMeasure::take before the last step: this is a bug");
+  return std::move(out_);
+}
+
+std::shared_ptr<RealizationStage> build_realization(const RealizationParams& params, std::shared_ptr<const FieldStage> field,
+                                                    std::shared_ptr<const VerifiedCover> cover) {
+  RealizationBuild build({params, std::move(field), std::move(cover), nullptr, false, false});
+  while (!build.done()) build.step();
+  RealizationMeasure measure(build.take());
+  while (!measure.done()) measure.step();
+  return measure.take();
+}
+
+}  // namespace bcs

@@ -1,0 +1,137 @@
+#pragma once
+// The realization stage: positions for the scene's verified cover in the scene's realization
+// mode (docs/realization.md), computed after the cover stage in steps a scene job runs. A
+// realization never invents topology: colocated, stacked and laplacian place the scene's
+// cover; tubes rebuild the cover on a refined base (tube_base.h) and verify it first.
+//
+// Heavy parts (the tube base and its verification, the tubes' routing, the Laplacian
+// factorisation, the deformation factorisation) are built once and shared, read-only, by
+// every later stage built from the same cover and options: an edit that only moves things (a
+// layer transform, a station, a tube's path, a handle's motion) is a re-placement or a
+// back-substitution that rebuilds nothing.
+//
+// Measuring (RealizationMeasure) is a job of its own, so an edit shows before it is counted:
+// the cover check's structural half on the realized mesh (chi, components, genus), the
+// lifted indices of the field pushed forward onto the realized faces (realized_field.h) and
+// the self-intersection count.
+#include <memory>
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "core/cover/verified_cover.h"
+#include "core/realize/deformation.h"
+#include "core/realize/laplacian_connection.h"
+#include "core/realize/self_intersections.h"
+#include "core/realize/tube_realization.h"
+#include "core/scene/scene_params.h"
+#include "core/scene/scene_stages.h"
+
+namespace bcs {
+
+// Measured on the realized mesh.
+struct RealizationCheck {
+  CoverReport report;  // the cover check's structural half: chi_cover, components, genus ...
+  int lifts_checked = 0;  // cover vertices over singular base vertices, and every other one
+  int wrong_lifted_indices = 0;  // lifts whose measured index is not (k - N) / gcd(k, N) + 1
+  bool ok() const { return report.ok() && wrong_lifted_indices == 0; }
+};
+
+struct RealizationStage {
+  RealizationMode mode = RealizationMode::colocated;
+  // What it places: the scene's cover, or for tubes the cover on the refined base (an alias
+  // into `tubes`). Cover face ids of handles and picks refer to it.
+  std::shared_ptr<const VerifiedCover> cover;
+  std::shared_ptr<const TubeRealization> tubes;           // tubes: as built (default layout, routed)
+  std::shared_ptr<const LaplacianConnection> connection;  // laplacian
+  std::shared_ptr<const Deformation> deformation;         // when there are handles
+  TubeLayout layout;            // tubes: the layout in effect (the user's or tubes->layout)
+  std::vector<Vec3> placed;     // per cover vertex, before the deformation
+  std::vector<Vec3> positions;  // per cover vertex: the realization
+  std::optional<RealizationCheck> check;         // none until measured
+  std::optional<long long> self_intersections;  // none until measured
+
+  bool measured() const { return check && self_intersections; }
+  SurfaceMesh mesh() const;  // the cover mesh with the realized positions
+};
+
+// Builds the stage for `next` in steps. `previous` (the scene's stage, may be null) lends its
+// heavy parts when `same_parts` says they fit: the same cover (or, for tubes, the same
+// field) and the same mode and options. Throws CoverError (one line) when the realization
+// cannot be built: tubes on a field whose holonomy joins the layers round a handle (the
+// message names the holonomies tube_holonomy gives), higher-order singularities for tubes,
+// a Laplacian threshold that holds nothing, bad handles; the job is then dropped.
+class RealizationBuild {
+ public:
+  struct Input {
+    RealizationParams next;
+    std::shared_ptr<const FieldStage> field;
+    std::shared_ptr<const VerifiedCover> cover;  // the scene's cover for `next`
+    std::shared_ptr<const RealizationStage> previous;
+    bool same_parts = false;       // previous's tubes / connection fit `next`
+    bool same_deformation = false;  // and its deformation (the same handles on the same cover)
+  };
+  explicit RealizationBuild(Input in);
+  ~RealizationBuild();
+
+  bool done() const;
+  void step();
+  std::string step_name() const;  // what the next step computes
+  int estimated_steps() const;    // for progress: what is left, roughly
+  std::shared_ptr<RealizationStage> take();  // once done
+
+ private:
+  enum class Step {
+    tube_check, tube_refine, tube_verify, tube_verify_lifted, tube_start, tube_route,
+    connect, connect_factorise, place, deform_setup, deform_factorise, deform, done
+  };
+  static constexpr double kStepBudgetMs = 30;
+  void start_placing();
+  void place();
+  Input in_;
+  std::shared_ptr<RealizationStage> out_;
+  std::unique_ptr<TubeBaseBuild> tube_base_;
+  std::shared_ptr<TubeRealization> tubes_;
+  std::shared_ptr<LaplacianConnection> connection_;
+  std::shared_ptr<Deformation> deformation_;
+  Step step_ = Step::done;
+};
+
+// Whether a stage built for `before` on its cover can lend its heavy parts to `after`:
+// `cover_rebuilt` / `field_changed` say whether the scene's cover / field change too.
+bool same_realization_parts(const RealizationParams& before, const RealizationParams& after, bool field_changed,
+                            bool cover_rebuilt);
+bool same_deformation(const RealizationParams& before, const RealizationParams& after);
+
+// Measures a stage in steps (structure, lifted indices, then the self-intersection count a
+// budget at a time); take() gives the stage with check and self_intersections filled.
+class RealizationMeasure {
+ public:
+  explicit RealizationMeasure(std::shared_ptr<const RealizationStage> stage);
+  ~RealizationMeasure();
+  bool done() const { return step_ == Step::done; }
+  void step();
+  std::string step_name() const;
+  std::shared_ptr<RealizationStage> take();
+
+ private:
+  enum class Step { structure, lifted, count, done };
+  static constexpr double kStepBudgetMs = 30;
+  std::shared_ptr<RealizationStage> out_;
+  SurfaceMesh realized_;
+  std::vector<int> base_face_, direction_;
+  std::unique_ptr<SelfIntersectionCount> count_;
+  Step step_ = Step::structure;
+};
+
+// The stage of `params` at once, measured (the CLI, tests and benchmarks).
+std::shared_ptr<RealizationStage> build_realization(const RealizationParams& params,
+                                                    std::shared_ptr<const FieldStage> field,
+                                                    std::shared_ptr<const VerifiedCover> cover);
+
+// The spread between layers for a mode, in bounding radii of the base: the web view's
+// stacked layout (kDefaultLayerSpacing per unit of spread) with explode added; laplacian
+// spreads like stacked, so its layers are apart to be joined.
+double layer_spacing_radii(RealizationMode mode, double explode);
+
+}  // namespace bcs
