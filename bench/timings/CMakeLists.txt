@@ -2,8 +2,11 @@
 # timing the interactive pipeline steps, built natively and for wasm from the same source so
 # the two figures compare like with like: `node --no-experimental-fetch
 # build/wasm/bench/timings/pipeline_timings.js` vs `build/native/bench/timings/pipeline_timings`.
-add_executable(pipeline_timings pipeline_timings.cpp)
-target_link_libraries(pipeline_timings PRIVATE bcs_core)
-if(EMSCRIPTEN)
-  bcs_wasm_node_program(pipeline_timings)
-endif()
+# `realization_counts` prints the self-intersection counts of every preset's realizations.
+foreach(program pipeline_timings realization_counts)
+  add_executable(${program} ${program}.cpp)
+  target_link_libraries(${program} PRIVATE bcs_core)
+  if(EMSCRIPTEN)
+    bcs_wasm_node_program(${program})
+  endif()
+endforeach()

@@ -3,7 +3,8 @@
 // singularity, and the scene's whole "move a singularity" edit (field + verified cover);
 // then the realizations (issue 10): Laplacian layer connection and deformation on the cover
 // of a 40k-face torus at N = 4 (factorisation, re-solve), and the self-intersection count of
-// a 200k-triangle realization.
+// a 200k-triangle realization; then the same through the scene (the realization stage's
+// position-only edits, the tube realization's first build, measuring it).
 // Each figure is the median of several runs after a warm-up run (V8 optimises late).
 // Usage: pipeline_timings [--quick]
 #include <algorithm>
@@ -24,6 +25,7 @@
 #include "core/realize/deformation.h"
 #include "core/realize/laplacian_connection.h"
 #include "core/realize/self_intersections.h"
+#include "core/scene/preset_scene.h"
 #include "core/scene/scene.h"
 
 using namespace bcs;
@@ -95,6 +97,56 @@ void realization_timings(int runs) {
   std::printf("%-52s               %lld intersecting pairs\n", "", pairs);
 }
 
+// Median of `f` alone, `setup` run untimed before each run (and before the warm-up).
+double median_ms_after(int runs, const std::function<void()>& setup, const std::function<void()>& f) {
+  std::vector<double> t, c;
+  for (int i = 0; i <= runs; ++i) {
+    setup();
+    const auto a = std::chrono::steady_clock::now();
+    const std::clock_t ca = std::clock();
+    f();
+    if (i == 0) continue;  // warm-up
+    c.push_back(1000.0 * static_cast<double>(std::clock() - ca) / CLOCKS_PER_SEC);
+    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
+  }
+  std::sort(t.begin(), t.end());
+  std::sort(c.begin(), c.end());
+  last_cpu_ms = c[c.size() / 2];
+  return t[t.size() / 2];
+}
+
+// The realization stage through the scene: what a user's edit costs, from the edit call to
+// the new positions (measuring is a job of its own, timed apart).
+void scene_realization_timings(int runs) {
+  Scene lap = torus_scene(40000, 4);
+  lap.set_realization(RealizationMode::laplacian);
+  const int F = lap.realization().cover->cover.mesh.num_faces();
+  double degrees = 0;
+  report("scene: layer transform, laplacian (a re-solve)", F, median_ms(runs * 3, [&] {
+           lap.set_layer_transform(1, LayerTransform{{0, 0, 0}, {0, 0, degrees += 1}, 1});
+         }));
+  Scene tubes(preset_scene_params("sphere-10"));
+  const int TF = tubes.realization().cover->cover.mesh.num_faces();
+  report("scene: tubes, sphere-10: the realization stage, first build", TF,
+         median_ms_after(std::max(runs / 2, 1), [&] { tubes.set_realization(RealizationMode::colocated); },
+                         [&] { tubes.set_realization(RealizationMode::tubes); }));
+  const LayerTransform at = tubes.realization().layout.stations[2];
+  double dz = 0;
+  report("scene: tubes, sphere-10: moving a station", TF, median_ms(runs * 3, [&] {
+           tubes.move_station(2, Vec3(at.translate[0], at.translate[1], at.translate[2] + (dz += 0.001)));
+         }));
+  LayerTransform layer = tubes.realization().layout.layers[0];
+  report("scene: tubes, sphere-10: dragging a layer", TF, median_ms(runs * 3, [&] {
+           layer.translate[1] += 0.001;
+           tubes.set_layer_transform(0, layer);
+         }));
+  report("scene: tubes, sphere-10: measuring (check, indices, count)", TF,
+         median_ms_after(runs, [&] { tubes.move_station(2, Vec3(at.translate[0], at.translate[1], at.translate[2] + (dz += 0.001))); },
+                         [&] { tubes.measure_realization(); }));
+  std::printf("%-52s               %lld self-intersecting pairs, genus %d\n", "", *tubes.realization().self_intersections,
+              tubes.realization().check->report.genus.value_or(-1));
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
@@ -145,5 +197,6 @@ int main(int argc, char** argv) {
     std::printf("%-52s               cover build %.2f ms, verification %.2f ms (means)\n", "", build / count, verify / count);
   }
   realization_timings(runs);
+  scene_realization_timings(runs);
   return 0;
 }
