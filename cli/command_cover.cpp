@@ -144,7 +144,7 @@ int run_cover(const std::vector<std::string>& argv) {
   const auto t_out = std::chrono::steady_clock::now();
   TriangleSoup soup = cover.mesh.to_soup();
   soup.name = "cover";
-  if (stage) soup.positions = stage->positions;
+  if (stage) soup.positions = stage->positions();
   else if (realization == RealizationMode::stacked) soup.positions = stacked_positions(cover, 0.6 * bounding_box_diagonal(safe.mesh.positions()));
   write_mesh(*out, soup, out_format == MeshFormat::glb ? layer_colors(cover) : std::vector<std::array<float, 3>>{});
   if (auto p = args.value("map")) write_cover_map(*p, cover_map_of(cover, safe.mesh.num_vertices()));

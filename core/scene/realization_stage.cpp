@@ -41,7 +41,7 @@ double layer_spacing_radii(RealizationMode mode, double explode) {
 
 SurfaceMesh RealizationStage::mesh() const {
   SurfaceMesh m = cover->cover.mesh;
-  m.positions() = positions;
+  if (!at_cover_positions()) m.positions() = positions();
   return m;
 }
 
@@ -138,7 +138,7 @@ void RealizationBuild::step() {
       break;
     case Step::place: place(); break;
     case Step::deform_setup:
-      deformation_ = std::make_shared<Deformation>(out_->cover->cover, out_->cover->safe.mesh, out_->placed,
+      deformation_ = std::make_shared<Deformation>(out_->cover->cover, out_->cover->safe.mesh, out_->placed(),
                                                    p.deformation.handles, Factorise::in_steps);
       step_ = Step::deform_factorise;
       break;
@@ -149,12 +149,20 @@ void RealizationBuild::step() {
       }
       break;
     case Step::deform:
-      out_->positions = out_->deformation->deform(p.deformation.motions, out_->placed);
+      out_->positions_at = std::make_shared<const std::vector<Vec3>>(out_->deformation->deform(p.deformation.motions, out_->placed()));
       step_ = Step::done;
       break;
     case Step::done: break;
   }
 }
+
+namespace {
+bool all_identity(const std::vector<LayerTransform>& transforms) {
+  for (const LayerTransform& t : transforms)
+    if (!t.is_identity()) return false;
+  return true;
+}
+}  // namespace
 
 void RealizationBuild::place() {
   const RealizationParams& p = in_.next;
@@ -164,17 +172,22 @@ void RealizationBuild::place() {
     const TubeRealization& r = *s.tubes;
     s.layout = p.tubes.layout.value_or(r.layout);
     // Re-place from the previous stage's placement when it has the same parts: only what moved.
-    const bool from_previous = in_.previous && in_.previous->tubes == s.tubes && !in_.previous->placed.empty();
-    s.placed = from_previous ? in_.previous->placed : r.realization.positions;
-    place_tube_layout(r, from_previous ? in_.previous->layout : r.layout, s.layout, s.placed);
+    const bool from_previous = in_.previous && in_.previous->tubes == s.tubes && in_.previous->placed_at;
+    std::vector<Vec3> placed = from_previous ? in_.previous->placed() : r.realization.positions;
+    place_tube_layout(r, from_previous ? in_.previous->layout : r.layout, s.layout, placed);
+    s.placed_at = std::make_shared<const std::vector<Vec3>>(std::move(placed));
+  } else if (p.mode == RealizationMode::colocated && p.explode == 0 && all_identity(p.layer_transforms)) {
+    // Every layer where the base is: the cover mesh's own positions, not a copy.
+    s.placed_at = std::shared_ptr<const std::vector<Vec3>>(s.cover, &c.cover.mesh.positions());
   } else {
     const LayerPlacement placement =
         layer_placement(c.safe.mesh, c.cover.N, p.layer_transforms, layer_spacing_radii(p.mode, p.explode));
-    s.placed = p.mode == RealizationMode::laplacian ? s.connection->realize(placement).positions
-                                                    : placed_positions(c.cover, c.safe.mesh, placement);
+    s.placed_at = std::make_shared<const std::vector<Vec3>>(p.mode == RealizationMode::laplacian
+                                                                ? s.connection->realize(placement).positions
+                                                                : placed_positions(c.cover, c.safe.mesh, placement));
   }
   if (p.deformation.handles.empty()) {
-    s.positions = s.placed;
+    s.positions_at = s.placed_at;
     step_ = Step::done;
   } else if (in_.same_deformation && in_.previous && in_.previous->deformation) {
     s.deformation = in_.previous->deformation;
@@ -203,22 +216,13 @@ std::string RealizationBuild::step_name() const {
   return "";
 }
 
-int RealizationBuild::estimated_steps() const {
-  switch (step_) {
-    case Step::tube_check: return 6 + TubeOptions{}.routing_rounds / 2;
-    case Step::connect: return 12;
-    case Step::done: return 0;
-    default: return in_.next.deformation.handles.empty() ? 1 : 13;
-  }
-}
-
 std::shared_ptr<RealizationStage> RealizationBuild::take() {
   if (!done()) throw InternalError("RealizationBuild::take before the last step: this is a bug");
   return std::move(out_);
 }
 
 RealizationMeasure::RealizationMeasure(std::shared_ptr<const RealizationStage> stage)
-    : out_(std::make_shared<RealizationStage>(*stage)), realized_(out_->mesh()) {
+    : out_(std::make_shared<RealizationStage>(*stage)) {
   base_face_ = cover_face_base_faces(out_->cover->cover);
   direction_ = cover_face_directions(out_->cover->cover);
 }
@@ -229,7 +233,8 @@ void RealizationMeasure::step() {
   const VerifiedCover& c = *out_->cover;
   switch (step_) {
     case Step::structure: {
-      CoverCheck check(c.safe.mesh, c.safe.field, realized_, base_face_, direction_, c.cover.base_vertex);
+      // This half reads no positions: the cover mesh itself stands for the realized one.
+      CoverCheck check(c.safe.mesh, c.safe.field, c.cover.mesh, base_face_, direction_, c.cover.base_vertex);
       check.check_structure();
       out_->check.emplace();
       out_->check->report = check.take_report();
@@ -239,15 +244,17 @@ void RealizationMeasure::step() {
     case Step::lifted: {
       RealizationCheck& r = *out_->check;
       try {
-        const std::vector<int> index = realized_lifted_indices(c.cover, c.safe.mesh, c.safe.field, realized_);
+        const std::optional<SurfaceMesh> moved = out_->at_cover_positions() ? std::nullopt : std::optional(out_->mesh());
+        const SurfaceMesh& realized = moved ? *moved : c.cover.mesh;
+        const std::vector<int> index = realized_lifted_indices(c.cover, c.safe.mesh, c.safe.field, realized);
         std::vector<int> k(c.safe.mesh.num_vertices(), 0);
         for (const Ramification& ram : c.cover.ramification) k[ram.base_vertex] = ram.k;
         const int N = c.cover.N;
-        for (int v = 0; v < realized_.num_vertices(); ++v) {
+        for (int v = 0; v < realized.num_vertices(); ++v) {
           const int kv = k[c.cover.base_vertex[v]];
           r.wrong_lifted_indices += index[v] != (kv - N) / std::gcd(kv, N) + 1;
         }
-        r.lifts_checked = realized_.num_vertices();
+        r.lifts_checked = realized.num_vertices();
       } catch (const MeshError& e) {  // a degenerate realized face has no tangent plane
         r.report.failures.push_back(std::string("lifted indices not measured: ") + e.what());
       }
@@ -255,7 +262,7 @@ void RealizationMeasure::step() {
       break;
     }
     case Step::count:
-      if (!count_) count_ = std::make_unique<SelfIntersectionCount>(out_->positions, realized_.triangles());
+      if (!count_) count_ = std::make_unique<SelfIntersectionCount>(out_->positions(), c.cover.mesh.triangles());
       if (count_->step(kStepBudgetMs)) {
         out_->self_intersections = count_->count();
         count_.reset();

@@ -32,7 +32,7 @@ namespace bcs {
 // Measured on the realized mesh.
 struct RealizationCheck {
   CoverReport report;  // the cover check's structural half: chi_cover, components, genus ...
-  int lifts_checked = 0;  // cover vertices over singular base vertices, and every other one
+  int lifts_checked = 0;  // cover vertices whose lifted index was measured (all of them, or 0 if it could not be)
   int wrong_lifted_indices = 0;  // lifts whose measured index is not (k - N) / gcd(k, N) + 1
   bool ok() const { return report.ok() && wrong_lifted_indices == 0; }
 };
@@ -46,12 +46,18 @@ struct RealizationStage {
   std::shared_ptr<const LaplacianConnection> connection;  // laplacian
   std::shared_ptr<const Deformation> deformation;         // when there are handles
   TubeLayout layout;            // tubes: the layout in effect (the user's or tubes->layout)
-  std::vector<Vec3> placed;     // per cover vertex, before the deformation
-  std::vector<Vec3> positions;  // per cover vertex: the realization
+  // Per cover vertex, before the deformation and after it (the realization). Shared, never
+  // copied per stage: colocated without transforms is the cover mesh's own positions, and
+  // without handles the two are one vector.
+  std::shared_ptr<const std::vector<Vec3>> placed_at, positions_at;
   std::optional<RealizationCheck> check;         // none until measured
   std::optional<long long> self_intersections;  // none until measured
 
+  const std::vector<Vec3>& placed() const { return *placed_at; }
+  const std::vector<Vec3>& positions() const { return *positions_at; }
   bool measured() const { return check && self_intersections; }
+  // The positions are the cover mesh's own (colocated, no transform, no deformation).
+  bool at_cover_positions() const { return positions_at.get() == &cover->cover.mesh.positions(); }
   SurfaceMesh mesh() const;  // the cover mesh with the realized positions
 };
 
@@ -77,7 +83,6 @@ class RealizationBuild {
   bool done() const;
   void step();
   std::string step_name() const;  // what the next step computes
-  int estimated_steps() const;    // for progress: what is left, roughly
   std::shared_ptr<RealizationStage> take();  // once done
 
  private:
@@ -118,7 +123,6 @@ class RealizationMeasure {
   enum class Step { structure, lifted, count, done };
   static constexpr double kStepBudgetMs = 30;
   std::shared_ptr<RealizationStage> out_;
-  SurfaceMesh realized_;
   std::vector<int> base_face_, direction_;
   std::unique_ptr<SelfIntersectionCount> count_;
   Step step_ = Step::structure;

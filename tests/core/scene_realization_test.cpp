@@ -37,7 +37,7 @@ void expect_measured_topology(const Scene& s) {
   const SurfaceMesh m = r.mesh();
   EXPECT_EQ(m.num_vertices() - m.num_edges() + m.num_faces(), cover.chi_cover);
   EXPECT_EQ(*r.self_intersections, count_self_intersections(m));
-  bcs_test::expect_cover_topology(*r.cover, r.positions);
+  bcs_test::expect_cover_topology(*r.cover, r.positions());
 }
 
 std::string error_of(const std::function<void()>& f) {
@@ -55,7 +55,7 @@ Vec3 lift_on_layer(const Scene& s, int layer, int base_vertex) {
   for (int cf = 0; cf < c.mesh.num_faces(); ++cf) {
     if (c.layer(cf) != layer) continue;
     for (int v : c.mesh.triangle(cf))
-      if (c.base_vertex[v] == base_vertex) return s.realization().positions[v];
+      if (c.base_vertex[v] == base_vertex) return s.realization().positions()[v];
   }
   return Vec3::Constant(std::nan(""));
 }
@@ -69,16 +69,19 @@ TEST(SceneRealization, ColocatedStackedAndLaplacianRealizeTheScenesCover) {
   EXPECT_FALSE(s.realization().measured());  // edits show before they are counted
   s.measure_realization();
   expect_measured_topology(s);
-  // Colocated: every cover vertex at its base vertex, so every face touches its copies.
+  // Colocated: every cover vertex at its base vertex (the cover mesh's own positions, not a
+  // copy), so every face touches its copies.
+  EXPECT_TRUE(s.realization().at_cover_positions());
   const SurfaceMesh& base = s.cover_base();
   for (int v = 0; v < s.cover().cover.mesh.num_vertices(); ++v)  // a mean over a vertex's corners: to rounding
-    ASSERT_LT((s.realization().positions[v] - base.position(s.cover().cover.base_vertex[v])).norm(), 1e-14) << v;
+    ASSERT_LT((s.realization().positions()[v] - base.position(s.cover().cover.base_vertex[v])).norm(), 1e-14) << v;
   EXPECT_GE(*s.realization().self_intersections, base.num_faces());
 
   const double radius = bounds_of(base.positions()).radius;
   for (RealizationMode mode : {RealizationMode::stacked, RealizationMode::laplacian}) {
     s.set_realization(mode);
     EXPECT_EQ(s.realization().mode, mode);
+    EXPECT_FALSE(s.realization().at_cover_positions());
     s.measure_realization();
     expect_measured_topology(s);
     if (mode == RealizationMode::laplacian) {
@@ -186,7 +189,7 @@ TEST(SceneRealization, RefusalsSayWhyAndKeepTheScene) {
 TEST(SceneRealization, PositionOnlyEditsRebuildNothingAndUndoBitForBit) {
   Scene s(preset_scene_params("sphere-6"));
   const auto built = s.realization_ptr();
-  const std::vector<Vec3> start = s.realization().positions;
+  const std::vector<Vec3> start = s.realization().positions();
   const TubeRealization& r = *built->tubes;
   // A station moved: its vertices move rigidly, the shared parts stay the same objects.
   const LayerTransform at = s.realization().layout.stations[1];
@@ -195,13 +198,13 @@ TEST(SceneRealization, PositionOnlyEditsRebuildNothingAndUndoBitForBit) {
   EXPECT_EQ(s.realization().tubes, built->tubes);
   EXPECT_EQ(s.realization().cover, built->cover);
   ASSERT_TRUE(s.params().tubes.layout);
-  for (int v : r.stations[1].vertices) EXPECT_LT((s.realization().positions[v] - start[v] - Vec3(0, 0.3, 0)).norm(), 1e-12);
-  for (int v : r.stations[0].vertices) EXPECT_EQ(s.realization().positions[v], start[v]);
-  for (int v : r.layer_vertices[0]) EXPECT_EQ(s.realization().positions[v], start[v]);
+  for (int v : r.stations[1].vertices) EXPECT_LT((s.realization().positions()[v] - start[v] - Vec3(0, 0.3, 0)).norm(), 1e-12);
+  for (int v : r.stations[0].vertices) EXPECT_EQ(s.realization().positions()[v], start[v]);
+  for (int v : r.layer_vertices[0]) EXPECT_EQ(s.realization().positions()[v], start[v]);
   // The same as placing the saved layout from scratch.
   TubeRealization fresh = r;
   set_tube_layout(fresh, *s.params().tubes.layout);
-  EXPECT_EQ(fresh.realization.positions, s.realization().positions);
+  EXPECT_EQ(fresh.realization.positions, s.realization().positions());
   // A layer dragged and a tube re-routed by a stroke: its via points come from the stroke.
   LayerTransform layer = s.realization().layout.layers[0];
   layer.translate[2] += 0.5;
@@ -216,10 +219,10 @@ TEST(SceneRealization, PositionOnlyEditsRebuildNothingAndUndoBitForBit) {
   ASSERT_TRUE(s.undo());
   ASSERT_TRUE(s.undo());
   EXPECT_FALSE(s.params().tubes.layout);
-  EXPECT_EQ(s.realization().positions, start);
+  EXPECT_EQ(s.realization().positions(), start);
   EXPECT_EQ(s.realization().tubes, built->tubes);
   ASSERT_TRUE(s.redo());
-  EXPECT_LT((s.realization().positions[r.stations[1].vertices[0]] - start[r.stations[1].vertices[0]]).norm(), 0.31);
+  EXPECT_LT((s.realization().positions()[r.stations[1].vertices[0]] - start[r.stations[1].vertices[0]]).norm(), 0.31);
 
   // Laplacian: a layer transform is a back-substitution on the same factorisation.
   Scene l;
@@ -232,7 +235,7 @@ TEST(SceneRealization, PositionOnlyEditsRebuildNothingAndUndoBitForBit) {
       layer_placement(l.cover_base(), 2, l.params().layer_transforms, layer_spacing_radii(RealizationMode::laplacian, 0));
   const std::vector<Vec3> placed = placed_positions(l.cover().cover, l.cover_base(), placement);
   for (int v = 0; v < l.cover().cover.mesh.num_vertices(); ++v)
-    if (connection->roles()[v] != ConnectionRole::smoothed) ASSERT_EQ(l.realization().positions[v], placed[v]) << v;
+    if (connection->roles()[v] != ConnectionRole::smoothed) ASSERT_EQ(l.realization().positions()[v], placed[v]) << v;
   // A new threshold is a new constraint set: refactorised.
   l.set_connection_threshold(0.2);
   EXPECT_NE(l.realization().connection, connection);
@@ -240,14 +243,14 @@ TEST(SceneRealization, PositionOnlyEditsRebuildNothingAndUndoBitForBit) {
 
 TEST(SceneRealization, AStationDragIsOneUndoStep) {
   Scene s(preset_scene_params("torus-2-pair"));
-  const std::vector<Vec3> start = s.realization().positions;
+  const std::vector<Vec3> start = s.realization().positions();
   const LayerTransform at = s.realization().layout.stations[0];
   s.begin_gesture();
   for (int i = 1; i <= 3; ++i) s.move_station(0, Vec3(at.translate[0], at.translate[1], at.translate[2] + 0.1 * i));
   s.end_gesture();
   EXPECT_NEAR(s.params().tubes.layout->stations[0].translate[2], at.translate[2] + 0.3, 1e-12);
   ASSERT_TRUE(s.undo());
-  EXPECT_EQ(s.realization().positions, start);
+  EXPECT_EQ(s.realization().positions(), start);
   EXPECT_FALSE(s.can_undo());
 }
 
@@ -260,7 +263,7 @@ TEST(SceneRealization, DeformationHandlesMoveTheirRegionAndIdentityChangesNothin
   ASSERT_EQ(s.params().deformation.handles.size(), 2u);  // one seed triangle per layer
   ASSERT_TRUE(r0.deformation);
   const double radius = bounds_of(s.cover_base().positions()).radius;
-  for (size_t v = 0; v < r0.positions.size(); ++v) ASSERT_LT((r0.positions[v] - r0.placed[v]).norm(), 1e-9 * radius);
+  for (size_t v = 0; v < r0.positions().size(); ++v) ASSERT_LT((r0.positions()[v] - r0.placed()[v]).norm(), 1e-9 * radius);
   const auto deformation = r0.deformation;
   HandleMotion m;
   m.translate = {0, 0, 0.4 * radius};
@@ -268,7 +271,7 @@ TEST(SceneRealization, DeformationHandlesMoveTheirRegionAndIdentityChangesNothin
   EXPECT_EQ(s.realization().deformation, deformation);  // a re-solve, not a refactorisation
   const int face = s.params().deformation.handles[0][0];
   for (int v : s.cover().cover.mesh.triangle(face))
-    EXPECT_LT((s.realization().positions[v] - s.realization().placed[v] - Vec3(0, 0, 0.4 * radius)).norm(), 1e-12);
+    EXPECT_LT((s.realization().positions()[v] - s.realization().placed()[v] - Vec3(0, 0, 0.4 * radius)).norm(), 1e-12);
   // A layer moved under the handles: the same factorisation deforms the new rest pose.
   s.set_layer_transform(0, LayerTransform{{0, 0.3, 0}, {0, 0, 0}, 1});
   EXPECT_EQ(s.realization().deformation, deformation);
@@ -276,8 +279,8 @@ TEST(SceneRealization, DeformationHandlesMoveTheirRegionAndIdentityChangesNothin
   expect_measured_topology(s);
   ASSERT_TRUE(s.undo());  // the layer
   ASSERT_TRUE(s.undo());  // the motion
-  for (size_t v = 0; v < r0.positions.size(); ++v)
-    ASSERT_LT((s.realization().positions[v] - s.realization().placed[v]).norm(), 1e-9 * radius);
+  for (size_t v = 0; v < r0.positions().size(); ++v)
+    ASSERT_LT((s.realization().positions()[v] - s.realization().placed()[v]).norm(), 1e-9 * radius);
   // Handles name cover faces: a new field (so a new cover) drops them.
   s.set_holonomy(0, 0);
   EXPECT_TRUE(s.params().deformation.handles.empty());
@@ -316,7 +319,7 @@ TEST(SceneRealization, JsonRoundTripOfEveryRealizationParameter) {
   Scene a(moved);
   a.move_station(0, Vec3(0.1, 0.2, 0.3));
   Scene b(scene_from_json(scene_to_json(a.params())));
-  EXPECT_EQ(b.realization().positions, a.realization().positions);
+  EXPECT_EQ(b.realization().positions(), a.realization().positions());
 }
 
 TEST(SceneRealization, StaleLayoutsAndGroupsAreDroppedAndMovedMembersStayInTheirGroup) {
