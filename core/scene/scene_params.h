@@ -74,7 +74,7 @@ struct SceneParams {
   MeshSource mesh;
   int N = 2;
   FieldMode field_mode = FieldMode::prescribed;
-  SingularitySet singularities;           // prescribed mode (vertex ids of the mesh as read)
+  SingularitySet singularities;           // prescribed mode (vertex ids of the input mesh)
   std::vector<std::optional<int>> holonomy;  // per generator; empty entry = smoothest choice
   int seed_face = -1;                     // -1: automatic (farthest from singularities)
   // Cut-graph edits, replayed in order on the grown cut graph; ids of the cover base (the
