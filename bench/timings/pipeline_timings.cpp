@@ -189,6 +189,18 @@ void inflation_timings(int runs) {
   inflation_timing("ramification inflation", c, loops, p, runs);
   p.kind = InflationKind::handle;
   inflation_timing("handle inflation", c, loops, p, runs);
+  // Through the scene: the edit of t as the page plays it (a frame and the stage around it).
+  Scene animated = torus_scene(10000, 2);
+  p.kind = InflationKind::ramification;
+  animated.set_animation(p);
+  int frame = 0;
+  report("scene: ramification inflation, a new t", c.cover.mesh.num_faces(),
+         median_ms(runs * 3, [&] { animated.set_animation_t((++frame % 101) / 100.0); }));
+  InflationParams q = animated.params().animation;
+  report("scene: ramification inflation, a new spin (retarget)", c.cover.mesh.num_faces(), median_ms(runs * 3, [&] {
+           q.ramification.spin_deg += 1;
+           animated.set_animation(q);
+         }));
 }
 
 }  // namespace

@@ -33,6 +33,7 @@ struct RamificationInflationParams {
   std::optional<std::array<double, 3>> centre;    // of the hemisphere's sphere
   std::optional<std::array<double, 3>> axis;      // from the centre towards the pole
   double spin_deg = 0;                            // turn of the disk about the axis
+  bool operator==(const RamificationInflationParams&) const = default;
 };
 
 // A band (topological cylinder) around one of the cover's homology loops morphs into half a
@@ -47,6 +48,7 @@ struct HandleInflationParams {
   std::optional<std::array<double, 3>> centre;    // of the torus
   std::optional<std::array<double, 3>> axis;      // the torus's axis, towards the top of the half
   double spin_deg = 0;                            // turn of the band about the axis
+  bool operator==(const HandleInflationParams&) const = default;
 };
 
 struct InflationParams {
@@ -54,6 +56,7 @@ struct InflationParams {
   RamificationInflationParams ramification;  // used when kind == ramification
   HandleInflationParams handle;              // used when kind == handle
   double t = 0;
+  bool operator==(const InflationParams&) const = default;
 };
 
 }  // namespace bcs

@@ -2,6 +2,8 @@
 
 #include <numeric>
 
+#include "core/animate/handle_loops.h"
+#include "core/animate/ramification_inflation.h"
 #include "core/common/error.h"
 #include "core/field/singularities.h"
 #include "core/realize/layer_placement.h"
@@ -63,13 +65,28 @@ bool same_deformation(const RealizationParams& before, const RealizationParams& 
   return before.deformation.handles == after.deformation.handles;
 }
 
+bool same_rest(const RealizationParams& before, const RealizationParams& after) {
+  RealizationParams b = before;
+  b.animation = after.animation;
+  return b == after;
+}
+
 RealizationBuild::RealizationBuild(Input in) : in_(std::move(in)), out_(std::make_shared<RealizationStage>()) {
   out_->mode = in_.next.mode;
   if (in_.same_parts && in_.previous) {
-    out_->cover = in_.previous->cover;
-    out_->tubes = in_.previous->tubes;
-    out_->connection = in_.previous->connection;
+    const RealizationStage& was = *in_.previous;
+    out_->cover = was.cover;
+    out_->tubes = was.tubes;
+    out_->connection = was.connection;
+    out_->handle_loops = was.handle_loops;
     step_ = Step::place;
+    if (in_.same_rest && in_.same_deformation) {  // only the animation changes: keep the rest pose
+      out_->layout = was.layout;
+      out_->deformation = was.deformation;
+      out_->placed_at = was.placed_at;
+      out_->rest_at = was.rest_at;
+      step_ = Step::animate_start;
+    }
     return;
   }
   in_.same_deformation = false;
@@ -149,9 +166,14 @@ void RealizationBuild::step() {
       }
       break;
     case Step::deform:
-      out_->positions_at = std::make_shared<const std::vector<Vec3>>(out_->deformation->deform(p.deformation.motions, out_->placed()));
-      step_ = Step::done;
+      out_->rest_at = std::make_shared<const std::vector<Vec3>>(out_->deformation->deform(p.deformation.motions, out_->placed()));
+      start_animating();
       break;
+    case Step::animate_start:
+    case Step::animate_loops:
+    case Step::animate_setup:
+    case Step::animate_prepare:
+    case Step::animate_pose: animate_step(); break;
     case Step::done: break;
   }
 }
@@ -187,13 +209,93 @@ void RealizationBuild::place() {
                                                                 : placed_positions(c.cover, c.safe.mesh, placement));
   }
   if (p.deformation.handles.empty()) {
-    s.positions_at = s.placed_at;
-    step_ = Step::done;
+    s.rest_at = s.placed_at;
+    start_animating();
   } else if (in_.same_deformation && in_.previous && in_.previous->deformation) {
     s.deformation = in_.previous->deformation;
     step_ = Step::deform;
   } else {
     step_ = Step::deform_setup;
+  }
+}
+
+void RealizationBuild::start_animating() {
+  RealizationStage& s = *out_;
+  animation_ = in_.next.animation;
+  if (animation_.kind == InflationKind::none) {
+    s.positions_at = s.rest_at;
+    step_ = Step::done;
+    return;
+  }
+  if (!(animation_.t >= 0 && animation_.t <= 1)) throw CoverError("the animation's t must be a number from 0 to 1");
+  if (animation_.kind == InflationKind::ramification && animation_.ramification.vertex < 0) {
+    const std::vector<int> points = ramification_points(s.cover->cover);
+    if (!points.empty()) animation_.ramification.vertex = points[0];  // else the inflation says there is none
+  }
+  if (!s.handle_loops && in_.previous && in_.previous->cover == s.cover) s.handle_loops = in_.previous->handle_loops;
+  if (animation_.kind == InflationKind::handle && !s.handle_loops) step_ = Step::animate_loops;
+  else if (take_over_inflation()) pose();  // a new t or target shape: in this step
+  else step_ = Step::animate_setup;
+}
+
+void RealizationBuild::pose() {
+  RealizationStage& s = *out_;
+  const Inflation& inflation = *s.inflation->inflation;
+  auto frame = std::make_shared<std::vector<Vec3>>();
+  inflation.positions(animation_.t, *frame);
+  s.positions_at = std::move(frame);
+  s.animation = inflation.resolved();
+  s.animation.kind = animation_.kind;
+  s.animation.t = animation_.t;
+  step_ = Step::done;
+}
+
+bool RealizationBuild::take_over_inflation() {
+  if (!in_.previous || in_.previous->cover != out_->cover || !in_.previous->inflation) return false;
+  StageInflation& shared = *in_.previous->inflation;
+  InflationParams want = animation_;
+  want.t = 0;
+  if (shared.set_to.kind != want.kind) return false;
+  if (!(shared.set_to == want)) {
+    if (!shared.inflation->retarget(want)) return false;  // other regions: a new inflation
+    shared.set_to = want;
+  }
+  if (shared.rest != out_->rest_at) {
+    shared.inflation->set_rest(out_->rest());
+    shared.rest = out_->rest_at;
+  }
+  out_->inflation = in_.previous->inflation;
+  return true;
+}
+
+void RealizationBuild::animate_step() {
+  RealizationStage& s = *out_;
+  switch (step_) {
+    case Step::animate_start: start_animating(); break;
+    case Step::animate_loops:
+      s.handle_loops = std::make_shared<const std::vector<std::vector<int>>>(cover_handle_loops(s.cover->cover, s.cover->safe.mesh));
+      step_ = Step::animate_setup;
+      break;
+    case Step::animate_setup: {
+      static const std::vector<std::vector<int>> kNoLoops;
+      InflationParams want = animation_;
+      want.t = 0;
+      inflation_ = std::make_shared<StageInflation>();
+      inflation_->inflation = make_inflation(s.cover->cover, s.cover->safe.mesh, s.rest(), want,
+                                             s.handle_loops ? *s.handle_loops : kNoLoops, Factorise::in_steps);
+      inflation_->set_to = want;
+      inflation_->rest = s.rest_at;
+      step_ = Step::animate_prepare;
+      break;
+    }
+    case Step::animate_prepare:
+      if (inflation_->inflation->prepare(kStepBudgetMs)) {
+        s.inflation = inflation_;
+        step_ = Step::animate_pose;
+      }
+      break;
+    case Step::animate_pose: pose(); break;
+    default: break;
   }
 }
 
@@ -211,6 +313,13 @@ std::string RealizationBuild::step_name() const {
     case Step::deform_setup: return "deformation: handle weights";
     case Step::deform_factorise: return "deformation: factorising" + percent(deformation_->prepare_progress());
     case Step::deform: return "deformation: solving";
+    case Step::animate_start: return "animation: choosing the region";
+    case Step::animate_loops: return "animation: the cover's handle loops (tree-cotree)";
+    case Step::animate_setup:
+      return animation_.kind == InflationKind::handle ? "handle inflation: growing the band round the loop"
+                                                      : "ramification-point inflation: growing the disk round the point";
+    case Step::animate_prepare: return "animation: charting and factorising" + percent(inflation_->inflation->prepare_progress());
+    case Step::animate_pose: return "animation: the frame at t";
     case Step::done: return "done";
   }
   return "";
@@ -291,7 +400,7 @@ std::shared_ptr<RealizationStage> RealizationMeasure::take() {
 
 std::shared_ptr<RealizationStage> build_realization(const RealizationParams& params, std::shared_ptr<const FieldStage> field,
                                                     std::shared_ptr<const VerifiedCover> cover) {
-  RealizationBuild build({params, std::move(field), std::move(cover), nullptr, false, false});
+  RealizationBuild build({params, std::move(field), std::move(cover), nullptr, false, false, false});
   while (!build.done()) build.step();
   RealizationMeasure measure(build.take());
   while (!measure.done()) measure.step();

@@ -14,11 +14,16 @@
 // the cover check's structural half on the realized mesh (chi, components, genus), the
 // lifted indices of the field pushed forward onto the realized faces (realized_field.h) and
 // the self-intersection count.
+//
+// The animation (core/animate) morphs the realization at the end: the layers placed, then
+// deformed (the rest pose), then inflated to t (what is drawn and measured). A new t is one
+// pass over the vertices; a new target shape or rest pose one back-substitution.
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
+#include "core/animate/inflation.h"
 #include "core/cover/verified_cover.h"
 #include "core/realize/deformation.h"
 #include "core/realize/laplacian_connection.h"
@@ -37,6 +42,15 @@ struct RealizationCheck {
   bool ok() const { return report.ok() && wrong_lifted_indices == 0; }
 };
 
+// The inflation of a realization, shared by the stages built on the same cover and regions.
+// Retargeting changes it in place (Inflation::retarget, set_rest), so `set_to` and `rest`
+// say what it holds now, and a stage that takes it over sets it to its own first.
+struct StageInflation {
+  std::unique_ptr<Inflation> inflation;
+  InflationParams set_to;                          // what it was built or retargeted with (t 0)
+  std::shared_ptr<const std::vector<Vec3>> rest;  // the rest pose it was given
+};
+
 struct RealizationStage {
   RealizationMode mode = RealizationMode::colocated;
   // What it places: the scene's cover, or for tubes the cover on the refined base (an alias
@@ -46,14 +60,22 @@ struct RealizationStage {
   std::shared_ptr<const LaplacianConnection> connection;  // laplacian
   std::shared_ptr<const Deformation> deformation;         // when there are handles
   TubeLayout layout;            // tubes: the layout in effect (the user's or tubes->layout)
-  // Per cover vertex, before the deformation and after it (the realization). Shared, never
-  // copied per stage: colocated without transforms is the cover mesh's own positions, and
-  // without handles the two are one vector.
-  std::shared_ptr<const std::vector<Vec3>> placed_at, positions_at;
+  // Per cover vertex: the layers placed; deformed (the animation's rest pose); inflated to the
+  // animation's t (the realization drawn and measured). Shared, never copied per stage:
+  // colocated without transforms is the cover mesh's own positions, and without handles or
+  // animation the three are one vector.
+  std::shared_ptr<const std::vector<Vec3>> placed_at, rest_at, positions_at;
+  // The cover's homology loops (handle_loops.h), once a handle inflation needed them.
+  std::shared_ptr<const std::vector<std::vector<int>>> handle_loops;
+  std::shared_ptr<StageInflation> inflation;  // when the animation's kind is not none
+  // The animation as shown: every automatic value filled in (Inflation::resolved), t as set;
+  // kind none without one.
+  InflationParams animation;
   std::optional<RealizationCheck> check;         // none until measured
   std::optional<long long> self_intersections;  // none until measured
 
   const std::vector<Vec3>& placed() const { return *placed_at; }
+  const std::vector<Vec3>& rest() const { return *rest_at; }
   const std::vector<Vec3>& positions() const { return *positions_at; }
   bool measured() const { return check && self_intersections; }
   // The positions are the cover mesh's own (colocated, no transform, no deformation).
@@ -76,6 +98,7 @@ class RealizationBuild {
     std::shared_ptr<const RealizationStage> previous;
     bool same_parts = false;       // previous's tubes / connection fit `next`
     bool same_deformation = false;  // and its deformation (the same handles on the same cover)
+    bool same_rest = false;         // and every parameter but the animation: its rest pose fits
   };
   explicit RealizationBuild(Input in);
   ~RealizationBuild();
@@ -88,17 +111,23 @@ class RealizationBuild {
  private:
   enum class Step {
     tube_check, tube_refine, tube_verify, tube_verify_lifted, tube_start, tube_route,
-    connect, connect_factorise, place, deform_setup, deform_factorise, deform, done
+    connect, connect_factorise, place, deform_setup, deform_factorise, deform,
+    animate_start, animate_loops, animate_setup, animate_prepare, animate_pose, done
   };
   static constexpr double kStepBudgetMs = 30;
-  void start_placing();
   void place();
+  void animate_step();
+  void start_animating();
+  bool take_over_inflation();  // the previous stage's inflation, set to this stage's target and rest
+  void pose();                 // the frame at t
   Input in_;
   std::shared_ptr<RealizationStage> out_;
   std::unique_ptr<TubeBaseBuild> tube_base_;
   std::shared_ptr<TubeRealization> tubes_;
   std::shared_ptr<LaplacianConnection> connection_;
   std::shared_ptr<Deformation> deformation_;
+  std::shared_ptr<StageInflation> inflation_;
+  InflationParams animation_;  // the animation asked for, its automatic ramification point chosen
   Step step_ = Step::done;
 };
 
@@ -107,6 +136,8 @@ class RealizationBuild {
 bool same_realization_parts(const RealizationParams& before, const RealizationParams& after, bool field_changed,
                             bool cover_rebuilt);
 bool same_deformation(const RealizationParams& before, const RealizationParams& after);
+// The same parameters but for the animation: the rest pose does not change.
+bool same_rest(const RealizationParams& before, const RealizationParams& after);
 
 // Measures a stage in steps (structure, lifted indices, then the self-intersection count a
 // budget at a time); take() gives the stage with check and self_intersections filled.

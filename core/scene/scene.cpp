@@ -53,6 +53,7 @@ void drop_stale_realization(const SceneParams& before, SceneParams& next, bool f
                                                    : field_stale || next.seed_face != before.seed_face ||
                                                          next.cut_edits != before.cut_edits);
   if (cover_stale && next.deformation == before.deformation) next.deformation = {};
+  if (cover_stale && next.animation == before.animation) next.animation = {};
 }
 
 }  // namespace
@@ -147,7 +148,7 @@ void SceneJob::step() {
     case Step::realize:
       if (!realize_)
         realize_ = std::make_unique<RealizationBuild>(RealizationBuild::Input{
-            realization_params(next_), field_, cover_, realization_, same_parts_, same_deformation_});
+            realization_params(next_), field_, cover_, realization_, same_parts_, same_deformation_, same_rest_});
       realize_->step();
       if (realize_->done()) {
         realization_ = realize_->take();
@@ -221,6 +222,7 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, History history, bool
   job->realization_needed_ = job->cover_needed_ || !realization_ || before != after;
   job->same_parts_ = realization_ && same_realization_parts(before, after, job->field_changed_, job->cover_needed_);
   job->same_deformation_ = job->same_parts_ && same_deformation(before, after);
+  job->same_rest_ = job->same_parts_ && same_rest(before, after);
   job->measure_ = measure;
   job->next_ = std::move(next);
   if (job->mesh_changed_) job->step_ = SceneJob::Step::read_mesh;
@@ -233,6 +235,8 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, History history, bool
   if (job->realization_needed_)
     realize = job->same_parts_ ? 1 : after.mode == RealizationMode::tubes ? 10 : after.mode == RealizationMode::laplacian ? 12 : 1;
   if (job->realization_needed_ && !after.deformation.handles.empty() && !job->same_deformation_) realize += 12;
+  if (job->realization_needed_ && after.animation.kind != InflationKind::none)
+    realize += before.animation.kind == after.animation.kind && job->same_parts_ ? 1 : 12;
   job->steps_total_ = std::max(1, (job->mesh_changed_ ? 13 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
                                       (job->cover_needed_ ? 4 : 0) + realize + (measure ? 3 : 0));
   return job;
@@ -323,6 +327,7 @@ void Scene::set_mesh(MeshSource source) {
   next.layer_transforms.clear();
   next.tubes = {};
   next.deformation = {};
+  next.animation = {};
   commit(std::move(next), History::record);
 }
 
@@ -492,6 +497,19 @@ void Scene::set_handle_motion(int handle, const HandleMotion& motion) {
     if (!std::isfinite(motion.translate[a]) || !std::isfinite(motion.rotate_deg[a]))
       throw CoverError("a handle motion needs finite numbers");
   edit([&](SceneParams& p) { p.deformation.motions[handle] = motion; });
+}
+
+void Scene::set_animation(const InflationParams& animation) {
+  if (!(animation.t >= 0 && animation.t <= 1)) throw CoverError("the animation's t must be a number from 0 to 1");
+  edit([&](SceneParams& p) { p.animation = animation; });
+}
+
+void Scene::set_animation_t(double t) {
+  if (params_.animation.kind == InflationKind::none)
+    throw CoverError("there is no animation to play: choose a ramification point or a handle loop to inflate first");
+  InflationParams next = params_.animation;
+  next.t = t;
+  set_animation(next);
 }
 
 void Scene::measure_realization() {

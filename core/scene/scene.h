@@ -63,7 +63,7 @@ class SceneJob {
   History history_ = History::none;
   int start_revision_ = 0;  // the scene's revision the job was made from
   bool mesh_changed_ = false, field_changed_ = false, cover_needed_ = false, cut_only_ = false;
-  bool realization_needed_ = false, same_parts_ = false, same_deformation_ = false, measure_ = false;
+  bool realization_needed_ = false, same_parts_ = false, same_deformation_ = false, same_rest_ = false, measure_ = false;
   std::shared_ptr<MeshStage> mesh_;
   std::shared_ptr<FieldStage> field_;
   std::shared_ptr<VerifiedCover> cover_;  // the scene's until the last verify step replaces it
@@ -161,6 +161,14 @@ class Scene {
   void set_deformation_handles(std::vector<std::vector<int>> handles);
   void use_default_deformation_handles();
   void set_handle_motion(int handle, const HandleMotion& motion);
+  // The animation (inflation_params.h; docs/realization.md, "Animations"): kind, target
+  // (a ramification point of realization().cover, -1 for the first, or a handle loop), sizes
+  // and t. Built in steps (the region, its chart and factorisation); a new t is one pass over
+  // the vertices and a new target shape one back-substitution, rebuilding nothing else. One
+  // undo step each (play or drag t inside a gesture for one step); CoverError (one line, the
+  // scene kept) for a target that is not there or bad values. kind none: no animation.
+  void set_animation(const InflationParams& animation);
+  void set_animation_t(double t);  // CoverError without an animation or outside 0 .. 1
   // Measures the realization (realization_stage.h: structure, lifted indices, the
   // self-intersection count) unless it is measured; no undo step. As a job (make_job) it
   // runs in steps; edits do not measure, so they show at once.

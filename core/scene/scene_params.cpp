@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "core/scene/animation_json.h"
 #include "core/scene/base64.h"
 #include "core/scene/preset_scene.h"
 
@@ -11,7 +12,7 @@ namespace bcs {
 using nlohmann::json;
 
 RealizationParams realization_params(const SceneParams& p) {
-  return {p.realization, p.explode, p.layer_transforms, p.connection_threshold, p.tubes, p.deformation};
+  return {p.realization, p.explode, p.layer_transforms, p.connection_threshold, p.tubes, p.deformation, p.animation};
 }
 
 namespace {
@@ -54,6 +55,7 @@ json realization_json(const SceneParams& p) {
   if (!p.tubes.groups.empty() || p.tubes.layout || p.tubes.routing_rounds != TubeParams{}.routing_rounds)
     j["tubes"] = tubes_json(p.tubes);
   if (!p.deformation.handles.empty()) j["deformation"] = deformation_json(p.deformation);
+  if (p.animation.kind != InflationKind::none) j["animation"] = animation_json(p.animation);
   return j;
 }
 
@@ -165,6 +167,7 @@ void read_realization(const json& j, SceneParams& p) {
   if (l.contains("threshold")) p.connection_threshold = get<double>(l, "threshold", where);
   if (l.contains("tubes")) p.tubes = tubes_from(get<json>(l, "tubes", where));
   if (l.contains("deformation")) p.deformation = deformation_from(get<json>(l, "deformation", where));
+  if (l.contains("animation")) p.animation = animation_from_json(l.at("animation"), where + ".animation");
 }
 
 }  // namespace

@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/animate/inflation_params.h"
 #include "core/common/enum_names.h"
 #include "core/cover/edit_cut_graph.h"
 #include "core/field/singularity_edits.h"
@@ -91,6 +92,10 @@ struct SceneParams {
   double connection_threshold = kDefaultConnectionThreshold;  // laplacian: in bounding radii of the cover base
   TubeParams tubes;
   DeformationParams deformation;
+  // The animation of the realization (core/animate/inflation_params.h): kind none, or a
+  // ramification point (a cover vertex of the realized cover; -1: the first one) or a handle
+  // loop inflated to t. Stale (dropped) when the realized cover changes, as handles are.
+  InflationParams animation;
   std::string view_json;                  // opaque camera/view state of the app, kept verbatim
 };
 
@@ -102,13 +107,14 @@ struct RealizationParams {
   double threshold = kDefaultConnectionThreshold;
   TubeParams tubes;
   DeformationParams deformation;
+  InflationParams animation;
   bool operator==(const RealizationParams&) const = default;
 };
 RealizationParams realization_params(const SceneParams& p);
 
 // JSON with "schema": 1 (a user's mesh file goes in mesh.data_base64, binary or not); the
 // realization is written under "realization" (mode, explode, transforms, threshold, and
-// "tubes" and "deformation" when set) and read from it or from the "layers" key of older
+// "tubes", "deformation" and "animation" when set) and read from it or from the "layers" key of older
 // files and links (mode, explode, transforms). A scene may instead name one of the
 // realization presets ("preset": "sphere-6", realization_presets.h): it loads as
 // preset_scene_params gives it, and a "realization" key beside it changes its realization.
