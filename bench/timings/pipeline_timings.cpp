@@ -40,13 +40,15 @@ namespace {
 
 // Median wall time, and the median process CPU time (a fairer figure on a loaded machine).
 double last_cpu_ms = 0;
-double median_ms(int runs, const std::function<void()>& f) {
-  f();  // warm-up
+// Median of `f` alone, `setup` run untimed before each run (and before the warm-up).
+double median_ms_after(int runs, const std::function<void()>& setup, const std::function<void()>& f) {
   std::vector<double> t, c;
-  for (int i = 0; i < runs; ++i) {
+  for (int i = 0; i <= runs; ++i) {
+    setup();
     const auto a = std::chrono::steady_clock::now();
     const std::clock_t ca = std::clock();
     f();
+    if (i == 0) continue;  // warm-up
     c.push_back(1000.0 * static_cast<double>(std::clock() - ca) / CLOCKS_PER_SEC);
     t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
   }
@@ -54,6 +56,10 @@ double median_ms(int runs, const std::function<void()>& f) {
   std::sort(c.begin(), c.end());
   last_cpu_ms = c[c.size() / 2];
   return t[t.size() / 2];
+}
+
+double median_ms(int runs, const std::function<void()>& f) {
+  return median_ms_after(runs, [] {}, f);
 }
 
 void report(const char* what, int faces, double ms) {
@@ -101,24 +107,6 @@ void realization_timings(int runs) {
   report("self-intersection count (Laplacian realization)", b.cover.mesh.num_faces(),
          median_ms(runs, [&] { pairs = count_self_intersections(p, b.cover.mesh.triangles()); }));
   std::printf("%-52s               %lld intersecting pairs\n", "", pairs);
-}
-
-// Median of `f` alone, `setup` run untimed before each run (and before the warm-up).
-double median_ms_after(int runs, const std::function<void()>& setup, const std::function<void()>& f) {
-  std::vector<double> t, c;
-  for (int i = 0; i <= runs; ++i) {
-    setup();
-    const auto a = std::chrono::steady_clock::now();
-    const std::clock_t ca = std::clock();
-    f();
-    if (i == 0) continue;  // warm-up
-    c.push_back(1000.0 * static_cast<double>(std::clock() - ca) / CLOCKS_PER_SEC);
-    t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
-  }
-  std::sort(t.begin(), t.end());
-  std::sort(c.begin(), c.end());
-  last_cpu_ms = c[c.size() / 2];
-  return t[t.size() / 2];
 }
 
 // The realization stage through the scene: what a user's edit costs, from the edit call to
