@@ -3,8 +3,10 @@
 // singularity, and the scene's whole "move a singularity" edit (field + verified cover);
 // then the realizations (issue 10): Laplacian layer connection and deformation on the cover
 // of a 40k-face torus at N = 4 (factorisation, re-solve), and the self-intersection count of
-// a 200k-triangle realization; the inflation animations (issue 10, section 7) on the 2-fold
-// cover of a 10k-face torus (20k cover faces): preparation, frames, a retarget.
+// a 200k-triangle realization; then the same through the scene (the realization stage's
+// position-only edits, the tube realization's first build, measuring it); the inflation
+// animations (issue 10, section 7) on the 2-fold cover of a 10k-face torus (20k cover
+// faces): preparation, frames, a retarget.
 // Each figure is the median of several runs after a warm-up run (V8 optimises late).
 // Usage: pipeline_timings [--quick]
 #include <algorithm>
@@ -29,6 +31,7 @@
 #include "core/realize/deformation.h"
 #include "core/realize/laplacian_connection.h"
 #include "core/realize/self_intersections.h"
+#include "core/scene/preset_scene.h"
 #include "core/scene/scene.h"
 
 using namespace bcs;
@@ -37,13 +40,15 @@ namespace {
 
 // Median wall time, and the median process CPU time (a fairer figure on a loaded machine).
 double last_cpu_ms = 0;
-double median_ms(int runs, const std::function<void()>& f) {
-  f();  // warm-up
+// Median of `f` alone, `setup` run untimed before each run (and before the warm-up).
+double median_ms_after(int runs, const std::function<void()>& setup, const std::function<void()>& f) {
   std::vector<double> t, c;
-  for (int i = 0; i < runs; ++i) {
+  for (int i = 0; i <= runs; ++i) {
+    setup();
     const auto a = std::chrono::steady_clock::now();
     const std::clock_t ca = std::clock();
     f();
+    if (i == 0) continue;  // warm-up
     c.push_back(1000.0 * static_cast<double>(std::clock() - ca) / CLOCKS_PER_SEC);
     t.push_back(std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - a).count());
   }
@@ -51,6 +56,10 @@ double median_ms(int runs, const std::function<void()>& f) {
   std::sort(c.begin(), c.end());
   last_cpu_ms = c[c.size() / 2];
   return t[t.size() / 2];
+}
+
+double median_ms(int runs, const std::function<void()>& f) {
+  return median_ms_after(runs, [] {}, f);
 }
 
 void report(const char* what, int faces, double ms) {
@@ -100,6 +109,38 @@ void realization_timings(int runs) {
   std::printf("%-52s               %lld intersecting pairs\n", "", pairs);
 }
 
+// The realization stage through the scene: what a user's edit costs, from the edit call to
+// the new positions (measuring is a job of its own, timed apart).
+void scene_realization_timings(int runs) {
+  Scene lap = torus_scene(40000, 4);
+  lap.set_realization(RealizationMode::laplacian);
+  const int F = lap.realization().cover->cover.mesh.num_faces();
+  double degrees = 0;
+  report("scene: layer transform, laplacian (a re-solve)", F, median_ms(runs * 3, [&] {
+           lap.set_layer_transform(1, LayerTransform{{0, 0, 0}, {0, 0, degrees += 1}, 1});
+         }));
+  Scene tubes(preset_scene_params("sphere-10"));
+  const int TF = tubes.realization().cover->cover.mesh.num_faces();
+  report("scene: tubes, sphere-10: the realization stage, first build", TF,
+         median_ms_after(std::max(runs / 2, 1), [&] { tubes.set_realization(RealizationMode::colocated); },
+                         [&] { tubes.set_realization(RealizationMode::tubes); }));
+  const LayerTransform at = tubes.realization().layout.stations[2];
+  double dz = 0;
+  report("scene: tubes, sphere-10: moving a station", TF, median_ms(runs * 3, [&] {
+           tubes.move_station(2, Vec3(at.translate[0], at.translate[1], at.translate[2] + (dz += 0.001)));
+         }));
+  LayerTransform layer = tubes.realization().layout.layers[0];
+  report("scene: tubes, sphere-10: dragging a layer", TF, median_ms(runs * 3, [&] {
+           layer.translate[1] += 0.001;
+           tubes.set_layer_transform(0, layer);
+         }));
+  report("scene: tubes, sphere-10: measuring (check, indices, count)", TF,
+         median_ms_after(runs, [&] { tubes.move_station(2, Vec3(at.translate[0], at.translate[1], at.translate[2] + (dz += 0.001))); },
+                         [&] { tubes.measure_realization(); }));
+  std::printf("%-52s               %lld self-intersecting pairs, genus %d\n", "", *tubes.realization().self_intersections,
+              tubes.realization().check->report.genus.value_or(-1));
+}
+
 // One inflation: its preparation, frames (positions(t) into a kept buffer) and a retarget.
 void inflation_timing(const char* what, const VerifiedCover& c, const std::vector<std::vector<int>>& loops,
                       InflationParams p, int runs) {
@@ -136,6 +177,18 @@ void inflation_timings(int runs) {
   inflation_timing("ramification inflation", c, loops, p, runs);
   p.kind = InflationKind::handle;
   inflation_timing("handle inflation", c, loops, p, runs);
+  // Through the scene: the edit of t as the page plays it (a frame and the stage around it).
+  Scene animated = torus_scene(10000, 2);
+  p.kind = InflationKind::ramification;
+  animated.set_animation(p);
+  int frame = 0;
+  report("scene: ramification inflation, a new t", c.cover.mesh.num_faces(),
+         median_ms(runs * 3, [&] { animated.set_animation_t((++frame % 101) / 100.0); }));
+  InflationParams q = animated.params().animation;
+  report("scene: ramification inflation, a new spin (retarget)", c.cover.mesh.num_faces(), median_ms(runs * 3, [&] {
+           q.ramification.spin_deg += 1;
+           animated.set_animation(q);
+         }));
 }
 
 }  // namespace
@@ -188,6 +241,7 @@ int main(int argc, char** argv) {
     std::printf("%-52s               cover build %.2f ms, verification %.2f ms (means)\n", "", build / count, verify / count);
   }
   realization_timings(runs);
+  scene_realization_timings(runs);
   inflation_timings(runs);
   return 0;
 }
