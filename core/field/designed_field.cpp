@@ -2,6 +2,7 @@
 
 #include <cmath>
 #include <algorithm>
+#include <array>
 #include <cstdio>
 #include <numbers>
 #include <queue>
@@ -9,6 +10,7 @@
 #include <unordered_map>
 
 #include "core/common/error.h"
+#include "core/field/capped_rotation.h"
 #include "core/field/holonomy.h"
 #include "core/field/transport.h"
 #include "core/mesh/split_edges.h"
@@ -16,6 +18,9 @@
 namespace bcs {
 
 namespace {
+
+constexpr double kRotationCap = 0.9;  // x pi/N: the capped field keeps a margin below the bound
+constexpr int kMaxRefineRounds = 40;
 
 // Fine halfedges crossing from one coarse face into another, keyed by the coarse pair.
 std::unordered_map<long long, int> coarse_crossings(const SurfaceMesh& fine, const std::vector<int>& parent) {
@@ -74,47 +79,80 @@ DualLoop carry(const SurfaceMesh& coarse, const SurfaceMesh& fine, const std::ve
   return out;
 }
 
-// Which edges to split where the designed field turns too much (math.md):
-// - a vertex whose own constraint needs more than half the bound per incident edge
-//   (|2 pi k/N - K| / valence: high order, sharp, low valence) cannot be fixed by subdividing
-//   (1-to-4 keeps old valences); split the edges opposite it, which raises its valence, and
-//   leave the edges at it alone. Adjacent such vertices take turns (an independent set).
-// - elsewhere the rotation is a smooth gradient, which halves with the edge length: split all
-//   edges of the two faces of an over-rotated edge.
-std::vector<int> edges_to_split(const SurfaceMesh& mesh, const std::vector<double>& rotation,
-                                const std::vector<double>& defects, const std::vector<int>& k, int N) {
-  const double bound = std::numbers::pi / N, limit = 0.8 * bound;
-  const int nv = mesh.num_vertices();
-  std::vector<double> need(nv, 0.0);
-  for (int v = 0; v < nv; ++v) {
-    const auto ring = mesh.outgoing_halfedges(v);
-    need[v] = std::abs(2 * std::numbers::pi * k[v] / N - defects[v]) / std::max<size_t>(1, ring.size());
-  }
-  std::vector<int> order;
-  for (int v = 0; v < nv; ++v)
-    if (need[v] > 0.5 * bound) order.push_back(v);
-  std::sort(order.begin(), order.end(), [&](int a, int b) { return need[a] > need[b]; });
-  std::vector<char> limited(nv, 0), blocked(nv, 0);
-  for (int v : order) {
-    if (blocked[v]) continue;
-    limited[v] = 1;
-    for (int h : mesh.outgoing_halfedges(v)) blocked[mesh.head(h)] = 1;
-  }
-  std::vector<char> split(mesh.num_edges(), 0);
-  for (int e = 0; e < mesh.num_edges(); ++e) {
-    if (std::abs(rotation[e]) <= limit) continue;
+// Which edges to split where the capped field still turns by more than `cap` (math.md): an
+// edge over the cap lies on a saturated cut (vertices whose constraints need more rotation than
+// the edges leaving them can carry below the cap), and its excess says how many edges the cut
+// lacks. In each face of such an edge, the face's edge with the least rotation has both ends on
+// one side of the cut, so splitting it adds an edge from the opposite corner across the cut,
+// beside the over-rotated one: next to a sharp or singular vertex this raises its valence
+// (1-to-4 subdivision never does), further out it grades the mesh. Splits are dealt out in
+// proportion to the excess (largest first, a fraction carried on), the longer candidate
+// first so that triangles stay fat.
+std::vector<int> edges_to_split(const SurfaceMesh& mesh, const std::vector<double>& rotation, double cap) {
+  constexpr double kSplitsPerExcess = 0.7;  // per cap of excess: one split serves the cuts on both of its sides
+  std::vector<int> over;
+  for (int e = 0; e < mesh.num_edges(); ++e)
+    if (std::abs(rotation[e]) > cap) over.push_back(e);
+  std::sort(over.begin(), over.end(), [&](int a, int b) { return std::abs(rotation[a]) > std::abs(rotation[b]); });
+  auto length2 = [&](int e) {
     const int h = mesh.edge_halfedge(e);
-    if (need[mesh.tail(h)] > 0.5 * bound || need[mesh.head(h)] > 0.5 * bound) continue;
-    for (int side : {h, mesh.twin(h)})
-      for (int c = 0; c < 3; ++c) split[mesh.edge(SurfaceMesh::halfedge(SurfaceMesh::face_of(side), c))] = 1;
-  }
-  for (int v = 0; v < nv; ++v)
-    if (limited[v])
-      for (int h : mesh.outgoing_halfedges(v)) split[mesh.edge(SurfaceMesh::next(h))] = 1;
+    return (mesh.position(mesh.tail(h)) - mesh.position(mesh.head(h))).squaredNorm();
+  };
+  std::vector<char> chosen(mesh.num_edges(), 0);
   std::vector<int> out;
-  for (int e = 0; e < mesh.num_edges(); ++e) {
-    const int h = mesh.edge_halfedge(e);
-    if (split[e] && !limited[mesh.tail(h)] && !limited[mesh.head(h)]) out.push_back(e);
+  double owed = 0.5;  // the worst edge gets a split whatever its excess
+  for (int e : over) {
+    owed += kSplitsPerExcess * (std::abs(rotation[e]) - cap) / cap;
+    if (owed < 0.5) continue;
+    std::array<int, 2> pick{};
+    for (int side = 0; side < 2; ++side) {
+      const int h = side ? mesh.twin(mesh.edge_halfedge(e)) : mesh.edge_halfedge(e);
+      const int a = mesh.edge(SurfaceMesh::next(h)), b = mesh.edge(SurfaceMesh::prev(h));
+      pick[side] = std::abs(rotation[a]) <= std::abs(rotation[b]) ? a : b;
+    }
+    if (length2(pick[1]) > length2(pick[0])) std::swap(pick[0], pick[1]);
+    for (int j = 0; j < 2 && owed >= 0.5; ++j, owed -= 1)
+      if (!chosen[pick[j]]) {
+        chosen[pick[j]] = 1;
+        out.push_back(pick[j]);
+      }
+    owed = std::min(owed, 0.5);  // what this edge could not take waits for the next round
+  }
+  return out;
+}
+
+// Per-edge signs of `coarse` carried to `fine` = split_edges(coarse, split): an edge keeps its
+// sign on both halves (oriented by each edge's canonical direction), new edges get 0.
+std::vector<signed char> carry_edge_signs(const SurfaceMesh& coarse, const SurfaceMesh& fine, const std::vector<int>& split,
+                                          const std::vector<signed char>& sign) {
+  const int nv = coarse.num_vertices();
+  std::vector<int> split_at;  // appended vertex i lies on coarse edge split_at[i] (split_edges' order)
+  std::vector<char> seen(coarse.num_edges(), 0);
+  for (int e : split)
+    if (!seen[e]) {
+      seen[e] = 1;
+      split_at.push_back(e);
+    }
+  auto coarse_edge = [&](int a, int b) {  // the coarse halfedge a -> b, or -1
+    for (int h : coarse.outgoing_halfedges(a))
+      if (coarse.head(h) == b) return h;
+    return -1;
+  };
+  std::vector<signed char> out(fine.num_edges(), 0);
+  for (int e = 0; e < fine.num_edges(); ++e) {
+    const int h = fine.edge_halfedge(e), a = fine.tail(h), b = fine.head(h);
+    int along = -1;  // the coarse halfedge this fine edge runs along, in its direction
+    if (a < nv && b < nv) {
+      along = coarse_edge(a, b);
+    } else if ((a < nv) != (b < nv)) {
+      const int m = a < nv ? b : a, old = a < nv ? a : b;
+      const int ch = coarse.edge_halfedge(split_at[m - nv]);
+      if (coarse.tail(ch) == old || coarse.head(ch) == old)
+        along = (coarse.tail(ch) == a || coarse.head(ch) == b) ? ch : coarse.twin(ch);
+    }
+    if (along < 0) continue;
+    const int ce = coarse.edge(along);
+    out[e] = static_cast<signed char>(coarse.edge_halfedge(ce) == along ? sign[ce] : -sign[ce]);
   }
   return out;
 }
@@ -148,13 +186,21 @@ DesignedField design_field(const SurfaceMesh& mesh, const std::vector<DualLoop>&
   const PrescribedFieldSolver* current = &solver;
   std::vector<std::optional<int>> hol = holonomy;
 
+  std::vector<signed char> capped;  // the edges the last capped field held at the cap (on out.mesh)
   for (int round = 0;; ++round) {
     PrescribedField pf = current->solve(N, sing, hol);
     if (round == 0) {  // keep the designed holonomies fixed through refinement
       hol.assign(pf.holonomy.begin(), pf.holonomy.end());
     }
     // The designed rotations themselves must stay below pi/N: a larger one wraps to another
-    // principal value, and the field would read back other singularities.
+    // principal value, and the field would read back other singularities. When the smoothest
+    // field turns too much, the smoothest one under a cap may not.
+    if (pf.max_rotation_over_bound * bound >= bound - kRepresentabilityMargin) {
+      CappedRotationField c = capped_rotation_field(out.mesh, out.generators, N, sing, hol, std::move(pf),
+                                                    kRotationCap * bound, capped);
+      pf = std::move(c.field);
+      capped = std::move(c.capped);
+    }
     if (pf.max_rotation_over_bound * bound < bound - kRepresentabilityMargin) {
       FieldAnalysis a = analyze_field(out.mesh, current->transport(), current->angle_defects(), pf.field, out.generators);
       if (!a.representable) throw InternalError("designed rotations below pi/N read back above it");
@@ -173,15 +219,14 @@ DesignedField design_field(const SurfaceMesh& mesh, const std::vector<DualLoop>&
     const double over = pf.max_rotation_over_bound;
     if (!options.allow_refine)
       throw FieldError("the field turns by " + fmt(over) + " x pi/N across an edge (principal matching needs < 1): drop --no-refine to refine the mesh, lower N, or spread the singularities apart");
-    std::vector<int> kv(out.mesh.num_vertices(), 0);
-    for (const auto& s : sing) kv[s.vertex] = s.k;
-    const std::vector<int> split = edges_to_split(out.mesh, pf.rotation, current->angle_defects(), kv, N);
-    if (split.empty() || out.mesh.num_faces() + 2 * static_cast<int>(split.size()) > cap || round >= 16)
+    const std::vector<int> split = edges_to_split(out.mesh, pf.rotation, kRotationCap * bound);
+    if (split.empty() || out.mesh.num_faces() + 2 * static_cast<int>(split.size()) > cap || round >= kMaxRefineRounds)
       throw FieldError("the field still turns by " + fmt(over) + " x pi/N across an edge after refining to " +
                        std::to_string(out.mesh.num_faces()) + " faces (cap " + std::to_string(cap) +
                        "): lower N, spread the singularities apart, or start from a finer mesh");
     EdgeSplitResult r = split_edges(out.mesh, split);
     SurfaceMesh fine = SurfaceMesh::from_soup(r.soup);
+    capped = carry_edge_signs(out.mesh, fine, split, capped);
     const auto map = coarse_crossings(fine, r.parent_face);
     std::vector<DualLoop> loops;
     for (const auto& g : out.generators) loops.push_back(carry(out.mesh, fine, r.parent_face, map, g));

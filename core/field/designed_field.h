@@ -1,9 +1,11 @@
 #pragma once
 // The whole "design a field" step: solve for prescribed singularities and holonomies and,
 // when the result would not read back with principal matching (some edge turns by pi/N or
-// more: large N, crowded singularities, sharp low-valence vertices; math.md), refine the mesh
-// around the offending edges and re-solve on it with the same singularities and holonomies,
-// until every edge is below the bound or a size cap is reached.
+// more: large N, crowded singularities, sharp low-valence vertices; math.md), take the
+// smoothest field whose rotations stay below 0.9 pi/N instead (capped_rotation.h); if there is
+// none, add edges across the cuts that lack them (edge splits where the capped field is over
+// its cap) and solve again on the refined mesh with the same singularities and holonomies,
+// until a field fits or a size cap (faces, 40 rounds) is reached.
 //
 // The refined mesh keeps the original vertex ids (new vertices appended) and, for unsplit
 // faces, the original face ids; generator loops are carried over to the refined mesh so the

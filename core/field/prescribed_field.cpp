@@ -2,6 +2,7 @@
 
 #include <Eigen/Dense>
 #include <cmath>
+#include <functional>
 #include <limits>
 #include <numbers>
 #include <optional>
@@ -57,6 +58,7 @@ struct PrescribedFieldSolver::Impl {
   std::vector<double> transport, defects;
   std::vector<double> loop_transport;               // sum of transport along each loop
   Eigen::SparseMatrix<double> Av, Ag;               // constraint rows (vertex 0 dropped) x edges
+  Eigen::VectorXd inv_weight;                        // 1 / w_e; empty: every w_e = 1
   std::optional<SteppedLDLT<double>> laplacian;     // Av Av^T
   bool ready = false;                                // laplacian factorised and the Schur complement built
   Eigen::MatrixXd Z;                                 // L^-1 C, C = Av Ag^T
@@ -65,9 +67,21 @@ struct PrescribedFieldSolver::Impl {
   std::vector<int> tree_order, tree_crossing;        // dual BFS: faces in order, entering halfedge
 
   explicit Impl(const SurfaceMesh& m) : mesh(m) {}
+  // Av W^-1 Av^T for edge weights w (empty: all 1); sets inv_weight. Positive definite for a
+  // connected mesh, vertex 0 being dropped.
+  Eigen::SparseMatrix<double> weighted_laplacian(const std::vector<double>& edge_weight) {
+    if (edge_weight.empty()) {
+      inv_weight.resize(0);
+      return Av * Av.transpose();
+    }
+    if (static_cast<Eigen::Index>(edge_weight.size()) != Av.cols()) throw InternalError("PrescribedFieldSolver: one weight per edge");
+    inv_weight = Eigen::Map<const Eigen::VectorXd>(edge_weight.data(), Av.cols()).cwiseInverse();
+    return Av * inv_weight.asDiagonal() * Av.transpose();
+  }
 };
 
-PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vector<DualLoop> generators, Factorise when)
+PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vector<DualLoop> generators, Factorise when,
+                                             const std::vector<double>& edge_weight)
     : impl_(std::make_unique<Impl>(mesh)) {
   Impl& I = *impl_;
   for (int h = 0; h < mesh.num_halfedges(); ++h)
@@ -116,7 +130,7 @@ PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vecto
   }
   if (static_cast<int>(I.tree_order.size()) != mesh.num_faces())
     throw MeshError("mesh is not connected: fields need one connected surface; add --largest-component");
-  I.laplacian.emplace(I.Av * I.Av.transpose());  // connected: positive definite with vertex 0 dropped
+  I.laplacian.emplace(I.weighted_laplacian(edge_weight));
   if (when == Factorise::now) prepare(std::numeric_limits<double>::infinity());
 }
 
@@ -125,14 +139,23 @@ bool PrescribedFieldSolver::prepare(double budget_ms) {
   if (I.ready) return true;
   if (!I.laplacian->step(budget_ms)) return false;
   if (!I.loops.empty()) {
-    const Eigen::MatrixXd C = Eigen::MatrixXd(I.Av * I.Ag.transpose());
+    const Eigen::SparseMatrix<double> AgD =
+        I.inv_weight.size() ? Eigen::SparseMatrix<double>(I.Ag * I.inv_weight.asDiagonal()) : I.Ag;
+    const Eigen::MatrixXd C = Eigen::MatrixXd(I.Av * AgD.transpose());
     I.Z = I.laplacian->solve(C);
     I.CtAg = C.transpose();
-    const Eigen::MatrixXd G = Eigen::MatrixXd(I.Ag * I.Ag.transpose());
+    const Eigen::MatrixXd G = Eigen::MatrixXd(I.Ag * AgD.transpose());
     I.schur.compute(G - I.CtAg * I.Z);
   }
   I.ready = true;
   return true;
+}
+
+void PrescribedFieldSolver::reweight(const std::vector<double>& edge_weight) {
+  Impl& I = *impl_;
+  I.laplacian->refactorise(I.weighted_laplacian(edge_weight));
+  I.ready = false;
+  prepare(std::numeric_limits<double>::infinity());
 }
 
 double PrescribedFieldSolver::prepare_progress() const { return impl_->ready ? 1.0 : impl_->laplacian->progress(); }
@@ -145,8 +168,49 @@ const FaceFrames& PrescribedFieldSolver::frames() const { return impl_->frames; 
 const std::vector<double>& PrescribedFieldSolver::transport() const { return impl_->transport; }
 const std::vector<double>& PrescribedFieldSolver::angle_defects() const { return impl_->defects; }
 
+namespace {
+
+// The generator sums s (in sectors) of the solution: the smoothest choice rounds the
+// real-valued holonomy `sigma` of the vertex-only solution, a prescribed holonomy takes the
+// nearest representative of its class; then a short local search in the Schur metric
+// (independent rounding is not the closest lattice point; steps of 1 for free generators, N
+// for fixed ones). `energy_of` is the Schur energy of a choice.
+std::vector<int> choose_generator_sums(int N, const Eigen::VectorXd& sigma, const std::vector<std::optional<int>>& holonomy,
+                                       const std::function<double(const std::vector<int>&)>& energy_of) {
+  const int ng = static_cast<int>(sigma.size());
+  auto fixed = [&](int i) { return i < static_cast<int>(holonomy.size()) && holonomy[i].has_value(); };
+  std::vector<int> s(ng, 0);
+  for (int i = 0; i < ng; ++i) {
+    if (fixed(i)) {
+      const int h = ((*holonomy[i]) % N + N) % N;
+      s[i] = h + N * static_cast<int>(std::lround((sigma[i] - h) / N));
+    } else {
+      s[i] = static_cast<int>(std::lround(sigma[i]));
+    }
+  }
+  double best = energy_of(s);
+  for (bool improved = true; improved;) {
+    improved = false;
+    for (int i = 0; i < ng; ++i)
+      for (int dir : {-1, 1}) {
+        std::vector<int> t = s;
+        t[i] += dir * (fixed(i) ? N : 1);
+        const double e = energy_of(t);
+        if (e < best - 1e-12) {
+          best = e;
+          s = t;
+          improved = true;
+        }
+      }
+  }
+  return s;
+}
+
+}  // namespace
+
 PrescribedField PrescribedFieldSolver::solve(int N, const std::vector<Singularity>& sing,
-                                             const std::vector<std::optional<int>>& holonomy) const {
+                                             const std::vector<std::optional<int>>& holonomy,
+                                             const std::vector<double>& target) const {
   const Impl& I = *impl_;
   if (!I.ready) throw InternalError("PrescribedFieldSolver::solve before prepare() finished the factorisation");
   const SurfaceMesh& mesh = I.mesh;
@@ -155,62 +219,45 @@ PrescribedField PrescribedFieldSolver::solve(int N, const std::vector<Singularit
   if (holonomy.size() > static_cast<size_t>(ng))
     throw FieldError("holonomy given for generator " + std::to_string(holonomy.size() - 1) + " but the surface has " +
                      std::to_string(ng) + " generators (0.." + std::to_string(ng - 1) + ")");
+  if (!target.empty() && static_cast<int>(target.size()) != mesh.num_edges())
+    throw InternalError("PrescribedFieldSolver::solve: one target rotation per edge");
   const double sector = kTwoPi / N;
 
+  // With a target t the unknown is delta - t: the same system with b - A t on the right.
+  const Eigen::VectorXd t = target.empty() ? Eigen::VectorXd::Zero(mesh.num_edges())
+                                           : Eigen::VectorXd(Eigen::Map<const Eigen::VectorXd>(target.data(), target.size()));
   std::vector<int> k(mesh.num_vertices(), 0);
   for (const auto& s : sing) k[s.vertex] = s.k;
   Eigen::VectorXd bv(mesh.num_vertices() - 1);
   for (int v = 1; v < mesh.num_vertices(); ++v) bv[v - 1] = sector * k[v] - I.defects[v];
+  if (!target.empty()) bv -= I.Av * t;
+  auto weighted = [&](Eigen::VectorXd x) {
+    if (I.inv_weight.size()) x.array() *= I.inv_weight.array();
+    return x;
+  };
 
   const Eigen::VectorXd y0 = I.laplacian->solve(bv);  // the vertex-only (smoothest-holonomy) solution
   Eigen::VectorXd yg = Eigen::VectorXd::Zero(ng), yv = y0;
   std::vector<int> s(ng, 0);
   if (ng > 0) {
-    // Real-valued holonomy of the vertex-only solution, in sectors: the smoothest choice
-    // rounds it; a prescribed holonomy takes the nearest representative of its class.
-    const Eigen::VectorXd delta0 = I.Av.transpose() * y0;
-    const Eigen::VectorXd free_sum = I.Ag * delta0;
-    const Eigen::VectorXd r = I.CtAg * y0;
-    auto energy_of = [&](const std::vector<int>& sv) {
+    const Eigen::VectorXd sigma =
+        (I.Ag * (t + weighted(I.Av.transpose() * y0)) + Eigen::Map<const Eigen::VectorXd>(I.loop_transport.data(), ng)) / sector;
+    const Eigen::VectorXd r = I.CtAg * y0 + I.Ag * t;
+    auto rhs_of = [&](const std::vector<int>& sv) {
       Eigen::VectorXd rhs(ng);
       for (int i = 0; i < ng; ++i) rhs[i] = sector * sv[i] - I.loop_transport[i] - r[i];
-      return rhs.dot(I.schur.solve(rhs));
+      return rhs;
     };
-    for (int i = 0; i < ng; ++i) {
-      const double sigma = (free_sum[i] + I.loop_transport[i]) / sector;
-      if (i < static_cast<int>(holonomy.size()) && holonomy[i]) {
-        const int h = ((*holonomy[i]) % N + N) % N;
-        s[i] = h + N * static_cast<int>(std::lround((sigma - h) / N));
-      } else {
-        s[i] = static_cast<int>(std::lround(sigma));
-      }
-    }
-    // Independent rounding is not the closest lattice point in the Schur metric: a short
-    // local search (steps of 1 for free generators, N for fixed ones) fixes that.
-    double best = energy_of(s);
-    for (bool improved = true; improved;) {
-      improved = false;
-      for (int i = 0; i < ng; ++i) {
-        const int step = (i < static_cast<int>(holonomy.size()) && holonomy[i]) ? N : 1;
-        for (int dir : {-1, 1}) {
-          std::vector<int> t = s;
-          t[i] += dir * step;
-          const double e = energy_of(t);
-          if (e < best - 1e-12) {
-            best = e;
-            s = t;
-            improved = true;
-          }
-        }
-      }
-    }
-    Eigen::VectorXd rhs(ng);
-    for (int i = 0; i < ng; ++i) rhs[i] = sector * s[i] - I.loop_transport[i] - r[i];
-    yg = I.schur.solve(rhs);
+    s = choose_generator_sums(N, sigma, holonomy, [&](const std::vector<int>& sv) {
+      const Eigen::VectorXd rhs = rhs_of(sv);
+      return rhs.dot(I.schur.solve(rhs));
+    });
+    yg = I.schur.solve(rhs_of(s));
     yv = y0 - I.Z * yg;
   }
-  Eigen::VectorXd delta = I.Av.transpose() * yv;
-  if (ng > 0) delta += I.Ag.transpose() * yg;
+  Eigen::VectorXd a = I.Av.transpose() * yv;
+  if (ng > 0) a += I.Ag.transpose() * yg;
+  const Eigen::VectorXd delta = t + weighted(std::move(a));
 
   PrescribedField out;
   out.rotation.assign(delta.data(), delta.data() + delta.size());
@@ -218,15 +265,21 @@ PrescribedField PrescribedFieldSolver::solve(int N, const std::vector<Singularit
   out.max_rotation_over_bound = delta.size() ? delta.cwiseAbs().maxCoeff() / (std::numbers::pi / N) : 0.0;
   out.holonomy.resize(ng);
   for (int i = 0; i < ng; ++i) out.holonomy[i] = ((s[i] % N) + N) % N;
-  out.field.N = N;
-  out.field.angle.assign(mesh.num_faces(), 0.0);
+  out.field = integrate(N, out.rotation);
+  return out;
+}
+
+RosyField PrescribedFieldSolver::integrate(int N, const std::vector<double>& rotation) const {
+  const Impl& I = *impl_;
+  const SurfaceMesh& mesh = I.mesh;
+  RosyField field{N, std::vector<double>(mesh.num_faces(), 0.0)};
   for (size_t i = 1; i < I.tree_order.size(); ++i) {
     const int g = I.tree_order[i], c = I.tree_crossing[g];
     const int e = mesh.edge(c);
-    const double d = mesh.edge_halfedge(e) == c ? delta[e] : -delta[e];
-    out.field.angle[g] = std::remainder(out.field.angle[SurfaceMesh::face_of(c)] + crossing_transport(mesh, I.transport, c) + d, kTwoPi);
+    const double d = mesh.edge_halfedge(e) == c ? rotation[e] : -rotation[e];
+    field.angle[g] = std::remainder(field.angle[SurfaceMesh::face_of(c)] + crossing_transport(mesh, I.transport, c) + d, kTwoPi);
   }
-  return out;
+  return field;
 }
 
 }  // namespace bcs

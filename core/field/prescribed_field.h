@@ -35,10 +35,15 @@ class PrescribedFieldSolver {
   // `generators`: closed dual loops (homology.h), 2g of them for a closed genus-g mesh. The mesh must be closed, connected, and outlive
   // the solver. Throws MeshError for an open or disconnected mesh. With Factorise::in_steps
   // the factorisation is left to prepare(), which must have returned true before solve().
-  PrescribedFieldSolver(const SurfaceMesh& mesh, std::vector<DualLoop> generators, Factorise when = Factorise::now);
+  // `edge_weight` (one per edge, positive; empty: all 1) makes the objective sum w_e delta_e^2.
+  PrescribedFieldSolver(const SurfaceMesh& mesh, std::vector<DualLoop> generators, Factorise when = Factorise::now,
+                        const std::vector<double>& edge_weight = {});
   // Factorises for about budget_ms more (then the generators' Schur complement); true when ready.
   bool prepare(double budget_ms);
   double prepare_progress() const;
+  // Other edge weights on the same mesh and loops: factorised again at once, reusing the
+  // ordering (cheaper than a new solver).
+  void reweight(const std::vector<double>& edge_weight);
   ~PrescribedFieldSolver();
   PrescribedFieldSolver(const PrescribedFieldSolver&) = delete;
   PrescribedFieldSolver& operator=(const PrescribedFieldSolver&) = delete;
@@ -46,8 +51,14 @@ class PrescribedFieldSolver {
   // Throws FieldError (one line, what to fix) for an unknown vertex, a repeated vertex, an
   // index sum other than N chi, a generator id out of range, or N out of range.
   // `holonomy[i]` empty = the smoothest choice for generator i. Holonomies are taken mod N.
+  // `target` (one per edge; empty: all 0) makes the objective sum w_e (delta_e - target_e)^2.
   PrescribedField solve(int N, const std::vector<Singularity>& singularities,
-                        const std::vector<std::optional<int>>& holonomy = {}) const;
+                        const std::vector<std::optional<int>>& holonomy = {},
+                        const std::vector<double>& target = {}) const;
+
+  // The field (angle 0 on face 0) whose rotation across each edge is `rotation` (canonical
+  // direction), integrated over the dual spanning tree; what solve() returns for its rotations.
+  RosyField integrate(int N, const std::vector<double>& rotation) const;
 
   int num_generators() const;
   const std::vector<DualLoop>& generators() const;

@@ -1,6 +1,7 @@
 #include "core/linalg/stepped_ldlt.h"
 
 #include <chrono>
+#include <algorithm>
 #include <cmath>
 #include <limits>
 
@@ -21,15 +22,42 @@ SteppedLDLT<Scalar>::SteppedLDLT(Matrix A) : A_(std::move(A)), n_(static_cast<in
 }
 
 template <class Scalar>
+typename SteppedLDLT<Scalar>::Matrix SteppedLDLT<Scalar>::permuted_upper(const Matrix& A) const {
+  Matrix C(n_, n_);
+  C.template selfadjointView<Eigen::Upper>() = A.template selfadjointView<Eigen::Lower>().twistedBy(P_);
+  C.makeCompressed();
+  return C;
+}
+
+template <class Scalar>
+void SteppedLDLT<Scalar>::refactorise(const Matrix& A) {
+  if (!analysed_) {
+    if (A.rows() != n_ || A.cols() != n_) throw InternalError("SteppedLDLT::refactorise: a matrix of another size");
+    A_ = A;
+    factorise();
+    return;
+  }
+  Matrix C = permuted_upper(A);
+  const bool same = C.rows() == A_.rows() && C.nonZeros() == A_.nonZeros() &&
+                    std::equal(C.outerIndexPtr(), C.outerIndexPtr() + n_ + 1, A_.outerIndexPtr()) &&
+                    std::equal(C.innerIndexPtr(), C.innerIndexPtr() + C.nonZeros(), A_.innerIndexPtr());
+  if (!same) throw InternalError("SteppedLDLT::refactorise: the matrix has another sparsity pattern");
+  A_ = std::move(C);
+  std::fill(Lnz_.begin(), Lnz_.end(), 0);
+  flag_.assign(n_, -1);
+  Y_.assign(n_, Scalar(0));
+  pattern_.assign(n_, 0);
+  row_ = 0;
+  factorise();
+}
+
+template <class Scalar>
 void SteppedLDLT<Scalar>::analyse() {
   // Fill-reducing ordering on the full pattern, then C = P A P^T with its upper part stored.
   Eigen::AMDOrdering<int> amd;
   amd(A_, Pinv_);
   P_ = Pinv_.inverse();
-  Matrix C(n_, n_);
-  C.template selfadjointView<Eigen::Upper>() = A_.template selfadjointView<Eigen::Lower>().twistedBy(P_);
-  A_ = std::move(C);
-  A_.makeCompressed();
+  A_ = permuted_upper(A_);
   // Elimination tree and the number of entries in each column of L.
   parent_.assign(n_, -1);
   Lnz_.assign(n_, 0);

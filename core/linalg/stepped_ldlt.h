@@ -36,6 +36,10 @@ class SteppedLDLT {
   // Share of the work done, the analysis counted as a tenth; rows weighted by their entries.
   double progress() const;
   void factorise() { step(std::numeric_limits<double>::infinity()); }
+  // Factorises `A` at once, reusing the ordering and symbolic analysis when it has the
+  // pattern of the matrix already analysed (new values only: a re-weighted Laplacian).
+  // Throws InternalError for a matrix of another size or pattern.
+  void refactorise(const Matrix& A);
 
   Dense solve(const Dense& b) const;  // one column per right-hand side
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> solve(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& b) const;
@@ -43,6 +47,7 @@ class SteppedLDLT {
 
  private:
   void analyse();
+  Matrix permuted_upper(const Matrix& A) const;  // P A P^T, upper part (A's lower part read)
   void factorise_row(int k);
 
   Matrix A_;  // the input, then (after analyse) P A P^T, upper part used

@@ -55,12 +55,28 @@ TEST(DesignedField, TorusPairWithPrescribedHolonomies) {
   }
 }
 
-TEST(DesignedField, HigherOrderNeedsRefinementAndGetsIt) {
+TEST(DesignedField, CappingTheRotationsAvoidsRefiningWhereItCan) {
+  // Index 1 (k = 3 at N = 3) at a valence-6 vertex needs nearly pi/3 on each of its six edges
+  // (math.md): the minimal-norm field puts more than that on some of them, the capped one
+  // (capped_rotation.h) spreads it evenly and fits without refinement.
   FieldSetup s(make_icosphere(1280));
   const std::vector<Singularity> req = {{0, 2}, {100, 2}, {200, 3}, {300, -1}};  // N = 3, sum 6
+  ASSERT_GE(s.solver->solve(3, req).max_rotation_over_bound, 1.0);
+  const DesignedField d = design_field(s.mesh, s.loops, *s.solver, 3, req, {}, {.allow_refine = false});
+  EXPECT_EQ(d.faces_added, 0);
+  expect_reads_back(d, req);
+  EXPECT_LT(d.analysis.max_rotation_over_bound, 1.0);
+}
+
+TEST(DesignedField, HigherOrderNeedsRefinementAndGetsIt) {
+  // Index 2 (k = 6 at N = 3) at one vertex: |2k - N K / pi| = 12 > its valence 5, so no field
+  // on this mesh has it (math.md): refused without refinement, refined around it with.
+  FieldSetup s(make_icosphere(1280));
+  const std::vector<Singularity> req = {{0, 6}};
   EXPECT_THROW(design_field(s.mesh, s.loops, *s.solver, 3, req, {}, {.allow_refine = false}), FieldError);
   const DesignedField d = design_field(s.mesh, s.loops, *s.solver, 3, req, {});
   EXPECT_GT(d.faces_added, 0);
+  EXPECT_GE(d.mesh.outgoing_halfedges(0).size(), 12u);  // the valence bound, met
   expect_reads_back(d, req);
   // Original vertices keep their ids and positions.
   for (int v = 0; v < s.mesh.num_vertices(); ++v) ASSERT_EQ(d.mesh.position(v), s.mesh.position(v));

@@ -95,9 +95,6 @@ TEST(FieldProperties, PrescribedSetsReadBackOnRealMeshes) {
     for (int N : {1, 2, 4, 5, 20, 100}) {
       for (bool first : {true, false}) {
         if (N == 100 && m.num_faces() > 4000) continue;  // the refinement grows big: slow suite
-        // bob has a vertex with angle defect 2.9 rad and valence 7: at N = 100 it needs
-        // valence > N K / pi = 92 (math.md), beyond the refinement cap: refused (below).
-        if (N == 100 && std::string(name) == "genus1_bob_small.ply") continue;
         const auto req = random_set(m.num_vertices(), N, chi, std::min(4, m.num_vertices() / 2), N * 31 + first, first);
         SCOPED_TRACE(std::string(name) + " N=" + std::to_string(N) + (first ? " first order" : " higher order"));
         std::vector<std::optional<int>> hol(loops.size());
@@ -123,14 +120,19 @@ TEST(FieldProperties, PrescribedSetsReadBackOnRealMeshes) {
 }
 
 TEST(FieldProperties, SharpVertexAtLargeNIsRefusedWithTheFigure) {
+  // bob has a vertex with angle defect 2.9 rad and valence 7: at N = 100 it needs valence
+  // > N K / pi = 92 and graded rings around it (math.md), thousands of faces: with a cap of
+  // 2000 faces the request is refused in one line that gives the figure.
   const SurfaceMesh m = load(std::string(BCS_TEST_DATA_DIR) + "/genus1_bob_small.ply");
   const auto loops = homology_generators(m).dual_loops;
   PrescribedFieldSolver solver(m, loops);
   try {
-    design_field(m, loops, solver, 100, {{7, 1}, {120, -1}}, {}, {.allow_refine = true, .max_faces = 20000});
+    design_field(m, loops, solver, 100, {{7, 1}, {120, -1}}, {}, {.allow_refine = true, .max_faces = 2000});
     FAIL() << "expected a refusal";
   } catch (const FieldError& e) {
-    EXPECT_NE(std::string(e.what()).find("x pi/N across an edge after refining"), std::string::npos) << e.what();
+    const std::string what = e.what();
+    EXPECT_NE(what.find("x pi/N across an edge after refining"), std::string::npos) << what;
+    EXPECT_EQ(what.find('\n'), std::string::npos) << what;
   }
 }
 

@@ -85,3 +85,22 @@ TEST(SteppedLDLT, RealSolveAndARefusedIndefiniteMatrix) {
   SteppedLDLT<double> bad(A);
   EXPECT_THROW(bad.factorise(), InternalError);
 }
+
+TEST(SteppedLDLT, RefactorisingNewValuesMatchesAFreshFactorisation) {
+  const Eigen::SparseMatrix<C> A = connection_laplacian(1000, 4);
+  Eigen::SparseMatrix<C> B = A;  // same pattern, other values (still Hermitian positive definite)
+  for (int k = 0; k < B.outerSize(); ++k)
+    for (Eigen::SparseMatrix<C>::InnerIterator it(B, k); it; ++it)
+      if (it.row() == it.col()) it.valueRef() *= 3.0;
+  const Eigen::MatrixXcd b = Eigen::MatrixXcd::Random(A.rows(), 2);
+  SteppedLDLT<C> s(A);
+  s.factorise();
+  s.refactorise(B);
+  SteppedLDLT<C> fresh(B);
+  fresh.factorise();
+  EXPECT_EQ(s.solve(b), fresh.solve(b));  // the same ordering, so the same arithmetic
+  EXPECT_LT((B * s.solve(b) - b).norm() / b.norm(), 1e-9);
+  Eigen::SparseMatrix<C> other = connection_laplacian(1000, 4);
+  other.coeffRef(0, A.rows() - 1) = C(-1e-3, 0), other.coeffRef(A.rows() - 1, 0) = C(-1e-3, 0);
+  EXPECT_THROW(s.refactorise(other), InternalError);
+}
