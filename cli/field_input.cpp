@@ -1,8 +1,10 @@
 #include "cli/field_input.h"
 
 #include <chrono>
+#include <cstdio>
 #include <optional>
 
+#include "cli/mesh_input.h"
 #include "core/common/error.h"
 #include "core/field/designed_field.h"
 #include "core/field/rosy_file.h"
@@ -72,7 +74,23 @@ std::vector<std::pair<int, int>> parse_holonomy_spec(const std::string& spec, in
   return pairs;
 }
 
-FieldInput field_from_args(SurfaceMesh base, const Args& args) {
+std::optional<Args> parse_field_command(const std::vector<std::string>& argv, std::set<std::string> with_value,
+                                        std::set<std::string> flags, const char* command, const char* help) {
+  with_value.insert("report");
+  flags.insert({"json", "help"});
+  add_mesh_input_options(with_value, flags);
+  add_field_input_options(with_value, flags);
+  Args args(argv, with_value, flags);
+  if (args.has("help")) {
+    std::printf("%s\n%s\n%s", help, field_input_help(), mesh_input_help());
+    return std::nullopt;
+  }
+  if (args.positional().size() != 1)
+    throw Error(std::string("bcs ") + command + " needs exactly one MESH file (see bcs " + command + " --help)");
+  return args;
+}
+
+FieldInput field_from_args(SurfaceMesh input, const Args& args) {
   const int modes = args.has("smoothest") + args.has("singularities") + args.has("field");
   if (modes != 1) throw Error("give exactly one of --smoothest, --singularities SPEC, --field IN.rosy");
   if (args.has("holonomy") && !args.has("singularities"))
@@ -83,27 +101,27 @@ FieldInput field_from_args(SurfaceMesh base, const Args& args) {
 
   const auto t0 = std::chrono::steady_clock::now();
   FieldInput in;
-  in.generators = homology_generators(base).dual_loops;
+  in.generators = homology_generators(input).dual_loops;
   if (args.has("field")) {
     in.source = "field";
-    const FaceFrames frames = face_frames(base);
+    const FaceFrames frames = face_frames(input);
     in.field = rosy_field_on_mesh(read_rosy_file(*args.value("field")), frames, N);
-    in.mesh = std::move(base);
+    in.mesh = std::move(input);
   } else if (args.has("smoothest")) {
     in.source = "smoothest";
-    const FaceFrames frames = face_frames(base);
-    in.field = smoothest_field(base, frames, edge_transport(base, frames), N);
-    in.mesh = std::move(base);
+    const FaceFrames frames = face_frames(input);
+    in.field = smoothest_field(input, frames, edge_transport(input, frames), N);
+    in.mesh = std::move(input);
   } else {
     in.source = "singularities";
-    const auto sing = parse_singularity_spec(*args.value("singularities"), base.num_vertices());
+    const auto sing = parse_singularity_spec(*args.value("singularities"), input.num_vertices());
     std::vector<std::optional<int>> hol(in.generators.size());
     if (args.has("holonomy"))
       for (auto [g, k] : parse_holonomy_spec(*args.value("holonomy"), static_cast<int>(in.generators.size()))) hol[g] = k;
-    PrescribedFieldSolver solver(base, in.generators);
+    PrescribedFieldSolver solver(input, in.generators);
     FieldDesignOptions options;
     options.allow_refine = !args.has("no-refine");
-    DesignedField d = design_field(base, in.generators, solver, N, sing, hol, options);
+    DesignedField d = design_field(input, in.generators, solver, N, sing, hol, options);
     in.field = std::move(d.field);
     in.generators = std::move(d.generators);
     in.faces_added = d.faces_added;

@@ -4,7 +4,7 @@
 // |delta_e| <= cap. The plain minimal-norm field piles rotation onto the edges at a sharp or
 // singular vertex that lead towards its strongest neighbours; capping it spreads the same
 // total over the other edges, which is often enough to make a field representable without
-// refining at all (math.md, "Valence bound").
+// refining at all (docs/math.md, "Valence bound").
 //
 // Solved by a penalty active-set iteration (semismooth Newton): the edges over the cap in the
 // current iterate get weight 1 + kCapPenalty and target +-cap in a weighted PrescribedFieldSolver

@@ -79,7 +79,7 @@ DualLoop carry(const SurfaceMesh& coarse, const SurfaceMesh& fine, const std::ve
   return out;
 }
 
-// Which edges to split where the capped field still turns by more than `cap` (math.md): an
+// Which edges to split where the capped field still turns by more than `cap` (docs/math.md): an
 // edge over the cap lies on a saturated cut (vertices whose constraints need more rotation than
 // the edges leaving them can carry below the cap), and its excess says how many edges the cut
 // lacks. In each face of such an edge, the face's edge with the least rotation has both ends on

@@ -1,7 +1,7 @@
 #pragma once
 // The whole "design a field" step: solve for prescribed singularities and holonomies and,
 // when the result would not read back with principal matching (some edge turns by pi/N or
-// more: large N, crowded singularities, sharp low-valence vertices; math.md), take the
+// more: large N, crowded singularities, sharp low-valence vertices; docs/math.md), take the
 // smoothest field whose rotations stay below 0.9 pi/N instead (capped_rotation.h); if there is
 // none, add edges across the cuts that lack them (edge splits where the capped field is over
 // its cap) and solve again on the refined mesh with the same singularities and holonomies,

@@ -57,7 +57,7 @@ TEST(DesignedField, TorusPairWithPrescribedHolonomies) {
 
 TEST(DesignedField, CappingTheRotationsAvoidsRefiningWhereItCan) {
   // Index 1 (k = 3 at N = 3) at a valence-6 vertex needs nearly pi/3 on each of its six edges
-  // (math.md): the minimal-norm field puts more than that on some of them, the capped one
+  // (docs/math.md): the minimal-norm field puts more than that on some of them, the capped one
   // (capped_rotation.h) spreads it evenly and fits without refinement.
   FieldSetup s(make_icosphere(1280));
   const std::vector<Singularity> req = {{0, 2}, {100, 2}, {200, 3}, {300, -1}};  // N = 3, sum 6
@@ -70,7 +70,7 @@ TEST(DesignedField, CappingTheRotationsAvoidsRefiningWhereItCan) {
 
 TEST(DesignedField, HigherOrderNeedsRefinementAndGetsIt) {
   // Index 2 (k = 6 at N = 3) at one vertex: |2k - N K / pi| = 12 > its valence 5, so no field
-  // on this mesh has it (math.md): refused without refinement, refined around it with.
+  // on this mesh has it (docs/math.md): refused without refinement, refined around it with.
   FieldSetup s(make_icosphere(1280));
   const std::vector<Singularity> req = {{0, 6}};
   EXPECT_THROW(design_field(s.mesh, s.loops, *s.solver, 3, req, {}, {.allow_refine = false}), FieldError);
@@ -90,7 +90,7 @@ TEST(DesignedField, LargeNOnTheTorusRefinesUntilRepresentable) {
   EXPECT_LT(d.analysis.max_rotation_over_bound, 1.0);
 }
 
-TEST(DesignedField, RandomSetsOnAGenusTwoSurfaceAndHighN) {
+TEST(DesignedField, RandomSetsOnATorusUpToN20) {
   FieldSetup s(make_torus(800));
   std::mt19937 rng(11);
   for (int N : {1, 2, 5, 8, 20}) {

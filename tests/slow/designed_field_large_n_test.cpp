@@ -88,7 +88,7 @@ TEST(DesignedFieldLargeNSlow, GenusZeroPolyhedraAtTheirCornersAndElsewhere) {
 
 TEST(DesignedFieldLargeNSlow, HigherGenusWithIndexMinusOneHalfSingularities) {
   // Index -1/2 at N = 100 asks 100 edges' worth of pi/N at each singularity, and rings of
-  // that many edges around it (math.md): about 1,000 added faces each at best.
+  // that many edges around it (docs/math.md): about 1,000 added faces each at best.
   EXPECT_LE(verified_cover_faces_added("genus2_eight.off", 100, 4), kLocal);
   verified_cover_faces_added("genus3_3holes.off", 100, 8);
 }
