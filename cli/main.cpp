@@ -2,6 +2,9 @@
 // figure and for scripts. Every subcommand is in its own file (command_*.cpp).
 #include <cstdio>
 #include <exception>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 #include <string>
 #include <vector>
 
@@ -22,6 +25,17 @@ const std::vector<Command>& commands() {
 }
 
 namespace {
+// glibc hands large freed blocks back to the kernel (each is its own mapping, and the heap is
+// trimmed), and touching them again costs a page fault per 4 KiB: on a virtual machine that
+// costs more than building a 1M-triangle cover. A bcs run is short and builds one thing, so
+// it keeps what it frees for the next step (bench/README.md has the figures).
+void keep_freed_memory() {
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_MAX, 0);        // large blocks from the heap too, so that freeing keeps them
+  mallopt(M_TRIM_THRESHOLD, -1); // never give the heap's top back
+#endif
+}
+
 void print_help() {
   std::printf(
       "bcs - branched covering spaces of surfaces\n\n"
@@ -35,6 +49,7 @@ void print_help() {
 
 int main(int argc, char** argv) {
   using namespace bcs::cli;
+  keep_freed_memory();
   if (argc < 2 || std::string(argv[1]) == "--help" || std::string(argv[1]) == "-h") {
     print_help();
     return argc < 2 ? 1 : 0;

@@ -3,7 +3,7 @@
 # the two figures compare like with like: `node --no-experimental-fetch
 # build/wasm/bench/timings/pipeline_timings.js` vs `build/native/bench/timings/pipeline_timings`.
 add_executable(pipeline_timings pipeline_timings.cpp)
-target_link_libraries(pipeline_timings PRIVATE bcs_core)
+target_link_libraries(pipeline_timings PRIVATE bcs_core bcs_test_data)
 if(EMSCRIPTEN)
   bcs_wasm_node_program(pipeline_timings)
 endif()

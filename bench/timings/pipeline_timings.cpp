@@ -4,9 +4,13 @@
 // then the realizations (issue 10): Laplacian layer connection and deformation on the cover
 // of a 40k-face torus at N = 4 (factorisation, re-solve), and the self-intersection count of
 // a 200k-triangle realization; the inflation animations (issue 10, section 7) on the 2-fold
-// cover of a 10k-face torus (20k cover faces): preparation, frames, a retarget.
+// cover of a 10k-face torus (20k cover faces): preparation, frames, a retarget; the 100-fold
+// cover of tests/data/genus2_eight.off for the smoothest 100-RoSy field (about 1.1M triangles,
+// the case `bcs cover genus2_eight.off --n 100 --smoothest` builds): construction and
+// verification with warm memory.
 // Each figure is the median of several runs after a warm-up run (V8 optimises late).
-// Usage: pipeline_timings [--quick]
+// Usage: pipeline_timings [--quick] [--table]  (--table: only the rows of issue 14's table,
+// which scripts/bench_table.mjs prints side by side with the wasm figures)
 #include <algorithm>
 #include <chrono>
 #include <ctime>
@@ -21,10 +25,14 @@
 #include "core/animate/handle_loops.h"
 #include "core/animate/ramification_inflation.h"
 #include "core/field/designed_field.h"
+#include "core/field/singularities.h"
 #include "core/field/singularity_edits.h"
 #include "core/field/smoothest_field.h"
 #include "core/field/transport.h"
+#include "core/mesh/geometry.h"
 #include "core/mesh/homology.h"
+#include "core/mesh/io/mesh_io.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 #include "core/mesh/primitives.h"
 #include "core/realize/deformation.h"
 #include "core/realize/laplacian_connection.h"
@@ -138,10 +146,40 @@ void inflation_timings(int runs) {
   inflation_timing("handle inflation", c, loops, p, runs);
 }
 
+// The 100-fold cover of the double torus for its smoothest field: the construction (safe base,
+// cut graph, stitching) and the verification, each the median over warm runs.
+void large_cover_timings(int runs) {
+  const SurfaceMesh m = require_closed_manifold(read_mesh(std::string(BCS_TEST_DATA_DIR) + "/genus2_eight.off"));
+  const FaceFrames fr = face_frames(m);
+  const auto tr = edge_transport(m, fr);
+  const RosyField field = smoothest_field(m, fr, tr, 100);
+  const std::vector<int> k = vertex_index_k(m, principal_matching(m, tr, field), angle_defects(m));
+  std::vector<double> build, verify;
+  int faces = 0;
+  median_ms(runs, [&] {
+    const VerifiedCover c = build_verified_cover(m, field, k);
+    build.push_back(c.build_ms);  // as `bcs cover` reports "construction"
+    verify.push_back(c.verify_ms);
+    faces = c.cover.mesh.num_faces();
+  });
+  const auto median = [](std::vector<double> v) {
+    std::sort(v.begin(), v.end());
+    return v[v.size() / 2];
+  };
+  // The steps time themselves (wall clock): no cpu figure.
+  std::printf("%-52s faces %7d  %9.2f ms wall\n", "100-fold cover of genus2_eight.off: construction", faces, median(build));
+  std::printf("%-52s faces %7d  %9.2f ms wall\n", "100-fold cover of genus2_eight.off: verification", faces, median(verify));
+  std::printf("%-52s               %.0f ns per cover triangle verified\n", "", 1e6 * median(verify) / faces);
+}
+
 }  // namespace
 
 int main(int argc, char** argv) {
-  const bool quick = argc > 1 && std::strcmp(argv[1], "--quick") == 0;
+  bool quick = false, table = false;
+  for (int i = 1; i < argc; ++i) {
+    quick = quick || std::strcmp(argv[i], "--quick") == 0;
+    table = table || std::strcmp(argv[i], "--table") == 0;
+  }
   const int runs = quick ? 3 : 7;
   const SurfaceMesh m = SurfaceMesh::from_soup(make_primitive("torus", 40000));
   const FaceFrames fr = face_frames(m);
@@ -187,6 +225,8 @@ int main(int argc, char** argv) {
     report(("scene move, N=4 (field + cover + verify), " + std::to_string(F) + " faces").c_str(), F, total);
     std::printf("%-52s               cover build %.2f ms, verification %.2f ms (means)\n", "", build / count, verify / count);
   }
+  large_cover_timings(runs);
+  if (table) return 0;
   realization_timings(runs);
   inflation_timings(runs);
   return 0;
