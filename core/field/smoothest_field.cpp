@@ -14,6 +14,25 @@ namespace {
 using C = std::complex<double>;
 constexpr double kShift = 1e-8;
 constexpr int kBlock = 4;
+
+// Makes the columns of W M-orthonormal (W^H M W = I) by Cholesky QR, W <- W R^-1 with
+// R^H R = W^H M W, and returns R; false where W is too ill-conditioned for it (a pivot below
+// 1e-6 of the largest), leaving W as it was.
+bool cholesky_qr(Eigen::MatrixXcd& W, const Eigen::VectorXd& area, Eigen::MatrixXcd& R) {
+  // Products of an n x k block with a k x k matrix or another block are written as lazy
+  // (coefficient-wise) products: Eigen's general product spends more packing such thin
+  // shapes than multiplying them.
+  const Eigen::MatrixXcd MW = area.asDiagonal() * W;
+  const Eigen::MatrixXcd G = W.adjoint().lazyProduct(MW);
+  const Eigen::LLT<Eigen::MatrixXcd> llt(0.5 * (G + G.adjoint()));
+  if (llt.info() != Eigen::Success) return false;
+  const Eigen::VectorXd d = llt.matrixLLT().diagonal().real();
+  if (!(d.minCoeff() > 1e-6 * d.maxCoeff())) return false;
+  R = llt.matrixU();
+  const Eigen::MatrixXcd Rinv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXcd::Identity(R.rows(), R.cols()));
+  W = W.lazyProduct(Rinv).eval();
+  return true;
+}
 }  // namespace
 
 struct SmoothestFieldSolver::Impl {
@@ -70,17 +89,27 @@ bool SmoothestFieldSolver::iterate() {
   if (done_) return true;
   Impl& m = *impl_;
   if (!m.solver->done()) m.solver->factorise();
-  const Eigen::Index nf = m.X.rows();
-  m.X = m.solver->solve(Eigen::MatrixXcd(m.area.asDiagonal() * m.X));
-  // M-orthonormalise (QR of M^1/2 X), then Rayleigh-Ritz in the block.
-  Eigen::MatrixXcd Y = m.sqrt_area.asDiagonal() * m.X;
-  Eigen::HouseholderQR<Eigen::MatrixXcd> qr(Y);
-  Y = qr.householderQ() * Eigen::MatrixXcd::Identity(nf, kBlock);
-  m.X = m.sqrt_area.cwiseInverse().asDiagonal() * Y;
-  const Eigen::MatrixXcd AX = m.A * m.X;
-  const Eigen::MatrixXcd small = m.X.adjoint() * AX;
+  // W = A^-1 M X; Rayleigh-Ritz on its span. Q = W R^-1 (M-orthonormal, Cholesky QR twice:
+  // once is not orthonormal to rounding when W is ill-conditioned, as in the first
+  // iterations) and, since A W = M X, Q^H A Q = R^-H (W^H M X) R^-1: no product with A.
+  const Eigen::MatrixXcd MX = m.area.asDiagonal() * m.X;
+  Eigen::MatrixXcd W = m.solver->solve(MX);
+  Eigen::MatrixXcd small = W.adjoint().lazyProduct(MX), R1, R2;
+  Eigen::MatrixXcd Q = W;
+  if (cholesky_qr(Q, m.area, R1) && cholesky_qr(Q, m.area, R2)) {
+    const Eigen::MatrixXcd R = R2 * R1;  // W = Q R
+    const auto U = R.triangularView<Eigen::Upper>();
+    small = U.adjoint().solve(U.solve<Eigen::OnTheRight>(small));
+  } else {  // Householder QR of M^1/2 W, then Q^H A Q from A
+    const Eigen::Index nf = W.rows();
+    Eigen::MatrixXcd Y = m.sqrt_area.asDiagonal() * W;
+    Eigen::HouseholderQR<Eigen::MatrixXcd> qr(Y);
+    Y = qr.householderQ() * Eigen::MatrixXcd::Identity(nf, kBlock);
+    Q = m.sqrt_area.cwiseInverse().asDiagonal() * Y;
+    small = Q.adjoint() * (m.A * Q);
+  }
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (small + small.adjoint()));
-  m.X = m.X * es.eigenvectors();
+  m.X = Q.lazyProduct(es.eigenvectors());
   lambda_ = es.eigenvalues()[0] - kShift;
   ++iterations_;
   done_ = (prev_ >= 0 && std::abs(prev_ - lambda_) <= 1e-4 * std::abs(lambda_)) || iterations_ >= kMaxIterations;

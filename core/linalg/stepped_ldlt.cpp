@@ -14,6 +14,18 @@ namespace bcs {
 
 namespace {
 constexpr long long kEntriesBetweenClockReads = 2048;
+
+// acc -= a * b, and acc -= conj(a) * b, written out: std::complex's operator* carries the C99
+// infinity/NaN recovery (a test and a branch per product), which finite factors never need
+// and which keeps the compiler from vectorising the loops below.
+inline void sub_product(double& acc, double a, double b) { acc -= a * b; }
+inline void sub_conj_product(double& acc, double a, double b) { acc -= a * b; }
+inline void sub_product(std::complex<double>& acc, const std::complex<double>& a, const std::complex<double>& b) {
+  acc = {acc.real() - (a.real() * b.real() - a.imag() * b.imag()), acc.imag() - (a.real() * b.imag() + a.imag() * b.real())};
+}
+inline void sub_conj_product(std::complex<double>& acc, const std::complex<double>& a, const std::complex<double>& b) {
+  acc = {acc.real() - (a.real() * b.real() + a.imag() * b.imag()), acc.imag() - (a.real() * b.imag() - a.imag() * b.real())};
+}
 }  // namespace
 
 template <class Scalar>
@@ -116,7 +128,7 @@ void SteppedLDLT<Scalar>::factorise_row(int k) {
     const Scalar yi = Y_[i];
     Y_[i] = Scalar(0);
     const int p2 = Lp_[i] + Lnz_[i];
-    for (int p = Lp_[i]; p < p2; ++p) Y_[Li_[p]] -= Lx_[p] * yi;
+    for (int p = Lp_[i]; p < p2; ++p) sub_product(Y_[Li_[p]], Lx_[p], yi);
     const Scalar l_ki = yi / D_[i];  // conj(L(k, i))
     d -= Eigen::numext::real(Eigen::numext::conj(yi) * l_ki);
     Li_[p2] = k;
@@ -170,14 +182,26 @@ typename SteppedLDLT<Scalar>::Dense SteppedLDLT<Scalar>::solve(const Dense& b) c
   // All right-hand sides together, row-major, so each entry of L is read once per pass.
   using Rows = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   Rows x = P_ * b;
-  const Eigen::Index m = x.cols();
-  Scalar* v = x.data();
+  switch (x.cols()) {  // a fixed width lets the compiler unroll the inner loops
+    case 2: substitute<2>(x.data(), 2); break;
+    case 4: substitute<4>(x.data(), 4); break;
+    case 6: substitute<6>(x.data(), 6); break;
+    case 8: substitute<8>(x.data(), 8); break;
+    default: substitute<0>(x.data(), x.cols());
+  }
+  return Pinv_ * Dense(x);
+}
+
+template <class Scalar>
+template <int Width>
+void SteppedLDLT<Scalar>::substitute(Scalar* v, Eigen::Index width) const {
+  const Eigen::Index m = Width > 0 ? Width : width;
   for (int j = 0; j < n_; ++j) {  // L z = b
     const Scalar* xj = v + j * m;
     for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
       Scalar* xr = v + static_cast<Eigen::Index>(Li_[p]) * m;
       const Scalar l = Lx_[p];
-      for (Eigen::Index c = 0; c < m; ++c) xr[c] -= l * xj[c];
+      for (Eigen::Index c = 0; c < m; ++c) sub_product(xr[c], l, xj[c]);
     }
   }
   for (int j = 0; j < n_; ++j)
@@ -186,11 +210,10 @@ typename SteppedLDLT<Scalar>::Dense SteppedLDLT<Scalar>::solve(const Dense& b) c
     Scalar* xj = v + j * m;
     for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
       const Scalar* xr = v + static_cast<Eigen::Index>(Li_[p]) * m;
-      const Scalar l = Eigen::numext::conj(Lx_[p]);
-      for (Eigen::Index c = 0; c < m; ++c) xj[c] -= l * xr[c];
+      const Scalar l = Lx_[p];
+      for (Eigen::Index c = 0; c < m; ++c) sub_conj_product(xj[c], l, xr[c]);
     }
   }
-  return Pinv_ * Dense(x);
 }
 
 template <class Scalar>
@@ -204,12 +227,12 @@ Eigen::Matrix<Scalar, Eigen::Dynamic, 1> SteppedLDLT<Scalar>::solve(const Eigen:
   const Scalar* Lx = Lx_.data();
   for (int j = 0; j < n_; ++j) {
     const Scalar xj = v[j];
-    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) v[Li[p]] -= Lx[p] * xj;
+    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) sub_product(v[Li[p]], Lx[p], xj);
   }
   for (int j = 0; j < n_; ++j) v[j] /= D_[j];
   for (int j = n_ - 1; j >= 0; --j) {
     Scalar acc = v[j];
-    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) acc -= Eigen::numext::conj(Lx[p]) * v[Li[p]];
+    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) sub_conj_product(acc, Lx[p], v[Li[p]]);
     v[j] = acc;
   }
   return Pinv_ * x;

@@ -48,6 +48,9 @@ class SteppedLDLT {
  private:
   void analyse();
   Matrix permuted_upper(const Matrix& A) const;  // P A P^T, upper part (A's lower part read)
+  // The two triangular passes on `width` right-hand sides stored row by row (Width > 0: fixed).
+  template <int Width>
+  void substitute(Scalar* v, Eigen::Index width) const;
   void factorise_row(int k);
 
   Matrix A_;  // the input, then (after analyse) P A P^T, upper part used
