@@ -134,6 +134,11 @@ bool CoverCheck::Impl::check_closed_and_orientable() {
 bool CoverCheck::Impl::check_covering_map() {
   const int N = field.N;
   const std::vector<int>&bf = *base_face, &dir = *direction, &bv = *base_vertex;
+  const auto &ctri = cover.triangles(), &btri = base.triangles();
+  const std::vector<int>&ctwin = cover.twins(), &btwin = base.twins();
+  // The gap of each base crossing, once per base halfedge rather than once per cover one.
+  std::vector<int> gap(base.num_halfedges());
+  for (int h = 0; h < base.num_halfedges(); ++h) gap[h] = btwin[h] < 0 ? 0 : base_matching.crossing_gap(base, h);
   r.covering_map = true;
   std::vector<bool> carried(static_cast<size_t>(base.num_faces()) * N, false);
   for (int cf = 0; cf < cover.num_faces() && r.covering_map; ++cf) {
@@ -147,26 +152,28 @@ bool CoverCheck::Impl::check_covering_map() {
     carried[slot] = true;
     for (int i = 0; i < 3 && r.covering_map; ++i) {
       const int H = 3 * cf + i, h = 3 * f + i;
-      if (bv[cover.tail(H)] != base.tail(h)) {
+      if (bv[ctri[cf][i]] != btri[f][i]) {
         fail.add("corner " + to_string(i) + " of cover face " + to_string(cf) + " lies over base vertex " +
-                 to_string(bv[cover.tail(H)]) + " but corner " + to_string(i) + " of base face " + to_string(f) +
-                 " is base vertex " + to_string(base.tail(h)));
+                 to_string(bv[ctri[cf][i]]) + " but corner " + to_string(i) + " of base face " + to_string(f) +
+                 " is base vertex " + to_string(btri[f][i]));
         r.covering_map = false;
         break;
       }
-      const int T = cover.twin(H), t = base.twin(h);
-      const int g = bf[SurfaceMesh::face_of(T)];
-      if (t < 0 || g != SurfaceMesh::face_of(t) || SurfaceMesh::corner_of(T) != SurfaceMesh::corner_of(t)) {
+      const int T = ctwin[H], t = btwin[h];  // T >= 0: the cover is closed (checked before)
+      const int Tf = T / 3, Tc = T - 3 * Tf;
+      const int g = bf[Tf];
+      if (t < 0 || 3 * g + Tc != t) {
         fail.add("cover halfedge " + to_string(H) + " over base halfedge " + to_string(h) +
-                 " is glued to a cover halfedge over base halfedge " + to_string(3 * g + SurfaceMesh::corner_of(T)) +
+                 " is glued to a cover halfedge over base halfedge " + to_string(3 * g + Tc) +
                  ", not over its base twin " + to_string(t));
         r.covering_map = false;
         break;
       }
-      const int want = (dir[cf] + base_matching.crossing_gap(base, h)) % N;
-      if (dir[SurfaceMesh::face_of(T)] != want) {
+      int want = dir[cf] + gap[h];  // both in [0, N): mod N by one subtraction
+      if (want >= N) want -= N;
+      if (dir[Tf] != want) {
         fail.add("cover face " + to_string(cf) + " (direction " + to_string(dir[cf]) + " of base face " + to_string(f) +
-                 ") is glued to direction " + to_string(dir[SurfaceMesh::face_of(T)]) + " of base face " + to_string(g) +
+                 ") is glued to direction " + to_string(dir[Tf]) + " of base face " + to_string(g) +
                  " but the field matches it to direction " + to_string(want));
         r.covering_map = false;
       }
@@ -279,9 +286,12 @@ void CoverCheck::Impl::check_riemann_hurwitz() {
 // the base's, looked up instead of recomputed (the same functions of the same coordinates).
 void CoverCheck::Impl::colocated_lifted_geometry(RosyField& lifted, std::vector<double>& transport,
                                                   std::vector<double>& defects) const {
+  // Direction d of base face f, in f's frame (the cover face's own here): its angle is
+  // angle_f + 2 pi d / N, the angle rosy_direction's vector has (without its sine, cosine and
+  // atan2 round trip; the matching below wraps differences, so no wrapping here either).
   const std::vector<int>&bf = *base_face, &dir = *direction;
-  for (int cf = 0; cf < cover.num_faces(); ++cf)
-    lifted.angle[cf] = tangent_angle(base_frames, bf[cf], rosy_direction(base_frames, field, bf[cf], dir[cf]));
+  const double sector = 2 * std::numbers::pi / field.N;
+  for (int cf = 0; cf < cover.num_faces(); ++cf) lifted.angle[cf] = field.angle[bf[cf]] + sector * dir[cf];
   const auto base_halfedge = [&](int H) { return 3 * bf[SurfaceMesh::face_of(H)] + SurfaceMesh::corner_of(H); };
   transport.resize(cover.num_edges());
   for (int e = 0; e < cover.num_edges(); ++e)

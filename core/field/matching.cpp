@@ -8,6 +8,7 @@ namespace bcs {
 namespace {
 constexpr double kPi = std::numbers::pi;
 double wrap_pi(double a) {  // to (-pi, pi]
+  if (std::abs(a) < kPi) return a;  // what std::remainder gives there, without its cost
   a = std::remainder(a, 2 * kPi);
   return a <= -kPi ? a + 2 * kPi : a;
 }

@@ -9,15 +9,29 @@
 namespace bcs {
 
 std::vector<int> face_components(const SurfaceMesh& m, int* num_components) {
-  UnionFind uf(m.num_faces());
-  for (int h = 0; h < m.num_halfedges(); ++h)
-    if (m.twin(h) >= 0) uf.unite(SurfaceMesh::face_of(h), SurfaceMesh::face_of(m.twin(h)));
-  std::vector<int> id(m.num_faces(), -1), root_id(m.num_faces(), -1);
+  // A search from each face not reached yet, in face order: components are numbered by their
+  // smallest face, and each face is visited once (a union-find over the halfedges cost
+  // several times more on million-face covers).
+  std::vector<int> id(m.num_faces(), -1), stack;
   int count = 0;
-  for (int f = 0; f < m.num_faces(); ++f) {
-    int& r = root_id[uf.find(f)];
-    if (r < 0) r = count++;
-    id[f] = r;
+  for (int f0 = 0; f0 < m.num_faces(); ++f0) {
+    if (id[f0] >= 0) continue;
+    id[f0] = count;
+    stack.push_back(f0);
+    while (!stack.empty()) {
+      const int f = stack.back();
+      stack.pop_back();
+      for (int c = 0; c < 3; ++c) {
+        const int t = m.twin(SurfaceMesh::halfedge(f, c));
+        if (t < 0) continue;
+        const int g = SurfaceMesh::face_of(t);
+        if (id[g] < 0) {
+          id[g] = count;
+          stack.push_back(g);
+        }
+      }
+    }
+    ++count;
   }
   if (num_components) *num_components = count;
   return id;
