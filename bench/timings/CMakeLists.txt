@@ -5,7 +5,7 @@
 # `realization_counts` prints the self-intersection counts of every preset's realizations.
 foreach(program pipeline_timings realization_counts)
   add_executable(${program} ${program}.cpp)
-  target_link_libraries(${program} PRIVATE bcs_core)
+  target_link_libraries(${program} PRIVATE bcs_core bcs_test_data)
   if(EMSCRIPTEN)
     bcs_wasm_node_program(${program})
   endif()
