@@ -3,7 +3,7 @@
 // bcs:error) and commands from it (bcs:goto {lesson, step}, bcs:set-scene {scene}). With
 // ?origin=ORIGIN only that origin may command, and events go only to it. Every command is
 // checked before it acts; a refused one is answered with bcs:error.
-import { checkStepScene, resolveScene, DEFAULT_SCENE } from './step_scene.js';
+import { checkStepScene, resolveScene, DEFAULT_SCENE, oneLine } from './step_scene.js';
 import { applyScene } from './apply_scene.js';
 
 function originParam(params) {
@@ -47,11 +47,11 @@ export function setupEmbed({ runner, bcs, params, reducedMotion }) {
     const m = e.data;
     if (!m || typeof m !== 'object' || typeof m.type !== 'string' || !m.type.startsWith('bcs:')) return;
     const run = commands[m.type];
-    if (!run) { post('bcs:error', { command: m.type, message: `unknown command ${m.type}: use ${Object.keys(commands).join(', ')}` }); return; }
+    if (!run) { post('bcs:error', { command: m.type, message: oneLine(`unknown command ${m.type}: use ${Object.keys(commands).join(', ')}`) }); return; }
     try {
       await run(m);
     } catch (err) {
-      post('bcs:error', { command: m.type, message: err.message });
+      post('bcs:error', { command: m.type, message: oneLine(err?.message ?? err) });
     }
   });
   return { ready: (detail) => post('bcs:ready', detail) };

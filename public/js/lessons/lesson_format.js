@@ -8,15 +8,15 @@
 // DOMPurify before showing it (dom.js).
 import { MarkdownIt, markdownItFrontMatter, markdownItKatex, parseDocument, LineCounter } from '../../vendor/lesson_libs.js';
 import { compileExpression, ExpressionError } from './expressions.js';
-import { checkStepScene, resolveScene, SceneError, DEFAULT_SCENE } from './step_scene.js';
+import { checkStepScene, resolveScene, SceneError, DEFAULT_SCENE, oneLine } from './step_scene.js';
 import { FACTS } from './lesson_facts.js';
 
 export class LessonError extends Error {
   constructor(file, line, message) {
-    super(`${file}${line ? `:${line}` : ''}: ${message}`);
+    super(`${file}${line ? `:${line}` : ''}: ${oneLine(message)}`);
     this.file = file;
     this.line = line;
-    this.reason = message;
+    this.reason = oneLine(message);
   }
 }
 

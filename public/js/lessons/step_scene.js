@@ -5,8 +5,12 @@
 // gives the app's scene JSON (schema 1) of a resolved scene; the rest (overlays, LIC,
 // construction step, surface mode, tool, fiber) are bridge calls (applyScene in
 // lesson_runner.js).
+
+// A message is one line for a person: line breaks in a value it quotes become spaces.
+export const oneLine = (text) => String(text).replace(/\s*[\r\n\u2028\u2029]+\s*/g, ' ');
+
 export class SceneError extends Error {
-  constructor(message, key) { super(message); this.key = key; }
+  constructor(message, key) { super(oneLine(message)); this.key = key; }
 }
 
 const PRIMITIVE_FACES = { torus: 1200, icosphere: 1280 };
