@@ -62,7 +62,14 @@ function readYaml(file, text, firstLine, what) {
     const at = node?.range?.[0];
     return at === undefined ? firstLine : firstLine + lineCounter.linePos(at).line - 1;
   };
-  return { value: doc.toJS(), lineOf };
+  let value;
+  try {
+    value = doc.toJS();
+  } catch (e) {
+    // Some mistakes (an alias before its anchor, too many aliases) show only when the values are built.
+    throw new LessonError(file, firstLine, `${what}: ${e.message}`);
+  }
+  return { value, lineOf };
 }
 
 function expression(file, line, source, what, { needsState }) {
