@@ -5,8 +5,9 @@ set -euo pipefail
 root=$(cd "$(dirname "$0")/.." && pwd)
 cd "$root"
 
+# clang-14 with libclang-rt-14-dev (ASan, UBSan and libFuzzer runtimes) for the native-asan build.
 pkgs=(g++ cmake make xz-utils libgtest-dev libbenchmark-dev emscripten libeigen3-dev libglm-dev
-      libtinygltf-dev nlohmann-json3-dev chromium)
+      libtinygltf-dev nlohmann-json3-dev chromium clang-14 libclang-rt-14-dev llvm-14)
 missing=()
 for p in "${pkgs[@]}"; do
   dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q 'install ok installed' || missing+=("$p")

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Quick start 2: install what is missing, build native + wasm, run every test:
 # native GoogleTest suites (fast and `slow` labels), the wasm core tests in Node, the lesson
-# format tests and checks, and the browser tests in headless Chromium. Exits non-zero when any test fails.
+# format tests, their seeded mutations and checks, the browser tests in headless Chromium, then
+# the native suites again under ASan + UBSan (clang 14) and every fuzz target for 20 s
+# (tests/fuzz/README.md). Exits non-zero when any test fails.
 set -euo pipefail
 cd "$(dirname "$0")/.."
 scripts/setup.sh
@@ -9,7 +11,10 @@ scripts/build_native.sh
 ctest --preset native -j2 --timeout 1800
 scripts/build_wasm.sh
 node tests/wasm/run_core_tests.mjs
-node --test tests/lessons/lesson_format.test.mjs
+node --test tests/lessons/lesson_format.test.mjs tests/lessons/lesson_mutation.test.mjs
 node scripts/lint_lessons.mjs
 # Test files, not a folder: which files a folder stands for differs between Node releases.
 node --test --test-concurrency=1 tests/browser/*.test.mjs
+scripts/build_asan.sh
+scripts/test_asan.sh
+scripts/fuzz.sh 20
