@@ -28,4 +28,5 @@ bcs_fuzz_target(fuzz_scene_url scene_url_fuzz.cpp)
 bcs_fuzz_target(fuzz_base64 base64_fuzz.cpp)
 # The SPEC parser is the CLI's (cli/field_input.h): built from its sources.
 bcs_fuzz_target(fuzz_singularity_spec singularity_spec_fuzz.cpp
-                "${PROJECT_SOURCE_DIR}/cli/field_input.cpp" "${PROJECT_SOURCE_DIR}/cli/args.cpp")
+                "${PROJECT_SOURCE_DIR}/cli/field_input.cpp" "${PROJECT_SOURCE_DIR}/cli/args.cpp"
+                "${PROJECT_SOURCE_DIR}/cli/mesh_input.cpp")

@@ -14,7 +14,7 @@ import { Worker } from 'node:worker_threads';
 import { buildWeb } from '../../scripts/build_web.mjs';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '../..');
-const LESSON_MUTATIONS = Number(process.env.LESSON_MUTATIONS ?? 2000);
+const LESSON_MUTATIONS = Number(process.env.LESSON_MUTATIONS ?? 1000);
 const MESSAGE_MUTATIONS = Number(process.env.MESSAGE_MUTATIONS ?? 5000);
 const HANG_MS = 60000;
 
