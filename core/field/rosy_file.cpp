@@ -34,11 +34,12 @@ struct Lines {
   }
 };
 
+// Words are split at any whitespace, so that a word quoted in a message has no line break.
 std::vector<std::string> split_words(std::string_view l) {
   std::vector<std::string> w;
   std::string cur;
   for (char c : l) {
-    if (c == ' ' || c == '\t') {
+    if (c == ' ' || c == '\t' || c == '\r' || c == '\v' || c == '\f') {
       if (!cur.empty()) w.push_back(cur), cur.clear();
     } else {
       cur += c;
@@ -67,10 +68,11 @@ RosyFile parse_rosy(std::string_view text, const std::string& name) {
   long n = 0, f = 0;
   char* end = nullptr;
   if (head.size() != 3 || head[0] != "rosy") throw fail("first line must be `rosy N F`");
+  auto quoted = [](const std::string& word) { return "'" + word.substr(0, 30) + "'"; };
   n = std::strtol(head[1].c_str(), &end, 10);
-  if (*end || n < 1 || n > kMaxRosyN) throw fail("N must be a whole number from 1 to " + std::to_string(kMaxRosyN) + ", got '" + head[1] + "'");
+  if (*end || n < 1 || n > kMaxRosyN) throw fail("N must be a whole number from 1 to " + std::to_string(kMaxRosyN) + ", got " + quoted(head[1]));
   f = std::strtol(head[2].c_str(), &end, 10);
-  if (*end || f < 0 || f > 100000000) throw fail("face count must be a whole number, got '" + head[2] + "'");
+  if (*end || f < 0 || f > 100000000) throw fail("face count must be a whole number, got " + quoted(head[2]));
   RosyFile out;
   out.N = static_cast<int>(n);
   // Each vector line has at least 6 bytes ("0 0 0\n"): refuse a count the bytes cannot hold.

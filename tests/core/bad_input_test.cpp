@@ -1,5 +1,5 @@
-// The bad-input corpus (tests/bad_inputs/): every file gives a ParseError whose one-line
-// message names the file and says what is wrong. Large cases (garbage, huge polygons, deep
+// The bad-input corpus (tests/bad_inputs/): every file (a mesh, a .rosy field, a .map cover
+// map) gives a ParseError whose one-line message names the file and says what is wrong. Large cases (garbage, huge polygons, deep
 // glTF hierarchies) are generated in a temp folder; a fuzz-style test truncates and corrupts
 // valid files at many offsets and accepts only ParseError or a well-formed mesh.
 #include <gtest/gtest.h>
@@ -11,6 +11,8 @@
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/cover/cover_map_file.h"
+#include "core/field/rosy_file.h"
 #include "core/mesh/io/mesh_io.h"
 #include "core/mesh/primitives.h"
 #include "tests/core/io_test_files.h"
@@ -111,12 +113,19 @@ const Case kCorpus[] = {
     {"glb_empty.glb", "glb_empty.glb: file is empty"},
     {"unknown_extension.stl", "unknown mesh format '.stl': use .obj, .off, .ply, .gltf or .glb"},
     {"no_extension", "unknown mesh format '(no extension)'"},
+    // Found by fuzzing (tests/fuzz): a value quoted in the message keeps it one short line.
+    {"rosy_carriage_return_in_count.rosy", "rosy_carriage_return_in_count.rosy:1: first line must be `rosy N F`"},
+    {"rosy_long_number.rosy", ":1: N must be a whole number from 1 to 100000, got '777777777777777777777777777777'"},
 };
 
-// The message of the ParseError reading `path` throws ("" if it does not throw one).
+// The message of the ParseError reading `path` throws ("" if it does not throw one): a field
+// file (.rosy), a cover map (.map) or else a mesh.
 std::string parse_error(const std::string& path, const LoadOptions& options = {}) {
   try {
-    read_mesh(path, options);
+    const auto ext = std::filesystem::path(path).extension();
+    if (ext == ".rosy") read_rosy_file(path);
+    else if (ext == ".map") read_cover_map(path);
+    else read_mesh(path, options);
   } catch (const ParseError& e) {
     return e.what();
   }
