@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <numeric>
 
 #include "core/common/error.h"
 
@@ -69,34 +70,79 @@ SingularitySet split_singularity(const SingularitySet& s, int v, int part, int t
   return normalized(t);
 }
 
-RescaledSingularities rescale_for_n(const SingularitySet& s, int N, int new_N, int chi, int fallback_vertex) {
-  SingularitySet t;
-  long long sum = 0;
-  for (const auto& x : s) {
-    const int k = static_cast<int>(std::lround(static_cast<double>(x.k) * new_N / N));
-    t.push_back({x.vertex, k});
-    sum += k;
-  }
-  long long diff = static_cast<long long>(new_N) * chi - sum;
-  std::string note;
-  if (diff != 0) {
-    // Put the difference on the singularity whose index moves least, i.e. the one of the
-    // same sign as the difference with the largest |k| (or the fallback vertex).
-    int best = -1;
-    for (size_t i = 0; i < t.size(); ++i)
-      if ((t[i].k > 0) == (diff > 0) && (best < 0 || std::abs(t[i].k) > std::abs(t[best].k))) best = static_cast<int>(i);
-    if (best < 0) {
-      t.push_back({fallback_vertex, static_cast<int>(diff)});
-      note = "added k = " + std::to_string(diff) + " at vertex " + std::to_string(fallback_vertex);
-    } else {
-      t[best].k += static_cast<int>(diff);
-      note = "changed vertex " + std::to_string(t[best].vertex) + " by " + std::to_string(diff);
+std::string index_text(int k, int N) {
+  const int g = std::gcd(std::abs(k), N);
+  const int num = g ? k / g : 0, den = g ? N / g : 1;
+  std::string t = (num > 0 ? "+" : "") + std::to_string(num);
+  return den == 1 ? t : t + "/" + std::to_string(den);
+}
+
+namespace {
+
+// One step of `step` (+-1) on the singularity whose index error grows least; an entry
+// reaching 0 only when no other can take the step. False when none can.
+bool step_least_change(std::vector<int>& k, const std::vector<double>& exact, int step) {
+  int best = -1;
+  bool best_zeroes = true;
+  double best_error = 0;
+  for (size_t i = 0; i < k.size(); ++i) {
+    if (k[i] == 0) continue;  // removed earlier: stays removed
+    const int next = k[i] + step;
+    const bool zeroes = next == 0;
+    const double error = std::abs(next - exact[i]);
+    if (best < 0 || (best_zeroes && !zeroes) || (zeroes == best_zeroes && error < best_error - 1e-12)) {
+      best = static_cast<int>(i);
+      best_zeroes = zeroes;
+      best_error = error;
     }
   }
-  return {normalized(t), "N " + std::to_string(N) + " -> " + std::to_string(new_N) + ": indices rescaled to the nearest k/" +
-                            std::to_string(new_N) +
-                            (note.empty() ? "" : "; " + note + " so they sum to N chi = " +
-                                                     std::to_string(static_cast<long long>(new_N) * chi))};
+  if (best < 0) return false;
+  k[best] += step;
+  return true;
+}
+
+std::string changes_text(const SingularitySet& design, int design_N, const std::vector<int>& k, int new_N) {
+  std::vector<std::string> items;
+  for (size_t i = 0; i < design.size(); ++i)
+    if (static_cast<long long>(k[i]) * design_N != static_cast<long long>(design[i].k) * new_N)
+      items.push_back("vertex " + std::to_string(design[i].vertex) + ": " + index_text(design[i].k, design_N) + " -> " +
+                      (k[i] == 0 ? std::string("removed") : index_text(k[i], new_N)));
+  if (items.empty()) return "";
+  std::string list;
+  const size_t shown = std::min<size_t>(items.size(), 3);
+  for (size_t i = 0; i < shown; ++i) list += (i ? ", " : "") + items[i];
+  if (items.size() > shown) list += ", and " + std::to_string(items.size() - shown) + " more";
+  return std::to_string(items.size()) + (items.size() == 1 ? " index" : " indices") + " rounded to the nearest k/" +
+         std::to_string(new_N) + " (" + list + ")";
+}
+
+}  // namespace
+
+RescaledSingularities rescale_for_n(const SingularitySet& design, int design_N, int new_N, int chi, int fallback_vertex) {
+  std::vector<int> k;
+  std::vector<double> exact;
+  long long sum = 0;
+  for (const auto& x : design) {
+    exact.push_back(static_cast<double>(x.k) * new_N / design_N);
+    int r = static_cast<int>(std::lround(exact.back()));
+    if (r == 0) r = x.k > 0 ? 1 : -1;  // a singularity stays one where Poincare-Hopf allows
+    k.push_back(r);
+    sum += r;
+  }
+  long long diff = static_cast<long long>(new_N) * chi - sum;
+  const int step = diff > 0 ? 1 : -1;
+  while (diff != 0 && step_least_change(k, exact, step)) diff -= step;
+  SingularitySet t;
+  for (size_t i = 0; i < design.size(); ++i) t.push_back({design[i].vertex, k[i]});
+  std::string what = changes_text(design, design_N, k, new_N);
+  if (diff != 0) {
+    t.push_back({fallback_vertex, static_cast<int>(diff)});
+    what += std::string(what.empty() ? "" : "; ") + "added " + index_text(static_cast<int>(diff), new_N) + " at vertex " +
+            std::to_string(fallback_vertex);
+  }
+  if (what.empty()) what = "every index kept";
+  else what += " so that they sum to N chi = " + std::to_string(static_cast<long long>(new_N) * chi);
+  return {normalized(t), "N " + std::to_string(design_N) + " -> " + std::to_string(new_N) + ": " + what};
 }
 
 }  // namespace bcs

@@ -10,7 +10,8 @@ namespace bcs {
 namespace {
 
 bool same_mesh(const MeshSource& a, const MeshSource& b) {
-  return a.kind == b.kind && a.name == b.name && (a.kind != MeshSourceKind::primitive || a.faces == b.faces) &&
+  return a.kind == b.kind && a.name == b.name && a.repairs == b.repairs &&
+         (a.kind != MeshSourceKind::primitive || a.faces == b.faces) &&
          (a.kind != MeshSourceKind::file || a.data == b.data || (a.data && b.data && *a.data == *b.data));
 }
 
@@ -244,6 +245,10 @@ void Scene::edit(const std::function<void(SceneParams&)>& change) {
                      next.singularities != params_.singularities || next.holonomy != params_.holonomy ||
                      next.seed_face != params_.seed_face;
   if (stale && next.cut_edits == params_.cut_edits) next.cut_edits.clear();
+  // Singularities changed by anything but a change of N (set_n derives them from the
+  // design) are the user's new design.
+  if (next.N == params_.N && next.singularities != params_.singularities && next.design == params_.design)
+    next.design.reset();
   commit(std::move(next), History::record);
 }
 
@@ -251,6 +256,7 @@ void Scene::set_mesh(MeshSource source) {
   SceneParams next = params_;
   next.mesh = std::move(source);
   next.singularities.clear();
+  next.design.reset();
   next.holonomy.clear();
   next.field_mode = FieldMode::smoothest;
   next.seed_face = -1;
@@ -264,9 +270,12 @@ std::string Scene::set_n(int N) {
   std::string what_changed;
   edit([&](SceneParams& p) {
     if (p.field_mode == FieldMode::prescribed) {
-      RescaledSingularities r = rescale_for_n(p.singularities, p.N, N, input_mesh().euler_characteristic(), 0);
+      const FieldDesign design = p.design.value_or(FieldDesign{p.N, p.singularities});
+      RescaledSingularities r = rescale_for_n(design.singularities, design.N, N, input_mesh().euler_characteristic(), 0);
       p.singularities = std::move(r.singularities);
       what_changed = std::move(r.what_changed);
+      if (N == design.N) p.design.reset();
+      else p.design = design;
     }
     p.holonomy.clear();
     p.N = N;
@@ -274,11 +283,19 @@ std::string Scene::set_n(int N) {
   return what_changed;
 }
 
+std::string Scene::field_design_note() const {
+  const SceneParams& p = params_;
+  if (!p.design || p.field_mode != FieldMode::prescribed) return "";
+  return rescale_for_n(p.design->singularities, p.design->N, p.N, input_mesh().euler_characteristic(), 0).what_changed;
+}
+
 void Scene::set_field_mode(FieldMode mode) {
   edit([&](SceneParams& p) {
     if (mode == FieldMode::prescribed && p.field_mode != FieldMode::prescribed) {
-      // Continue from what the smoothest field has (its singularities, on the input mesh).
+      // Continue from what the smoothest field has (its singularities, on the input mesh):
+      // they are the design from now on.
       p.singularities = field_->analysis.singularities;
+      p.design.reset();
       p.holonomy.assign(field_->analysis.holonomy.begin(), field_->analysis.holonomy.end());
     }
     p.field_mode = mode;
@@ -300,14 +317,25 @@ void Scene::merge_singularities(int a, int b) {
 void Scene::split_singularity(int v, int part, int to) {
   edit([&](SceneParams& p) { p.singularities = bcs::split_singularity(p.singularities, v, part, to); });
 }
-void Scene::set_holonomy(int generator, std::optional<int> k) {
+std::string Scene::set_holonomy(int generator, std::optional<int> k) {
   const int ng = static_cast<int>(mesh_->generators.size());
   if (generator < 0 || generator >= ng)
     throw FieldError("generator " + std::to_string(generator) + " does not exist (this surface has " + std::to_string(ng) + ")");
+  const bool from_smoothest = params_.field_mode == FieldMode::smoothest;
   edit([&](SceneParams& p) {
+    if (from_smoothest) {
+      // The smoothest field chooses its own holonomies: continue from it as a design.
+      p.field_mode = FieldMode::prescribed;
+      p.singularities = field_->analysis.singularities;
+      p.design.reset();
+      p.holonomy.assign(field_->analysis.holonomy.begin(), field_->analysis.holonomy.end());
+    }
     p.holonomy.resize(ng);
     p.holonomy[generator] = k;
   });
+  if (!from_smoothest) return "";
+  return "switched to the designed field (the smoothest field's singularities and holonomies) to set loop " +
+         std::to_string(generator) + "'s holonomy";
 }
 void Scene::set_seed_face(int face) {
   if (face < -1 || face >= field_->mesh.num_faces()) throw CoverError("seed face " + std::to_string(face) + " does not exist");

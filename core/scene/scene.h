@@ -107,16 +107,22 @@ class Scene {
   // layer transforms carried over: they belong to the old surface).
   void set_mesh(MeshSource source);
 
-  // Field edits (vertex ids of the input mesh). set_n returns what it did to the
-  // singularities ("N 2 -> 4: indices rescaled ..."; empty for the smoothest field).
+  // Field edits (vertex ids of the input mesh). set_n derives the singularities from the
+  // design (SceneParams::design, rescale_for_n: the same whatever N's came before) and
+  // returns what differs from it ("N 2 -> 3: 2 indices rounded ..."; empty for the smoothest
+  // field). field_design_note() is that line for the current N ("" when N is the design's).
   std::string set_n(int N);
+  std::string field_design_note() const;
   void set_field_mode(FieldMode mode);  // prescribed starts from the current singularities
   void add_pair(int plus, int minus);
   void move_singularity(int from, int to);
   void remove_pair(int a, int b);
   void merge_singularities(int a, int b);
   void split_singularity(int v, int part, int to);
-  void set_holonomy(int generator, std::optional<int> k);
+  // In smoothest mode a holonomy is not a choice: set_holonomy then switches to prescribed
+  // mode with the smoothest field's singularities and holonomies first, and returns a line
+  // saying so ("" otherwise).
+  std::string set_holonomy(int generator, std::optional<int> k);
   void set_seed_face(int face);
   // Cut-graph edits (ids of cover_base()): the cover is rebuilt and must keep its
   // topology (InternalError otherwise). `edit_cut_graph_at` picks the edit a click next to

@@ -16,6 +16,11 @@ std::string scene_to_json(const SceneParams& p, bool include_mesh_data) {
   if (p.mesh.kind == MeshSourceKind::primitive) m["faces"] = p.mesh.faces;
   if (p.mesh.kind == MeshSourceKind::file && include_mesh_data && p.mesh.data)
     m["data_base64"] = base64_encode(*p.mesh.data);
+  if (p.mesh.repairs != RepairOptions{}) {
+    json r = json::array();
+    for (RepairKind k : enabled_repairs(p.mesh.repairs)) r.push_back(enum_name(kRepairKindNames, k));
+    m["repairs"] = r;
+  }
   j["mesh"] = m;
   j["N"] = p.N;
   json sing = json::array();
@@ -23,6 +28,11 @@ std::string scene_to_json(const SceneParams& p, bool include_mesh_data) {
   json hol = json::array();
   for (const auto& h : p.holonomy) hol.push_back(h ? json(*h) : json(nullptr));
   j["field"] = {{"mode", enum_name(kFieldModeNames, p.field_mode)}, {"singularities", sing}, {"holonomy", hol}};
+  if (p.design) {
+    json d = json::array();
+    for (const auto& s : p.design->singularities) d.push_back({s.vertex, s.k});
+    j["field"]["design"] = {{"N", p.design->N}, {"singularities", d}};
+  }
   j["seed_face"] = p.seed_face;
   json edits = json::array();
   for (const auto& e : p.cut_edits)
@@ -47,6 +57,17 @@ T get(const json& j, const char* key, const std::string& where) {
   }
 }
 
+SingularitySet singularities_from_json(const json& list, const std::string& where) {
+  if (!list.is_array()) throw Error("scene: " + where + " must be an array of [vertex, k] pairs");
+  SingularitySet out;
+  for (const auto& s : list) {
+    if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() || !s[1].is_number_integer())
+      throw Error("scene: " + where + " entries must be [vertex, k] pairs of integers");
+    out.push_back({s[0].get<int>(), s[1].get<int>()});
+  }
+  return normalized(out);
+}
+
 }  // namespace
 
 SceneParams scene_from_json(const std::string& text) {
@@ -63,16 +84,27 @@ SceneParams scene_from_json(const std::string& text) {
     if (!m.contains("data_base64")) throw Error("scene: the mesh file \"" + p.mesh.name + "\" is not in the scene (open the file again)");
     p.mesh.data = std::make_shared<const std::string>(base64_decode(get<std::string>(m, "data_base64", "mesh")));
   }
+  if (m.contains("repairs")) {
+    const json r = m.at("repairs");
+    if (!r.is_array()) throw Error("scene: mesh.repairs must be an array of repair names");
+    for (const auto& k : r) {
+      if (!k.is_string()) throw Error("scene: mesh.repairs entries must be repair names");
+      repair_enabled(p.mesh.repairs, parse_enum(kRepairKindNames, k.get<std::string>(), "scene: mesh.repairs entry")) = true;
+    }
+  }
   p.N = get<int>(j, "N", "scene");
   check_rosy_n(p.N);
   const json f = get<json>(j, "field", "scene");
   p.field_mode = parse_enum(kFieldModeNames, get<std::string>(f, "mode", "field"), "scene: field.mode");
-  for (const auto& s : get<json>(f, "singularities", "field")) {
-    if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() || !s[1].is_number_integer())
-      throw Error("scene: field.singularities entries must be [vertex, k] pairs of integers");
-    p.singularities.push_back({s[0].get<int>(), s[1].get<int>()});
+  p.singularities = singularities_from_json(get<json>(f, "singularities", "field"), "field.singularities");
+  if (f.contains("design")) {
+    const json d = get<json>(f, "design", "field");
+    FieldDesign design;
+    design.N = get<int>(d, "N", "field.design");
+    check_rosy_n(design.N);
+    design.singularities = singularities_from_json(get<json>(d, "singularities", "field.design"), "field.design.singularities");
+    p.design = std::move(design);
   }
-  p.singularities = normalized(p.singularities);
   if (f.contains("holonomy"))
     for (const auto& h : f.at("holonomy")) {
       if (h.is_null()) p.holonomy.push_back(std::nullopt);

@@ -12,6 +12,7 @@
 #include "core/common/enum_names.h"
 #include "core/cover/edit_cut_graph.h"
 #include "core/field/singularity_edits.h"
+#include "core/mesh/repair/repair.h"
 #include "core/mesh/triangle_soup.h"
 #include "core/realize/layer_transform.h"
 #include "core/realize/realization.h"
@@ -33,6 +34,8 @@ struct MeshSource {
   // for a file; for a sample only kept in memory (for undo), since the app can fetch the
   // sample again by name. Unused for a primitive.
   std::shared_ptr<const std::string> data;
+  // Repairs run on the soup as read (a page's "Fill 1 hole and open"; apply_repairs' order).
+  RepairOptions repairs;
 };
 
 enum class FieldMode {
@@ -44,11 +47,23 @@ inline constexpr EnumName<FieldMode> kFieldModeNames[] = {
     {FieldMode::smoothest, "smoothest"},
 };
 
+// The singularities as the user placed them and the N they were placed at. A change of N
+// derives SceneParams::singularities from it (rescale_for_n), so the field after any sequence
+// of N changes depends only on the design and the last N.
+struct FieldDesign {
+  int N = 2;
+  SingularitySet singularities;
+  friend bool operator==(const FieldDesign&, const FieldDesign&) = default;
+};
+
 struct SceneParams {
   MeshSource mesh;
   int N = 2;
   FieldMode field_mode = FieldMode::prescribed;
   SingularitySet singularities;           // prescribed mode (vertex ids of the input mesh)
+  // Set while N differs from the N the singularities were placed at (Scene::set_n); any other
+  // change of the singularities makes them the design again and drops it (Scene::edit).
+  std::optional<FieldDesign> design;
   std::vector<std::optional<int>> holonomy;  // per generator; empty entry = smoothest choice
   int seed_face = -1;                     // -1: automatic (farthest from singularities)
   // Cut-graph edits, replayed in order on the grown cut graph; ids of the cover base (the

@@ -24,6 +24,7 @@ std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src) {
     st->soup = read_mesh_from_memory(std::span<const std::uint8_t>(p, bytes->size()), mesh_format_from_path(src.name),
                                      src.name, load);
   }
+  st->repairs = apply_repairs(st->soup, src.repairs);
   return st;
 }
 

@@ -9,13 +9,15 @@
 #include "core/field/field_analysis.h"
 #include "core/field/prescribed_field.h"
 #include "core/mesh/homology.h"
+#include "core/mesh/repair/repair.h"
 #include "core/mesh/triangle_soup.h"
 #include "core/scene/scene_params.h"
 
 namespace bcs {
 
 struct MeshStage {
-  TriangleSoup soup;   // as read
+  TriangleSoup soup;   // as read, with the source's repairs applied
+  std::vector<RepairReport> repairs;  // what those repairs did
   SurfaceMesh input;   // the input mesh: the soup as a closed manifold
   std::vector<DualLoop> generators;
   std::unique_ptr<PrescribedFieldSolver> solver;  // factorised once per mesh
@@ -30,7 +32,7 @@ struct FieldStage {
 };
 
 // Mesh in steps: read the file (a sample's or file's bytes are in src.data; throws Error with
-// the reader's line, or when a sample arrives without its bytes), validate it into a closed
+// the reader's line, or when a sample arrives without its bytes) and run src.repairs, validate it into a closed
 // manifold (the validator's line), find the homology generators, then factorise the field
 // solver for about budget_ms per call (true once ready).
 std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src);

@@ -1,7 +1,10 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"
+#include "core/mesh/repair/require_closed_manifold.h"
+#include "core/realize/layer_placement.h"
 #include "core/scene/base64.h"
+#include "core/scene/cover_export.h"
 #include "core/scene/scene.h"
 
 #include <fstream>
@@ -270,11 +273,56 @@ TEST(Scene, AGestureIsOneUndoStep) {
 
 TEST(Scene, ChangingNSaysHowTheIndicesWereRescaled) {
   Scene s;  // +-1/2 on the torus
-  EXPECT_EQ(s.set_n(4), "N 2 -> 4: indices rescaled to the nearest k/4");
+  EXPECT_EQ(s.set_n(4), "N 2 -> 4: every index kept");
   EXPECT_EQ(s.params().N, 4);
+  const std::string to3 = s.set_n(3);  // from the design (N 2), not from N 4
+  EXPECT_EQ(to3.rfind("N 2 -> 3: 2 indices rounded to the nearest k/3 (vertex ", 0), 0u) << to3;
+  EXPECT_NE(to3.find(": +1/2 -> +2/3"), std::string::npos) << to3;
+  EXPECT_NE(to3.find(": -1/2 -> -2/3"), std::string::npos) << to3;
+  EXPECT_EQ(s.field_design_note(), to3);
+  EXPECT_EQ(s.set_n(2), "N 2 -> 2: every index kept");
+  EXPECT_EQ(s.field_design_note(), "");  // back at the design's N
   s.set_field_mode(FieldMode::smoothest);
   EXPECT_EQ(s.set_n(3), "");  // the smoothest field has no chosen singularities to rescale
   EXPECT_EQ(s.params().N, 3);
+}
+
+// Issue 13, defect 9: 2 -> 3 -> 4 -> 6 ended at +-5/6 (cover chi -10), 2 -> 6 at +-1/2 (chi -6).
+TEST(Scene, ChangingNDependsOnlyOnTheDesignAndTheLastN) {
+  const std::vector<std::vector<int>> paths = {{6}, {3, 4, 6}, {4, 3, 6}, {5, 2, 6}, {3, 6, 12, 6}};
+  std::optional<SceneParams> first;
+  const SingularitySet design = Scene().params().singularities;
+  for (const auto& path : paths) {
+    Scene s;
+    for (int N : path) s.set_n(N);
+    SCOPED_TRACE("path ending " + std::to_string(path.size()) + " long, first " + std::to_string(path[0]));
+    const SceneParams& p = s.params();
+    ASSERT_EQ(p.singularities.size(), 2u);
+    for (size_t i = 0; i < 2; ++i) {  // same vertices, same order, index still +-1/2
+      EXPECT_EQ(p.singularities[i].vertex, design[i].vertex);
+      EXPECT_EQ(p.singularities[i].k, 3 * design[i].k);
+    }
+    EXPECT_EQ(s.cover().report.chi_cover, -6);  // 6 x 0 - 2 (6 - gcd(3, 6))
+    ASSERT_TRUE(p.design.has_value());
+    EXPECT_EQ(p.design->N, 2);
+    EXPECT_EQ(p.design->singularities, design);
+    EXPECT_EQ(s.field_design_note(), "N 2 -> 6: every index kept");
+    if (!first) first = p;
+    EXPECT_EQ(scene_to_json(p), scene_to_json(*first));
+  }
+  // A scene file carries the design: reopened at N 3, N 6 is still the design's.
+  Scene a;
+  a.set_n(3);
+  Scene b(scene_from_json(scene_to_json(a.params())));
+  b.set_n(6);
+  EXPECT_EQ(b.params().singularities, first->singularities);
+  // Placing a singularity makes the current set the design.
+  const int v = b.params().singularities[0].vertex;
+  b.move_singularity(v, b.input_mesh().head(b.input_mesh().vertex_halfedge(v)));
+  EXPECT_FALSE(b.params().design.has_value());
+  EXPECT_EQ(b.field_design_note(), "");
+  ASSERT_TRUE(b.undo());
+  EXPECT_TRUE(b.params().design.has_value());
 }
 
 TEST(Scene, TheLayerLayoutIsWrittenAsRealizationAndTheOldLayersKeyStillReads) {
@@ -370,4 +418,83 @@ TEST(SceneJob, AJobCarriesOneEditAndTheThreeMeshesHaveTheirOwnNames) {
   EXPECT_EQ(s.field_mesh().num_faces(), s.input_mesh().num_faces());
   EXPECT_EQ(s.cover_base().num_faces() * s.params().N, s.cover().cover.mesh.num_faces());
   EXPECT_EQ(&s.cover_base(), &s.cover().safe.mesh);
+}
+
+// Issue 13, defect 6: the page offers the repair a refusal suggests, as data; the CLI keeps
+// its option in the message.
+TEST(Scene, AMeshARepairFixesIsRefusedWithThatRepairAsDataAndOpensWithIt) {
+  const std::string open_tet = "v 0 0 0\nv 1 0 0\nv 0 1 0\nv 0 0 1\nf 1 3 2\nf 1 2 4\nf 1 4 3\n";
+  Scene s;
+  const int rev = s.revision();
+  MeshSource src{MeshSourceKind::file, "open.obj", 0, std::make_shared<const std::string>(open_tet)};
+  try {
+    s.set_mesh(src);
+    FAIL() << "an open mesh was accepted";
+  } catch (const RepairableMeshError& e) {
+    EXPECT_EQ(std::string(e.what()),
+              "mesh has 1 boundary loop (3 edges): branched covers need a closed surface; add --fill-holes");
+    EXPECT_EQ(e.problem.what, "mesh has 1 boundary loop (3 edges): branched covers need a closed surface");
+    ASSERT_TRUE(e.problem.repair.has_value());
+    EXPECT_EQ(*e.problem.repair, RepairKind::fill_holes);
+    EXPECT_EQ(e.problem.repair_label, "Fill 1 hole and open");
+    repair_enabled(src.repairs, *e.problem.repair) = true;
+  }
+  EXPECT_EQ(s.revision(), rev);  // refused: the scene stays
+  s.set_mesh(src);
+  EXPECT_EQ(s.input_mesh().num_faces(), 4);
+  EXPECT_EQ(s.input_mesh().euler_characteristic(), 2);
+  ASSERT_EQ(s.mesh().repairs.size(), 1u);
+  EXPECT_EQ(s.mesh().repairs[0].name, "fill-holes");
+  const std::string json = scene_to_json(s.params());
+  EXPECT_NE(json.find(R"("repairs":["fill-holes"])"), std::string::npos) << json;
+  EXPECT_TRUE(scene_from_json(json).mesh.repairs.fill_holes);
+}
+
+// Issue 13, defect 10: the cover file "as shown" carries the layout on screen.
+TEST(Scene, TheCoverSoupAsShownIsPlacedByTheLayerLayoutAndExactIsColocated) {
+  Scene s;
+  s.edit([](SceneParams& p) {
+    p.realization = RealizationMode::stacked;
+    p.layer_transforms = {LayerTransform{}, LayerTransform{{1, 0, 0}, {0, 0, 0}, 1}};
+  });
+  const BranchedCover& c = s.cover().cover;
+  const SurfaceMesh& base = s.cover_base();
+  const TriangleSoup exact = scene_cover_soup(s, CoverPositions::exact);
+  const TriangleSoup shown = scene_cover_soup(s, CoverPositions::shown);
+  EXPECT_EQ(exact.triangles, c.mesh.triangles());
+  EXPECT_EQ(shown.triangles, c.mesh.triangles());
+  const double spacing = layout_spacing_radii(RealizationMode::stacked, 0) * bounds_of(base.positions()).radius;
+  EXPECT_EQ(spacing, 1.5 * bounds_of(base.positions()).radius);
+  const VertexLayers layers = vertex_layers(c);
+  int checked[2] = {0, 0};
+  for (int v = 0; v < c.mesh.num_vertices(); ++v) {
+    const Vec3 b = base.position(c.base_vertex[v]);
+    EXPECT_LT((exact.positions[v] - b).norm(), 1e-12);
+    if (layers.count(v) != 1) continue;  // stitched vertices sit at the mean of their layers
+    const int l = layers.layers[layers.first[v]];
+    const Vec3 expected = b + Vec3(l == 1 ? 1 : 0, 0, (l - 0.5) * spacing);
+    EXPECT_LT((shown.positions[v] - expected).norm(), 1e-9) << v;
+    ++checked[l];
+  }
+  EXPECT_GT(checked[0], 100);
+  EXPECT_GT(checked[1], 100);
+}
+
+// Issue 13, defect 7: a holonomy change in smoothest mode did nothing and said nothing.
+TEST(Scene, SettingAHolonomyInSmoothestModeContinuesAsADesignAndSaysSo) {
+  Scene s;
+  s.set_field_mode(FieldMode::smoothest);
+  const FieldAnalysis before = s.field().analysis;
+  ASSERT_EQ(before.holonomy.size(), 2u);
+  const int target = (before.holonomy[0] + 1) % s.params().N;
+  const std::string note = s.set_holonomy(0, target);
+  EXPECT_EQ(note, "switched to the designed field (the smoothest field's singularities and holonomies) to set loop 0's holonomy");
+  EXPECT_EQ(s.params().field_mode, FieldMode::prescribed);
+  EXPECT_EQ(s.params().singularities, before.singularities);
+  EXPECT_EQ(s.field().analysis.holonomy[0], target);
+  EXPECT_EQ(s.field().analysis.holonomy[1], before.holonomy[1]);
+  EXPECT_EQ(s.set_holonomy(0, before.holonomy[0]), "");  // already designed: nothing to say
+  ASSERT_TRUE(s.undo());
+  ASSERT_TRUE(s.undo());  // one step back to the smoothest field
+  EXPECT_EQ(s.params().field_mode, FieldMode::smoothest);
 }

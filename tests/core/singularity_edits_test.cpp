@@ -41,10 +41,34 @@ TEST(SingularityEdits, ChangingNRescalesAndSaysWhat) {
   const RescaledSingularities s = rescale_for_n({{1, 1}, {2, 1}, {3, 1}, {4, 1}}, 2, 4, 2, 0);
   EXPECT_EQ(sum_k(s.singularities), 8);
   EXPECT_EQ(s.singularities, (SingularitySet{{1, 2}, {2, 2}, {3, 2}, {4, 2}}));
-  EXPECT_EQ(s.what_changed, "N 2 -> 4: indices rescaled to the nearest k/4");
-  const RescaledSingularities t = rescale_for_n({{1, 1}, {2, 1}, {3, 1}, {4, 1}}, 4, 3, 2, 0);  // 4/4 -> k'=1 each: sum 4, need 6
-  EXPECT_EQ(sum_k(t.singularities), 6);
-  EXPECT_NE(t.what_changed.find("sum to N chi = 6"), std::string::npos) << t.what_changed;
+  EXPECT_EQ(s.what_changed, "N 2 -> 4: every index kept");
+  // 1/4 each -> 1/3 each sums to 4, not 6: the two steps go to the first two (ties).
+  const RescaledSingularities t = rescale_for_n({{1, 1}, {2, 1}, {3, 1}, {4, 1}}, 4, 3, 2, 0);
+  EXPECT_EQ(t.singularities, (SingularitySet{{1, 2}, {2, 2}, {3, 1}, {4, 1}}));
+  EXPECT_EQ(t.what_changed,
+            "N 4 -> 3: 4 indices rounded to the nearest k/3 (vertex 1: +1/4 -> +2/3, vertex 2: +1/4 -> +2/3, "
+            "vertex 3: +1/4 -> +1/3, and 1 more) so that they sum to N chi = 6");
+  EXPECT_EQ(index_text(-3, 6), "-1/2");
+  EXPECT_EQ(index_text(4, 2), "+2");
+}
+
+TEST(SingularityEdits, ChangingNKeepsEverySingularityUnlessPoincareHopfForbids) {
+  // +-1/4 on a torus to N = 2: nearest is 0, but each stays a singularity (+-1/2).
+  const RescaledSingularities a = rescale_for_n({{3, 1}, {8, -1}}, 4, 2, 0, 0);
+  EXPECT_EQ(a.singularities, (SingularitySet{{3, 1}, {8, -1}}));
+  EXPECT_EQ(a.what_changed,
+            "N 4 -> 2: 2 indices rounded to the nearest k/2 (vertex 3: +1/4 -> +1/2, vertex 8: -1/4 -> -1/2) "
+            "so that they sum to N chi = 0");
+  // Twelve +1/6 on a sphere to N = 2: sum k' must be 4, so 8 of them must go (the first ones).
+  SingularitySet twelve;
+  for (int v = 0; v < 12; ++v) twelve.push_back({v, 1});
+  const RescaledSingularities b = rescale_for_n(twelve, 6, 2, 2, 0);
+  EXPECT_EQ(b.singularities, (SingularitySet{{8, 1}, {9, 1}, {10, 1}, {11, 1}}));
+  EXPECT_NE(b.what_changed.find("12 indices rounded"), std::string::npos) << b.what_changed;
+  EXPECT_NE(b.what_changed.find("vertex 0: +1/6 -> removed"), std::string::npos) << b.what_changed;
+  // The round trip to the design's N gives the design back exactly.
+  EXPECT_EQ(rescale_for_n(twelve, 6, 6, 2, 0).singularities, twelve);
+  EXPECT_EQ(rescale_for_n(twelve, 6, 6, 2, 0).what_changed, "N 6 -> 6: every index kept");
 }
 
 TEST(SingularityEdits, RandomEditSequencesKeepPrescribedSetAndPoincareHopf) {

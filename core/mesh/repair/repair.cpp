@@ -2,6 +2,25 @@
 
 namespace bcs {
 
+bool& repair_enabled(RepairOptions& o, RepairKind kind) {
+  switch (kind) {
+    case RepairKind::orient: return o.orient;
+    case RepairKind::fill_holes: return o.fill_holes;
+    case RepairKind::remove_degenerate: return o.remove_degenerate;
+    case RepairKind::drop_unused: return o.drop_unused;
+    case RepairKind::largest_component: return o.largest_component;
+  }
+  return o.orient;  // unreachable: every kind is listed
+}
+
+std::vector<RepairKind> enabled_repairs(const RepairOptions& options) {
+  RepairOptions o = options;
+  std::vector<RepairKind> out;
+  for (const auto& entry : kRepairKindNames)
+    if (repair_enabled(o, entry.value)) out.push_back(entry.value);
+  return out;
+}
+
 std::vector<RepairReport> apply_repairs(TriangleSoup& soup, const RepairOptions& o) {
   std::vector<RepairReport> done;
   if (o.remove_degenerate) done.push_back(remove_degenerate_faces(soup));

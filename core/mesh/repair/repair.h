@@ -9,6 +9,7 @@
 #include <string>
 #include <vector>
 
+#include "core/common/enum_names.h"
 #include "core/mesh/triangle_soup.h"
 
 namespace bcs {
@@ -46,7 +47,22 @@ RepairReport keep_largest_component(TriangleSoup& soup);
 struct RepairOptions {
   bool orient = false, fill_holes = false, remove_degenerate = false, drop_unused = false,
        largest_component = false;
+  friend bool operator==(const RepairOptions&, const RepairOptions&) = default;
 };
+
+// One repair as data (a problem's suggested fix, a scene's list of repairs); the names are
+// the CLI's option names without the dashes.
+enum class RepairKind { orient, fill_holes, remove_degenerate, drop_unused, largest_component };
+inline constexpr EnumName<RepairKind> kRepairKindNames[] = {
+    {RepairKind::orient, "orient"},
+    {RepairKind::fill_holes, "fill-holes"},
+    {RepairKind::remove_degenerate, "remove-degenerate"},
+    {RepairKind::drop_unused, "drop-unused"},
+    {RepairKind::largest_component, "largest-component"},
+};
+bool& repair_enabled(RepairOptions& options, RepairKind kind);
+// The repairs `options` turns on, in kRepairKindNames order.
+std::vector<RepairKind> enabled_repairs(const RepairOptions& options);
 
 // In this order: remove degenerate, orient, fill holes (then orient again, so the filled
 // surface is outward), largest component, drop unused. Returns a report per repair that ran.
