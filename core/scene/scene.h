@@ -42,6 +42,9 @@ class SceneJob {
   std::string step_name() const;
   double progress() const;  // 0 .. 1
   int steps_run() const { return steps_run_; }
+  // The parameters the scene gets when the job is finished (e.g. the mesh source a failed
+  // load tried, for a page to offer the repair the refusal names).
+  const SceneParams& target() const { return next_; }
 
  private:
   friend class Scene;

@@ -5,16 +5,23 @@ import { forwardInput } from './input.js';
 import { sceneMethods } from './scene_bridge.js';
 
 // `options` (optional): { floatTargets: false } runs the app as if the browser lacked float
-// render targets (to see the translucency fallback).
-export function startApp({ canvas, showMessage = (text) => console.error(text), appUrl = new URL('../app.js', import.meta.url).href, options = {} }) {
+// render targets (to see the translucency fallback). showMessage(text, {repair, note}) shows
+// the app's messages: an error, with `repair` ({label, run}) when a repair fixes it, or a
+// `note` saying what an edit did; hideMessage() is called when an edit succeeds (a message
+// lives until then or until dismissed).
+export function startApp({ canvas, showMessage = (text) => console.error(text), hideMessage = () => {},
+                           appUrl = new URL('../app.js', import.meta.url).href, options = {} }) {
   let app = null;
   let frames = 0;
   let waiters = [];
   let grabs = [];  // screenshot requests, served right after the next frame is drawn
   const frameListeners = new Set();
 
-  const frameDrawn = (n) => {
+  let surfaceMarked = false;
+  const frameDrawn = (n, surfaces) => {
     frames = n;
+    // For the first-frame benchmark and test: the first frame with a surface in it.
+    if (!surfaceMarked && surfaces > 0) { surfaceMarked = true; performance.mark('bcs-first-surface'); }
     waiters = waiters.filter((w) => (n >= w.target ? (w.resolve(n), false) : true));
     frameListeners.forEach((fn) => fn(n));
     // The drawing buffer is readable only until the browser presents it (no
@@ -41,6 +48,18 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
     call('requestFrames', { n: count });
   });
 
+  // The wasm compiles while app.js and the page's modules still load: streaming compilation
+  // (application/wasm) of the bytes as they arrive, instead of after app.js has run.
+  const compiled = WebAssembly.compileStreaming(fetch(new URL('app.wasm', appUrl), { credentials: 'same-origin' }));
+  compiled.catch(() => {});  // reported by the factory below
+  let compileFailed;
+  const compileFailure = new Promise((_, reject) => { compileFailed = reject; });
+  const instantiateWasm = (imports, receiveInstance) => {
+    compiled.then((module) => WebAssembly.instantiate(module, imports).then((instance) => receiveInstance(instance, module)))
+      .catch((e) => compileFailed(e));
+    return {};  // asynchronous: receiveInstance gets the exports
+  };
+
   const ready = (async () => {
     let factory;
     try {
@@ -49,17 +68,25 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
       throw new Error(`cannot load the app (${appUrl}): ${e.message}`);
     }
     let aborted = null;
-    app = await factory({
+    performance.mark('bcs-app-imported');  // for the first-frame benchmark: app.js is here
+    app = await Promise.race([compileFailure, factory({
+      instantiateWasm,
+      // For the first-frame benchmark: the wasm is instantiated, main() (the App) comes next.
+      onRuntimeInitialized: () => performance.mark('bcs-wasm-instantiated'),
       canvas,
       bcsOptions: options,
       onFrameDrawn: frameDrawn,
-      onAppError: showMessage,
+      onAppError: (text, repairLabel) => showMessage(text, repairLabel
+        ? { repair: { label: repairLabel, run: () => bridge.applyRepair() } } : {}),
+      onAppNote: (text) => showMessage(text, { note: true }),
+      onAppEditDone: () => hideMessage(),
       onAbort: (what) => { aborted = String(what); },
       print: (text) => console.log(text),
       printErr: (text) => console.error(text),
-    }).catch((e) => {
+    })]).catch((e) => {
       throw new Error(`the app could not start: ${aborted || e.message || e}`);
     });
+    performance.mark('bcs-app-started');  // the wasm compiled, main() ran (the App exists)
     call('state');  // throws when the app could not create its WebGL2 view
     canvas.addEventListener('webglcontextlost', (e) => {
       e.preventDefault();
@@ -70,7 +97,7 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
   })();
   ready.catch((e) => showMessage(e.message));
 
-  return {
+  const bridge = {
     ready,
     state: () => call('state'),
     waitFrames,
@@ -101,4 +128,5 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
     ...sceneMethods(call, () => app, waitFrames),
     call,
   };
+  return bridge;
 }

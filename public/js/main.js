@@ -8,12 +8,32 @@ import { setupScenePage } from './scene_page.js';
 const status = document.getElementById('status');
 const box = document.getElementById('message');
 const text = document.getElementById('message-text');
+const actions = document.getElementById('message-actions');
 
-function showMessage(message) {
+// One message at a time, until the next successful edit (the app calls hideMessage) or until
+// dismissed. `repair` ({label, run}) adds a button that runs the repair the message names;
+// `note` shows it as information rather than an error. The same text again (a caller
+// repeating the app's own refusal) keeps the button the app offered.
+function showMessage(message, { repair = null, note = false } = {}) {
+  if (!box.hidden && text.textContent === message && !repair) return;
   text.textContent = message;
+  box.classList.toggle('note', note);
+  actions.replaceChildren();
+  if (repair) {
+    const b = Object.assign(document.createElement('button'), { type: 'button', className: 'repair', textContent: repair.label });
+    b.addEventListener('click', async () => {
+      b.disabled = true;
+      try { await repair.run(); } catch (e) { showMessage(e.message); }
+    });
+    actions.append(b);
+  }
   box.hidden = false;
 }
-document.getElementById('message-close').addEventListener('click', () => { box.hidden = true; });
+function hideMessage() {
+  box.hidden = true;
+  actions.replaceChildren();
+}
+document.getElementById('message-close').addEventListener('click', hideMessage);
 
 // ?floatTargets=0 shows the app as a browser without float render targets sees it.
 const params = new URLSearchParams(location.search);
@@ -23,7 +43,7 @@ const explorer = ['explore', 'scene', 'shell', 'floatTargets'].some((k) => param
 // first one read while the wasm is fetched and compiled (index.html preloads app.js), not
 // after the app's start has held the page for a while.
 const lessonPage = explorer ? null : await import('./lessons/lesson_page.js').then((m) => m.loadLessons(params), (e) => e);
-const bcs = startApp({ canvas: document.getElementById('canvas'), showMessage, options });
+const bcs = startApp({ canvas: document.getElementById('canvas'), showMessage, hideMessage, options });
 window.bcs = bcs;
 document.body.classList.toggle('explorer-mode', explorer);
 setupScenePage(bcs, showMessage, params, { controls: explorer });

@@ -54,13 +54,19 @@ export function setupScenePage(bcs, showMessage, params, { controls = true } = {
     download('bcs.png', Uint8Array.from(atob(url.split(',')[1]), (c) => c.charCodeAt(0)), 'image/png');
   }));
   button(out, 'cover .glb', 'save-glb', guard(() => download('cover.glb', bcs.coverGlb(), 'model/gltf-binary')));
-  button(out, 'cover .obj', 'save-obj', guard(() => download('cover.obj', bcs.coverObj(), 'text/plain')));
+  // The cover .obj as shown on screen (the layer layout's positions) by default; the exact
+  // one keeps every lift at its base vertex (the topology over the base's geometry).
+  const obj = button(out, 'cover .obj', 'save-obj', guard(() => download('cover.obj', bcs.coverObj('as-shown'), 'text/plain')));
+  obj.title = 'The cover as shown: its layers where the view puts them';
+  const exact = button(out, 'cover .obj (exact, colocated)', 'save-obj-exact',
+    guard(() => download('cover_exact.obj', bcs.coverObj('exact'), 'text/plain')));
+  exact.title = 'The cover with every lift at its base vertex: the exact topology over the base';
   button(out, 'scene .json', 'save-json', guard(() => download('scene.json', bcs.sceneJson(true), 'application/json')));
   button(out, 'link', 'scene-link', guard(async () => {
     const url = bcs.sceneUrl();
     history.replaceState(null, '', url);
     await navigator.clipboard?.writeText(url).catch(() => {});
-    showMessage('The address bar now holds a link to this scene.');
+    showMessage('The address bar now holds a link to this scene.', { note: true });
   }));
   box.append(out);
   const sceneInput = Object.assign(document.createElement('input'), { type: 'file', id: 'scene-file', accept: '.json' });
