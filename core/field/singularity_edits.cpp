@@ -140,9 +140,10 @@ RescaledSingularities rescale_for_n(const SingularitySet& design, int design_N, 
     what += std::string(what.empty() ? "" : "; ") + "added " + index_text(static_cast<int>(diff), new_N) + " at vertex " +
             std::to_string(fallback_vertex);
   }
-  if (what.empty()) what = "every index kept";
+  const bool as_designed = what.empty();
+  if (as_designed) what = "every index kept";
   else what += " so that they sum to N chi = " + std::to_string(static_cast<long long>(new_N) * chi);
-  return {normalized(t), "N " + std::to_string(design_N) + " -> " + std::to_string(new_N) + ": " + what};
+  return {normalized(t), "N " + std::to_string(design_N) + " -> " + std::to_string(new_N) + ": " + what, as_designed};
 }
 
 }  // namespace bcs

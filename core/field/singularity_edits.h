@@ -39,6 +39,7 @@ SingularitySet split_singularity(const SingularitySet& s, int v, int part, int t
 struct RescaledSingularities {
   SingularitySet singularities;
   std::string what_changed;
+  bool exact = true;  // every index as designed ("every index kept")
 };
 RescaledSingularities rescale_for_n(const SingularitySet& design, int design_N, int new_N, int chi, int fallback_vertex);
 // "+1/2", "-2/3", "+1": the index k/N, reduced.

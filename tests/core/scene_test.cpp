@@ -211,7 +211,10 @@ TEST(SceneJob, StagedEditsRunInStepsAndCommitLikeTheDirectOnes) {
   EXPECT_GE(job->steps_run(), 1 + 2 + 4);
   EXPECT_NE(std::find_if(stages.begin(), stages.end(), [](const std::string& s) { return s.find("iteration 2") != std::string::npos; }),
             stages.end());
-  EXPECT_EQ(stages.back(), "verifying the cover: lifted indices");
+  // The cover's last step, then the realization's (colocated: the layers placed).
+  ASSERT_GE(stages.size(), 2u);
+  EXPECT_EQ(stages[stages.size() - 2], "verifying the cover: lifted indices");
+  EXPECT_EQ(stages.back(), "placing the realization");
   staged.finish(*job);
   EXPECT_EQ(staged.params().field_mode, FieldMode::smoothest);
   EXPECT_EQ(staged.field().field.angle, direct.field().field.angle);
@@ -280,7 +283,9 @@ TEST(Scene, ChangingNSaysHowTheIndicesWereRescaled) {
   EXPECT_NE(to3.find(": +1/2 -> +2/3"), std::string::npos) << to3;
   EXPECT_NE(to3.find(": -1/2 -> -2/3"), std::string::npos) << to3;
   EXPECT_EQ(s.field_design_note(), to3);
+  EXPECT_EQ(s.last_note(), to3);  // rounded: the page says so
   EXPECT_EQ(s.set_n(2), "N 2 -> 2: every index kept");
+  EXPECT_EQ(s.last_note(), "");  // nothing rounded: nothing to say
   EXPECT_EQ(s.field_design_note(), "");  // back at the design's N
   s.set_field_mode(FieldMode::smoothest);
   EXPECT_EQ(s.set_n(3), "");  // the smoothest field has no chosen singularities to rescale
@@ -367,11 +372,11 @@ TEST(Scene, ModeNamesOutsideTheirTablesAreRefusedWithTheAcceptedOnes) {
   };
   const std::string head = R"({"schema":1,"mesh":{"kind":"primitive","name":"torus","faces":1200},"N":2,)";
   const std::string smoothest = R"("field":{"mode":"smoothest","singularities":[]})";
-  // Laplacian and tubes are realization modes, but a scene does not compute them yet.
-  EXPECT_EQ(message(head + smoothest + R"(,"realization":{"mode":"laplacian"}})"),
-            "scene: realization.mode must be colocated or stacked, got 'laplacian'");
-  EXPECT_EQ(message(head + smoothest + R"(,"layers":{"mode":"tubes"}})"),
-            "scene: layers.mode must be colocated or stacked, got 'tubes'");
+  // Every realization mode reads, from the realization key and the older layers key.
+  EXPECT_EQ(message(head + smoothest + R"(,"realization":{"mode":"laplacian"}})"), "accepted");
+  EXPECT_EQ(scene_from_json(head + smoothest + R"(,"layers":{"mode":"tubes"}})").realization, RealizationMode::tubes);
+  EXPECT_EQ(message(head + smoothest + R"(,"layers":{"mode":"exploded"}})"),
+            "scene: layers.mode must be colocated, stacked, laplacian or tubes, got 'exploded'");
   EXPECT_EQ(message(head + R"("field":{"mode":"designed","singularities":[]}})"),
             "scene: field.mode must be prescribed or smoothest, got 'designed'");
   EXPECT_EQ(message(head + smoothest + R"(,"cut_edits":[["edgeByTwo",1,2]]})"),
@@ -463,7 +468,7 @@ TEST(Scene, TheCoverSoupAsShownIsPlacedByTheLayerLayoutAndExactIsColocated) {
   const TriangleSoup shown = scene_cover_soup(s, CoverPositions::shown);
   EXPECT_EQ(exact.triangles, c.mesh.triangles());
   EXPECT_EQ(shown.triangles, c.mesh.triangles());
-  const double spacing = layout_spacing_radii(RealizationMode::stacked, 0) * bounds_of(base.positions()).radius;
+  const double spacing = layer_spacing_radii(RealizationMode::stacked, 0) * bounds_of(base.positions()).radius;
   EXPECT_EQ(spacing, 1.5 * bounds_of(base.positions()).radius);
   const VertexLayers layers = vertex_layers(c);
   int checked[2] = {0, 0};
@@ -489,6 +494,7 @@ TEST(Scene, SettingAHolonomyInSmoothestModeContinuesAsADesignAndSaysSo) {
   const int target = (before.holonomy[0] + 1) % s.params().N;
   const std::string note = s.set_holonomy(0, target);
   EXPECT_EQ(note, "switched to the designed field (the smoothest field's singularities and holonomies) to set loop 0's holonomy");
+  EXPECT_EQ(s.last_note(), note);
   EXPECT_EQ(s.params().field_mode, FieldMode::prescribed);
   EXPECT_EQ(s.params().singularities, before.singularities);
   EXPECT_EQ(s.field().analysis.holonomy[0], target);
