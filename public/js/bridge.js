@@ -4,6 +4,22 @@
 import { forwardInput } from './input.js';
 import { sceneMethods } from './scene_bridge.js';
 
+// The wasm compiles while app.js and the page's modules still load: streaming compilation
+// (application/wasm) of the bytes as they arrive, instead of after app.js has run. Returns
+// the factory's instantiateWasm hook and a promise that rejects if compiling fails.
+function compileEarly(appUrl) {
+  const compiled = WebAssembly.compileStreaming(fetch(new URL('app.wasm', appUrl), { credentials: 'same-origin' }));
+  compiled.catch(() => {});  // reported through compileFailure
+  let failed;
+  const compileFailure = new Promise((_, reject) => { failed = reject; });
+  const instantiateWasm = (imports, receiveInstance) => {
+    compiled.then((module) => WebAssembly.instantiate(module, imports).then((instance) => receiveInstance(instance, module)))
+      .catch((e) => failed(e));
+    return {};  // asynchronous: receiveInstance gets the exports
+  };
+  return { instantiateWasm, compileFailure };
+}
+
 // `options` (optional): { floatTargets: false } runs the app as if the browser lacked float
 // render targets (to see the translucency fallback). showMessage(text, {repair, note}) shows
 // the app's messages: an error, with `repair` ({label, run}) when a repair fixes it, or a
@@ -48,18 +64,12 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
     call('requestFrames', { n: count });
   });
 
-  // The wasm compiles while app.js and the page's modules still load: streaming compilation
-  // (application/wasm) of the bytes as they arrive, instead of after app.js has run.
-  const compiled = WebAssembly.compileStreaming(fetch(new URL('app.wasm', appUrl), { credentials: 'same-origin' }));
-  compiled.catch(() => {});  // reported by the factory below
-  let compileFailed;
-  const compileFailure = new Promise((_, reject) => { compileFailed = reject; });
-  const instantiateWasm = (imports, receiveInstance) => {
-    compiled.then((module) => WebAssembly.instantiate(module, imports).then((instance) => receiveInstance(instance, module)))
-      .catch((e) => compileFailed(e));
-    return {};  // asynchronous: receiveInstance gets the exports
-  };
+  const { instantiateWasm, compileFailure } = compileEarly(appUrl);
 
+  // `started`: the app exists (calls work) but has not drawn its first frames yet.
+  let appStarted, appFailed;
+  const started = new Promise((resolve, reject) => { appStarted = resolve; appFailed = reject; });
+  started.catch(() => {});  // `ready` reports it
   const ready = (async () => {
     let factory;
     try {
@@ -87,18 +97,20 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
       throw new Error(`the app could not start: ${aborted || e.message || e}`);
     });
     performance.mark('bcs-app-started');  // the wasm compiled, main() ran (the App exists)
-    call('state');  // throws when the app could not create its WebGL2 view
+    call('meshes');  // throws when the app could not create its WebGL2 view (state() would make the scene)
     canvas.addEventListener('webglcontextlost', (e) => {
       e.preventDefault();
       showMessage('The 3D view lost its graphics context (the GPU was reset or is out of memory): reload the page.');
     });
     forwardInput(canvas, app);
+    appStarted();
     await waitFrames(3);  // Dear ImGui shows its windows from the second frame on
   })();
-  ready.catch((e) => showMessage(e.message));
+  ready.catch((e) => { appFailed(e); showMessage(e.message); });
 
   const bridge = {
     ready,
+    started,
     state: () => call('state'),
     waitFrames,
     // fn(frames) after every frame drawn (the app draws on demand); returns the unsubscribe.

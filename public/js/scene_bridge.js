@@ -128,7 +128,12 @@ export function sceneMethods(call, getApp, waitFrames) {
       try { return await loadSceneJson(text); } catch (e) { throw new Error(`the scene in this link is broken (${e.message}): showing the default scene`); }
     },
     coverGlb: () => new Uint8Array(getApp().sceneCoverGlb()),
-    coverObj: () => call('coverObj'),
+    // 'as-shown' (default: the positions on screen, the realization's) or 'exact' (colocated).
+    coverObj: (positions = 'as-shown') => call('coverObj', { positions }),
+    // Runs the repair the last refused mesh offers (the message's button), staged like a load.
+    applyRepair: () => working('repairing the mesh', () => { call('applyRepair'); return untilJobDone(); }),
+    // Cover layers coloured by 'layer' (each its own) or by 'component' (one colour per component).
+    setColourBy: (by) => call('setColourBy', { by }),
   };
   return scene;
 }

@@ -86,14 +86,19 @@ export function setupScenePage(bcs, showMessage, params, { controls = true } = {
     else openFile(file);
   });
 
-  bcs.sceneReady = bcs.ready.then(async () => {
-    if (params.get('shell') === '1') return;  // the bare rendering shell (no scene)
+  // The scene is computed after the app's first frame (a surface on screen first), while
+  // `ready` waits for its frames; those frames then already show it.
+  bcs.sceneReady = bcs.started.then(async () => {
+    if (params.get('shell') === '1') return bcs.ready;  // the bare rendering shell (no scene)
+    await bcs.waitFrames(1);
     bcs.showScene(true);
+    const shownAt = bcs.state().frames;
     const s = params.get('scene');
     if (s !== null) {
       try { await bcs.openSceneParam(s); } catch (e) { showMessage(e.message); }
     }
-    await bcs.waitFrames(1);
+    await bcs.ready;
+    if (bcs.state().frames <= shownAt || s !== null) await bcs.waitFrames(1);
     performance.mark('bcs-scene-shown');  // for the benchmarks: the explorer's scene is drawn
   });
 }

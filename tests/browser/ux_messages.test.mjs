@@ -72,7 +72,7 @@ test('an open mesh is offered the repair as a button, which opens it repaired (d
   assert.equal(await repair.textContent(), 'Fill 1 hole and open');
   await repair.click();
   // The repair runs as a staged load: wait for the scene the app reports.
-  await page.waitForFunction(() => window.bcs.sceneState().mesh === 'open_box.obj' && !window.bcs.sceneState().job);
+  await page.waitForFunction(() => window.bcs.sceneState().mesh.name === 'open_box.obj' && !window.bcs.sceneState().job);
   const s = await page.evaluate(() => window.bcs.sceneState());
   assert.equal(s.cover.checks.closed, true);
   assert.equal(s.inputMesh.chi, 2, 'the filled box is a sphere');

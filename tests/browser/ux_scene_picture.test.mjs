@@ -167,8 +167,13 @@ test('"colour by component" tells a connected cover from two components, and the
   // The count beside the picture.
   const label = (await scene()).componentLabel;
   assert.equal(label, 'cover: connected (1 component)');
+  await run('setPanelsVisible', true);
+  await waitFrames(page, 3);
   const items = await page.evaluate(() => window.bcs.uiItems());
-  assert.ok(items['cover components'], 'the count is drawn on the canvas');
+  const at = items['cover components'];
+  assert.ok(at, 'the count is drawn on the canvas');
+  const size = await page.evaluate(() => window.bcs.state().canvas);
+  assert.ok(at.x >= 0 && at.y >= 0 && at.x + at.w <= size.cssWidth && at.y + at.h <= size.cssHeight, `inside the canvas: ${JSON.stringify(at)}`);
   await run('setHolonomy', 0, 0);
   await waitFrames(page, 2);
   assert.equal((await scene()).componentLabel, 'cover: 2 components');

@@ -65,8 +65,8 @@ void App::set_layers(std::vector<LayerSpec> layers) {
 }
 
 std::vector<SurfaceLayer> App::surface_layers() const {
-  if (scene_.visible())
-    return scene_.layers(options_.mode != SurfaceMode::opaque, options_.opacity);
+  if (scene_visible())
+    return scene_->layers(options_.mode != SurfaceMode::opaque, options_.opacity);
   std::vector<SurfaceLayer> out;
   const bool translucent = options_.mode != SurfaceMode::opaque;
   if (layer_specs_.empty()) {
@@ -109,7 +109,7 @@ std::optional<PickResult> App::pick(float x, float y, bool focus) {
   if (!hit) return std::nullopt;
   const PickResult r = *hit;
   picked_ = r;
-  if (scene_.visible() && scene_.on_pick(r.hit.layer, r.hit.face, r.point)) focus = false;
+  if (scene_visible() && scene_->on_pick(r.hit.layer, r.hit.face, r.point)) focus = false;
   if (focus) {
     // Keep the eye where it is and turn it towards the picked point.
     const glm::vec3 eye = camera_eye(camera_);
@@ -133,7 +133,7 @@ void App::request_hover(float x, float y) {
 
 void App::end_hover() {
   hover_at_.reset();
-  scene_.clear_hover();
+  if (scene_) scene_->clear_hover();
   request_frames(2);
 }
 
@@ -142,13 +142,13 @@ void App::update_hover() {
   const glm::vec2 at = *hover_at_;
   hover_at_.reset();
   if (options_.show_panels && ui_.window_at(at.x, at.y)) {  // over a panel: nothing in the scene is hovered
-    if (scene_.picks().hover) scene_.clear_hover(), request_frames(2);
+    if (scene().picks().hover) scene().clear_hover(), request_frames(2);
     return;
   }
-  const int vertex = scene_.overlay.glyphs ? singularity_under(*this, at.x, at.y) : -1;
-  const int lift = scene_.overlay.glyphs && vertex < 0 ? ramification_under(*this, at.x, at.y) : -1;
+  const int vertex = scene().overlay.glyphs ? singularity_under(*this, at.x, at.y) : -1;
+  const int lift = scene().overlay.glyphs && vertex < 0 ? ramification_under(*this, at.x, at.y) : -1;
   const std::optional<PickResult> hit = vertex >= 0 || lift >= 0 ? std::nullopt : surface_hit(at.x, at.y);
-  if (scene_.on_hover(vertex, hit ? hit->hit.layer : -1, hit ? hit->hit.face : -1, hit ? hit->point : glm::vec3(0.0f), lift))
+  if (scene().on_hover(vertex, hit ? hit->hit.layer : -1, hit ? hit->hit.face : -1, hit ? hit->point : glm::vec3(0.0f), lift))
     request_frames(2);
 }
 
@@ -156,8 +156,8 @@ std::optional<PickResult> App::surface_hit(float x, float y) {
   const FrameView view = frame_view();
   const std::vector<SurfaceLayer> layers = surface_layers();
   const PickHit hit = pick_.pick(layers, view, static_cast<int>(x * view.pixel_ratio), static_cast<int>(y * view.pixel_ratio));
-  const auto scene_tri = scene_.visible() ? scene_.world_triangle(hit.layer, hit.face) : std::nullopt;
-  if (scene_.visible() ? !scene_tri : (hit.face < 0 || hit.face >= mesh_.num_faces())) return std::nullopt;
+  const auto scene_tri = scene_visible() ? scene_->world_triangle(hit.layer, hit.face) : std::nullopt;
+  if (scene_visible() ? !scene_tri : (hit.face < 0 || hit.face >= mesh_.num_faces())) return std::nullopt;
   glm::mat4 model(1.0f);
   for (const auto& l : layers)
     if (l.id == hit.layer) model = l.model;
@@ -180,6 +180,23 @@ std::optional<PickResult> App::surface_hit(float x, float y) {
 }
 
 void App::request_frames(int n) { pending_frames_ = std::max(pending_frames_, n); }
+
+SceneView& App::scene() const {
+  if (scene_) return *scene_;
+  App* self = const_cast<App*>(this);  // made once, on first use: only the cache changes
+  SceneJobs::Listener listener;
+  listener.error = [self](const std::string& message, const std::string& repair_label) {
+    self->last_error_ = message;
+    notify_error(message, repair_label);
+  };
+  listener.done = [](const std::string& note) {
+    notify_edit_done();
+    if (!note.empty()) notify_note(note);
+  };
+  scene_ = std::make_unique<SceneView>(std::move(listener));
+  notify_mark("bcs-scene-computed");  // the default scene (for the first-frame test and benchmark)
+  return *scene_;
+}
 
 void App::report_error(const std::string& message) {
   last_error_ = message;
@@ -239,8 +256,8 @@ nlohmann::json App::state() const {
         {"renderer", gl_.renderer()},
         {"floatRenderTargets", gl_.float_render_targets()},
         {"floatBlending", gl_.float_blending()}}},
-      {"lic", lic_.facts()},
-      {"scene", scene_state_json(scene_)},
+      {"lic", lic_.facts(scene_n())},
+      {"scene", scene_state_json(scene())},
       {"error", last_error_},
   };
 }
@@ -266,23 +283,23 @@ void App::tick(double time_ms) {
 void App::draw_frame(double time_s) {
   const CanvasSize& s = gl_.size();
   input_.viewport_height = s.css_height;
-  if (scene_.jobs().busy()) {  // a heavy edit: a few milliseconds of it per frame
-    scene_.jobs().advance();
-    request_frames(scene_.jobs().busy() ? 1 : 2);
+  if (scene_ && scene_->jobs().busy()) {  // a heavy edit: a few milliseconds of it per frame
+    scene_->jobs().advance();
+    request_frames(scene_->jobs().busy() ? 1 : 2);
   }
-  if (scene_.drag().active() && scene_.update_drag()) request_frames(2);  // the singularity follows the pointer
-  if (hover_at_ && scene_.visible()) update_hover();  // before the UI, which shows its tooltip
+  if (scene_ && scene_->drag().active() && scene_->update_drag()) request_frames(2);  // the singularity follows the pointer
+  if (hover_at_ && scene_visible()) update_hover();  // before the UI, which shows its tooltip
   // UI first: its edits (a checkbox, a new mesh) show in this very frame.
   const bool more_input = ui_.new_frame(s.css_width, s.css_height, s.pixel_ratio, time_s);
   clear_ui_items();
   update_panel_layout(s.css_width);
   if (options_.show_panels) {
     const MeshFacts shell = facts();
-    apply(draw_view_panel(options_, scene_.visible() ? nullptr : &shell, mesh_faces_, peel_.supported()));
-    draw_lic_controls(lic_.settings());
-    if (scene_.visible()) draw_scene_panels(*this);
+    apply(draw_view_panel(options_, scene_visible() ? nullptr : &shell, mesh_faces_, peel_.supported()));
+    draw_lic_controls(lic_.settings(), scene_n());
+    if (scene_visible()) draw_scene_panels(*this);
   }
-  if (scene_.visible()) draw_hover_tooltip(scene_);
+  if (scene_visible()) draw_hover_tooltip(*scene_);
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, s.width, s.height);
@@ -290,8 +307,8 @@ void App::draw_frame(double time_s) {
   glClearDepthf(1.0f);
   glDepthMask(GL_TRUE);
   glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
-  if (scene_.visible()) scene_.sync_gpu();
-  if (scene_.visible() && lic_.on()) scene_.show_lic_fields(lic_);
+  if (scene_visible()) scene_->sync_gpu();
+  if (scene_visible() && lic_.on()) scene_->show_lic_fields(lic_);
 
   const FrameView view = frame_view();
   const std::vector<SurfaceLayer> layers = surface_layers();
@@ -299,7 +316,7 @@ void App::draw_frame(double time_s) {
   style.wireframe = options_.wireframe;
   style.wire_width = options_.wire_width;
   style.silhouette = options_.silhouette;
-  if (lic_.on() && lic_.draw(mesh_, gpu_mesh_.get(), layers, view, style, time_s)) {
+  if (lic_.on() && lic_.draw(scene_visible() ? nullptr : &mesh_, gpu_mesh_.get(), layers, view, style, time_s)) {
     if (lic_.animating()) request_frames(1);
   } else switch (options_.mode) {
     case SurfaceMode::opaque: opaque_.draw(layers, view, style); break;
@@ -310,15 +327,15 @@ void App::draw_frame(double time_s) {
     case SurfaceMode::blending: blend_.draw(layers, view, style); break;
   }
 
-  if (scene_.visible()) draw_scene_overlay(scene_, overlay_, view);
+  if (scene_visible()) draw_scene_overlay(*scene_, overlay_, view);
   ui_.render();
   if (more_input) request_frames(1);
   ++frames_;
-  notify_frame_drawn(frames_);
+  notify_frame_drawn(frames_, static_cast<int>(layers.size()));
 }
 
 BoundingSphere App::scene_bounds() const {
-  if (scene_.visible()) return scene_.bounds();
+  if (scene_visible()) return scene_->bounds();
   const BoundingSphere b = gpu_mesh_ ? gpu_mesh_->bounds() : BoundingSphere{};
   if (layer_specs_.empty()) return b;
   // A sphere around every layer's copy of the surface's sphere.

@@ -75,7 +75,11 @@ class App {
   ViewOptions& options() { return options_; }
   OrbitCamera& camera() { return camera_; }
   InputRouter& input() { return input_; }
-  SceneView& scene() { return scene_; }
+  // The scene view, made on first use: its default scene is computed then (after the first
+  // frame on the app page), not while the page waits for its first picture.
+  SceneView& scene() const;
+  bool scene_visible() const { return scene_ && scene_->visible(); }
+  int scene_n() const { return scene_visible() ? scene_->scene().params().N : 0; }  // 0: the bare shell
   LicView& lic() { return lic_; }
 
  private:
@@ -94,7 +98,7 @@ class App {
   BlendPass blend_;
   PickPass pick_;
   OverlayPass overlay_;
-  SceneView scene_{[this](const std::string& m) { report_error(m); }};  // drawn when visible
+  mutable std::unique_ptr<SceneView> scene_;  // drawn when visible
   LicView lic_;  // line integral convolution of the field (replaces the surface pass when on)
   std::vector<LayerSpec> layer_specs_;
   std::optional<PickResult> picked_;

@@ -138,7 +138,7 @@ const std::map<std::string, Command>& commands() {
        }},
       {"setLic",
        [](App& a, const json& args) {
-         const json facts = a.lic().apply(args);
+         const json facts = a.lic().apply(args, a.scene_n());
          a.request_frames(2);
          return facts;
        }},

@@ -111,7 +111,7 @@ const std::map<std::string, SceneCommand>& table() {
       {"setScenePrimitive", [](App& a, SceneView& sv, const json& args) {
          const std::string name = args.at("name").get<std::string>();
          const int faces = args.value("faces", 1200);
-         return edit(a, sv, [&](Scene& s) { s.set_mesh({MeshSourceKind::primitive, name, faces, nullptr}); }, args,
+         return edit(a, sv, [&](Scene& s) { s.set_mesh({MeshSourceKind::primitive, name, faces, nullptr, {}}); }, args,
                      [ap = &a] { ap->reset_camera(); });
        }},
       {"setArrangement", [](App& a, SceneView& sv, const json& args) {
@@ -232,7 +232,20 @@ const std::map<std::string, SceneCommand>& table() {
          const glm::vec3 c = ((*tri)[0] + (*tri)[1] + (*tri)[2]) / 3.0f;
          return json{c.x, c.y, c.z};
        }},
-      {"coverObj", [](App&, SceneView& sv, const json&) { return json(obj_string(sv.cover_soup())); }},
+      {"coverObj", [](App&, SceneView& sv, const json& args) {
+         const CoverPositions positions = parse_enum(kCoverPositionsNames, args.value("positions", "as-shown"), "coverObj positions");
+         return json(obj_string(sv.cover_soup(positions)));
+       }},
+      {"applyRepair", [](App& a, SceneView& sv, const json&) {
+         if (!sv.jobs().apply_repair([ap = &a] { ap->reset_camera(); }))
+           throw Error("there is no repair to run: the last mesh opened needed none");
+         a.request_frames(2);
+         return state(sv);
+       }},
+      {"setColourBy", [](App& a, SceneView& sv, const json& args) {
+         sv.colour_by = parse_enum(kCoverColouringNames, args.at("by").get<std::string>(), "colour by");
+         return shown(a, sv);
+       }},
       {"timings", [](App&, SceneView& sv, const json&) {
          return json{{"editMs", sv.jobs().last_edit_ms()}, {"uploadMs", sv.surfaces().upload_ms()},
                      {"buildMs", sv.scene().cover().build_ms}, {"verifyMs", sv.scene().cover().verify_ms}};
@@ -354,7 +367,7 @@ std::string scene_load_mesh(const std::string& kind, const std::string& name, co
     const MeshSourceKind source = parse_enum(kMeshSourceKindNames, kind, "mesh kind");
     if (source == MeshSourceKind::primitive) throw Error("mesh kind must be sample or file, got 'primitive' (use setScenePrimitive)");
     SceneView& sv = a.scene();
-    const MeshSource src{source, name, 0, std::make_shared<const std::string>(bytes)};
+    const MeshSource src{source, name, 0, std::make_shared<const std::string>(bytes), {}};
     return edit(a, sv, [&](Scene& s) { s.set_mesh(src); }, json{{"staged", staged}}, [ap = &a] {
       ap->scene().set_visible(true);
       ap->scene().sync_gpu();
@@ -375,7 +388,8 @@ emscripten::val scene_cover_glb() {
   g_export.clear();
   App* a = app();
   try {
-    if (a) g_export = glb_bytes(a->scene().cover_soup(), cover_face_colours(a->scene().scene().cover().cover));
+    if (a) g_export = glb_bytes(a->scene().cover_soup(CoverPositions::shown),
+                                cover_face_colours(a->scene().scene().realization().cover->cover));
   } catch (const std::exception& e) {
     a->report_error(e.what());
   }

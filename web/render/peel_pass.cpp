@@ -6,13 +6,7 @@ namespace {
 constexpr float kEmptyDepth = -2.0f;  // matches EMPTY in shaders/peel_layer.frag.glsl
 }
 
-PeelPass::PeelPass(bool float_targets, bool float_blending) : supported_(float_targets && float_blending) {
-  if (!supported_) return;
-  init_ = GlProgram("surface.vert.glsl", "peel_init.frag.glsl");
-  peel_ = GlProgram("surface.vert.glsl", "peel_layer.frag.glsl");
-  blend_back_ = GlProgram("fullscreen.vert.glsl", "peel_blend_back.frag.glsl");
-  final_ = GlProgram("fullscreen.vert.glsl", "peel_final.frag.glsl");
-}
+PeelPass::PeelPass(bool float_targets, bool float_blending) : supported_(float_targets && float_blending) {}
 
 void PeelPass::resize(int w, int h) {
   if (w == width_ && h == height_) return;
@@ -30,6 +24,13 @@ void PeelPass::resize(int w, int h) {
 
 void PeelPass::draw(const std::vector<SurfaceLayer>& layers, const FrameView& view, const SurfaceStyle& style,
                     const glm::vec3& background, int peels) {
+  if (!compiled_) {
+    init_ = GlProgram("surface.vert.glsl", "peel_init.frag.glsl");
+    peel_ = GlProgram("surface.vert.glsl", "peel_layer.frag.glsl");
+    blend_back_ = GlProgram("fullscreen.vert.glsl", "peel_blend_back.frag.glsl");
+    final_ = GlProgram("fullscreen.vert.glsl", "peel_final.frag.glsl");
+    compiled_ = true;
+  }
   resize(view.width, view.height);
   glViewport(0, 0, view.width, view.height);
   glDisable(GL_DEPTH_TEST);

@@ -12,7 +12,8 @@ namespace bcs::web {
 
 class PeelPass {
  public:
-  PeelPass(bool float_targets, bool float_blending);  // compiles programs if supported
+  // The programs are compiled on the first draw, not before the app's first frame.
+  PeelPass(bool float_targets, bool float_blending);
 
   bool supported() const { return supported_; }
   // Draws the layers over `background` (sRGB) into framebuffer 0, full viewport.
@@ -22,7 +23,7 @@ class PeelPass {
  private:
   void resize(int width, int height);
 
-  bool supported_ = false;
+  bool supported_ = false, compiled_ = false;
   GlProgram init_, peel_, blend_back_, final_;
   int width_ = 0, height_ = 0;
   GlTexture depth_[2], front_[2], back_[2], back_sum_;

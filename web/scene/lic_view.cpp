@@ -28,7 +28,10 @@ float number_in(const nlohmann::json& args, const char* key, float value, float 
 float period_of(const LicSettings& s) { return std::max(0.5f * s.length, 2.0f); }
 }  // namespace
 
-nlohmann::json LicView::apply(const nlohmann::json& args) {
+nlohmann::json LicView::apply(const nlohmann::json& args, int scene_N) {
+  if (scene_N > 0 && (args.contains("field") || args.contains("N")))
+    throw Error("setLic: in the scene, LIC shows the scene's field (N = " + std::to_string(scene_N) +
+                " on the base, its lift on the cover); 'field' and 'N' choose demo fields of the bare shell");
   LicSettings s = settings_;  // all or nothing
   for (const char* key : {"on", "animate"})
     if (args.contains(key)) {
@@ -54,17 +57,17 @@ nlohmann::json LicView::apply(const nlohmann::json& args) {
   settings_ = s;
   phase_ = phase - std::floor(phase);
   if (s.on) error_.clear();
-  return facts();
+  return facts(scene_N);
 }
 
-nlohmann::json LicView::facts() const {
+nlohmann::json LicView::facts(int scene_N) const {
   return {{"on", settings_.on},
           {"animate", settings_.animate},
           {"speed", settings_.speed},
           {"length", settings_.length},
           {"contrast", settings_.contrast},
-          {"field", enum_name(kLicFieldNames, settings_.field)},
-          {"N", settings_.N},
+          {"field", scene_N > 0 ? "scene" : enum_name(kLicFieldNames, settings_.field)},
+          {"N", scene_N > 0 ? scene_N : settings_.N},
           {"shownFields", static_cast<int>(fields_.size())},
           {"phase", phase_},
           {"error", error_}};
@@ -91,11 +94,11 @@ void LicView::build(const SurfaceMesh& mesh) {
   built_ = {settings_.field, settings_.N};
 }
 
-bool LicView::draw(const SurfaceMesh& mesh, const GpuMesh* mesh_gpu, const std::vector<SurfaceLayer>& layers, const FrameView& view,
+bool LicView::draw(const SurfaceMesh* mesh, const GpuMesh* mesh_gpu, const std::vector<SurfaceLayer>& layers, const FrameView& view,
                    const SurfaceStyle& style, double time_s) {
   try {
     if (!pass_) pass_ = std::make_unique<LicPass>();
-    build(mesh);
+    if (mesh) build(*mesh);
   } catch (const std::exception& e) {
     settings_.on = false;
     error_ = e.what();
@@ -124,7 +127,7 @@ bool LicView::draw(const SurfaceMesh& mesh, const GpuMesh* mesh_gpu, const std::
   return true;
 }
 
-void draw_lic_controls(LicSettings& s) {
+void draw_lic_controls(LicSettings& s, int scene_N) {
   // Begin on an existing window appends to it (Dear ImGui): these controls join "View".
   if (!ImGui::Begin("View")) {
     ImGui::End();
@@ -138,10 +141,17 @@ void draw_lic_controls(LicSettings& s) {
     ImGui::Checkbox("Animate", &s.animate);
     note_ui_item("LIC animate");
     ImGui::PushItemWidth(130);
-    int field = static_cast<int>(s.field);  // the combo lists LicField in order
-    if (ImGui::Combo("Field", &field, "Parallels (z)\0Meridians (z)\0Smoothest\0")) s.field = static_cast<LicField>(field);
-    int n = s.N;
-    if (ImGui::InputInt("N", &n)) s.N = std::clamp(n, 1, kMaxLicN);
+    if (scene_N > 0) {
+      ImGui::TextWrapped("Field: the scene's %d-RoSy on the base, its lift (one direction) on the cover.", scene_N);
+      note_ui_item("LIC scene field");
+    } else {
+      int field = static_cast<int>(s.field);  // the combo lists LicField in order
+      if (ImGui::Combo("Field", &field, "Parallels (z)\0Meridians (z)\0Smoothest\0")) s.field = static_cast<LicField>(field);
+      note_ui_item("LIC field");
+      int n = s.N;
+      if (ImGui::InputInt("N", &n)) s.N = std::clamp(n, 1, kMaxLicN);
+      note_ui_item("LIC N");
+    }
     ImGui::SliderFloat("Speed", &s.speed, -100.0f, 100.0f, "%.0f px/s");
     ImGui::SliderFloat("Length", &s.length, 2.0f, 64.0f, "%.0f px");
     ImGui::SliderFloat("Contrast", &s.contrast, 0.0f, 8.0f, "%.1f");

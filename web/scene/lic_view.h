@@ -39,9 +39,12 @@ class LicView {
   bool on() const { return settings_.on; }
   // The bridge's setLic({on, animate, speed, length, contrast, field, N, phase}); every key
   // is optional (phase: the kernel's phase in periods, to show a chosen frame when paused).
-  // Throws bcs::Error (one line) for a bad value; then nothing changes.
-  nlohmann::json apply(const nlohmann::json& args);
-  nlohmann::json facts() const;  // for App::state()
+  // Throws bcs::Error (one line) for a bad value; then nothing changes. `scene_N` > 0: a
+  // Scene is shown, with that N, and LIC shows its fields: `field` and `N` (the bare shell's
+  // demo fields) are refused then.
+  nlohmann::json apply(const nlohmann::json& args, int scene_N);
+  // For App::state(); in a scene (scene_N > 0) field "scene" and the scene's N.
+  nlohmann::json facts(int scene_N) const;
 
   bool animating() const { return settings_.on && settings_.animate; }  // keep drawing frames
   void mesh_changed() { built_ = {}; }  // the built-in field is rebuilt on the next draw
@@ -55,8 +58,9 @@ class LicView {
   // Draws `layers` (their transforms and colours) with the LIC of the field on `mesh`; the
   // caller cleared framebuffer 0. Returns false, drawing nothing, when the field cannot be
   // built: then LIC is turned off and the reason shown on the page (and kept in facts()).
-  // `mesh` is what layers drawing `mesh_gpu` show (the built-in field is built on it).
-  bool draw(const SurfaceMesh& mesh, const GpuMesh* mesh_gpu, const std::vector<SurfaceLayer>& layers, const FrameView& view,
+  // `mesh` is what layers drawing `mesh_gpu` show (the built-in field is built on it); null in
+  // a scene, whose fields come from show_field.
+  bool draw(const SurfaceMesh* mesh, const GpuMesh* mesh_gpu, const std::vector<SurfaceLayer>& layers, const FrameView& view,
             const SurfaceStyle& style, double time_s);
 
  private:
@@ -76,7 +80,8 @@ class LicView {
   double last_time_ = -1;
 };
 
-// The LIC controls, appended to the ImGui "View" window (call after draw_view_panel).
-void draw_lic_controls(LicSettings& settings);
+// The LIC controls, appended to the ImGui "View" window (call after draw_view_panel). In a
+// scene (scene_N > 0) they name the field shown, the scene's, instead of offering demo fields.
+void draw_lic_controls(LicSettings& settings, int scene_N);
 
 }  // namespace bcs::web

@@ -5,6 +5,7 @@
 #include <exception>
 
 #include "core/common/stopwatch.h"
+#include "core/mesh/repair/require_closed_manifold.h"
 
 namespace bcs::web {
 
@@ -24,9 +25,26 @@ double JobFigures::longest_step_ms() const {
   return t;
 }
 
-void SceneJobs::fail(const std::string& message) {
-  error_ = message;
-  if (report_) report_(error_);
+void SceneJobs::fail(const std::exception& e, const SceneJob* job) {
+  repair_ = {};
+  const auto* refused = dynamic_cast<const RepairableMeshError*>(&e);
+  if (refused && job && refused->problem.repair) {
+    // The page's words: what is wrong, and the repair as a button (not the CLI's option).
+    repair_ = {refused->problem.repair_label, *refused->problem.repair, job->target().mesh};
+    error_ = refused->problem.what;
+  } else {
+    error_ = e.what();
+  }
+  if (listener_.error) listener_.error(error_, repair_.label);
+}
+
+void SceneJobs::succeeded() {
+  error_.clear();
+  repair_ = {};
+  std::string note = scene_.last_note();
+  if (std::exchange(repairing_, false))
+    for (const RepairReport& r : scene_.mesh().repairs) note += (note.empty() ? "" : "; ") + r.message;
+  if (listener_.done) listener_.done(note);
 }
 
 bool SceneJobs::run(const std::function<void(Scene&)>& edit, bool report) {
@@ -34,12 +52,12 @@ bool SceneJobs::run(const std::function<void(Scene&)>& edit, bool report) {
   const auto t0 = Clock::now();
   try {
     edit(scene_);
-    error_.clear();
     edit_ms_ = ms_since(t0);
+    succeeded();
     return true;
   } catch (const std::exception& e) {
-    error_ = e.what();
-    if (report && report_) report_(error_);
+    if (report) fail(e, nullptr);
+    else error_ = e.what();
     return false;
   }
 }
@@ -49,8 +67,8 @@ bool SceneJobs::start(const std::function<void(Scene&)>& edit, std::function<voi
   try {
     job_ = scene_.make_job(edit);
   } catch (const std::exception& e) {
-    last_ = {false, e.what(), {}};
-    fail(e.what());
+    fail(e, nullptr);
+    last_ = {false, error_, {}};
     return false;
   }
   error_.clear();
@@ -58,8 +76,18 @@ bool SceneJobs::start(const std::function<void(Scene&)>& edit, std::function<voi
   on_done_ = std::move(on_done);
   if (!job_) {  // nothing to compute
     last_ = {};
+    succeeded();
     if (on_done_) std::exchange(on_done_, nullptr)();
   }
+  return true;
+}
+
+bool SceneJobs::apply_repair(std::function<void()> on_done) {
+  if (repair_.label.empty()) return false;
+  MeshSource source = repair_.source;
+  repair_enabled(source.repairs, repair_.kind) = true;
+  if (!start([&](Scene& s) { s.set_mesh(source); }, std::move(on_done))) return false;
+  repairing_ = true;
   return true;
 }
 
@@ -78,14 +106,16 @@ void SceneJobs::advance() {
     job_.reset();
     edit_ms_ = running_.total_ms();
     last_ = running_;
+    succeeded();
     if (on_done_) std::exchange(on_done_, nullptr)();
   } catch (const std::exception& e) {
+    fail(e, job_.get());
     job_.reset();
     on_done_ = nullptr;
+    repairing_ = false;
     last_ = running_;
     last_.ok = false;
-    last_.error = e.what();
-    fail(e.what());
+    last_.error = error_;
   }
 }
 

@@ -130,6 +130,10 @@ json scene_state_json(const SceneView& sv) {
       {"cutEdits", static_cast<int>(p.cut_edits.size())},
       {"essentialEdges", static_cast<int>(essential_cut_graph_edges(vc.cut).size())},
       {"uploadMs", sv.surfaces().upload_ms()},
+      {"fieldNote", s.field_design_note()},
+      {"colourBy", enum_name(kCoverColouringNames, sv.colour_by)},
+      {"componentLabel", sv.component_label()},
+      {"repair", sv.jobs().repair_label().empty() ? json(nullptr) : json(sv.jobs().repair_label())},
   };
   out.update(field_json(s));
   out.update(view_json(sv));

@@ -3,13 +3,14 @@
 #include <algorithm>
 
 #include "core/field/singularity_edits.h"
+#include "core/scene/cover_export.h"
 #include "web/render/glm_vec.h"
 #include "web/render/palette.h"
 
 namespace bcs::web {
 
-SceneView::SceneView(SceneJobs::Reporter report_error)
-    : scene_(std::make_unique<Scene>()), jobs_(*scene_, std::move(report_error)) {}
+SceneView::SceneView(SceneJobs::Listener listener)
+    : scene_(std::make_unique<Scene>()), jobs_(*scene_, std::move(listener)) {}
 
 void SceneView::set_tool(SceneTool t) {
   tool_ = t;
@@ -65,8 +66,20 @@ std::vector<SurfaceLayer> SceneView::layers(bool translucent, float opacity) con
   const bool built = construction_.cover_built();
   if (layout_.base_drawn(built)) add(surfaces_.base(), 0, glm::vec3(0.80f, 0.81f, 0.84f));
   if (layout_.cover_drawn(built))
-    for (int l = 0; l < surfaces_.num_layers(); ++l) add(surfaces_.layer(l), 1 + l, palette_colour(l));
+    for (int l = 0; l < surfaces_.num_layers(); ++l)
+      add(surfaces_.layer(l), 1 + l, palette_colour(colour_by == CoverColouring::component ? layer_component(l) : l));
   return out;
+}
+
+int SceneView::layer_component(int layer) const {
+  // A layer is the cut-open base, one disk: all of it lies in one component of the cover.
+  const BranchedCover& c = scene_->cover().cover;
+  return c.component(c.cover_face(layer, 0));
+}
+
+std::string SceneView::component_label() const {
+  const int n = scene_->cover().report.components;
+  return n == 1 ? "cover: connected (1 component)" : "cover: " + std::to_string(n) + " components";
 }
 
 std::optional<std::array<glm::vec3, 3>> SceneView::world_triangle(int surface, int face) const {
@@ -198,13 +211,6 @@ glm::vec3 SceneView::fiber_point_world(const Fiber& fiber, const FiberPoint& p) 
   return glm::vec3(model(p.layer + 1) * glm::vec4(fiber_point_position(scene_->cover(), fiber, p), 1.0f));
 }
 
-TriangleSoup SceneView::cover_soup() const {
-  const SurfaceMesh& m = scene_->cover().cover.mesh;
-  TriangleSoup s;
-  s.positions = m.positions();
-  s.triangles = m.triangles();
-  s.name = "cover";
-  return s;
-}
+TriangleSoup SceneView::cover_soup(CoverPositions positions) const { return scene_cover_soup(*scene_, positions); }
 
 }  // namespace bcs::web

@@ -21,6 +21,7 @@
 
 #include <glm/glm.hpp>
 
+#include "core/scene/cover_export.h"
 #include "core/scene/scene.h"
 #include "web/render/render_layer.h"
 #include "web/scene/construction_view.h"
@@ -33,9 +34,13 @@
 
 namespace bcs::web {
 
+enum class CoverColouring { layer, component };
+inline constexpr EnumName<CoverColouring> kCoverColouringNames[] = {{CoverColouring::layer, "layer"},
+                                                                    {CoverColouring::component, "component"}};
+
 class SceneView {
  public:
-  explicit SceneView(SceneJobs::Reporter report_error);
+  explicit SceneView(SceneJobs::Listener listener);
 
   Scene& scene() { return *scene_; }
   const Scene& scene() const { return *scene_; }
@@ -58,6 +63,11 @@ class SceneView {
   ConstructionView& construction() { return construction_; }
   const ConstructionView& construction() const { return construction_; }
   OverlayOptions overlay;
+  // Cover layers in their own palette colours, or in their component's (a connected cover
+  // then shows one colour, two components two): what the page's "colour by component" sets.
+  CoverColouring colour_by = CoverColouring::layer;
+  int layer_component(int layer) const;
+  std::string component_label() const;  // "cover: connected (1 component)", "cover: 2 components"
 
   SceneTool tool() const { return tool_; }
   // Chooses the click tool; the cut-graph tool also shows the essential cut graph it edits.
@@ -108,8 +118,8 @@ class SceneView {
   std::vector<std::pair<int, glm::vec3>> ramification_positions() const;
   glm::vec3 fiber_point_world(const Fiber& fiber, const FiberPoint& point) const;
 
-  // Cover as a coloured soup (for .glb) and as exact topology (for .obj).
-  TriangleSoup cover_soup() const;
+  // The cover for files (core/scene/cover_export.h): as shown or exact (colocated).
+  TriangleSoup cover_soup(CoverPositions positions) const;
 
  private:
   const SurfaceMesh& base() const { return scene_->cover_base(); }

@@ -29,7 +29,7 @@ void surface_section(App& app, SceneView& sv) {
     for (const char* n : names)
       if (ImGui::Selectable(n, primitive && p.mesh.name == n)) {
         const std::string name = n;
-        sv.jobs().start([&](Scene& s) { s.set_mesh({MeshSourceKind::primitive, name, faces, nullptr}); }, [ap = &app] { ap->reset_camera(); });
+        sv.jobs().start([&](Scene& s) { s.set_mesh({MeshSourceKind::primitive, name, faces, nullptr, {}}); }, [ap = &app] { ap->reset_camera(); });
       }
     ImGui::EndCombo();
   }
@@ -57,6 +57,13 @@ void field_section(SceneView& sv) {
     sv.jobs().start([&](Scene& s) { s.set_n(target); });
   }
   ImGui::PopItemWidth();
+  // What the last changes of N did to the design (indices rounded to the new N), in one line.
+  if (const std::string note = sv.scene().field_design_note(); !note.empty()) {
+    ImGui::PushTextWrapPos(ImGui::GetCursorPosX() + 260);
+    ImGui::TextDisabled("%s", note.c_str());
+    ImGui::PopTextWrapPos();
+    note_ui_item("N note");
+  }
   if (ImGui::Button("Smoothest field")) sv.jobs().start([](Scene& s) { s.set_field_mode(FieldMode::smoothest); });
   note_ui_item("Smoothest field");
   ImGui::SameLine();
@@ -101,9 +108,19 @@ void field_section(SceneView& sv) {
     ImGui::TextColored(ImVec4(loop_colour.x, loop_colour.y, loop_colour.z, 1), "loop %zu: holonomy %d%s", i, fa.holonomy[i], fixed ? "" : " (smoothest)");
     ImGui::SameLine();
     const int h = fa.holonomy[i];
+    const std::string loop = "loop " + std::to_string(i);
+    // The smoothest field picks its own holonomies: a step continues from it as a designed field.
+    const char* why = p.field_mode == FieldMode::smoothest
+                          ? "The smoothest field picks its holonomies: this switches to a designed field with the "
+                            "same singularities and holonomies, then steps this one."
+                          : nullptr;
     if (ImGui::SmallButton("-")) sv.jobs().run([&](Scene& s) { s.set_holonomy(int(i), (h - 1 + p.N) % p.N); });
+    note_ui_item(loop + " -");
+    if (why && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", why);
     ImGui::SameLine();
     if (ImGui::SmallButton("+")) sv.jobs().run([&](Scene& s) { s.set_holonomy(int(i), (h + 1) % p.N); });
+    note_ui_item(loop + " +");
+    if (why && ImGui::IsItemHovered()) ImGui::SetTooltip("%s", why);
     ImGui::SameLine();
     if (ImGui::SmallButton("auto")) sv.jobs().run([&](Scene& s) { s.set_holonomy(int(i), std::nullopt); });
     ImGui::PopID();
@@ -128,6 +145,11 @@ void layers_section(App& app, SceneView& sv) {
     sv.commit_layout();
     app.reset_camera();
   }
+  bool by_component = sv.colour_by == CoverColouring::component;
+  if (ImGui::Checkbox("colour by component", &by_component))
+    sv.colour_by = by_component ? CoverColouring::component : CoverColouring::layer;
+  note_ui_item("colour by component");
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("One colour per connected component of the cover instead of one per layer");
   float explode = static_cast<float>(layers.explode);
   if (ImGui::SliderFloat("explode", &explode, 0, 2)) layers.explode = explode;
   if (ImGui::IsItemDeactivatedAfterEdit()) sv.commit_layout(), app.reset_camera();
@@ -263,9 +285,33 @@ void draw_hover_tooltip(const SceneView& sv) {
   ImGui::EndTooltip();
 }
 
+namespace {
+// The cover's component count beside the picture: under the first cover layer, on the canvas.
+void draw_component_label(App& app) {
+  SceneView& sv = app.scene();
+  if (!sv.layout().cover_drawn(sv.construction().cover_built())) return;
+  const BoundingSphere b = bounding_sphere(sv.scene().cover_base());
+  const glm::vec3 centre = glm::vec3(sv.model(1) * glm::vec4(b.centre, 1.0f));
+  const glm::vec3 at = app.project(centre - glm::vec3(0.0f, 0.0f, 1.1f * b.radius));
+  const ImVec2 size = ImGui::GetIO().DisplaySize;
+  ImGui::SetNextWindowPos(ImVec2(std::clamp(at.x, 80.0f, size.x - 80.0f), std::clamp(at.y, 0.0f, size.y - 30.0f)),
+                          ImGuiCond_Always, ImVec2(0.5f, 0.0f));
+  ImGui::SetNextWindowBgAlpha(0.7f);
+  constexpr ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
+                                     ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs |
+                                     ImGuiWindowFlags_NoSavedSettings;
+  if (ImGui::Begin("##cover components", nullptr, flags)) {
+    ImGui::TextUnformatted(sv.component_label().c_str());
+    note_ui_item("cover components");
+  }
+  ImGui::End();
+}
+}  // namespace
+
 void draw_scene_panels(App& app) {
   draw_topology_panel(app.scene());
   draw_scene_panel(app);
+  draw_component_label(app);
 }
 
 }  // namespace bcs::web
