@@ -45,6 +45,9 @@ class SceneJob {
   std::string step_name() const;
   double progress() const;  // 0 .. 1
   int steps_run() const { return steps_run_; }
+  // The parameters the scene gets when the job is finished (e.g. the mesh source a failed
+  // load tried, for a page to offer the repair the refusal names).
+  const SceneParams& target() const { return next_; }
 
  private:
   friend class Scene;
@@ -60,6 +63,7 @@ class SceneJob {
   void advance_to_field();
   void advance_to_realization();
   SceneParams next_;
+  std::string note_;  // Scene::last_note() once committed
   History history_ = History::none;
   int start_revision_ = 0;  // the scene's revision the job was made from
   bool mesh_changed_ = false, field_changed_ = false, cover_needed_ = false, cut_only_ = false;
@@ -119,16 +123,25 @@ class Scene {
   // layer transforms carried over: they belong to the old surface).
   void set_mesh(MeshSource source);
 
-  // Field edits (vertex ids of the input mesh). set_n returns what it did to the
-  // singularities ("N 2 -> 4: indices rescaled ..."; empty for the smoothest field).
+  // Field edits (vertex ids of the input mesh). set_n derives the singularities from the
+  // design (SceneParams::design, rescale_for_n: the same whatever N's came before) and
+  // returns what differs from it ("N 2 -> 3: 2 indices rounded ..."; empty for the smoothest
+  // field). field_design_note() is that line for the current N ("" when N is the design's).
   std::string set_n(int N);
+  std::string field_design_note() const;
+  // What the last committed edit did that it was not asked for, in one line for the page
+  // (set_n's rounding of indices, set_holonomy's switch to prescribed mode); "" for nothing.
+  const std::string& last_note() const { return last_note_; }
   void set_field_mode(FieldMode mode);  // prescribed starts from the current singularities
   void add_pair(int plus, int minus);
   void move_singularity(int from, int to);
   void remove_pair(int a, int b);
   void merge_singularities(int a, int b);
   void split_singularity(int v, int part, int to);
-  void set_holonomy(int generator, std::optional<int> k);
+  // In smoothest mode a holonomy is not a choice: set_holonomy then switches to prescribed
+  // mode with the smoothest field's singularities and holonomies first, and returns a line
+  // saying so ("" otherwise).
+  std::string set_holonomy(int generator, std::optional<int> k);
   void set_seed_face(int face);
   // Cut-graph edits (ids of cover_base()): the cover is rebuilt and must keep its
   // topology (InternalError otherwise). `edit_cut_graph_at` picks the edit a click next to
@@ -197,6 +210,8 @@ class Scene {
   std::shared_ptr<const RealizationStage> realization_;
   std::vector<SceneParams> undo_, redo_;
   int revision_ = 0, mesh_revision_ = 0, field_revision_ = 0;
+  std::string pending_note_;  // set by an edit for its commit (SceneJob::note_)
+  std::string last_note_;
   // While make_job runs an edit, commit() leaves its job here instead of finishing it.
   struct JobCapture {
     bool active = false;
