@@ -3,7 +3,10 @@
 // Pointer phases and kinds are the app's own enums (app.PointerPhase, app.PointerKind, bound
 // from web/platform/input_router.h's name tables), so both sides share one definition.
 // Keys are only seen while the canvas has focus (it takes focus when pressed), so the rest of
-// the page keeps its keyboard.
+// the page keeps its keyboard. Tab and Shift+Tab are never the app's: they always move focus
+// in and out of the canvas (no keyboard trap). Keys still held when the canvas loses focus are
+// released in the app, whose key-up would otherwise go to another element and leave the app
+// (and its ImGui panels) thinking they are down.
 const BUTTON_TO_IMGUI = [0, 2, 1, 3, 4];  // DOM: left, middle, right -> ImGui: left, right, middle
 
 export function forwardInput(canvas, app) {
@@ -33,11 +36,19 @@ export function forwardInput(canvas, app) {
     app.wheel(...at(e), e.deltaY * scale);
     e.preventDefault();
   }, { passive: false });
+  const held = new Set();
   const key = (down) => (e) => {
+    if (e.key === 'Tab') return;
+    if (down) held.add(e.key);
+    else held.delete(e.key);
     const mods = (e.ctrlKey ? 1 : 0) | (e.shiftKey ? 2 : 0) | (e.altKey ? 4 : 0) | (e.metaKey ? 8 : 0);
     const codepoint = [...e.key].length === 1 ? e.key.codePointAt(0) : 0;
     if (app.key(e.key, down, mods, codepoint)) e.preventDefault();
   };
   canvas.addEventListener('keydown', key(true));
   canvas.addEventListener('keyup', key(false));
+  canvas.addEventListener('blur', () => {
+    for (const k of held) app.key(k, false, 0, 0);
+    held.clear();
+  });
 }
