@@ -33,7 +33,10 @@ App::App(const char* canvas_selector)
       peel_(gl_.float_render_targets(), gl_.float_blending()),
       input_(ui_, camera_) {
   input_.on_reset = [this] { reset_camera(); };
-  input_.on_click = [this](float x, float y) { pick(x, y, true); };
+  input_.on_click = [this](float x, float y) { pick(x, y, false); };  // a fiber keeps the camera
+  input_.on_double_click = [this](float x, float y) {
+    if (const auto hit = surface_hit(x, y)) centre_on(hit->point), request_frames(2);
+  };
   set_mesh("torus", default_face_count("torus"));
   reset_camera();
 }
@@ -110,20 +113,22 @@ std::optional<PickResult> App::pick(float x, float y, bool focus) {
   const PickResult r = *hit;
   picked_ = r;
   if (scene_.visible() && scene_.on_pick(r.hit.layer, r.hit.face, r.point)) focus = false;
-  if (focus) {
-    // Keep the eye where it is and turn it towards the picked point.
-    const glm::vec3 eye = camera_eye(camera_);
-    camera_.target = r.point;
-    camera_.distance = std::max(glm::length(eye - r.point), 1e-4f);
-    const glm::vec3 d = (eye - r.point) / camera_.distance;
-    const glm::vec3 up = up_vector(camera_.up);
-    camera_.pitch = std::asin(std::clamp(glm::dot(d, up), -1.0f, 1.0f));
-    const glm::vec3 e0 = camera_.up == UpAxis::z ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
-    const glm::vec3 e1 = camera_.up == UpAxis::z ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
-    camera_.yaw = std::atan2(glm::dot(d, e1), glm::dot(d, e0));
-  }
+  if (focus) centre_on(r.point);
   request_frames(2);
   return r;
+}
+
+void App::centre_on(const glm::vec3& point) {
+  // Keep the eye where it is and turn it towards the point.
+  const glm::vec3 eye = camera_eye(camera_);
+  camera_.target = point;
+  camera_.distance = std::max(glm::length(eye - point), 1e-4f);
+  const glm::vec3 d = (eye - point) / camera_.distance;
+  const glm::vec3 up = up_vector(camera_.up);
+  camera_.pitch = std::asin(std::clamp(glm::dot(d, up), -1.0f, 1.0f));
+  const glm::vec3 e0 = camera_.up == UpAxis::z ? glm::vec3(1, 0, 0) : glm::vec3(0, 0, 1);
+  const glm::vec3 e1 = camera_.up == UpAxis::z ? glm::vec3(0, 1, 0) : glm::vec3(1, 0, 0);
+  camera_.yaw = std::atan2(glm::dot(d, e1), glm::dot(d, e0));
 }
 
 void App::request_hover(float x, float y) {

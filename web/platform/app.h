@@ -60,6 +60,8 @@ class App {
   void set_layers(std::vector<LayerSpec> layers);
   // What is under canvas CSS pixel (x, y); with `focus` the camera then orbits around it.
   std::optional<PickResult> pick(float x, float y, bool focus);
+  // Turns the camera (eye kept) towards a world point: the double-click's re-centring.
+  void centre_on(const glm::vec3& point);
   // What is under (x, y), with no effect on the scene or camera.
   std::optional<PickResult> surface_hit(float x, float y);
   // The mouse rests at (x, y) with no button pressed: the scene's hover is updated on the

@@ -3,6 +3,8 @@
 #include <algorithm>
 #include <cmath>
 
+#include <emscripten.h>
+
 namespace bcs::web {
 
 namespace {
@@ -10,11 +12,23 @@ constexpr float kOrbitPerPixel = 0.008f;   // radians
 constexpr float kKeyOrbit = 5.0f * 3.14159265f / 180.0f;
 constexpr float kKeyZoom = 1.15f;
 constexpr float kClickSlop = 4.0f;         // CSS pixels a click may move
+constexpr double kDoubleClickMs = 400;     // as the common desktop default
+constexpr float kDoubleClickSlop = 8.0f;   // CSS pixels between the two clicks
 }  // namespace
 
 void InputRouter::camera_drag(Drag drag, glm::vec2 d) {
   if (drag == Drag::orbit) orbit(camera_, -d.x * kOrbitPerPixel, d.y * kOrbitPerPixel);
   if (drag == Drag::pan) pan(camera_, d.x, d.y, viewport_height);
+}
+
+void InputRouter::clicked(float x, float y) {
+  const double now = emscripten_get_now();
+  const glm::vec2 p(x, y);
+  const bool second = now - last_click_ms_ < kDoubleClickMs && glm::length(p - last_click_pos_) <= kDoubleClickSlop;
+  last_click_ms_ = second ? -1e9 : now;  // a third click starts a new pair
+  last_click_pos_ = p;
+  if (on_click) on_click(x, y);
+  if (second && on_double_click) on_double_click(x, y);
 }
 
 void InputRouter::start_pinch() {
@@ -82,7 +96,7 @@ void InputRouter::pointer_up(int id, PointerKind kind, float x, float y, int but
     ui_.mouse_button(button, false);
     const bool was_camera = mouse_drag_ != Drag::none;
     mouse_drag_ = Drag::none;
-    if (was_camera && click && button == 0 && on_click) on_click(x, y);
+    if (was_camera && click && button == 0) clicked(x, y);
     return;
   }
   if (id == ui_touch_) {
@@ -94,7 +108,7 @@ void InputRouter::pointer_up(int id, PointerKind kind, float x, float y, int but
   const size_t before = touches_.size();
   touches_.erase(std::remove_if(touches_.begin(), touches_.end(), [&](const Touch& t) { return t.id == id; }),
                  touches_.end());
-  if (before == 1 && touches_.empty() && click && on_click) on_click(x, y);
+  if (before == 1 && touches_.empty() && click) clicked(x, y);
   if (before == 2) press_moved_ = true;  // lifting one of two fingers is not a tap
 }
 

@@ -4,7 +4,8 @@
 // there); everything else drives the camera, and keys reach the app only while the canvas
 // has focus, so the page around it (lesson text, links, Tab navigation) keeps its keyboard.
 //   mouse: left drag orbit, right/middle or shift+left drag pan, wheel zoom, click = pick
-//   touch: one finger orbit, two fingers pinch zoom + pan, tap = pick
+//          (the camera stays), double-click = re-centre the view on the point
+//   touch: one finger orbit, two fingers pinch zoom + pan, tap = pick, double tap = re-centre
 //   keys:  arrows orbit, + / - zoom, R reset
 // Coordinates are CSS pixels from the canvas's top-left corner.
 #include <functional>
@@ -38,6 +39,7 @@ class InputRouter {
 
   std::function<void()> on_reset;                // R key
   std::function<void(float, float)> on_click;    // press + release without moving
+  std::function<void(float, float)> on_double_click;  // a second click soon, at the same place
   float viewport_height = 1;                     // CSS pixels, for panning
 
   void pointer_down(int id, PointerKind kind, float x, float y, int button, bool shift);
@@ -57,6 +59,7 @@ class InputRouter {
   enum class Drag { none, orbit, pan };
   void camera_drag(Drag drag, glm::vec2 delta);
   void start_pinch();
+  void clicked(float x, float y);  // on_click, or on_double_click for the second of two
 
   ImGuiLayer& ui_;
   OrbitCamera& camera_;
@@ -68,6 +71,8 @@ class InputRouter {
   int ui_touch_ = -1;           // finger driving ImGui as a mouse
   float pinch_distance_ = 1;
   glm::vec2 pinch_mid_{0};
+  double last_click_ms_ = -1e9;
+  glm::vec2 last_click_pos_{0};
 };
 
 }  // namespace bcs::web
