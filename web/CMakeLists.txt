@@ -13,6 +13,8 @@ add_library(bcs_imgui STATIC
 target_include_directories(bcs_imgui SYSTEM PUBLIC "${imgui_dir}" "${imgui_dir}/backends")
 target_compile_definitions(bcs_imgui PUBLIC IMGUI_IMPL_OPENGL_ES3 IMGUI_DISABLE_DEMO_WINDOWS
                                             IMGUI_DISABLE_DEBUG_TOOLS)
+# The item hooks (defined in web/platform/ui_items.cpp) report every widget's label.
+target_compile_definitions(bcs_imgui PRIVATE IMGUI_ENABLE_TEST_ENGINE)
 target_link_libraries(bcs_imgui PUBLIC bcs_thirdparty)  # same -fexceptions as everything
 
 # Shaders: every shaders/*.glsl becomes a string in a generated .cpp (no runtime fetch).
@@ -28,6 +30,8 @@ add_custom_command(
 file(GLOB_RECURSE web_sources CONFIGURE_DEPENDS "${CMAKE_CURRENT_SOURCE_DIR}/*.cpp")
 add_executable(bcs_app ${web_sources} "${shader_cpp}")
 target_include_directories(bcs_app PRIVATE "${PROJECT_SOURCE_DIR}")
+set_source_files_properties("${CMAKE_CURRENT_SOURCE_DIR}/platform/ui_items.cpp" PROPERTIES
+                            COMPILE_DEFINITIONS IMGUI_ENABLE_TEST_ENGINE)
 target_link_libraries(bcs_app PRIVATE bcs_core bcs_imgui)
 target_compile_options(bcs_app PRIVATE -Wall -Wextra -Wno-unused-parameter)
 # Only the `wasm` preset's build folder writes into public/ (what serve.sh and the browser

@@ -51,6 +51,7 @@ const std::map<std::string, Command>& commands() {
       {"state", [](App& a, const json&) { return a.state(); }},
       {"meshes", [](App&, const json&) { return json(builtin_mesh_names()); }},
       {"uiItems", [](App&, const json&) { return ui_items(); }},
+      {"uiControls", [](App&, const json&) { return ui_controls(); }},
       {"setMesh",
        [](App& a, const json& args) {
          const std::string name = args.at("name").get<std::string>();

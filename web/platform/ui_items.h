@@ -11,5 +11,7 @@ void clear_ui_items();                        // at the start of each frame's UI
 void note_ui_item(const std::string& name);   // right after an ImGui widget: records its rect
 void note_ui_window(const std::string& name); // inside a window: its whole rect, as "window:NAME"
 nlohmann::json ui_items();                    // {name: {x, y, w, h}}
+// Every widget drawn in the last frame, in order: [{window, label (as shown), x, y, w, h}].
+nlohmann::json ui_controls();
 
 }  // namespace bcs::web

@@ -50,7 +50,9 @@ void field_section(SceneView& sv) {
   ImGui::SameLine();
   static int typed = 0;
   ImGui::PushItemWidth(70);
-  if (ImGui::InputInt("##Ntyped", &typed, 0, 0, ImGuiInputTextFlags_EnterReturnsTrue) && typed > 0) N = typed, typed = 0;
+  if (ImGui::InputInt("type N", &typed, 0, 0, ImGuiInputTextFlags_EnterReturnsTrue) && typed > 0) N = typed, typed = 0;
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("Type any N from 1 and press Enter (the slider stops at 100)");
+  note_ui_item("type N");
   ImGui::PopItemWidth();
   if ((slider_done || N != p.N) && !ImGui::IsAnyItemActive() && N != p.N) {
     const int target = N;
