@@ -5,7 +5,9 @@
 #include <queue>
 
 #include "core/common/error.h"
+#include "core/animate/handle_loops.h"
 #include "core/mesh/primitives.h"
+#include "core/scene/animation_targets.h"
 #include "core/realize/tube_path.h"
 
 namespace bcs {
@@ -509,6 +511,26 @@ void Scene::set_animation_t(double t) {
     throw CoverError("there is no animation to play: choose a ramification point or a handle loop to inflate first");
   InflationParams next = params_.animation;
   next.t = t;
+  set_animation(next);
+}
+
+void Scene::set_animation_target_at(int cover_face) {
+  const RealizationStage& r = *realization_;
+  InflationParams next = params_.animation;
+  if (next.kind == InflationKind::none) next.kind = InflationKind::ramification;
+  if (next.kind == InflationKind::ramification) {
+    const int v = ramification_point_near(r.cover->cover, r.positions(), cover_face);
+    if (v < 0) throw CoverError("this cover has no ramification point to inflate: add a singularity first, or inflate a handle");
+    next.ramification = {};  // the automatic sizes and shape of the new point
+    next.ramification.vertex = v;
+  } else {
+    const std::vector<std::vector<int>> loops =
+        r.handle_loops ? *r.handle_loops : cover_handle_loops(r.cover->cover, r.cover->safe.mesh);
+    const int loop = handle_loop_near(r.cover->cover.mesh, loops, r.positions(), cover_face);
+    if (loop < 0) throw CoverError("this cover has no handle (every component is a sphere), so there is no handle loop to inflate");
+    next.handle = {};
+    next.handle.loop = loop;
+  }
   set_animation(next);
 }
 

@@ -169,6 +169,10 @@ class Scene {
   // scene kept) for a target that is not there or bad values. kind none: no animation.
   void set_animation(const InflationParams& animation);
   void set_animation_t(double t);  // CoverError without an animation or outside 0 .. 1
+  // A click on cover face `cover_face` (of realization().cover, as drawn): the ramification
+  // point (or, when a handle is inflated, the handle loop) nearest it becomes the target,
+  // with automatic sizes; kind none becomes ramification. CoverError when there is none.
+  void set_animation_target_at(int cover_face);
   // Measures the realization (realization_stage.h: structure, lifted indices, the
   // self-intersection count) unless it is measured; no undo step. As a job (make_job) it
   // runs in steps; edits do not measure, so they show at once.

@@ -4,6 +4,7 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <set>
 #include <string>
 
 #include "core/animate/handle_loops.h"
@@ -248,4 +249,31 @@ TEST(SceneAnimation, PreparationRunsAsJobSteps) {
   int steps = 0;
   while (!job->done()) job->step(), ++steps;
   EXPECT_EQ(steps, 1);
+}
+
+TEST(SceneAnimation, AClickChoosesTheNearestTarget) {
+  Scene s = torus_pair();
+  const std::vector<int> points = ramification_points(s.cover().cover);
+  ASSERT_EQ(points.size(), 2u);
+  const SurfaceMesh& m = s.cover().cover.mesh;
+  for (int p : points) {  // a face at each point picks that point
+    int face = -1;
+    for (int f = 0; f < m.num_faces() && face < 0; ++f)
+      for (int v : m.triangle(f)) face = v == p ? f : face;
+    ASSERT_GE(face, 0);
+    s.set_animation_target_at(face);
+    EXPECT_EQ(s.params().animation.kind, InflationKind::ramification);
+    EXPECT_EQ(s.realization().animation.ramification.vertex, p);
+  }
+  // With a handle inflated, a click picks the loop through the face.
+  s.set_animation(handle(0, 0));
+  const auto& loops = *s.realization().handle_loops;
+  std::set<int> elsewhere;  // edges of the other loops (tree-cotree loops may share some)
+  for (int i = 0; i < 3; ++i)
+    for (int e : loops[i]) elsewhere.insert(m.edge(e));
+  const auto own = std::find_if(loops[3].begin(), loops[3].end(), [&](int e) { return !elsewhere.count(m.edge(e)); });
+  ASSERT_NE(own, loops[3].end());
+  s.set_animation_target_at(*own / 3);  // the face of a halfedge of loop 3 alone
+  EXPECT_EQ(s.params().animation.handle.loop, 3);
+  EXPECT_NE(bcs_test::cover_error_of([&] { s.set_animation_target_at(m.num_faces()); }).find("does not exist"), std::string::npos);
 }
