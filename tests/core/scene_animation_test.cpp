@@ -4,11 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
 #include <set>
 #include <string>
 
 #include "core/animate/handle_loops.h"
 #include "core/animate/ramification_inflation.h"
+#include "core/scene/preset_scene.h"
 #include "core/scene/scene.h"
 #include "tests/core/animate_test_support.h"
 
@@ -276,4 +278,28 @@ TEST(SceneAnimation, AClickChoosesTheNearestTarget) {
   s.set_animation_target_at(*own / 3);  // the face of a halfedge of loop 3 alone
   EXPECT_EQ(s.params().animation.handle.loop, 3);
   EXPECT_NE(bcs_test::cover_error_of([&] { s.set_animation_target_at(m.num_faces()); }).find("does not exist"), std::string::npos);
+}
+
+namespace {
+double smallest_face(const VerifiedCover& c, const std::vector<Vec3>& x) {
+  double smallest = INFINITY;
+  for (const auto& t : c.cover.mesh.triangles())
+    smallest = std::min(smallest, 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm());
+  return smallest;
+}
+}  // namespace
+
+TEST(SceneAnimation, TheTubeRealizationInflatesToo) {
+  Scene s(preset_scene_params("sphere-4"));
+  const double at_rest = smallest_face(*s.realization().cover, s.realization().positions());
+  // A point in a docking station, on the refined cover; then the torus the four singularities make.
+  for (const InflationParams& a : {ramification(-1, 1), handle(0, 1)}) {
+    s.set_animation(a);
+    const RealizationStage& r = s.realization();
+    EXPECT_NE(r.positions(), r.rest());
+    bcs_test::expect_cover_structure(*r.cover, r.positions());
+    // The tube realization has small faces of its own (where tubes meet layers): none is
+    // made much smaller.
+    EXPECT_GT(smallest_face(*r.cover, r.positions()), 0.1 * at_rest);
+  }
 }
