@@ -53,3 +53,12 @@ rosy:
 branched-cover:
   title: Branched cover
   text: A surface with a map onto another that is $N$-to-one except at finitely many branch points, where sheets meet.
+docking-station:
+  title: Docking station and tube
+  text: A way to draw a cover so that you can see where its sheets join. Small disks around groups of singularities are cut out of every sheet; what lies over such a disk is a docking station, one piece joined to each sheet by a tube. The surface is the same cover, only placed differently in space.
+self-intersection:
+  title: Self-intersection
+  text: A place where a drawing of a surface passes through itself. The surface itself never does; only where its points are put in space. The app counts the pairs of triangles that cross.
+inflation:
+  title: Inflation
+  text: An animation that moves a small part of the cover, the disk around a ramification point or a band around a handle, onto a round shape (a hemisphere, half a torus), so that you can see that it is a disk or a handle. Only positions change; the surface stays the same.

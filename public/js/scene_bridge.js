@@ -34,6 +34,13 @@ export function sceneMethods(call, getApp, waitFrames) {
     await new Promise((resolve) => requestAnimationFrame(() => resolve()));
     try { return await fn(); } finally { if (status) status.hidden = true; }
   };
+  // A realization that places the vertices itself, measured now when small (the app measures
+  // it on its next frame too): its chi, genus and self-intersections are then in the state.
+  const measuredIfSmall = (s) => {
+    const r = s.realization;
+    const placed = r && (r.mode === 'laplacian' || r.mode === 'tubes' || r.handles > 0 || r.animation.kind !== 'none');
+    return placed && !r.measured && r.coverFaces <= 80000 ? call('measureRealization') : s;
+  };
   // Waits, a frame at a time, for a staged edit (state().scene.job) to end, showing its stage
   // on the page; resolves with state().scene, or rejects with the edit's one-line error.
   const untilJobDone = async () => {
@@ -43,7 +50,7 @@ export function sceneMethods(call, getApp, waitFrames) {
       if (!s.job) {
         if (status) status.hidden = true;
         if (!s.lastJob.ok) throw new Error(s.lastJob.error);
-        return s;
+        return measuredIfSmall(s);
       }
       if (status) { status.textContent = `working: ${s.job.stepName} (${Math.round(100 * s.job.progress)}%)`; status.hidden = false; }
       await waitFrames(1);
@@ -79,6 +86,37 @@ export function sceneMethods(call, getApp, waitFrames) {
     setRealization: (options) => call('setRealization', options),
     setLayerTransform: (layer, t) => call('setLayerTransform', { layer, ...t }),
     resetLayerTransforms: () => call('resetLayerTransforms'),
+    // The realization (web/README.md, "Realization"): each resolves with state().scene once
+    // built (heavy ones run as a job over the next frames) and measured.
+    setConnectionThreshold: (radii) => staged('setConnectionThreshold', { radii }),
+    moveStation: (component, position) => call('moveStation', { component, position }),
+    rerouteTube: (component, layer, stroke) => call('rerouteTube', { component, layer, stroke }),
+    resetTubeLayout: () => call('resetTubeLayout'),
+    realizationParts: () => call('realizationParts'),
+    useDefaultHandles: () => staged('useDefaultHandles'),
+    setDeformationHandles: (handles) => staged('setDeformationHandles', { handles }),
+    setHandleMotion: (handle, motion) => call('setHandleMotion', { handle, ...motion }),
+    measureRealization: () => staged('measureRealization'),
+    realizationState: () => call('sceneState').realization,
+    // The animation: {kind: 'ramification' | 'handle' | 'none', t, vertex | loop, sizes...}.
+    setAnimation: (params) => staged('setAnimation', params),
+    setAnimationT: (t) => call('setAnimationT', { t }),
+    // What to inflate by cover face (of the realized cover): the nearest ramification point or loop.
+    animateAt: (face) => staged('animateAt', { face }),
+    // Plays t from where it is to `to` over `seconds` (one undo step); with reduced motion in
+    // four steps, each shown for a few frames, not smooth play. Resolves with state().scene.
+    playAnimation: async ({ to = 1, seconds = 1.5, reducedMotion = (typeof matchMedia !== 'undefined' && matchMedia('(prefers-reduced-motion: reduce)').matches) } = {}) => {
+      const from = call('sceneState').realization.animation.t;
+      call('beginGesture');
+      try {
+        const frames = reducedMotion ? 4 : Math.max(2, Math.round(60 * seconds));
+        for (let i = 1; i <= frames; ++i) {
+          call('setAnimationT', { t: from + (to - from) * (i / frames) });
+          await waitFrames(reducedMotion ? 20 : 1);
+        }
+      } finally { call('endGesture'); }
+      return call('sceneState');
+    },
     setConstructionStep: (step) => call('setConstructionStep', { step }),
     setTool: (tool) => call('setTool', { tool }),
     // Cut-graph edits: the click form (face + the edge beside the click) or an explicit kind.

@@ -13,6 +13,7 @@
 #include "core/cover/edit_cut_graph.h"
 #include "core/cover/layer_palette.h"
 #include "core/mesh/io/mesh_io.h"
+#include "core/scene/animation_json.h"
 #include "core/scene/scene_params.h"
 #include "web/platform/app.h"
 #include "web/platform/bridge_result.h"
@@ -125,11 +126,76 @@ const std::map<std::string, SceneCommand>& table() {
       {"setRealization", [](App& a, SceneView& sv, const json& args) {
          sv.sync_gpu();
          LayerLayout& layout = sv.layout().layers;
-         if (args.contains("mode")) layout.realization = parse_scene_realization_mode(args["mode"].get<std::string>(), "realization mode");
+         if (args.contains("mode")) layout.realization = parse_enum(kRealizationModeNames, args["mode"].get<std::string>(), "realization mode");
          if (args.contains("explode")) layout.explode = std::clamp(args["explode"].get<double>(), 0.0, 4.0);
-         sv.commit_layout();
+         if (!sv.commit_layout()) throw Error(sv.jobs().last_error());
          a.reset_camera();
          return state(sv);
+       }},
+      // The realization (docs/realization.md) and its animation: each an undo step; heavy
+      // ones (tubes, the Laplacian factorisation, an inflation's chart) take {"staged": true}.
+      {"setConnectionThreshold", [](App& a, SceneView& sv, const json& args) {
+         const double radii = args.at("radii").get<double>();
+         return edit(a, sv, [=](Scene& s) { s.set_connection_threshold(radii); }, args);
+       }},
+      {"moveStation", [](App& a, SceneView& sv, const json& args) {
+         const int c = args.at("component").get<int>();
+         const auto p = triple(args.at("position"), "position");
+         return edit(a, sv, [=](Scene& s) { s.move_station(c, Vec3(p[0], p[1], p[2])); });
+       }},
+      {"rerouteTube", [](App& a, SceneView& sv, const json& args) {
+         const int c = args.at("component").get<int>(), l = args.at("layer").get<int>();
+         std::vector<Vec3> stroke;
+         for (const json& q : args.at("stroke")) {
+           const auto p = triple(q, "stroke point");
+           stroke.emplace_back(p[0], p[1], p[2]);
+         }
+         return edit(a, sv, [&](Scene& s) { s.reroute_tube(c, l, stroke); });
+       }},
+      {"resetTubeLayout", [](App& a, SceneView& sv, const json&) { return edit(a, sv, [](Scene& s) { s.reset_tube_layout(); }); }},
+      {"realizationParts", [](App&, SceneView& sv, const json&) {
+         const RealizationStage& r = sv.scene().realization();
+         json stations = json::array(), tubes = json::array();
+         for (const LayerTransform& t : r.layout.stations) stations.push_back(t.translate);
+         for (const TubePath& t : r.layout.tubes) {
+           json via = json::array();
+           for (const Vec3& v : t.via) via.push_back({v.x(), v.y(), v.z()});
+           tubes.push_back({{"leave", t.leave}, {"arrive", t.arrive}, {"via", via}});
+         }
+         return json{{"stations", stations}, {"tubes", tubes}};
+       }},
+      {"useDefaultHandles", [](App& a, SceneView& sv, const json& args) {
+         return edit(a, sv, [](Scene& s) { s.use_default_deformation_handles(); }, args);
+       }},
+      {"setDeformationHandles", [](App& a, SceneView& sv, const json& args) {
+         const auto handles = args.at("handles").get<std::vector<std::vector<int>>>();
+         return edit(a, sv, [=](Scene& s) { s.set_deformation_handles(handles); }, args);
+       }},
+      {"setHandleMotion", [](App& a, SceneView& sv, const json& args) {
+         HandleMotion m;
+         if (args.contains("translate")) m.translate = triple(args["translate"], "translate");
+         if (args.contains("rotate")) m.rotate_deg = triple(args["rotate"], "rotate");
+         const int h = args.at("handle").get<int>();
+         return edit(a, sv, [=](Scene& s) { s.set_handle_motion(h, m); });
+       }},
+      {"setAnimation", [](App& a, SceneView& sv, const json& args) {
+         json params = args;
+         params.erase("staged");
+         const InflationParams p = animation_from_json(params, "animation");
+         return edit(a, sv, [=](Scene& s) { s.set_animation(p); }, args);
+       }},
+      {"setAnimationT", [](App& a, SceneView& sv, const json& args) {
+         const double t = args.at("t").get<double>();
+         return edit(a, sv, [=](Scene& s) { s.set_animation_t(t); });
+       }},
+      {"animateAt", [](App& a, SceneView& sv, const json& args) {
+         const int face = args.at("face").get<int>();
+         return edit(a, sv, [=](Scene& s) { s.set_animation_target_at(face); }, args);
+       }},
+      {"beginGesture", [](App& a, SceneView& sv, const json&) { sv.scene().begin_gesture(); return shown(a, sv); }},
+      {"endGesture", [](App& a, SceneView& sv, const json&) { sv.scene().end_gesture(); return shown(a, sv); }},
+      {"measureRealization", [](App& a, SceneView& sv, const json& args) {
+         return edit(a, sv, [](Scene& s) { s.measure_realization(); }, args);
        }},
       {"setLayerTransform", [](App& a, SceneView& sv, const json& args) {
          sv.sync_gpu();

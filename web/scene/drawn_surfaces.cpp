@@ -10,14 +10,17 @@
 
 namespace bcs::web {
 
-bool DrawnSurfaces::sync(const VerifiedCover& vc) {
-  if (shown_ == &vc && base_) return false;
+bool DrawnSurfaces::sync(const VerifiedCover& scene_cover, const RealizationStage* realized) {
+  const VerifiedCover& vc = realized ? *realized->cover : scene_cover;
+  const std::vector<Vec3>* positions_at = realized ? &realized->positions() : nullptr;
+  if (shown_ == &vc && shown_positions_ == positions_at && base_) return false;
   shown_ = &vc;
+  shown_positions_ = positions_at;
   const auto t0 = std::chrono::steady_clock::now();
   const BranchedCover& c = vc.cover;
   base_ = std::make_unique<GpuMesh>(vc.safe.mesh);
-  const std::vector<Vec3>& positions = c.mesh.positions();  // a realization's positions go here
-  const std::vector<Vec3> normals = vertex_normals(c.mesh);
+  const std::vector<Vec3>& positions = positions_at ? *positions_at : c.mesh.positions();
+  const std::vector<Vec3> normals = realized ? vertex_normals(realized->mesh()) : vertex_normals(c.mesh);
   layers_.clear();
   for (int l = 0; l < c.N; ++l)
     layers_.push_back(std::make_unique<GpuMesh>(c.mesh, positions, normals, l * c.base_faces, c.base_faces));
@@ -35,7 +38,9 @@ void DrawnSurfaces::show_lic_fields(LicView& lic) {
   const VerifiedCover& vc = *shown_;
   const BranchedCover& c = vc.cover;
   lic.show_field(base_.get(), vc.safe.mesh, rosy_vectors(frames_, vc.safe.field), c.N);
-  for (int l = 0; l < num_layers(); ++l) {
+  // The lifted field on realized positions needs pushing forward (realized_field.h): until
+  // then LIC draws the base's field only.
+  for (int l = 0; !shown_positions_ && l < num_layers(); ++l) {
     // Layer l alone (its faces, the cover's vertex ids), with the lifted vector field.
     std::vector<std::array<int, 3>> tris(c.mesh.triangles().begin() + l * c.base_faces,
                                          c.mesh.triangles().begin() + (l + 1) * c.base_faces);

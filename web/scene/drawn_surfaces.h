@@ -12,6 +12,7 @@
 
 #include "core/cover/verified_cover.h"
 #include "core/field/face_frames.h"
+#include "core/scene/realization_stage.h"
 #include "web/render/gpu_mesh.h"
 #include "web/scene/lic_view.h"
 
@@ -21,7 +22,9 @@ class DrawnSurfaces {
  public:
   // Uploads `cover` unless the buffers already show that stage (needs the GL context).
   // Returns whether it uploaded; upload_ms() is then the time it took, glFinish included.
-  bool sync(const VerifiedCover& cover);
+  // With `realized` (a realization that places the vertices itself), its cover (for tubes the
+  // one on the refined base, drawn with that base) at its positions.
+  bool sync(const VerifiedCover& cover, const RealizationStage* realized = nullptr);
   bool empty() const { return !base_; }
   const GpuMesh* base() const { return base_.get(); }
   int num_layers() const { return static_cast<int>(layers_.size()); }
@@ -36,6 +39,7 @@ class DrawnSurfaces {
 
  private:
   const VerifiedCover* shown_ = nullptr;  // the cover stage the buffers show
+  const std::vector<Vec3>* shown_positions_ = nullptr;  // the realization's positions, or none
   std::unique_ptr<GpuMesh> base_;
   std::vector<std::unique_ptr<GpuMesh>> layers_;
   FaceFrames frames_;

@@ -14,6 +14,7 @@ glm::mat4 SceneLayout::model(int id, const BoundingSphere& b, int N) const {
                                ? 0.65f * d * glm::vec3(-std::sin(kDefaultYaw), std::cos(kDefaultYaw), 0.0f)
                                : glm::vec3(0.0f);
   if (id == 0) return glm::translate(glm::mat4(1.0f), -across);
+  if (layers.realized) return glm::translate(glm::mat4(1.0f), across);
   const int l = id - 1;
   const float spread = static_cast<float>((layers.realization == RealizationMode::stacked ? 1.0 : 0.0) + layers.explode);
   const glm::vec3 offset = across + glm::vec3(0, 0, (l - 0.5f * (N - 1)) * 0.75f * d * spread);

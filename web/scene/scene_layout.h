@@ -27,6 +27,9 @@ struct LayerLayout {
   RealizationMode realization = RealizationMode::colocated;
   double explode = 0;
   std::vector<LayerTransform> transforms;
+  // The realization places the cover's vertices itself (laplacian, tubes, a deformation or an
+  // animation): the layers' matrices keep only the arrangement's offset.
+  bool realized = false;
 };
 
 struct SceneLayout {

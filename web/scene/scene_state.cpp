@@ -59,6 +59,41 @@ json fiber_json(const SceneView& sv, const Fiber& fb) {
           {"k", fb.k}, {"bary", fb.bary}, {"points", pts}, {"count", fb.count()}};
 }
 
+// state().scene.realization: the mode, what was measured on the realized mesh (null until
+// measured), the tube parts and the animation as shown (its automatic values filled in).
+json realization_json(const Scene& s) {
+  const RealizationStage& r = s.realization();
+  const bool m = r.measured();
+  const CoverReport* rep = m ? &r.check->report : nullptr;
+  json anim = {{"kind", enum_name(kInflationKindNames, r.animation.kind)}, {"t", r.animation.t}};
+  if (r.animation.kind == InflationKind::ramification) {
+    const int v = r.animation.ramification.vertex;
+    const int b = r.cover->cover.base_vertex[v];
+    int e = 1;
+    for (const Ramification& x : r.cover->cover.ramification) e = x.base_vertex == b ? x.e : e;
+    anim.update({{"vertex", v}, {"baseVertex", b}, {"e", e}, {"size", *r.animation.ramification.size},
+                 {"radius", *r.animation.ramification.radius}});
+  } else if (r.animation.kind == InflationKind::handle) {
+    anim.update({{"loop", r.animation.handle.loop}, {"width", *r.animation.handle.width},
+                 {"outerRadius", *r.animation.handle.outer_radius}, {"innerRadius", *r.animation.handle.inner_radius}});
+  }
+  anim["loops"] = r.handle_loops ? json(r.handle_loops->size()) : json(nullptr);
+  const int stations = r.tubes ? r.tubes->components() : 0;
+  return {{"mode", enum_name(kRealizationModeNames, r.mode)},
+          {"measured", m},
+          {"chi", m ? json(rep->chi_cover) : json(nullptr)},
+          {"components", m ? json(rep->components) : json(nullptr)},
+          {"genus", m && rep->genus ? json(*rep->genus) : json(nullptr)},
+          {"ok", m ? json(r.check->ok()) : json(nullptr)},
+          {"selfIntersections", m ? json(*r.self_intersections) : json(nullptr)},
+          {"coverFaces", r.cover->cover.mesh.num_faces()},
+          {"stations", stations},
+          {"tubes", r.tubes ? stations * r.tubes->N() : 0},
+          {"threshold", s.params().connection_threshold},
+          {"handles", static_cast<int>(s.params().deformation.handles.size())},
+          {"animation", anim}};
+}
+
 json hover_json(const SceneView& sv, const Hover& h) {
   return {{"kind", enum_name(kHoverKindNames, h.kind)}, {"layer", h.surface}, {"vertex", h.vertex}, {"k", h.k},
           {"coverVertex", h.cover_vertex}, {"e", h.e}, {"lifted", h.lifted}, {"edge", h.edge}, {"face", h.face},
@@ -93,7 +128,7 @@ json view_json(const SceneView& sv) {
   const OverlayOptions& o = sv.overlay;
   const ConstructionView& cv = sv.construction();
   const std::optional<Fiber>& hf = picks.hover_fiber;
-  return {{"realization", {{"mode", enum_name(kRealizationModeNames, sv.scene().params().realization)}}},
+  return {{"realization", realization_json(sv.scene())},
           {"explode", sv.scene().params().explode},
           {"arrangement", enum_name(kArrangementNames, sv.layout().arrangement)},
           {"constructionStep", cv.step},

@@ -17,9 +17,10 @@ void SceneView::set_tool(SceneTool t) {
   if (t == SceneTool::edit_cut) overlay.essential = true;
 }
 
-void SceneView::commit_layout() {
+bool SceneView::commit_layout() {
   const LayerLayout l = layout_.layers;
-  jobs_.run([&](Scene& s) {
+  layout_revision_ = -1;  // refused: the next sync shows the scene's layout again
+  return jobs_.run([&](Scene& s) {
     s.edit([&](SceneParams& p) {
       p.realization = l.realization;
       p.explode = l.explode;
@@ -29,15 +30,23 @@ void SceneView::commit_layout() {
 }
 
 void SceneView::sync_gpu() {
+  // A realization that places the vertices itself is measured at once when it is small (its
+  // chi, genus and self-intersections are what it shows); frames of an animation between its
+  // ends, and larger ones, are measured on request (measureRealization).
+  const RealizationStage& r = scene_->realization();
+  const InflationParams& a = scene_->params().animation;
+  if (realized() && !r.measured() && !jobs_.busy() && r.cover->cover.mesh.num_faces() <= kMeasureAtOnceFaces &&
+      (a.kind == InflationKind::none || a.t == 0 || a.t == 1))
+    jobs_.run([](Scene& s) { s.measure_realization(); }, false);
   if (scene_->revision() != layout_revision_) {
     const SceneParams& p = scene_->params();
-    layout_.layers = {p.realization, p.explode, p.layer_transforms};
+    layout_.layers = {p.realization, p.explode, p.layer_transforms, realized()};
     layout_revision_ = scene_->revision();
   }
   if (uploaded_revision_ == scene_->revision() && !surfaces_.empty()) return;
   uploaded_revision_ = scene_->revision();
   // Layout-only revisions keep the buffers: DrawnSurfaces compares the cover stage.
-  if (!surfaces_.sync(scene_->cover())) return;
+  if (!surfaces_.sync(scene_->cover(), realized() ? &scene_->realization() : nullptr)) return;
   picks_.clear();
   construction_.step = std::min(construction_.step, ConstructionView::num_steps() - 1);
 }
@@ -121,8 +130,21 @@ void SceneView::tool_click(int face, const glm::vec3& world) {
   });
 }
 
+bool SceneView::realized() const {
+  const RealizationStage& r = scene_->realization();
+  return r.mode == RealizationMode::laplacian || r.mode == RealizationMode::tubes || r.deformation || r.inflation;
+}
+
 bool SceneView::on_pick(int surface, int face, const glm::vec3& world) {
   if (drag_.active()) return true;
+  if (surface > 0 && realized()) {
+    // A click on the realized cover chooses what to inflate (faces of realization().cover);
+    // its fibers are not shown yet.
+    if (scene_->params().animation.kind == InflationKind::none) return false;
+    const int F = scene_->realization().cover->cover.base_faces;
+    jobs_.run([&](Scene& s) { s.set_animation_target_at((surface - 1) * F + face); });
+    return true;
+  }
   if (!world_triangle(surface, face)) return false;
   if (tool_ != SceneTool::fibers && surface == 0) {
     tool_click(face, world);
@@ -149,7 +171,9 @@ bool SceneView::on_hover(int vertex, int surface, int face, const glm::vec3& wor
   const bool had_fiber = picks_.hover_fiber.has_value();
   picks_.clear_hover();
   const VerifiedCover& vc = scene_->cover();
-  if (cover_vertex >= 0) {
+  if (surface > 0 && realized()) {  // the realized cover's ids are not the scene cover's (tubes)
+    return before.has_value() || had_fiber;
+  } else if (cover_vertex >= 0) {
     picks_.hover = ramification_hover(vc.report, cover_vertex);
   } else if (vertex >= 0 && vertex < base().num_vertices()) {
     picks_.hover = singularity_hover(vc, vertex);

@@ -47,6 +47,7 @@ class SceneView {
   // Re-uploads what changed since the last call (needs the GL context); a new cover drops the
   // fiber, hover and pending click (their ids were of the old one).
   void sync_gpu();
+  static constexpr int kMeasureAtOnceFaces = 80000;  // realized covers up to this are measured in sync_gpu
   const DrawnSurfaces& surfaces() const { return surfaces_; }
   void show_lic_fields(LicView& lic) { surfaces_.show_lic_fields(lic); }
 
@@ -54,7 +55,7 @@ class SceneView {
   // live and commit_layout() stores it in the scene (one undo step, rebuilds nothing).
   SceneLayout& layout() { return layout_; }
   const SceneLayout& layout() const { return layout_; }
-  void commit_layout();
+  bool commit_layout();  // false when refused (reported)
   ConstructionView& construction() { return construction_; }
   const ConstructionView& construction() const { return construction_; }
   OverlayOptions overlay;
@@ -83,6 +84,9 @@ class SceneView {
   // (`cover_vertex` >= 0) or on (surface, face) at world point `p` (face < 0: on nothing).
   // Returns whether what is shown changed.
   bool on_hover(int vertex, int surface, int face, const glm::vec3& p, int cover_vertex = -1);
+  // The realization places the cover's vertices itself (drawn at its positions, with its
+  // cover: for tubes the one on the refined base).
+  bool realized() const;
   const PickState& picks() const { return picks_; }
   void clear_fiber() { picks_.fiber.reset(); }
   void clear_hover() { picks_.clear_hover(); }

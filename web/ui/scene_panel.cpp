@@ -110,6 +110,34 @@ void field_section(SceneView& sv) {
   }
 }
 
+// The Laplacian threshold (laplacian only) and the animation: what to inflate and t (a drag
+// of t is one undo step). Sliders keep their value while dragged and commit on release.
+void realization_controls(SceneView& sv) {
+  const SceneParams& p = sv.scene().params();
+  static float radii = 0, t = 0;
+  if (p.realization == RealizationMode::laplacian) {
+    if (!ImGui::IsAnyItemActive()) radii = static_cast<float>(p.connection_threshold);
+    ImGui::SliderFloat("threshold", &radii, 0.02f, 1.0f);
+    if (ImGui::IsItemHovered()) ImGui::SetTooltip("Vertices farther than this from the cut graph (radii) keep their layer's place");
+    if (ImGui::IsItemDeactivatedAfterEdit()) sv.jobs().run([&](Scene& s) { s.set_connection_threshold(radii); });
+  }
+  int kind = static_cast<int>(p.animation.kind);
+  if (ImGui::Combo("inflate", &kind, "nothing\0a ramification point\0a handle\0")) {
+    InflationParams next;
+    next.kind = static_cast<InflationKind>(kind);
+    sv.jobs().run([&](Scene& s) { s.set_animation(next); });
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("Inflate the disk round a ramification point onto a hemisphere, or a band round a handle loop "
+                      "onto half a torus; a click on the cover chooses which");
+  if (p.animation.kind == InflationKind::none) return;
+  if (!ImGui::IsAnyItemActive()) t = static_cast<float>(p.animation.t);
+  if (ImGui::SliderFloat("t", &t, 0, 1)) sv.jobs().run([&](Scene& s) { s.set_animation_t(t); });
+  if (ImGui::IsItemActivated()) sv.scene().begin_gesture();
+  if (ImGui::IsItemDeactivated()) sv.scene().end_gesture();
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: the cover as placed; 1: inflated");
+}
+
 void layers_section(App& app, SceneView& sv) {
   SceneLayout& layout = sv.layout();
   int arr = static_cast<int>(layout.arrangement);  // the combo lists Arrangement in order
@@ -119,15 +147,22 @@ void layers_section(App& app, SceneView& sv) {
     app.reset_camera();
   }
   LayerLayout& layers = layout.layers;
-  int stacked = layers.realization == RealizationMode::stacked;
-  bool changed = ImGui::RadioButton("colocated", &stacked, 0);
-  ImGui::SameLine();
-  changed = ImGui::RadioButton("stacked", &stacked, 1) || changed;
+  // The realization (docs/realization.md): the four modes in kRealizationModeNames' order.
+  int mode = static_cast<int>(layers.realization);
+  bool changed = false;
+  for (const auto& [m, name] : kRealizationModeNames) {
+    if (m != kRealizationModeNames[0].value) ImGui::SameLine();
+    changed = ImGui::RadioButton(name, &mode, static_cast<int>(m)) || changed;
+  }
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("colocated: layers where the surface is; stacked: layers apart; laplacian: joined smoothly "
+                      "across the cut graph; tubes: docking stations and tubes");
   if (changed) {
-    layers.realization = stacked ? RealizationMode::stacked : RealizationMode::colocated;
+    layers.realization = static_cast<RealizationMode>(mode);
     sv.commit_layout();
     app.reset_camera();
   }
+  realization_controls(sv);
   float explode = static_cast<float>(layers.explode);
   if (ImGui::SliderFloat("explode", &explode, 0, 2)) layers.explode = explode;
   if (ImGui::IsItemDeactivatedAfterEdit()) sv.commit_layout(), app.reset_camera();

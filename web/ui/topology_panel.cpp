@@ -1,4 +1,6 @@
 // The "Topology" window: the cover report's numbers, Riemann-Hurwitz filled in, every check.
+#include <string>
+
 #include "core/cover/cover_report_summary.h"
 #include "imgui.h"
 #include "web/platform/ui_items.h"
@@ -54,6 +56,17 @@ void topology_details(const Scene& s, const CoverReport& r, const SurfaceMesh& b
   ImGui::Separator();
   ImGui::Text("Poincare-Hopf: sum k = %lld = N chi = %d  %s", fa.sum_k, r.N * s.input_mesh().euler_characteristic(),
               fa.poincare_hopf ? "ok" : "FAILS");
+  // Measured on the realized mesh (for tubes the refined cover), as placed in space.
+  const RealizationStage& z = s.realization();
+  ImGui::Separator();
+  if (!z.measured()) {
+    ImGui::Text("realization %s: not measured yet", enum_name(kRealizationModeNames, z.mode));
+  } else {
+    const CoverReport& m = z.check->report;
+    ImGui::Text("realization %s: chi %d, %d comp., genus %s, %s", enum_name(kRealizationModeNames, z.mode), m.chi_cover,
+                m.components, m.genus ? std::to_string(*m.genus).c_str() : "-", z.check->ok() ? "checks hold" : "CHECK FAILS");
+    ImGui::Text("self-intersections: %lld pairs of crossing triangles", *z.self_intersections);
+  }
 }
 
 // Two lines for a small screen: both Euler characteristics and the cover's shape, then

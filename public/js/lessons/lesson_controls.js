@@ -75,6 +75,16 @@ const BUILDERS = {
     s.addEventListener('change', () => act(() => bcs.setRealization({ mode: s.value })));
     return row(...labelled(s.id, t('controls.layers'), s));
   },
+  // The inflation's t without dragging: a slider (keyboard: arrows) and buttons for 0 and 1.
+  inflate: (id, { state, bcs, act }) => {
+    const now = state.scene.realization.animation.t;
+    const out = el('output', { for: `${id}-value` }, now.toFixed(2));
+    const input = el('input', { type: 'range', id: `${id}-value`, min: '0', max: '1', step: '0.25', value: String(now) });
+    const set = (t) => act(() => { out.textContent = t.toFixed(2); input.value = String(t); return bcs.setAnimationT(t); });
+    input.addEventListener('change', () => set(Number(input.value)));
+    return row(...labelled(input.id, t('controls.inflate'), input), out,
+      button(`${id}-rest`, t('controls.inflateRest'), () => set(0)), button(`${id}-full`, t('controls.inflateFull'), () => set(1)));
+  },
   arrangement: (id, { state, bcs, act }) => {
     const s = select(`${id}-value`, ['side-by-side', 'overlaid', 'base', 'cover'].map((a) => [a, t(`controls.${a}`)]), state.scene.arrangement);
     s.addEventListener('change', () => act(() => bcs.setArrangement(s.value)));

@@ -10,29 +10,30 @@ export class SceneError extends Error {
 }
 
 const PRIMITIVE_FACES = { torus: 1200, icosphere: 1280 };
+const DEFAULT_THRESHOLD = 0.3;  // kDefaultConnectionThreshold (core/realize/laplacian_connection.h)
 const PRIMITIVES = ['torus', 'icosphere', 'genus2', 'genus3', 'genus4', 'genus5', 'genus6', 'genus7', 'genus8'];
 const OVERLAYS = ['cutGraph', 'essential', 'loops', 'glyphs', 'directions'];
 const LIC_KEYS = ['on', 'animate', 'speed', 'length', 'contrast'];
 const CAMERA_KEYS = ['yaw', 'pitch', 'distance', 'target'];
+const REALIZATION_MODES = ['colocated', 'stacked', 'laplacian', 'tubes'];
+const PRESETS = ['sphere-4', 'sphere-6', 'sphere-8', 'sphere-10', 'torus-2-pair', 'torus-2-two-pairs', 'torus-3-pair',
+  'torus-3-two-pairs', 'torus-4-pair', 'torus-4-two-pairs', 'torus-cut-a', 'torus-cut-b'];
+// The animation's keys per kind (core/scene/animation_json.h), as the scene JSON has them.
+const ANIMATION_KEYS = {
+  none: ['kind'],
+  ramification: ['kind', 't', 'vertex', 'size', 'transition', 'radius', 'centre', 'axis', 'spin_deg'],
+  handle: ['kind', 't', 'loop', 'width', 'transition', 'outer_radius', 'inner_radius', 'centre', 'axis', 'spin_deg'],
+};
 
 // What a step gets when no step before it said otherwise: the app's own defaults.
 export const DEFAULT_SCENE = Object.freeze({
   surface: 'torus', faces: 1200, N: 2, field: 'prescribed', singularities: [], holonomy: [], seed: -1,
   cutEdits: [], layers: 'colocated', explode: 0, transforms: [], arrangement: 'side-by-side', camera: null,
   overlays: { cutGraph: false, essential: true, loops: true, glyphs: true, directions: false },
+  realization: null, preset: null, animation: null,
   lic: { on: false, animate: false }, step: -1, surfaceMode: { mode: 'opaque' }, tool: 'fibers', fiber: null,
 });
 
-// Keys the scene will have once the realization and animation issues land: named so a lesson
-// that uses one too early gets this message instead of silence.
-const NOT_YET = {
-  realization: 'the geometric realization (laplacian, tubes)',
-  tubes: 'connecting tubes and docking stations',
-  docking: 'docking stations',
-  inflate: 'ramification-point inflation',
-  inflation: 'ramification-point inflation',
-  animation: 'scene animation',
-};
 
 const isInt = (v) => Number.isInteger(v);
 const isNum = (v) => typeof v === 'number' && Number.isFinite(v);
@@ -90,6 +91,27 @@ const CHECKS = {
     return v;
   },
   layers: (v) => oneOf('layers', v, ['colocated', 'stacked']),
+  realization: (v) => {
+    const r = typeof v === 'string' ? { mode: v } : v;
+    only('realization', r, ['mode', 'threshold']);
+    oneOf('realization mode', r.mode, REALIZATION_MODES);
+    if (r.threshold !== undefined && !(isNum(r.threshold) && r.threshold >= 0))
+      throw new SceneError('scene realization threshold must be a number >= 0 (in bounding radii of the surface)', 'realization');
+    return r;
+  },
+  preset: (v) => oneOf('preset', v, PRESETS),
+  animation: (v) => {
+    if (v === null) return null;
+    const a = typeof v === 'string' ? { kind: v } : v;
+    if (!isObj(a) || !ANIMATION_KEYS[a.kind]) throw new SceneError('scene animation must be {kind: ramification or handle, ...} or null', 'animation');
+    only(`animation (${a.kind})`, a, ANIMATION_KEYS[a.kind]);
+    if (a.t !== undefined && !(isNum(a.t) && a.t >= 0 && a.t <= 1)) throw new SceneError('scene animation t must be a number from 0 to 1', 'animation');
+    for (const k of ['vertex', 'loop']) if (a[k] !== undefined && !(isInt(a[k]) && a[k] >= -1)) throw new SceneError(`scene animation ${k} must be a whole number (-1: the first)`, 'animation');
+    for (const k of ['size', 'transition', 'radius', 'width', 'outer_radius', 'inner_radius', 'spin_deg'])
+      if (a[k] !== undefined && !isNum(a[k])) throw new SceneError(`scene animation ${k} must be a number`, 'animation');
+    for (const k of ['centre', 'axis']) if (a[k] !== undefined) triple(`animation ${k}`, a[k]);
+    return a.kind === 'none' ? null : a;
+  },
   explode: (v) => {
     if (!isNum(v) || v < 0 || v > 4) throw new SceneError('scene explode must be a number from 0 (colocated) to 4', 'explode');
     return v;
@@ -152,7 +174,6 @@ export function checkStepScene(block) {
   if (!isObj(block)) throw new SceneError('a scene block must be a map of keys (surface, N, singularities, ...)');
   const out = {};
   for (const [key, value] of Object.entries(block)) {
-    if (NOT_YET[key]) throw new SceneError(`scene key '${key}' needs ${NOT_YET[key]}, which this app does not have yet: leave it out for now`, key);
     const check = CHECKS[key];
     if (!check) throw new SceneError(`unknown scene key '${key}': use ${SCENE_KEYS.join(', ')}`, key);
     out[key] = check(value);
@@ -168,7 +189,11 @@ export function checkStepScene(block) {
 export function resolveScene(previous, block) {
   const s = { ...previous };
   const fresh = ['surface', 'faces'].some((k) => k in block);
-  if (fresh) Object.assign(s, { singularities: [], holonomy: [], seed: -1, cutEdits: [] });
+  if (fresh) Object.assign(s, { singularities: [], holonomy: [], seed: -1, cutEdits: [], preset: null });
+  if ('preset' in block) Object.assign(s, { singularities: [], holonomy: [], seed: -1, cutEdits: [] });
+  // A step that gives the surface or the field leaves the preset (for the surface of the step before it).
+  else if (['surface', 'faces', 'N', 'field', 'singularities', 'holonomy', 'seed', 'cutEdits'].some((k) => k in block)) s.preset = null;
+  if ('layers' in block && !('realization' in block)) s.realization = null;  // the older key for colocated / stacked
   for (const [k, v] of Object.entries(block)) s[k] = k === 'overlays' || k === 'lic' ? { ...previous[k], ...v } : v;
   return s;
 }
@@ -178,12 +203,21 @@ export function sceneParams(s) {
   const mesh = s.surface.startsWith('sample:')
     ? { kind: 'sample', name: s.surface.slice('sample:'.length) }
     : { kind: 'primitive', name: s.surface, faces: s.faces };
+  const realization = {
+    mode: s.realization?.mode ?? s.layers, explode: s.explode,
+    transforms: s.transforms.map((t) => ({ t: t.translate, r: t.rotate, s: t.scale })),
+    threshold: s.realization?.threshold ?? DEFAULT_THRESHOLD,
+  };
+  if (s.animation) realization.animation = { t: 0, ...s.animation };
+  // A preset (core/scene/preset_scene.h) brings its surface, N, singularities, holonomies and
+  // grouping; the realization beside it is the step's.
+  if (s.preset) return { schema: 1, preset: s.preset, realization };
   return {
     schema: 1, mesh, N: s.N,
     field: { mode: s.field, singularities: s.singularities, holonomy: s.holonomy },
     seed_face: s.seed,
     cut_edits: s.cutEdits,
-    realization: { mode: s.layers, explode: s.explode, transforms: s.transforms.map((t) => ({ t: t.translate, r: t.rotate, s: t.scale })) },
+    realization,
   };
 }
 
