@@ -143,10 +143,10 @@ test('progress survives a reload', async () => {
 });
 
 test('deep links open the right step and follow hash changes', async () => {
-  const tab = await lessonPage('#lesson=riemann-hurwitz&step=3');
+  const tab = await lessonPage('#lesson=riemann-hurwitz&step=4');
   try {
     let ls = await tab.page.evaluate(() => window.bcs.lessonState());
-    assert.deepEqual([ls.lesson, ls.step], ['riemann-hurwitz', 2]);
+    assert.deepEqual([ls.lesson, ls.step], ['riemann-hurwitz', 3]);
     assert.equal((await tab.page.evaluate(() => window.bcs.state())).scene.singularities.length, 6, 'the step\'s scene');
     await tab.page.evaluate(() => { location.hash = 'lesson=lifting&step=2'; });
     await tab.page.waitForFunction(() => window.bcs.lessonState().lesson === 'lifting');
