@@ -4,10 +4,13 @@
 #include <gtest/gtest.h>
 
 #include <algorithm>
+#include <cmath>
+#include <set>
 #include <string>
 
 #include "core/animate/handle_loops.h"
 #include "core/animate/ramification_inflation.h"
+#include "core/scene/preset_scene.h"
 #include "core/scene/scene.h"
 #include "tests/core/animate_test_support.h"
 
@@ -248,4 +251,55 @@ TEST(SceneAnimation, PreparationRunsAsJobSteps) {
   int steps = 0;
   while (!job->done()) job->step(), ++steps;
   EXPECT_EQ(steps, 1);
+}
+
+TEST(SceneAnimation, AClickChoosesTheNearestTarget) {
+  Scene s = torus_pair();
+  const std::vector<int> points = ramification_points(s.cover().cover);
+  ASSERT_EQ(points.size(), 2u);
+  const SurfaceMesh& m = s.cover().cover.mesh;
+  for (int p : points) {  // a face at each point picks that point
+    int face = -1;
+    for (int f = 0; f < m.num_faces() && face < 0; ++f)
+      for (int v : m.triangle(f)) face = v == p ? f : face;
+    ASSERT_GE(face, 0);
+    s.set_animation_target_at(face);
+    EXPECT_EQ(s.params().animation.kind, InflationKind::ramification);
+    EXPECT_EQ(s.realization().animation.ramification.vertex, p);
+  }
+  // With a handle inflated, a click picks the loop through the face.
+  s.set_animation(handle(0, 0));
+  const auto& loops = *s.realization().handle_loops;
+  std::set<int> elsewhere;  // edges of the other loops (tree-cotree loops may share some)
+  for (int i = 0; i < 3; ++i)
+    for (int e : loops[i]) elsewhere.insert(m.edge(e));
+  const auto own = std::find_if(loops[3].begin(), loops[3].end(), [&](int e) { return !elsewhere.count(m.edge(e)); });
+  ASSERT_NE(own, loops[3].end());
+  s.set_animation_target_at(*own / 3);  // the face of a halfedge of loop 3 alone
+  EXPECT_EQ(s.params().animation.handle.loop, 3);
+  EXPECT_NE(bcs_test::cover_error_of([&] { s.set_animation_target_at(m.num_faces()); }).find("does not exist"), std::string::npos);
+}
+
+namespace {
+double smallest_face(const VerifiedCover& c, const std::vector<Vec3>& x) {
+  double smallest = INFINITY;
+  for (const auto& t : c.cover.mesh.triangles())
+    smallest = std::min(smallest, 0.5 * (x[t[1]] - x[t[0]]).cross(x[t[2]] - x[t[0]]).norm());
+  return smallest;
+}
+}  // namespace
+
+TEST(SceneAnimation, TheTubeRealizationInflatesToo) {
+  Scene s(preset_scene_params("sphere-4"));
+  const double at_rest = smallest_face(*s.realization().cover, s.realization().positions());
+  // A point in a docking station, on the refined cover; then the torus the four singularities make.
+  for (const InflationParams& a : {ramification(-1, 1), handle(0, 1)}) {
+    s.set_animation(a);
+    const RealizationStage& r = s.realization();
+    EXPECT_NE(r.positions(), r.rest());
+    bcs_test::expect_cover_structure(*r.cover, r.positions());
+    // The tube realization has small faces of its own (where tubes meet layers): none is
+    // made much smaller.
+    EXPECT_GT(smallest_face(*r.cover, r.positions()), 0.1 * at_rest);
+  }
 }
