@@ -85,7 +85,7 @@ test('more peels reveal more layers', async () => {
   assert.ok(differingFraction(one, eight, 6) > 0.02, 'with one peel (2 layers) the inner layers are missing');
 });
 
-test('clicking the surface picks a face and focuses the camera there', async () => {
+test('clicking the surface picks a face and keeps the camera; a double-click focuses it there', async () => {
   await render([], 'opaque');
   await bridge(page, 'setSurfaceColor', [0.34, 0.61, 0.84]);  // blue: the highlight is reddish
   await bridge(page, 'resetCamera');
@@ -97,8 +97,12 @@ test('clicking the surface picks a face and focuses the camera there', async () 
   const box = await page.locator('#canvas').boundingBox();
   await page.mouse.click(box.x + p.x, box.y + p.y);
   await waitFrames(page, 2);
+  const picked = await state(page);
+  assert.ok(picked.picked && picked.picked.face >= 0 && picked.picked.face < picked.F, `a face was picked: ${JSON.stringify(picked.picked)}`);
+  assert.deepEqual(picked.camera, s0.camera, 'a click picks without moving the camera');
+  await page.mouse.dblclick(box.x + p.x, box.y + p.y);
+  await waitFrames(page, 2);
   const s1 = await state(page);
-  assert.ok(s1.picked && s1.picked.face >= 0 && s1.picked.face < s1.F, `a face was picked: ${JSON.stringify(s1.picked)}`);
   const dist = Math.hypot(...s1.camera.target.map((t, i) => t - point[i]));
   assert.ok(dist < 0.1, `the camera now orbits the clicked point (off by ${dist.toFixed(3)})`);
   const eyeMoved = Math.hypot(...s1.camera.eye.map((e, i) => e - s0.camera.eye[i]));
