@@ -4,7 +4,7 @@
 // holonomy - / + in smoothest mode continue as a designed field and say so (7).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openScenePage, waitFrames } from './harness.mjs';
+import { launch, openScenePage, waitFrames, bridgeAsync } from './harness.mjs';
 
 let env, tab, page, initial;
 
@@ -12,9 +12,7 @@ let env, tab, page, initial;
 const OPEN_BOX = `v 0 0 0\nv 1 0 0\nv 1 1 0\nv 0 1 0\nv 0 0 1\nv 1 0 1\nv 1 1 1\nv 0 1 1
 f 1 4 3 2\nf 1 2 6 5\nf 2 3 7 6\nf 3 4 8 7\nf 4 1 5 8\n`;
 
-const run = (name, ...args) => page.evaluate(async ([n, a]) => {
-  try { return { value: await window.bcs[n](...a) }; } catch (e) { return { error: e.message }; }
-}, [name, args]);
+const run = (name, ...args) => bridgeAsync(page, name, ...args);
 const openBox = () => page.evaluate(async (text) => {
   try { return { value: await window.bcs.loadMeshFile('open_box.obj', new TextEncoder().encode(text)) }; }
   catch (e) { return { error: e.message }; }

@@ -5,13 +5,11 @@
 // request (10); "colour by component" and the component count beside the picture (11).
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openScenePage, waitFrames, canvasPixels } from './harness.mjs';
+import { launch, openScenePage, waitFrames, canvasPixels, bridgeAsync } from './harness.mjs';
 
 let env, tab, page, initial;
 
-const run = (name, ...args) => page.evaluate(async ([n, a]) => {
-  try { return { value: await window.bcs[n](...a) }; } catch (e) { return { error: e.message }; }
-}, [name, args]);
+const run = (name, ...args) => bridgeAsync(page, name, ...args);
 const scene = () => page.evaluate(() => window.bcs.sceneState());
 
 before(async () => {
