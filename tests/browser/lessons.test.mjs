@@ -152,9 +152,12 @@ test('deep links open the right step and follow hash changes', async () => {
     await tab.page.waitForFunction(() => window.bcs.lessonState().lesson === 'lifting');
     ls = await tab.page.evaluate(() => window.bcs.lessonSettled());
     assert.equal(ls.step, 1);
+    // The link is written once the clipboard answers (asynchronous), so wait for the output to show it.
+    const linkShown = (re) => tab.page.waitForFunction((src) => new RegExp(src).test(document.getElementById('link-output').textContent), re.source);
     await tab.page.locator('#copy-step-link').click();
-    assert.match(await tab.page.locator('#link-output').textContent(), /#lesson=lifting&step=2$/);
+    await linkShown(/#lesson=lifting&step=2$/);
     await tab.page.locator('#copy-scene-link').click();
+    await linkShown(/\?explore=1&scene=/);
     const out = await tab.page.locator('#link-output').textContent();
     const url = out.slice(out.indexOf('http'));
     assert.match(url, /\?explore=1&scene=/);
