@@ -16,7 +16,19 @@ function fromBase64url(s) {
   return new TextDecoder('utf-8', { fatal: true }).decode(Uint8Array.from(bin, (c) => c.charCodeAt(0)));
 }
 
+const prefersReducedMotion = () => typeof matchMedia !== 'undefined' && matchMedia('(prefers-reduced-motion: reduce)').matches;
+
 export function sceneMethods(call, getApp, waitFrames) {
+  // Sets `set` from `from` to `to`: smoothly, one value a frame over `seconds`, or in `steps`
+  // steps each shown for a few frames (reduced motion).
+  const play = async (set, from, to, steps, seconds) => {
+    const frames = steps || Math.max(2, Math.round(60 * seconds));
+    for (let i = 1; i <= frames; ++i) {
+      set(from + (to - from) * (i / frames));
+      await waitFrames(steps ? 20 : 1);
+    }
+  };
+
   const result = (text) => {
     const r = JSON.parse(text);
     if (!r.ok) throw new Error(r.error);
@@ -105,16 +117,24 @@ export function sceneMethods(call, getApp, waitFrames) {
     animateAt: (face) => staged('animateAt', { face }),
     // Plays t from where it is to `to` over `seconds` (one undo step); with reduced motion in
     // four steps, each shown for a few frames, not smooth play. Resolves with state().scene.
-    playAnimation: async ({ to = 1, seconds = 1.5, reducedMotion = (typeof matchMedia !== 'undefined' && matchMedia('(prefers-reduced-motion: reduce)').matches) } = {}) => {
+    playAnimation: async ({ to = 1, seconds = 1.5, reducedMotion = prefersReducedMotion() } = {}) => {
       const from = call('sceneState').realization.animation.t;
       call('beginGesture');
       try {
-        const frames = reducedMotion ? 4 : Math.max(2, Math.round(60 * seconds));
-        for (let i = 1; i <= frames; ++i) {
-          call('setAnimationT', { t: from + (to - from) * (i / frames) });
-          await waitFrames(reducedMotion ? 20 : 1);
-        }
+        await play((t) => call('setAnimationT', { t }), from, to, reducedMotion ? 4 : 0, seconds);
       } finally { call('endGesture'); }
+      return call('sceneState');
+    },
+    // The loop round the inflated ramification point (state().scene.loopTrace): a marker `at`
+    // (0 .. 1) of the way round it, its shadow drawn on the base; null: no loop.
+    traceLoop: (at) => call('traceLoop', { at }),
+    // Moves the marker from where it is (0 without a loop) to `to` over `seconds`; with
+    // reduced motion in quarter turns of the shadow round the base point. View state: no undo step.
+    playLoopTrace: async ({ to = 1, seconds = 4, reducedMotion = prefersReducedMotion() } = {}) => {
+      const trace = call('sceneState').loopTrace;
+      const from = trace && trace.at < to ? trace.at : 0;
+      const e = trace ? trace.e : call('traceLoop', { at: from }).loopTrace?.e ?? 1;
+      await play((at) => call('traceLoop', { at }), from, to, reducedMotion ? 4 * e : 0, seconds);
       return call('sceneState');
     },
     setConstructionStep: (step) => call('setConstructionStep', { step }),

@@ -116,6 +116,44 @@ test('a ramification point inflated through the bridge, played as one undo step'
   assert.equal((await scene()).realization.animation.kind, 'none');
 });
 
+test('the loop round an inflated ramification point: drawn on the cover and the base, its shadow winds e times', async () => {
+  await fresh();
+  await bridge(page, 'setArrangement', 'side-by-side');
+  const none = await bridgeAsync(page, 'traceLoop', 0.5);
+  assert.match(none.error ?? '', /set the animation to one first/, 'no loop without a ramification inflation');
+  const r = await bridgeAsync(page, 'setAnimation', { kind: 'ramification', t: 1 });
+  assert.equal(r.error, undefined, r.error);
+  await waitFrames(page, 3);
+  const plain = await canvasPixels(page);
+  let tr = (await bridgeAsync(page, 'traceLoop', 0)).value.loopTrace;
+  const e = (await scene()).realization.animation.e;
+  assert.ok(e > 1);
+  assert.deepEqual([tr.at, tr.e, tr.turns, tr.turnsSoFar, tr.layersPassed], [0, e, e, 0, 1], 'measured: the whole shadow winds e times');
+  const played = await bridgeAsync(page, 'playLoopTrace', { seconds: 0.3 });
+  assert.equal(played.error, undefined, played.error);
+  tr = played.value.loopTrace;
+  assert.equal(tr.at, 1);
+  assert.equal(tr.turnsSoFar, e, 'once round on the cover is e times round below');
+  assert.ok(tr.layersPassed >= e, 'through every sheet meeting at the point');
+  await waitFrames(page, 3);
+  const traced = await canvasPixels(page, 'loop_trace.png');
+  assert.ok(differingFraction(plain, traced) > 0.001, 'the loop and its shadow are drawn');
+  // Half way: about half the turns; reduced motion plays in steps to the same end.
+  tr = (await bridgeAsync(page, 'traceLoop', 0.5)).value.loopTrace;
+  assert.ok(Math.abs(tr.turnsSoFar - e / 2) < 0.3, `half way round: ${tr.turnsSoFar} turns`);
+  tr = (await bridgeAsync(page, 'playLoopTrace', { reducedMotion: true })).value.loopTrace;
+  assert.equal(tr.turnsSoFar, e);
+  const bad = await bridgeAsync(page, 'traceLoop', 2);
+  assert.match(bad.error ?? '', /from 0 \(start\) to 1/);
+  assert.equal((await scene()).loopTrace.at, 1, 'a refused value keeps the trace');
+  assert.equal((await bridgeAsync(page, 'traceLoop', null)).value.loopTrace, null);
+  await waitFrames(page, 3);
+  assert.ok(differingFraction(plain, await canvasPixels(page)) < 0.0005, 'no loop: the picture as before');
+  await bridge(page, 'undo');
+  assert.equal((await scene()).realization.animation.kind, 'none');
+  assert.equal((await scene()).loopTrace, null, 'no inflation, no loop');
+});
+
 test('a click on the cover chooses the ramification point to inflate', async () => {
   await fresh();
   await bridgeAsync(page, 'setAnimation', { kind: 'ramification', t: 1 });

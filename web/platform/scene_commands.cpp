@@ -271,6 +271,12 @@ const std::map<std::string, SceneCommand>& table() {
          for (const auto& [key, value] : args.items()) *flags.at(key) = value.get<bool>();
          return shown(a, sv);
        }},
+      {"traceLoop", [](App& a, SceneView& sv, const json& args) {
+         const json at = args.value("at", json(nullptr));
+         if (!at.is_null() && !at.is_number()) throw Error("traceLoop takes {at}: a number from 0 to 1, or null for no loop");
+         sv.loop_trace.set(sv.scene(), at.is_null() ? std::nullopt : std::optional<double>(at.get<double>()));
+         return shown(a, sv);
+       }},
       {"clearFiber", [](App& a, SceneView& sv, const json&) { sv.clear_fiber(); return shown(a, sv); }},
       {"fiberAt", [](App& a, SceneView& sv, const json& args) {
          const int v = args.value("vertex", -1), f = args.value("face", -1);

@@ -138,6 +138,42 @@ void fiber_glyphs(const SceneView& sv, const Fiber& fb, bool pinned, float d, Ov
   }
 }
 
+// The traced loop (loop_trace.h): on the cover the whole loop, faint, and the part passed in
+// the colours of the sheets it passed; on the base the shadow of that part, in the same
+// colours, so each turn round the base point shows the sheet it was made on; a marker on both.
+// Samples are drawn as dots as well as joined: GL lines are one pixel wide.
+void loop_glyphs(const SceneView& sv, OverlayBatch& base_batch, std::vector<OverlayBatch>& layers) {
+  const RamificationLoop* loop = sv.loop_trace.loop(sv.scene());
+  if (!loop) return;
+  const RealizationStage& r = sv.scene().realization();
+  const BranchedCover& c = r.cover->cover;
+  const std::vector<Vec3> on_cover = loop_points(*loop, c.mesh, r.positions());
+  const std::vector<Vec3> shadow = loop_shadow(*loop, c, r.cover->safe.mesh);
+  const int n = static_cast<int>(on_cover.size());
+  const double at = *sv.loop_trace.at();
+  const int marker = std::min(n - 1, static_cast<int>(at * n));
+  const bool built = sv.construction().cover_built();
+  const bool base_shown = sv.layout().base_drawn(built), cover_shown = sv.layout().cover_drawn(built);
+  constexpr glm::vec4 kAhead{0.92f, 0.92f, 0.92f, 0.55f}, kMarker{0.98f, 0.98f, 0.98f, 1.0f};
+  for (int i = 0; i < n; ++i) {
+    const int j = (i + 1) % n, l = c.layer(loop->face[i]);
+    const bool passed = i < marker || at >= 1;
+    const glm::vec4 colour = passed ? glm::vec4(palette_colour(l), 1.0f) : kAhead;
+    // The layers share one model matrix when the cover is realized: a segment into the next
+    // sheet is drawn with its first point's layer.
+    if (cover_shown) {
+      line(layers[l], to_glm(on_cover[i]), to_glm(on_cover[j]), colour);
+      layers[l].points.push_back({to_glm(on_cover[i]), colour, passed ? 5.0f : 3.0f});
+    }
+    if (base_shown && passed) {
+      line(base_batch, to_glm(shadow[i]), to_glm(shadow[j]), colour);
+      base_batch.points.push_back({to_glm(shadow[i]), colour, 5.0f});
+    }
+  }
+  if (cover_shown) layers[c.layer(loop->face[marker])].points.push_back({to_glm(on_cover[marker]), kMarker, 14.0f});
+  if (base_shown) base_batch.points.push_back({to_glm(shadow[marker]), kMarker, 14.0f});
+}
+
 }  // namespace
 
 void draw_scene_overlay(const SceneView& sv, OverlayPass& pass, const FrameView& view) {
@@ -159,6 +195,7 @@ void draw_scene_overlay(const SceneView& sv, OverlayPass& pass, const FrameView&
     if (cv.step >= ConstructionView::kReplicateStep) stitch_glyphs(sv, layers);
   }
   if (sv.overlay.directions) direction_glyphs(sv, base_batch, layers);
+  if (cv.step < 0) loop_glyphs(sv, base_batch, layers);
   const float d = 2.0f * bounding_sphere(sv.scene().cover_base()).radius;
   if (const auto& shown = sv.picks().shown_fiber()) fiber_glyphs(sv, *shown, sv.picks().fiber.has_value(), d, base_batch, layers);
   std::vector<OverlayBatch> batches;

@@ -1,6 +1,8 @@
 #include "web/scene/scene_state.h"
 
+#include <algorithm>
 #include <cmath>
+#include <set>
 
 #include "core/cover/cover_report_summary.h"
 #include "core/cover/edit_cut_graph.h"
@@ -123,6 +125,23 @@ json jobs_json(const SceneJobs& jobs) {
           {"editMs", jobs.last_edit_ms()}};
 }
 
+// state().scene.loopTrace: null, or the loop round the inflated ramification point with how
+// far the marker is round it and what its shadow on the base has done so far (measured).
+json loop_trace_json(const SceneView& sv) {
+  const RamificationLoop* loop = sv.loop_trace.loop(sv.scene());
+  if (!loop) return nullptr;
+  const BranchedCover& c = sv.scene().realization().cover->cover;
+  const double at = *sv.loop_trace.at();
+  const int n = static_cast<int>(loop->face.size());
+  const int marker = std::min(n - 1, static_cast<int>(at * n));
+  std::set<int> passed;
+  for (int i = 0; i <= marker; ++i) passed.insert(c.layer(loop->face[i]));
+  const auto nine = [](double x) { return std::round(x * 1e9) / 1e9; };  // 3, not 2.9999999999999996
+  return {{"at", at}, {"vertex", loop->vertex}, {"baseVertex", loop->base_vertex}, {"e", loop->e},
+          {"turns", nine(loop->turns)}, {"turnsSoFar", nine(loop_turns_at(*loop, at))},
+          {"layer", c.layer(loop->face[marker])}, {"layersPassed", static_cast<int>(passed.size())}};
+}
+
 json view_json(const SceneView& sv) {
   const PickState& picks = sv.picks();
   const OverlayOptions& o = sv.overlay;
@@ -135,6 +154,7 @@ json view_json(const SceneView& sv) {
           {"constructionSteps", ConstructionView::num_steps()},
           {"constructionStepName", cv.step_name()},
           {"fiber", picks.fiber ? fiber_json(sv, *picks.fiber) : json(nullptr)},
+          {"loopTrace", loop_trace_json(sv)},
           {"pending", picks.pending ? json(*picks.pending) : json(nullptr)},
           {"hover", picks.hover ? hover_json(sv, *picks.hover) : json(nullptr)},
           {"hoverFiberCount", hf && hf->from == FiberOrigin::base ? hf->count() : 0},

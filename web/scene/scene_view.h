@@ -27,6 +27,7 @@
 #include "web/scene/construction_view.h"
 #include "web/scene/drawn_surfaces.h"
 #include "web/scene/scene_jobs.h"
+#include "web/scene/loop_trace.h"
 #include "web/scene/scene_layout.h"
 #include "web/scene/scene_overlay.h"
 #include "web/scene/scene_picking.h"
@@ -100,6 +101,8 @@ class SceneView {
   const PickState& picks() const { return picks_; }
   void clear_fiber() { picks_.fiber.reset(); }
   void clear_hover() { picks_.clear_hover(); }
+  // The loop traced round the inflated ramification point (loop_trace.h).
+  LoopTrace loop_trace;
   std::string hover_text() const;  // "" for none
 
   // Dragging a singularity glyph (singularity_drag.h); update_drag once per frame.

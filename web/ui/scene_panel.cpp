@@ -129,6 +129,23 @@ void field_section(SceneView& sv) {
   }
 }
 
+// The loop round the inflated ramification point (web/scene/loop_trace.h): shown or not, how
+// far round it the marker is, and what its shadow has done (measured by the core).
+void loop_trace_controls(SceneView& sv) {
+  LoopTrace& trace = sv.loop_trace;
+  bool on = trace.at().has_value();
+  if (ImGui::Checkbox("loop round the point", &on)) trace.set(sv.scene(), on ? std::optional<double>(0.0) : std::nullopt);
+  note_ui_item("loop round the point");
+  if (ImGui::IsItemHovered())
+    ImGui::SetTooltip("A loop on the cover round the ramification point, and its shadow on the base below");
+  const RamificationLoop* loop = trace.loop(sv.scene());
+  if (!loop) return;
+  float at = static_cast<float>(*trace.at());
+  if (ImGui::SliderFloat("round", &at, 0, 1)) trace.set(sv.scene(), at);
+  if (ImGui::IsItemHovered()) ImGui::SetTooltip("How far round the loop the marker has gone (1: closed)");
+  ImGui::Text("shadow: %.2f of %.0f turns round the base point", loop_turns_at(*loop, at), loop->turns);
+}
+
 // The Laplacian threshold (laplacian only) and the animation: what to inflate and t (a drag
 // of t is one undo step). Sliders keep their value while dragged and commit on release.
 void realization_controls(SceneView& sv) {
@@ -155,6 +172,7 @@ void realization_controls(SceneView& sv) {
   if (ImGui::IsItemActivated()) sv.scene().begin_gesture();
   if (ImGui::IsItemDeactivated()) sv.scene().end_gesture();
   if (ImGui::IsItemHovered()) ImGui::SetTooltip("0: the cover as placed; 1: inflated");
+  if (p.animation.kind == InflationKind::ramification) loop_trace_controls(sv);
 }
 
 void layers_section(App& app, SceneView& sv) {

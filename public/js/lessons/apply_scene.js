@@ -1,6 +1,6 @@
 // Shows a resolved step scene (step_scene.js) in the app through the bridge: the scene JSON
 // when the surface, field or layout differ from what is shown (otherwise the student's
-// camera stays), then overlays, LIC, construction step, surface mode, tool and fiber. Resolves
+// camera stays), then overlays, LIC, construction step, surface mode, tool, fiber and loop trace. Resolves
 // once a frame with the new scene has been drawn.
 import { sceneJson, sceneParams } from './step_scene.js';
 
@@ -44,6 +44,7 @@ export async function applyScene(bcs, s, { reducedMotion = false } = {}) {
   bcs.setTool(s.tool);
   if (s.fiber) bcs.fiberAt(s.fiber);
   else bcs.clearFiber();
+  bcs.traceLoop(s.loopTrace);
   await bcs.waitFrames(1);
   return bcs.sceneState();
 }

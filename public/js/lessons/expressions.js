@@ -46,6 +46,8 @@ export const STATE_PATHS = [
   'scene.tool', 'scene.cutEdits', 'scene.essentialEdges',
   'scene.overlay.cutGraph', 'scene.overlay.essential', 'scene.overlay.loops', 'scene.overlay.glyphs',
   'scene.overlay.directions',
+  'scene.loopTrace.at', 'scene.loopTrace.e', 'scene.loopTrace.turns', 'scene.loopTrace.turnsSoFar',
+  'scene.loopTrace.layer', 'scene.loopTrace.layersPassed',
 ];
 
 // Renamed state keys: lesson path prefix -> where state() keeps it now (both when a lesson is

@@ -85,6 +85,18 @@ const BUILDERS = {
     return row(...labelled(input.id, t('controls.inflate'), input), out,
       button(`${id}-rest`, t('controls.inflateRest'), () => set(0)), button(`${id}-full`, t('controls.inflateFull'), () => set(1)));
   },
+  // The loop round the inflated ramification point: how far round (a slider) and play, with
+  // what the shadow has done so far; reduced motion plays it in quarter turns.
+  loop: (id, { state, bcs, act, reducedMotion }) => {
+    const trace = state.scene.loopTrace;
+    const said = (tr) => (tr ? t('controls.loopTurns', { turns: tr.turnsSoFar.toFixed(2), of: tr.turns }) : '');
+    const out = el('output', { for: `${id}-value` }, said(trace));
+    const input = el('input', { type: 'range', id: `${id}-value`, min: '0', max: '1', step: '0.05', value: String(trace ? trace.at : 0) });
+    const shown = (s) => { out.textContent = said(s.loopTrace); input.value = String(s.loopTrace ? s.loopTrace.at : 0); return s; };
+    input.addEventListener('change', () => act(() => shown(bcs.traceLoop(Number(input.value)))));
+    return row(...labelled(input.id, t('controls.loop'), input), out,
+      button(`${id}-play`, t('controls.loopPlay'), () => act(async () => shown(await bcs.playLoopTrace({ reducedMotion })))));
+  },
   arrangement: (id, { state, bcs, act }) => {
     const s = select(`${id}-value`, ['side-by-side', 'overlaid', 'base', 'cover'].map((a) => [a, t(`controls.${a}`)]), state.scene.arrangement);
     s.addEventListener('change', () => act(() => bcs.setArrangement(s.value)));

@@ -25,12 +25,12 @@ const BLOCKS = ['scene', 'predict', 'do', 'facts', 'claims', 'precise'];
 const PREDICT_KEYS = ['id', 'question', 'answer', 'choices', 'tolerance', 'hints', 'explanation', 'reveal'];
 const DO_KEYS = ['id', 'prompt', 'done', 'controls', 'hints', 'explanation', 'solution'];
 export const CONTROLS = ['N', 'addPair', 'removePair', 'moveSingularity', 'explode', 'layers', 'arrangement', 'step',
-  'lic', 'fiber', 'cutEdit', 'holonomy', 'overlays', 'inflate'];
+  'lic', 'fiber', 'cutEdit', 'holonomy', 'overlays', 'inflate', 'loop'];
 // Bridge calls a solution may make (each entry `- method: args`; a list is the arguments).
 export const SOLUTION_METHODS = ['setN', 'smoothest', 'prescribed', 'addPair', 'moveSingularity', 'removePair',
   'mergeSingularities', 'splitSingularity', 'setHolonomy', 'setSeedFace', 'undo', 'redo', 'setArrangement',
   'setRealization', 'setLayerTransform', 'resetLayerTransforms', 'setConstructionStep', 'setTool', 'editCutGraph',
-  'clearCutEdits', 'setSceneOverlay', 'setLic', 'setCamera', 'resetCamera', 'fiberAt', 'clearFiber', 'setAnimation', 'setAnimationT'];
+  'clearCutEdits', 'setSceneOverlay', 'setLic', 'setCamera', 'resetCamera', 'fiberAt', 'clearFiber', 'setAnimation', 'setAnimationT', 'traceLoop'];
 
 const ID = /^[a-z0-9][a-z0-9-]*$/;
 

@@ -36,6 +36,7 @@ export const DEFAULT_SCENE = Object.freeze({
   overlays: { cutGraph: false, essential: true, loops: true, glyphs: true, directions: false },
   realization: null, preset: null, animation: null,
   lic: { on: false, animate: false }, step: -1, surfaceMode: { mode: 'opaque' }, tool: 'fibers', fiber: null,
+  loopTrace: null,
 });
 
 
@@ -162,6 +163,11 @@ const CHECKS = {
     return m;
   },
   tool: (v) => oneOf('tool', v, ['fibers', 'placePair', 'removePair', 'merge', 'split', 'editCut']),
+  // How far round the loop of the inflated ramification point its marker is (0 .. 1), or null.
+  loopTrace: (v) => {
+    if (v !== null && !(isNum(v) && v >= 0 && v <= 1)) throw new SceneError('scene loopTrace must be a number from 0 to 1 (how far round the loop), or null', 'loopTrace');
+    return v;
+  },
   fiber: (v) => {
     if (v === null) return null;
     only('fiber', v, ['vertex', 'face']);
