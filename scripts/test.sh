@@ -15,6 +15,6 @@ node --test tests/lessons/lesson_format.test.mjs tests/lessons/lesson_mutation.t
 node scripts/lint_lessons.mjs
 # Test files, not a folder: which files a folder stands for differs between Node releases.
 node --test --test-concurrency=1 tests/browser/*.test.mjs
-scripts/build_asan.sh
+scripts/build_asan.sh core_tests bcs fuzz_targets  # not core_slow_tests: its label runs on request (below)
 scripts/test_asan.sh -L fast  # the slow label under the sanitizers: scripts/test_asan.sh -L slow (README)
 scripts/fuzz.sh 20

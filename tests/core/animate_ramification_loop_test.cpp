@@ -62,9 +62,11 @@ TEST(RamificationLoop, ItsShadowWindsERoundTheBaseVertexThroughESheets) {
         const double h = d.dot(f.axis), r = (d - h * f.axis).norm();
         lo = std::min(lo, r), hi = std::max(hi, r), h_lo = std::min(h_lo, h), h_hi = std::max(h_hi, h);
       }
+      // R has only a few rings of faces on these coarse meshes: its flat faces are chords of
+      // the sphere, which bounds how round the loop can be.
       const double R = inf.hemisphere_radius();
-      EXPECT_LT(hi - lo, 0.1 * R);
-      EXPECT_LT(h_hi - h_lo, 0.1 * R);
+      EXPECT_LT(hi - lo, 0.15 * R);
+      EXPECT_LT(h_hi - h_lo, 0.15 * R);
       EXPECT_GT(lo, 0.3 * R);  // round the pole, not through it
       // Colocated (the rest pose), the cover points are the shadow's points.
       const std::vector<Vec3> rest = loop_points(loop, c.cover.mesh, c.cover.mesh.positions());
