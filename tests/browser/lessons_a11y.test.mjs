@@ -5,6 +5,7 @@
 // and axe-core reporting no serious or critical violation on the lesson pages.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
+import fs from 'node:fs';
 import { createRequire } from 'node:module';
 import { launch } from './harness.mjs';
 import { readLessons } from '../../scripts/lesson_checks.mjs';
@@ -12,6 +13,7 @@ import { buildWeb } from '../../scripts/build_web.mjs';
 import { answersFor, openLessonPage } from './lesson_walk.mjs';
 
 const require = createRequire(import.meta.url);
+const axeSource = fs.readFileSync(require.resolve('axe-core/axe.min.js'), 'utf8');
 let env, lessons;
 
 const lessonPage = (pagePath, options) => openLessonPage(env, pagePath, options);
@@ -26,7 +28,8 @@ async function tabTo(page, id) {
 }
 
 async function axeViolations(page) {
-  await page.addScriptTag({ path: require.resolve('axe-core/axe.min.js') });
+  // Evaluated by the test driver, not added as a <script>: the page's CSP refuses inline scripts.
+  if (!(await page.evaluate(() => 'axe' in window))) await page.evaluate(axeSource);
   const r = await page.evaluate(() => window.axe.run(document, { resultTypes: ['violations'] }));
   return r.violations.filter((v) => v.impact === 'serious' || v.impact === 'critical')
     .map((v) => `${v.id} (${v.impact}): ${v.nodes.slice(0, 3).map((n) => n.target.join(' ')).join(', ')}`);

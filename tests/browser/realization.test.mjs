@@ -136,7 +136,7 @@ test('the loop round an inflated ramification point: drawn on the cover and the 
   assert.equal(tr.turnsSoFar, e, 'once round on the cover is e times round below');
   assert.ok(tr.layersPassed >= e, 'through every sheet meeting at the point');
   await waitFrames(page, 3);
-  const traced = await canvasPixels(page, 'loop_trace.png');
+  const traced = await canvasPixels(page);
   assert.ok(differingFraction(plain, traced) > 0.001, 'the loop and its shadow are drawn');
   // Half way: about half the turns; reduced motion plays in steps to the same end.
   tr = (await bridgeAsync(page, 'traceLoop', 0.5)).value.loopTrace;
@@ -147,8 +147,10 @@ test('the loop round an inflated ramification point: drawn on the cover and the 
   assert.match(bad.error ?? '', /from 0 \(start\) to 1/);
   assert.equal((await scene()).loopTrace.at, 1, 'a refused value keeps the trace');
   assert.equal((await bridgeAsync(page, 'traceLoop', null)).value.loopTrace, null);
+  await page.locator('#message-close').click();  // the refusal's message, shown over the canvas
   await waitFrames(page, 3);
-  assert.ok(differingFraction(plain, await canvasPixels(page)) < 0.0005, 'no loop: the picture as before');
+  const cleared = differingFraction(plain, await canvasPixels(page));
+  assert.ok(cleared < 0.0005, `no loop: the picture as before (${cleared} differs)`);
   await bridge(page, 'undo');
   assert.equal((await scene()).realization.animation.kind, 'none');
   assert.equal((await scene()).loopTrace, null, 'no inflation, no loop');

@@ -11,6 +11,7 @@ export function el(tag, attrs = {}, ...children) {
     else if (k === 'class') node.className = v;
     else if (k === 'html') {
       node.innerHTML = sanitise(v);
+      applyMovedStyles(node);
       // A wide equation scrolls sideways on a narrow screen: it must be reachable by keyboard.
       node.querySelectorAll('.katex-display').forEach((m) => { m.tabIndex = 0; });
     }
@@ -21,8 +22,23 @@ export function el(tag, attrs = {}, ...children) {
   return node;
 }
 
+// The pages run under a strict Content-Security-Policy (index.html: no inline styles), which
+// refuses the style attributes of KaTeX's HTML wherever they are parsed (DOMPurify's own
+// document too). So each moves to a data attribute before parsing, and applyMovedStyles sets
+// it through the CSSOM, which the policy allows. Lesson HTML comes from markdown-it, which
+// writes a quote in text as &quot;: ` style="` occurs only inside a tag.
+const MOVED_STYLE = 'data-bcs-style';
+const moveStyles = (html) => html.replace(/ style="([^"]*)"/g, ` ${MOVED_STYLE}="$1"`);
+
+export function applyMovedStyles(root) {
+  for (const n of root.querySelectorAll(`[${MOVED_STYLE}]`)) {
+    n.style.cssText = n.getAttribute(MOVED_STYLE);
+    n.removeAttribute(MOVED_STYLE);
+  }
+}
+
 export function sanitise(html) {
-  return DOMPurify.sanitize(String(html ?? ''), { ADD_ATTR: ['aria-hidden'] });
+  return DOMPurify.sanitize(moveStyles(String(html ?? '')), { ADD_ATTR: ['aria-hidden'] });
 }
 
 export async function copyText(text) {
