@@ -4,6 +4,7 @@
 // ?scene=, ?shell=1, ?floatTargets=0) opens the explorer with its scene controls instead.
 import { startApp } from './bridge.js';
 import { setupScenePage } from './scene_page.js';
+import { LESSON_MODULES, LESSON_INDEX } from './lessons/lesson_modules.js';
 
 const status = document.getElementById('status');
 const box = document.getElementById('message');
@@ -39,16 +40,27 @@ document.getElementById('message-close').addEventListener('click', hideMessage);
 const params = new URLSearchParams(location.search);
 const options = params.get('floatTargets') === '0' ? { floatTargets: false } : {};
 const explorer = ['explore', 'scene', 'shell', 'floatTargets'].some((k) => params.has(k));
-// In lesson mode the lesson code runs first, so that the lesson files are fetched and the
-// first one read while the wasm is fetched and compiled (index.html preloads app.js), not
-// after the app's start has held the page for a while.
-const lessonPage = explorer ? null : await import('./lessons/lesson_page.js').then((m) => m.loadLessons(params), (e) => e);
+// In lesson mode the lesson code (its libraries are most of the page's JavaScript) loads
+// beside the app, not before it: the wasm is fetched and compiled, and the lesson files
+// fetched and read, at the same time; awaiting the lesson modules first held the app's start
+// back by about a second.
+if (!explorer) {
+  const site = new URL('../', import.meta.url);
+  for (const m of LESSON_MODULES) document.head.append(Object.assign(document.createElement('link'), { rel: 'modulepreload', href: new URL(m, site).href }));
+  document.head.append(Object.assign(document.createElement('link'), { rel: 'preload', as: 'fetch', crossOrigin: 'anonymous', href: new URL(LESSON_INDEX, site).href }));
+}
+const lessonLoad = explorer ? null : import('./lessons/lesson_page.js').then((m) => m.loadLessons(params), (e) => e);
 const bcs = startApp({ canvas: document.getElementById('canvas'), showMessage, hideMessage, options });
 window.bcs = bcs;
 document.body.classList.toggle('explorer-mode', explorer);
-setupScenePage(bcs, showMessage, params, { controls: explorer });
-if (lessonPage) {
-  bcs.lessonsReady = (lessonPage instanceof Error ? Promise.reject(lessonPage) : lessonPage.start(bcs, showMessage))
-    .catch((e) => { showMessage(`the lessons could not start: ${e.message}`); throw e; });
+// The lesson page names its first step's scene as soon as it has read it, and the app builds
+// that scene first, not the default one the lesson would replace at once (two builds, and the
+// frames of the first, before the step shows).
+let giveFirstScene = () => {};
+const firstScene = lessonLoad ? new Promise((resolve) => { giveFirstScene = resolve; }) : null;
+setupScenePage(bcs, showMessage, params, { controls: explorer, firstScene });
+if (lessonLoad) {
+  bcs.lessonsReady = lessonLoad.then((lessonPage) => (lessonPage instanceof Error ? Promise.reject(lessonPage) : lessonPage.start(bcs, showMessage, giveFirstScene)))
+    .catch((e) => { giveFirstScene(null); showMessage(`the lessons could not start: ${e.message}`); throw e; });
 }
 bcs.ready.then(() => { status.hidden = true; }, () => { status.hidden = true; });

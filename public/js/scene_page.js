@@ -25,7 +25,9 @@ function button(parent, label, id, onClick) {
 }
 
 // `controls`: build the explorer's scene controls beside the view (the lesson mode has its own).
-export function setupScenePage(bcs, showMessage, params, { controls = true } = {}) {
+// `firstScene`: a promise of the scene JSON to build first instead of the default scene (the
+// lesson page's first step), or of null.
+export function setupScenePage(bcs, showMessage, params, { controls = true, firstScene = null } = {}) {
   const guard = (fn) => async (...args) => {
     try { return await fn(...args); } catch (e) { showMessage(e.message); }
   };
@@ -91,7 +93,12 @@ export function setupScenePage(bcs, showMessage, params, { controls = true } = {
   bcs.sceneReady = bcs.started.then(async () => {
     if (params.get('shell') === '1') return bcs.ready;  // the bare rendering shell (no scene)
     await bcs.waitFrames(1);
-    bcs.showScene(true);
+    const first = firstScene ? await firstScene : null;
+    let opened = false;
+    if (first) {
+      try { await bcs.loadSceneJson(first); opened = true; } catch { /* the lesson page says what is wrong */ }
+    }
+    if (!opened) bcs.showScene(true);
     const shownAt = bcs.state().frames;
     const s = params.get('scene');
     if (s !== null) {

@@ -13,6 +13,7 @@ import { renderList } from './lesson_list.js';
 import { renderSummary } from './summary_view.js';
 import { describeScene } from './scene_description.js';
 import { setupEmbed } from './embed_api.js';
+import { sceneJson } from './step_scene.js';
 import { createGlossary } from './glossary.js';
 
 function assignmentOf(params) {
@@ -76,8 +77,9 @@ async function previewEntry(preview, showMessage) {
 }
 
 class LessonPage {
-  constructor({ bcs, showMessage, params, catalogue }) {
+  constructor({ bcs, showMessage, params, catalogue, giveFirstScene = () => {} }) {
     this.bcs = bcs;
+    this.giveFirstScene = giveFirstScene;
     this.showMessage = showMessage;
     this.params = params;
     this.catalogue = catalogue;
@@ -285,6 +287,16 @@ class LessonPage {
 
   // Where the page opens: a preview, a deep link, the assignment's open lesson, the step last
   // open, or the first lesson.
+  // The scene JSON the first step shows, for the app to build first (main.js), or null.
+  firstSceneJson({ lesson, step }) {
+    try {
+      const entry = this.runner.find(lesson);
+      return sceneJson(this.runner.sceneOf(entry.lesson, step));
+    } catch {
+      return null;  // openLesson will say what is wrong
+    }
+  }
+
   async firstLesson() {
     const preview = this.params.get('preview');
     if (preview) {
@@ -316,7 +328,12 @@ class LessonPage {
     this.wireRunner();
     this.wireControls();
     this.publishBridge();
-    const first = await this.firstLesson();  // read while the app may still be starting
+    let first = null;
+    try {
+      first = await this.firstLesson();  // read while the app may still be starting
+    } finally {
+      this.giveFirstScene(first ? this.firstSceneJson(first) : null);
+    }
     await this.bcs.sceneReady;
     this.bcs.setPanelsVisible(false);  // a lesson shows only what it needs; "Explore freely" brings them back
     this.refreshNotice();
@@ -329,14 +346,23 @@ class LessonPage {
 
 // Starts fetching the lesson files at once (before the app exists); start(bcs, showMessage)
 // then runs the lesson page on the app and resolves once the first step is shown.
+// `giveFirstScene(json | null)` is called once the first step is known (scene_page.js builds
+// that scene first).
 export function loadLessons(params) {
   setLanguage(params.get('lang') ?? 'en');
   if (params.get('embed') === '1') document.body.classList.add('embed');
   document.body.classList.add('lesson-mode');
   const catalogue = loadCatalogue({ lang: params.get('lang') ?? 'en' });
   return {
-    async start(bcs, showMessage) {
-      await new LessonPage({ bcs, showMessage, params, catalogue: await catalogue }).start();
+    async start(bcs, showMessage, giveFirstScene) {
+      let page;
+      try {
+        page = new LessonPage({ bcs, showMessage, params, catalogue: await catalogue, giveFirstScene });
+      } catch (e) {
+        giveFirstScene?.(null);
+        throw e;
+      }
+      await page.start();
     },
   };
 }

@@ -80,10 +80,16 @@ export class LessonRunner {
     return task;
   }
 
+  // Step `index` of `lesson`: its scene with the reveals of the predict tasks already answered on top.
+  sceneOf(lesson, index) {
+    const step = lesson.steps[index];
+    return step.tasks.reduce((sc, x) => (x.reveal && this.taskRec(lesson.id, x.id).done ? resolveScene(sc, x.reveal) : sc), step.scene);
+  }
+
   // The step's scene with the reveals of the predict tasks already answered on top; shown
   // after whatever scene change is under way (a failed one does not block the next).
   show() {
-    const s = this.step.tasks.reduce((sc, x) => (x.reveal && this.taskRec(this.lesson.id, x.id).done ? resolveScene(sc, x.reveal) : sc), this.step.scene);
+    const s = this.sceneOf(this.lesson, this.open.step);
     this.queue = this.queue.catch(() => {}).then(() => applyScene(this.bcs, s, { reducedMotion: this.reducedMotion }));
     return this.queue;
   }
