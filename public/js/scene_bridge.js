@@ -97,6 +97,15 @@ export function sceneMethods(call, getApp, waitFrames) {
     setDeformationHandles: (handles) => staged('setDeformationHandles', { handles }),
     setHandleMotion: (handle, motion) => call('setHandleMotion', { handle, ...motion }),
     measureRealization: () => staged('measureRealization'),
+    // The cover tools (web/README.md, "Cover tools"): where parts show on screen, the part
+    // under a pixel, the handle selection and making it a handle.
+    stationScreen: (component) => call('stationScreen', { component }),
+    coverFaceScreen: (face) => call('coverFaceScreen', { face }),
+    partAt: (x, y) => call('partAt', { x, y }),
+    partFaces: (part, { layer = -1, component = -1 } = {}) => call('partFaces', { part, layer, component }),
+    selectHandleFaces: (faces, add = false) => call('selectHandleFaces', { faces, add }),
+    clearHandleSelection: () => call('clearHandleSelection'),
+    makeHandle: () => staged('makeHandle'),
     realizationState: () => call('sceneState').realization,
     // The animation: {kind: 'ramification' | 'handle' | 'none', t, vertex | loop, sizes...}.
     setAnimation: (params) => staged('setAnimation', params),

@@ -212,10 +212,23 @@ MeshFacts App::facts() const {
   return {mesh_name_, mesh_.num_vertices(), mesh_.num_edges(), mesh_.num_faces(), mesh_.euler_characteristic()};
 }
 
+glm::vec2 App::canvas_css_size() const { return {gl_.size().css_width, gl_.size().css_height}; }
+
+glm::mat4 App::view_projection() const {
+  const CanvasSize& s = gl_.size();
+  return camera_projection(camera_, s.css_width / s.css_height, scene_bounds()) * camera_view(camera_);
+}
+
+glm::vec3 App::unproject(float x, float y, float depth) const {
+  const CanvasSize& s = gl_.size();
+  const glm::vec4 w = glm::inverse(view_projection()) *
+                      glm::vec4(2.0f * x / s.css_width - 1.0f, 1.0f - 2.0f * y / s.css_height, 2.0f * depth - 1.0f, 1.0f);
+  return glm::vec3(w) / w.w;
+}
+
 glm::vec3 App::project(const glm::vec3& world) const {
   const CanvasSize& s = gl_.size();
-  const glm::vec4 clip = camera_projection(camera_, s.css_width / s.css_height, scene_bounds()) * camera_view(camera_) *
-                         glm::vec4(world, 1.0f);
+  const glm::vec4 clip = view_projection() * glm::vec4(world, 1.0f);
   const glm::vec3 ndc = glm::vec3(clip) / clip.w;
   return {(ndc.x * 0.5f + 0.5f) * s.css_width, (0.5f - ndc.y * 0.5f) * s.css_height,
           clip.w > 0 ? ndc.z * 0.5f + 0.5f : 2.0f};
@@ -293,6 +306,7 @@ void App::draw_frame(double time_s) {
     request_frames(scene_->jobs().busy() ? 1 : 2);
   }
   if (scene_ && scene_->drag().active() && scene_->update_drag()) request_frames(2);  // the singularity follows the pointer
+  if (scene_ && scene_->part_drag().active() && scene_->update_part_drag()) request_frames(2);  // so does a station or layer
   if (hover_at_ && scene_visible()) update_hover();  // before the UI, which shows its tooltip
   // UI first: its edits (a checkbox, a new mesh) show in this very frame.
   const bool more_input = ui_.new_frame(s.css_width, s.css_height, s.pixel_ratio, time_s);

@@ -70,6 +70,13 @@ class App {
   void end_hover();
   // Canvas CSS pixel position of a world point (y down), and its depth in [0,1] (>1 behind).
   glm::vec3 project(const glm::vec3& world) const;
+  // The inverse: the world point at CSS pixel (x, y) and depth `depth` (as project gives it).
+  // A fixed depth is a plane parallel to the screen (what dragging a part moves in).
+  glm::vec3 unproject(float x, float y, float depth) const;
+  glm::mat4 view_projection() const;  // world to clip space, as drawn
+  glm::vec2 canvas_css_size() const;
+  // An ImGui window is drawn at CSS pixel (x, y): a press there is the panel's.
+  bool over_panel(float x, float y) const { return options_.show_panels && ui_.window_at(x, y); }
   void request_frames(int n);
   // Shows `message` on the page and keeps it as state().error.
   void report_error(const std::string& message);

@@ -17,6 +17,8 @@
 #include "core/scene/scene_params.h"
 #include "web/platform/app.h"
 #include "web/platform/bridge_result.h"
+#include "web/platform/cover_pointer.h"
+#include "web/platform/cover_tool_commands.h"
 #include "web/scene/scene_state.h"
 
 namespace bcs::web {
@@ -323,7 +325,7 @@ const std::map<std::string, SceneCommand>& table() {
 
 std::optional<json> scene_command(App& app, const std::string& name, const json& args) {
   const auto it = table().find(name);
-  if (it == table().end()) return std::nullopt;
+  if (it == table().end()) return cover_tool_command(app, name, args);
   return it->second(app, app.scene(), args);
 }
 
@@ -393,16 +395,16 @@ bool scene_pointer(App& app, PointerPhase phase, PointerKind kind, float x, floa
   else if (phase == PointerPhase::move && kind == PointerKind::mouse && button == 0 && !sv.drag().active()) app.request_hover(x, y);
   if (sv.construction().step >= 0) return false;
   if (phase == PointerPhase::down) {
-    if (button != 0 || ImGui::GetIO().WantCaptureMouse || !sv.overlay.glyphs || sv.jobs().busy()) return false;
-    const int v = singularity_under(app, x, y);
-    if (v < 0) return false;
+    const bool glyph_press = button == 0 && !ImGui::GetIO().WantCaptureMouse && sv.overlay.glyphs && !sv.jobs().busy();
+    const int v = glyph_press ? singularity_under(app, x, y) : -1;
+    if (v < 0) return cover_pointer(app, phase, kind, x, y, button);  // the cover tools (cover_pointer.h)
     app.end_hover();
     sv.begin_drag(v);
     press = {x, y};
     moved = false;
     return true;
   }
-  if (!sv.drag().active()) return false;
+  if (!sv.drag().active()) return cover_pointer(app, phase, kind, x, y, button);
   if (phase == PointerPhase::move) {
     moved = moved || glm::length(glm::vec2(x, y) - press) > 3;
     if (moved)

@@ -138,6 +138,23 @@ void fiber_glyphs(const SceneView& sv, const Fiber& fb, bool pinned, float d, Ov
   }
 }
 
+// The cover tools: the selected handle triangles outlined on their layers, the stroke being
+// drawn (a tube's new path or a lasso) in the world.
+constexpr glm::vec4 kSelected{0.94f, 0.89f, 0.26f, 1.0f}, kStroke{0.94f, 0.89f, 0.26f, 1.0f};
+void cover_tool_glyphs(const SceneView& sv, std::vector<OverlayBatch>& layers, OverlayBatch& world) {
+  const RealizationStage& r = sv.scene().realization();
+  const BranchedCover& c = r.cover->cover;
+  const std::vector<Vec3>& at = sv.realized() ? r.positions() : c.mesh.positions();
+  for (int cf : sv.selection().faces()) {
+    if (cf < 0 || cf >= c.mesh.num_faces() || cf / c.base_faces >= static_cast<int>(layers.size())) continue;
+    const auto& tri = c.mesh.triangle(cf);
+    OverlayBatch& b = layers[cf / c.base_faces];
+    for (int k = 0; k < 3; ++k) line(b, to_glm(at[tri[k]]), to_glm(at[tri[(k + 1) % 3]]), kSelected);
+  }
+  const std::vector<glm::vec3>& p = sv.stroke().world;
+  for (size_t i = 1; sv.stroke().active() && i < p.size(); ++i) line(world, p[i - 1], p[i], kStroke);
+}
+
 }  // namespace
 
 void draw_scene_overlay(const SceneView& sv, OverlayPass& pass, const FrameView& view) {
@@ -161,9 +178,12 @@ void draw_scene_overlay(const SceneView& sv, OverlayPass& pass, const FrameView&
   if (sv.overlay.directions) direction_glyphs(sv, base_batch, layers);
   const float d = 2.0f * bounding_sphere(sv.scene().cover_base()).radius;
   if (const auto& shown = sv.picks().shown_fiber()) fiber_glyphs(sv, *shown, sv.picks().fiber.has_value(), d, base_batch, layers);
+  OverlayBatch world;  // identity model
+  if (sv.layout().cover_drawn(built)) cover_tool_glyphs(sv, layers, world);
   std::vector<OverlayBatch> batches;
   batches.push_back(std::move(base_batch));
   for (auto& lb : layers) batches.push_back(std::move(lb));
+  batches.push_back(std::move(world));
   pass.draw(batches, view, 0.004f * d);
 }
 

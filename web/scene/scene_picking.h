@@ -15,13 +15,24 @@
 
 namespace bcs::web {
 
-// What a click on the base does.
-enum class SceneTool { fibers, place_pair, remove_pair, merge, split, edit_cut };
+// What a click on the base does, or (the last three, cover_tools.h) what a press and drag on
+// the cover does: move a layer, re-route a tube by a stroke, select deformation handles. With
+// the fibers tool a press on a docking station drags it.
+enum class SceneTool { fibers, place_pair, remove_pair, merge, split, edit_cut, move_layers, reroute_tube, select_handles };
 inline constexpr EnumName<SceneTool> kSceneToolNames[] = {
-    {SceneTool::fibers, "fibers"}, {SceneTool::place_pair, "placePair"}, {SceneTool::remove_pair, "removePair"},
-    {SceneTool::merge, "merge"},   {SceneTool::split, "split"},          {SceneTool::edit_cut, "editCut"}};
+    {SceneTool::fibers, "fibers"},           {SceneTool::place_pair, "placePair"},
+    {SceneTool::remove_pair, "removePair"},  {SceneTool::merge, "merge"},
+    {SceneTool::split, "split"},             {SceneTool::edit_cut, "editCut"},
+    {SceneTool::move_layers, "moveLayers"},  {SceneTool::reroute_tube, "rerouteTube"},
+    {SceneTool::select_handles, "selectHandles"}};
 // The tools that take two clicks (a first vertex, then a second).
-inline bool two_click_tool(SceneTool t) { return t != SceneTool::fibers && t != SceneTool::edit_cut; }
+inline bool two_click_tool(SceneTool t) {
+  return t == SceneTool::place_pair || t == SceneTool::remove_pair || t == SceneTool::merge || t == SceneTool::split;
+}
+// The tools that act on the cover by press and drag (cover_tools.h).
+inline bool cover_tool(SceneTool t) {
+  return t == SceneTool::move_layers || t == SceneTool::reroute_tube || t == SceneTool::select_handles;
+}
 
 // What is under the mouse (no button pressed): a singularity glyph, the glyph of a lift of
 // one (a ramification point), a base edge of the (essential) cut graph, or a point of a surface.

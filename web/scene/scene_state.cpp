@@ -123,6 +123,24 @@ json jobs_json(const SceneJobs& jobs) {
           {"editMs", jobs.last_edit_ms()}};
 }
 
+// The cover tools (cover_parts.h ... handle_selection.h): the last part drag with its per-move
+// figures, the stroke being drawn, the selected handle triangles, the deformation's handles
+// and motions.
+json cover_tools_json(const SceneView& sv) {
+  const PartDrag& d = sv.part_drag();
+  const PartMoveFigures& f = d.figures();
+  const DeformationParams& def = sv.scene().params().deformation;
+  json motions = json::array();
+  for (const HandleMotion& m : def.motions) motions.push_back({{"translate", m.translate}, {"rotate", m.rotate_deg}});
+  const CoverStroke& st = sv.stroke();
+  return {{"partDrag", {{"kind", enum_name(kPartDragKindNames, d.kind())}, {"active", d.active()}, {"index", d.index()},
+                        {"moves", f.moves}, {"lastMoveMs", f.last_ms}, {"maxMoveMs", f.max_ms}, {"meanMoveMs", f.mean_ms()}}},
+          {"stroke", st.active() ? json{{"kind", st.kind == StrokeKind::tube ? "tube" : "lasso"}, {"points", st.points.size()}}
+                                 : json(nullptr)},
+          {"handleSelection", sv.selection().faces()},
+          {"deformation", {{"handles", def.handles}, {"motions", motions}}}};
+}
+
 json view_json(const SceneView& sv) {
   const PickState& picks = sv.picks();
   const OverlayOptions& o = sv.overlay;
@@ -172,6 +190,7 @@ json scene_state_json(const SceneView& sv) {
   };
   out.update(field_json(s));
   out.update(view_json(sv));
+  out.update(cover_tools_json(sv));
   out.update(jobs_json(sv.jobs()));
   return out;
 }

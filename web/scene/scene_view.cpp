@@ -36,7 +36,9 @@ void SceneView::sync_gpu() {
   // ends, and larger ones, are measured on request (measureRealization).
   const RealizationStage& r = scene_->realization();
   const InflationParams& a = scene_->params().animation;
-  if (realized() && !r.measured() && !jobs_.busy() && r.cover->cover.mesh.num_faces() <= kMeasureAtOnceFaces &&
+  // A part being dragged is measured when it is let go.
+  if (realized() && !r.measured() && !jobs_.busy() && !part_drag_.active() &&
+      r.cover->cover.mesh.num_faces() <= kMeasureAtOnceFaces &&
       (a.kind == InflationKind::none || a.t == 0 || a.t == 1))
     jobs_.run([](Scene& s) { s.measure_realization(); }, false);
   if (scene_->revision() != layout_revision_) {
@@ -44,6 +46,7 @@ void SceneView::sync_gpu() {
     layout_.layers = {p.realization, p.explode, p.layer_transforms, realized()};
     layout_revision_ = scene_->revision();
   }
+  selection_.follow(scene_->realization().cover.get());
   if (uploaded_revision_ == scene_->revision() && !surfaces_.empty()) return;
   uploaded_revision_ = scene_->revision();
   // Layout-only revisions keep the buffers: DrawnSurfaces compares the cover stage.
@@ -92,11 +95,39 @@ std::string SceneView::component_label() const {
 }
 
 std::optional<std::array<glm::vec3, 3>> SceneView::world_triangle(int surface, int face) const {
+  if (surface > 0 && realized()) {  // the realization's cover, at its positions
+    const RealizationStage& r = scene_->realization();
+    const std::optional<CoverPart> p = cover_part(r, surface, face);
+    if (!p) return std::nullopt;
+    const glm::mat4 m = model(surface);
+    std::array<glm::vec3, 3> out;
+    for (int c = 0; c < 3; ++c)
+      out[c] = glm::vec3(m * glm::vec4(to_glm(r.positions()[r.cover->cover.mesh.triangle(p->cover_face)[c]]), 1.0f));
+    return out;
+  }
   if (surface < 0 || surface > scene_->params().N || face < 0 || face >= base().num_faces()) return std::nullopt;
   const glm::mat4 m = model(surface);
   std::array<glm::vec3, 3> out;
   for (int c = 0; c < 3; ++c) out[c] = glm::vec3(m * glm::vec4(to_glm(base().position(base().triangle(face)[c])), 1.0f));
   return out;
+}
+
+std::optional<CoverPart> SceneView::part_at(int surface, int face) const {
+  return cover_part(scene_->realization(), surface, face);
+}
+
+glm::vec3 SceneView::cover_face_world(int cf) const {
+  const RealizationStage& r = scene_->realization();
+  const int F = r.cover->cover.base_faces;
+  const auto tri = world_triangle(1 + cf / F, cf % F);
+  return tri ? ((*tri)[0] + (*tri)[1] + (*tri)[2]) / 3.0f : glm::vec3(0.0f);
+}
+
+std::optional<glm::vec3> SceneView::station_world(int c) const {
+  const std::vector<LayerTransform>& st = scene_->realization().layout.stations;
+  if (!scene_->realization().tubes || c < 0 || c >= static_cast<int>(st.size())) return std::nullopt;
+  const auto& t = st[c].translate;
+  return glm::vec3(realization_model() * glm::vec4(float(t[0]), float(t[1]), float(t[2]), 1.0f));
 }
 
 glm::vec3 SceneView::base_vertex_world(int v) const {
@@ -149,7 +180,7 @@ bool SceneView::realized() const {
 }
 
 bool SceneView::on_pick(int surface, int face, const glm::vec3& world) {
-  if (drag_.active()) return true;
+  if (drag_.active() || part_drag_.active()) return true;
   if (surface > 0 && realized()) {
     // A click on the realized cover chooses what to inflate (faces of realization().cover);
     // its fibers are not shown yet.
@@ -159,7 +190,7 @@ bool SceneView::on_pick(int surface, int face, const glm::vec3& world) {
     return true;
   }
   if (!world_triangle(surface, face)) return false;
-  if (tool_ != SceneTool::fibers && surface == 0) {
+  if ((two_click_tool(tool_) || tool_ == SceneTool::edit_cut) && surface == 0) {
     tool_click(face, world);
     return true;
   }

@@ -6,6 +6,8 @@
 //  - ConstructionView (construction_view.h): the construction step shown;
 //  - PickState (scene_picking.h): fibers, hover, the two-click tools' first vertex;
 //  - SingularityDrag (singularity_drag.h): a singularity glyph being dragged;
+//  - PartDrag, CoverStroke, HandleSelection (part_drag.h, cover_stroke.h, handle_selection.h):
+//    the cover tools' drags, strokes and selected handle triangles;
 //  - the overlay options (scene_overlay.h draws the glyphs; scene_state.h writes state()).
 // SceneView ties them: it routes clicks and hovers to tools and fibers, keeps the layout in
 // step with the scene, and places things in the world. Drawn surfaces: id 0 = the cover base,
@@ -25,6 +27,10 @@
 #include "core/scene/scene.h"
 #include "web/render/render_layer.h"
 #include "web/scene/construction_view.h"
+#include "web/scene/cover_parts.h"
+#include "web/scene/cover_stroke.h"
+#include "web/scene/handle_selection.h"
+#include "web/scene/part_drag.h"
 #include "web/scene/drawn_surfaces.h"
 #include "web/scene/scene_jobs.h"
 #include "web/scene/scene_layout.h"
@@ -78,8 +84,17 @@ class SceneView {
   std::vector<SurfaceLayer> layers(bool translucent, float opacity) const;
   BoundingSphere bounds() const;
   glm::mat4 model(int surface) const;
-  // World corners of `face` of drawn surface `surface`, or nullopt for an unknown one.
+  // World corners of `face` of drawn surface `surface`, or nullopt for an unknown one (on a
+  // realized cover its faces at the realization's positions).
   std::optional<std::array<glm::vec3, 3>> world_triangle(int surface, int face) const;
+  // The part a drawn cover face shows (cover_parts.h), nullopt off the cover.
+  std::optional<CoverPart> part_at(int surface, int face) const;
+  // World centroid of cover face `cover_face` of realization().cover, as drawn.
+  glm::vec3 cover_face_world(int cover_face) const;
+  // World centre of docking station `component` (tubes), nullopt without one.
+  std::optional<glm::vec3> station_world(int component) const;
+  // The drawn surface of layer l's faces, as a model matrix maps the realization to the world.
+  glm::mat4 realization_model() const { return model(1); }
   glm::vec3 base_vertex_world(int v) const;
   int nearest_vertex(int base_face, const glm::vec3& world) const;
 
@@ -108,6 +123,16 @@ class SceneView {
   void drag_to(int vertex) { drag_.aim(vertex); }
   bool update_drag() { return drag_.update(jobs_, [this] { sync_gpu(); }); }
   bool end_drag() { return drag_.end(*scene_, jobs_); }
+
+  // The cover tools (scene_picking.h's cover_tool): a station or layer dragged (update once
+  // per frame), the stroke being drawn, the selected handle triangles.
+  PartDrag& part_drag() { return part_drag_; }
+  const PartDrag& part_drag() const { return part_drag_; }
+  bool update_part_drag() { return part_drag_.update(jobs_, [this] { sync_gpu(); }); }
+  CoverStroke& stroke() { return stroke_; }
+  const CoverStroke& stroke() const { return stroke_; }
+  HandleSelection& selection() { return selection_; }
+  const HandleSelection& selection() const { return selection_; }
 
   // Singular vertices of the base with their world positions (for hit tests).
   std::vector<std::pair<int, glm::vec3>> singularity_positions() const;
@@ -138,6 +163,9 @@ class SceneView {
   ConstructionView construction_;
   PickState picks_;
   SingularityDrag drag_;
+  PartDrag part_drag_;
+  CoverStroke stroke_;
+  HandleSelection selection_;
   SceneTool tool_ = SceneTool::fibers;
   bool visible_ = false;
   int uploaded_revision_ = -1;  // scene revision sync_gpu last saw

@@ -309,6 +309,9 @@ void draw_scene_panel(App& app) {
   if (ImGui::CollapsingHeader("Surface")) surface_section(app, sv);
   if (ImGui::CollapsingHeader("Field", ImGuiTreeNodeFlags_DefaultOpen)) field_section(sv);
   if (ImGui::CollapsingHeader("Layers")) layers_section(app, sv);
+  const bool tools_open = ImGui::CollapsingHeader("Cover tools");
+  note_ui_item("Cover tools");
+  if (tools_open) cover_tools_section(sv);
   if (ImGui::CollapsingHeader("Cut graph and construction")) construction_section(app, sv, ImGui::GetTime());
   ImGui::EndDisabled();
   ImGui::End();

@@ -13,6 +13,9 @@ class SceneView;
 void draw_scene_panels(App& app);
 void draw_topology_panel(const SceneView& view);
 void draw_scene_panel(App& app);
+// The Scene window's "Cover tools" section (ui/cover_tools_panel.cpp): the tools that act on
+// the cover by press and drag, the handle selection and the handle sliders.
+void cover_tools_section(SceneView& view);
 // The hover tooltip (a singularity's index, an edge's gap, what a cut-graph click would do);
 // drawn with or without the panels.
 void draw_hover_tooltip(const SceneView& view);

@@ -1,0 +1,278 @@
+// The cover tools (issue 10, direct manipulation) with real mouse input: a docking station
+// dragged in the screen's plane, a layer dragged with the "move layers" tool (stacked,
+// laplacian, tubes), a tube re-routed by a stroke, handle triangles selected by clicks and a
+// lasso and then moved with the Scene panel's slider. Each asserts what changed (by about the
+// dragged amount, in the dragged direction), that the scene JSON carries it, and that one
+// undo puts it back. Screen positions come from the app (stationScreen, coverFaceScreen,
+// partAt); waits are on frames the app reports.
+import { test, before, after } from 'node:test';
+import assert from 'node:assert/strict';
+import { launch, openScenePage, waitFrames, bridge, bridgeAsync } from './harness.mjs';
+
+let env, tab, page, initial;
+const W = 1000, H = 760;
+const scene = () => page.evaluate(() => window.bcs.sceneState());
+const value = async (name, ...args) => {
+  const r = await bridge(page, name, ...args);
+  assert.equal(r.error, undefined, `${name}: ${r.error}`);
+  return r.value;
+};
+const json = async () => JSON.parse(await value('sceneJson', false));
+const tubesPreset = JSON.stringify({ schema: 1, preset: 'sphere-4', realization: { mode: 'tubes' } });
+
+before(async () => {
+  env = await launch();
+  tab = await openScenePage(env, { width: W, height: H });
+  page = tab.page;
+  await bridge(page, 'setPanelsVisible', false);
+  initial = await page.evaluate(() => window.bcs.sceneJson(false));
+});
+
+after(async () => {
+  await tab?.close();
+  await env?.close();
+});
+
+async function fresh(text = initial, mode = null) {
+  const r = await bridgeAsync(page, 'loadSceneJson', text);
+  assert.equal(r.error, undefined, r.error);
+  await bridge(page, 'setArrangement', 'cover');
+  if (mode) {
+    const m = await bridgeAsync(page, 'setRealization', { mode });
+    assert.equal(m.error, undefined, m.error);
+  }
+  await waitFrames(page, 3);
+}
+
+// A canvas pixel where one of `faces` shows, with partAt agreeing that `want` is under it:
+// the faces' centroids on screen, tried spread over the list.
+async function pixelOf(faces, want, margin = 40) {
+  return page.evaluate(([fs, w, m, width, height]) => {
+    const step = Math.max(1, Math.floor(fs.length / 120));
+    for (let k = 0; k < step; k += Math.max(1, Math.floor(step / 3)))
+      for (let i = k; i < fs.length; i += step) {
+        const s = window.bcs.coverFaceScreen(fs[i]);
+        if (s.depth > 1 || s.x < m || s.y < m || s.x > width - m || s.y > height - m) continue;
+        const p = window.bcs.partAt(s.x, s.y);
+        if (p && p.part === w.part && (w.layer === undefined || p.layer === w.layer) &&
+            (w.component === undefined || p.component === w.component))
+          return { x: s.x, y: s.y, face: fs[i], hit: p };
+      }
+    return null;
+  }, [faces, want, margin, W, H]);
+}
+
+// A real mouse drag from `from` through `path` (canvas CSS pixels), a frame drawn after each move.
+async function drag(from, path) {
+  const box = await page.locator('#canvas').boundingBox();
+  await page.mouse.move(box.x + from.x, box.y + from.y);
+  await waitFrames(page, 1);
+  await page.mouse.down();
+  await waitFrames(page, 1);
+  for (const p of path) {
+    await page.mouse.move(box.x + p.x, box.y + p.y);
+    await waitFrames(page, 1);
+  }
+  await page.mouse.up();
+  await waitFrames(page, 3);
+}
+const line = (from, d, steps = 8) => Array.from({ length: steps }, (_, i) => ({ x: from.x + d.x * (i + 1) / steps, y: from.y + d.y * (i + 1) / steps }));
+const near = (a, b, tol, what) => assert.ok(Math.hypot(a.x - b.x, a.y - b.y) <= tol,
+  `${what}: (${a.x.toFixed(1)}, ${a.y.toFixed(1)}) is not within ${tol} px of (${b.x.toFixed(1)}, ${b.y.toFixed(1)})`);
+const sameVec = (a, b, tol, what) => a.forEach((x, i) => assert.ok(Math.abs(x - b[i]) <= tol, `${what}: ${a} != ${b}`));
+
+test('a docking station dragged on screen moves in the screen plane, re-routes live, one undo step', async () => {
+  await fresh(tubesPreset);
+  const s0 = await scene();
+  assert.equal(s0.realization.mode, 'tubes');
+  const station0 = (await value('realizationParts')).stations[0];
+  let at = await value('stationScreen', 0);
+  let hit = await value('partAt', at.x, at.y);
+  if (!(hit && hit.part === 'station' && hit.component === 0))
+    at = await pixelOf(await value('partFaces', 'station', { component: 0 }), { part: 'station', component: 0 });
+  assert.ok(at, 'station 0 shows on the canvas');
+  const centre = await value('stationScreen', 0);
+  const d = { x: 70, y: -45 };
+  await drag(at, line(at, d));
+  const s1 = await scene();
+  assert.equal(s1.partDrag.kind, 'station');
+  assert.equal(s1.partDrag.active, false);
+  assert.ok(s1.partDrag.moves >= 2, `the tubes followed the pointer live (${s1.partDrag.moves} moves)`);
+  console.log(`station drag: ${s1.partDrag.moves} moves, mean ${s1.partDrag.meanMoveMs.toFixed(1)} ms, ` +
+              `max ${s1.partDrag.maxMoveMs.toFixed(1)} ms per move (re-place + upload)`);
+  near(await value('stationScreen', 0), { x: centre.x + d.x, y: centre.y + d.y }, 2, 'the station centre followed the pointer');
+  const station1 = (await value('realizationParts')).stations[0];
+  assert.ok(Math.hypot(...station1.map((x, i) => x - station0[i])) > 1e-3, 'the station moved in the world');
+  sameVec((await json()).realization.tubes.layout.stations[0].t, station1, 1e-9, 'the scene JSON carries the new place');
+  await waitFrames(page, 3);
+  const measured = await scene();
+  assert.equal(measured.realization.measured, true, 'measured once let go');
+  assert.equal(measured.realization.genus, s0.realization.genus);
+  assert.equal(measured.realization.ok, true);
+  await bridge(page, 'undo');
+  sameVec((await value('realizationParts')).stations[0], station0, 1e-9, 'one undo puts the station back');
+});
+
+// Layer 0's placement as the scene JSON has it: its layer transform, for tubes its place in the tube layout.
+async function layerPlacement(mode) {
+  const r = (await json()).realization;
+  const t = mode === 'tubes' ? r.tubes?.layout?.layers?.[0] : r.transforms?.[0];
+  return t ? t.t : [0, 0, 0];
+}
+
+for (const mode of ['stacked', 'laplacian', 'tubes']) {
+  test(`a layer dragged with the "move layers" tool (${mode}) moves by the dragged amount, one undo step`, async () => {
+    await fresh(mode === 'tubes' ? tubesPreset : initial, mode === 'tubes' ? null : mode);
+    await value('setTool', 'moveLayers');
+    const before = await layerPlacement(mode);
+    const at = await pixelOf(await value('partFaces', 'layer', { layer: 0 }), { part: 'layer', layer: 0 });
+    assert.ok(at, 'layer 0 shows on the canvas');
+    const d = { x: 55, y: 35 };
+    await drag(at, line(at, d));
+    const s = await scene();
+    assert.equal(s.partDrag.kind, 'layer');
+    assert.ok(s.partDrag.moves >= 1);
+    console.log(`layer drag (${mode}): ${s.partDrag.moves} moves, mean ${s.partDrag.meanMoveMs.toFixed(1)} ms per move`);
+    const moved = await value('coverFaceScreen', at.face);
+    const shift = { x: moved.x - at.x, y: moved.y - at.y };
+    if (mode === 'laplacian') {  // a smoothed face follows its layer only partly
+      const along = (shift.x * d.x + shift.y * d.y) / (d.x * d.x + d.y * d.y);
+      assert.ok(along > 0.3 && along < 1.1, `the grabbed face moved along the drag (${along.toFixed(2)} of it)`);
+    } else {
+      near(moved, { x: at.x + d.x, y: at.y + d.y }, 3, 'the grabbed face followed the pointer');
+    }
+    const placed = await layerPlacement(mode);
+    assert.ok(Math.hypot(...placed.map((x, i) => x - before[i])) > 1e-3, 'the layer translate changed (scene JSON)');
+    await bridge(page, 'undo');
+    sameVec(await layerPlacement(mode), before, 1e-9, 'one undo puts the layer back');
+    near(await value('coverFaceScreen', at.face), at, 0.5, 'and the face with it');
+    await value('setTool', 'fibers');
+  });
+}
+
+// Distance from p to the polyline through `pts`.
+function toPolyline(p, pts) {
+  let best = Infinity;
+  for (let i = 1; i < pts.length; ++i) {
+    const a = pts[i - 1], b = pts[i], ab = { x: b.x - a.x, y: b.y - a.y };
+    const t = Math.max(0, Math.min(1, ((p.x - a.x) * ab.x + (p.y - a.y) * ab.y) / (ab.x * ab.x + ab.y * ab.y || 1)));
+    best = Math.min(best, Math.hypot(a.x + t * ab.x - p.x, a.y + t * ab.y - p.y));
+  }
+  return best;
+}
+
+test('a tube re-routed by a stroke on screen: its via points follow the stroke, the topology holds, one undo step', async () => {
+  await fresh(tubesPreset);
+  await value('setTool', 'rerouteTube');
+  const N = (await scene()).N;
+  const at = await pixelOf(await value('partFaces', 'tube', { component: 0, layer: 0 }), { part: 'tube', component: 0, layer: 0 });
+  assert.ok(at, 'tube (0, 0) shows on the canvas');
+  const index = at.hit.component * N + at.hit.layer;
+  const via0 = (await value('realizationParts')).tubes[index].via;
+  // An arc away from the tube and back.
+  const stroke = Array.from({ length: 16 }, (_, i) => {
+    const t = (i + 1) / 16;
+    return { x: at.x + 120 * t, y: at.y - 90 * Math.sin(Math.PI * t) };
+  });
+  await drag(at, stroke);
+  const parts = await value('realizationParts');
+  const via1 = parts.tubes[index].via;
+  assert.ok(via1.length >= 2, `the stroke became via points (${via1.length})`);
+  assert.notDeepEqual(via1, via0);
+  // Each via point shows on the stroke (filtered: smoothed and resampled, so near it, not on it).
+  const drawn = [at, ...stroke];
+  for (const v of via1) {
+    const s = await value('project', v);
+    assert.ok(toPolyline(s, drawn) < 20, `via point (${s.x.toFixed(0)}, ${s.y.toFixed(0)}) lies on the stroke`);
+  }
+  await waitFrames(page, 3);
+  const s = await scene();
+  assert.equal(s.realization.measured, true);
+  assert.equal(s.realization.ok, true, 'the realized cover passes the topology check');
+  assert.equal(s.realization.genus, 1);
+  assert.equal(s.realization.chi, s.cover.chi);
+  assert.deepEqual((await json()).realization.tubes.layout.tubes[index].via, via1, 'the scene JSON carries the path');
+  await bridge(page, 'undo');
+  assert.deepEqual((await value('realizationParts')).tubes[index].via, via0, 'one undo puts the tube back');
+  await value('setTool', 'fibers');
+});
+
+test('handle triangles selected by clicks and a lasso, made a handle and moved with the Scene slider', async () => {
+  await fresh(initial, 'laplacian');
+  await value('setTool', 'selectHandles');
+  const faces = await value('partFaces', 'layer', { layer: 0 });
+  const a = await pixelOf(faces, { part: 'layer', layer: 0 });
+  const b = await pixelOf(faces.slice(Math.floor(faces.length / 2)), { part: 'layer', layer: 0 });
+  assert.ok(a && b && a.hit.coverFace !== b.hit.coverFace, 'two faces of layer 0 show');
+  const box = await page.locator('#canvas').boundingBox();
+  const click = async (p) => { await page.mouse.click(box.x + p.x, box.y + p.y); await waitFrames(page, 2); };
+  await click(a);
+  await click(b);
+  const clicked = [a.hit.coverFace, b.hit.coverFace].sort((x, y) => x - y);
+  assert.deepEqual((await scene()).handleSelection, clicked, 'a click adds the face under it');
+  await click(a);
+  assert.deepEqual((await scene()).handleSelection, [b.hit.coverFace], 'a second click removes it');
+  await value('clearHandleSelection');
+  // A lasso: a square round point a.
+  const r = 30;
+  const corners = [[-1, -1], [1, -1], [1, 1], [-1, 1], [-1, -1]].map(([u, v]) => ({ x: a.x + u * r, y: a.y + v * r }));
+  const lasso = corners.slice(1).flatMap((p, i) => line(corners[i], { x: p.x - corners[i].x, y: p.y - corners[i].y }, 4));
+  await drag(corners[0], lasso);
+  const selected = (await scene()).handleSelection;
+  const expected = await page.evaluate(([cx, cy, rr]) => {
+    const out = [];
+    const n = window.bcs.sceneState().realization.coverFaces;
+    for (let f = 0; f < n; ++f) {
+      const s = window.bcs.coverFaceScreen(f);
+      if (s.depth <= 1 && Math.abs(s.x - cx) < rr && Math.abs(s.y - cy) < rr) out.push(f);
+    }
+    return out;
+  }, [a.x, a.y, r]);
+  assert.ok(expected.length >= 2, `the lasso holds faces (${expected.length})`);
+  // Centroids within a pixel of the lasso's sides may fall either way (the stroke is sampled).
+  const borderline = await page.evaluate(([fs, cx, cy, rr]) => fs.filter((f) => {
+    const s = window.bcs.coverFaceScreen(f);
+    return Math.abs(Math.abs(s.x - cx) - rr) < 1.5 || Math.abs(Math.abs(s.y - cy) - rr) < 1.5;
+  }), [[...new Set([...selected, ...expected])], a.x, a.y, r]);
+  const strip = (xs) => xs.filter((f) => !borderline.includes(f));
+  assert.deepEqual(strip(selected), strip(expected), 'the lasso selects the faces whose centroids project inside it');
+  // The selection becomes a handle; the Scene panel's slider moves it (one undo step).
+  const made = await bridgeAsync(page, 'makeHandle');
+  assert.equal(made.error, undefined, made.error);
+  let s = await scene();
+  assert.deepEqual(s.deformation.handles, [selected]);
+  assert.deepEqual(s.handleSelection, []);
+  const face = selected[Math.floor(selected.length / 2)];
+  const rest = await value('coverFaceScreen', face);
+  await bridge(page, 'setPanelsVisible', true);
+  await waitFrames(page, 3);
+  let items = await value('uiItems');
+  assert.ok(items['Cover tools'], 'the Scene panel has the cover tools');
+  await page.mouse.click(box.x + items['Cover tools'].x + 20, box.y + items['Cover tools'].y + items['Cover tools'].h / 2);
+  await waitFrames(page, 3);
+  items = await value('uiItems');
+  const slider = items['handle move'];
+  assert.ok(slider, 'the handle slider is drawn');
+  const x0 = box.x + slider.x + slider.w / 6, y0 = box.y + slider.y + slider.h / 2;  // the x component, at 0
+  await page.mouse.move(x0, y0);
+  await waitFrames(page, 2);
+  await page.mouse.down();
+  await waitFrames(page, 2);
+  for (let i = 1; i <= 5; ++i) {
+    await page.mouse.move(x0 + 6 * i, y0);
+    await waitFrames(page, 2);
+  }
+  await page.mouse.up();
+  await waitFrames(page, 3);
+  s = await scene();
+  const tx = s.deformation.motions[0].translate[0];
+  assert.ok(tx > 0, `the slider moved the handle along +x (${tx})`);
+  const moved = await value('coverFaceScreen', face);
+  assert.ok(Math.hypot(moved.x - rest.x, moved.y - rest.y) > 2, 'the handle triangles moved on screen');
+  await bridge(page, 'undo');
+  s = await scene();
+  assert.deepEqual(s.deformation.motions[0].translate, [0, 0, 0], 'one undo puts the handle back');
+  near(await value('coverFaceScreen', face), rest, 0.5, 'and its triangles');
+  await bridge(page, 'setPanelsVisible', false);
+  await value('setTool', 'fibers');
+});

@@ -1,0 +1,78 @@
+#include "web/scene/part_drag.h"
+
+#include <chrono>
+
+#include "core/common/error.h"
+#include "core/common/stopwatch.h"
+
+namespace bcs::web {
+
+void PartDrag::begin_station(Scene& scene, int component) {
+  const std::vector<LayerTransform>& stations = scene.realization().layout.stations;
+  if (component < 0 || component >= static_cast<int>(stations.size()))
+    throw Error("docking station " + std::to_string(component) + " does not exist");
+  kind_ = PartDragKind::station;
+  index_ = component;
+  start_ = stations[component];
+  aim_ = Vec3::Zero(), aimed_ = false;
+  figures_ = {};
+  revision_ = scene.revision();
+  scene.begin_gesture();
+}
+
+void PartDrag::begin_layer(Scene& scene, int layer) {
+  if (layer < 0 || layer >= scene.params().N) throw Error("layer " + std::to_string(layer) + " does not exist");
+  const RealizationStage& r = scene.realization();
+  const std::vector<LayerTransform>& placed =
+      r.mode == RealizationMode::tubes ? r.layout.layers : scene.params().layer_transforms;
+  kind_ = PartDragKind::layer;
+  index_ = layer;
+  start_ = layer < static_cast<int>(placed.size()) ? placed[layer] : LayerTransform{};
+  aim_ = Vec3::Zero(), aimed_ = false;
+  figures_ = {};
+  revision_ = scene.revision();
+  scene.begin_gesture();
+}
+
+bool PartDrag::move_to(SceneJobs& jobs, const Vec3& d, bool report) {
+  LayerTransform t = start_;
+  for (int a = 0; a < 3; ++a) t.translate[a] += d[a];
+  const PartDragKind kind = kind_;
+  const int i = index_;
+  return jobs.run(
+      [&](Scene& s) {
+        if (kind == PartDragKind::station) s.move_station(i, Vec3(t.translate[0], t.translate[1], t.translate[2]));
+        else s.set_layer_transform(i, t);
+      },
+      report);
+}
+
+bool PartDrag::update(SceneJobs& jobs, const std::function<void()>& upload) {
+  if (!active() || !aimed_) return false;
+  aimed_ = false;
+  const auto t0 = std::chrono::steady_clock::now();
+  // A refused place leaves the part where it is, silently: the pointer moves on. Only the
+  // release reports.
+  if (!move_to(jobs, aim_, false)) return false;
+  upload();
+  const double ms = ms_since(t0);
+  ++figures_.moves;
+  figures_.last_ms = ms;
+  figures_.max_ms = std::max(figures_.max_ms, ms);
+  figures_.total_ms += ms;
+  return true;
+}
+
+bool PartDrag::end(Scene& scene, SceneJobs& jobs, bool cancel) {
+  if (!active()) return false;
+  if (cancel) {
+    if (scene.revision() != revision_) move_to(jobs, Vec3::Zero(), true);
+  }
+  else if (aimed_) move_to(jobs, aim_, true);
+  index_ = -1;
+  aimed_ = false;
+  scene.end_gesture();
+  return scene.revision() != revision_;
+}
+
+}  // namespace bcs::web
