@@ -7,7 +7,7 @@
 // partAt); waits are on frames the app reports.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openScenePage, waitFrames, bridge, bridgeAsync } from './harness.mjs';
+import { launch, openScenePage, waitFrames, bridge, bridgeAsync, canvasPixels } from './harness.mjs';
 
 let env, tab, page, initial;
 const W = 1000, H = 760;
@@ -44,8 +44,9 @@ async function fresh(text = initial, mode = null) {
   await waitFrames(page, 3);
 }
 
-// A canvas pixel where one of `faces` shows, with partAt agreeing that `want` is under it:
-// the faces' centroids on screen, tried spread over the list.
+// A canvas pixel where one of `faces` shows, with partAt agreeing that `want` is under it
+// and that it is that very face (not one in front of or behind it): the faces' centroids on
+// screen, tried spread over the list.
 async function pixelOf(faces, want, margin = 40) {
   return page.evaluate(([fs, w, m, width, height]) => {
     const step = Math.max(1, Math.floor(fs.length / 120));
@@ -54,7 +55,7 @@ async function pixelOf(faces, want, margin = 40) {
         const s = window.bcs.coverFaceScreen(fs[i]);
         if (s.depth > 1 || s.x < m || s.y < m || s.x > width - m || s.y > height - m) continue;
         const p = window.bcs.partAt(s.x, s.y);
-        if (p && p.part === w.part && (w.layer === undefined || p.layer === w.layer) &&
+        if (p && p.coverFace === fs[i] && p.part === w.part && (w.layer === undefined || p.layer === w.layer) &&
             (w.component === undefined || p.component === w.component))
           return { x: s.x, y: s.y, face: fs[i], hit: p };
       }
@@ -248,11 +249,23 @@ test('handle triangles selected by clicks and a lasso, made a handle and moved w
   await waitFrames(page, 3);
   let items = await value('uiItems');
   assert.ok(items['Cover tools'], 'the Scene panel has the cover tools');
+  // The Scene window sits at the bottom and grows downwards as sections open: drag it up by
+  // its title bar first, as a user would.
+  const win = items['window:Scene'];
+  await page.mouse.move(box.x + win.x + 120, box.y + win.y + 8);
+  await waitFrames(page, 2);
+  await page.mouse.down();
+  await waitFrames(page, 2);
+  await page.mouse.move(box.x + win.x + 120, box.y + 40, { steps: 4 });
+  await waitFrames(page, 2);
+  await page.mouse.up();
+  await waitFrames(page, 3);
+  items = await value('uiItems');
   await page.mouse.click(box.x + items['Cover tools'].x + 20, box.y + items['Cover tools'].y + items['Cover tools'].h / 2);
   await waitFrames(page, 3);
   items = await value('uiItems');
   const slider = items['handle move'];
-  assert.ok(slider, 'the handle slider is drawn');
+  assert.ok(slider && slider.y + slider.h < H, `the handle slider is drawn on the canvas (${JSON.stringify(slider)})`);
   const x0 = box.x + slider.x + slider.w / 6, y0 = box.y + slider.y + slider.h / 2;  // the x component, at 0
   await page.mouse.move(x0, y0);
   await waitFrames(page, 2);
@@ -275,4 +288,32 @@ test('handle triangles selected by clicks and a lasso, made a handle and moved w
   near(await value('coverFaceScreen', face), rest, 0.5, 'and its triangles');
   await bridge(page, 'setPanelsVisible', false);
   await value('setTool', 'fibers');
+});
+
+// Hue angle of an sRGB pixel (degrees), and its chroma (max - min channel).
+const chroma = ([r, g, b]) => Math.max(r, g, b) - Math.min(r, g, b);
+const hue = ([r, g, b]) => (Math.atan2(Math.sqrt(3) * (g - b), 2 * r - g - b) * 180 / Math.PI + 360) % 360;
+const hueGap = (a, b) => Math.min(Math.abs(a - b), 360 - Math.abs(a - b));
+
+test('tubes take their layer\'s colour, docking stations a neutral one', async () => {
+  await fresh(tubesPreset);
+  const N = (await scene()).N;
+  const img = await canvasPixels(page);
+  const px = (p) => img.at(Math.round(p.x), Math.round(p.y));
+  const station = await pixelOf(await value('partFaces', 'station', { component: 0 }), { part: 'station', component: 0 });
+  assert.ok(station, 'a station shows');
+  assert.ok(chroma(px(station)) < 30, `the station is grey (${px(station)})`);
+  const layerHue = [];
+  for (let l = 0; l < N; ++l) {
+    const at = await pixelOf(await value('partFaces', 'layer', { layer: l }), { part: 'layer', layer: l });
+    assert.ok(at && chroma(px(at)) > 30, `layer ${l} shows in colour`);
+    layerHue.push(hue(px(at)));
+  }
+  for (let l = 0; l < N; ++l) {
+    const tube = await pixelOf(await value('partFaces', 'tube', { layer: l }), { part: 'tube', layer: l });
+    assert.ok(tube, `a tube of layer ${l} shows`);
+    const h = hue(px(tube));
+    const nearest = layerHue.reduce((best, x, i) => (hueGap(h, x) < hueGap(h, layerHue[best]) ? i : best), 0);
+    assert.equal(nearest, l, `tube of layer ${l} has its layer's colour (hue ${h.toFixed(0)} vs ${layerHue.map((x) => x.toFixed(0))})`);
+  }
 });

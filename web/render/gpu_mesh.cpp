@@ -8,15 +8,21 @@ namespace bcs::web {
 
 namespace {
 std::vector<float> position_normal_corners(const SurfaceMesh& mesh, const std::vector<Vec3>& positions,
-                                           const std::vector<Vec3>& normals, int first_face, int num_faces) {
+                                           const std::vector<Vec3>& normals, const std::vector<int>& faces) {
   std::vector<float> data;
-  data.reserve(static_cast<size_t>(num_faces) * 18);
-  for (int f = first_face; f < first_face + num_faces; ++f)
+  data.reserve(faces.size() * 18);
+  for (int f : faces)
     for (int v : mesh.triangle(f)) {
       append_vec3(data, positions[v]);
       append_vec3(data, normals[v]);
     }
   return data;
+}
+
+std::vector<int> face_range(int first_face, int num_faces) {
+  std::vector<int> out(num_faces);
+  for (int i = 0; i < num_faces; ++i) out[i] = first_face + i;
+  return out;
 }
 }  // namespace
 
@@ -25,7 +31,11 @@ GpuMesh::GpuMesh(const SurfaceMesh& mesh)
 
 GpuMesh::GpuMesh(const SurfaceMesh& mesh, const std::vector<Vec3>& positions, const std::vector<Vec3>& normals,
                  int first_face, int num_faces)
-    : GpuMesh(position_normal_corners(mesh, positions, normals, first_face, num_faces), 2, bounding_sphere(positions)) {}
+    : GpuMesh(mesh, positions, normals, face_range(first_face, num_faces)) {}
+
+GpuMesh::GpuMesh(const SurfaceMesh& mesh, const std::vector<Vec3>& positions, const std::vector<Vec3>& normals,
+                 const std::vector<int>& faces)
+    : GpuMesh(position_normal_corners(mesh, positions, normals, faces), 2, bounding_sphere(positions)) {}
 
 GpuMesh::GpuMesh(const std::vector<float>& corners, int attributes, const BoundingSphere& bounds)
     : vao_(make_vertex_array()),

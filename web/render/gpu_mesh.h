@@ -24,6 +24,9 @@ class GpuMesh {
   // the sphere around every position given.
   GpuMesh(const SurfaceMesh& mesh, const std::vector<Vec3>& positions, const std::vector<Vec3>& normals, int first_face,
           int num_faces);
+  // The faces listed only, in that order (drawn face i is faces[i]), as above otherwise.
+  GpuMesh(const SurfaceMesh& mesh, const std::vector<Vec3>& positions, const std::vector<Vec3>& normals,
+          const std::vector<int>& faces);
   // The one upload path: `corners` holds 3 x num_faces vertices of `attributes` vec3 each.
   GpuMesh(const std::vector<float>& corners, int attributes, const BoundingSphere& bounds);
 

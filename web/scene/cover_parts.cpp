@@ -16,12 +16,6 @@ std::optional<CoverPart> cover_face_part(const RealizationStage& r, int cf) {
   return p;
 }
 
-std::optional<CoverPart> cover_part(const RealizationStage& r, int surface, int face) {
-  const BranchedCover& c = r.cover->cover;
-  if (surface < 1 || surface > c.N || face < 0 || face >= c.base_faces) return std::nullopt;
-  return cover_face_part(r, (surface - 1) * c.base_faces + face);
-}
-
 std::vector<int> part_faces(const RealizationStage& r, RealizedPart part, int layer, int component) {
   std::vector<int> out;
   for (int cf = 0; cf < r.cover->cover.mesh.num_faces(); ++cf) {

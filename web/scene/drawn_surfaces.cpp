@@ -22,13 +22,30 @@ bool DrawnSurfaces::sync(const VerifiedCover& scene_cover, const RealizationStag
   const std::vector<Vec3>& positions = positions_at ? *positions_at : c.mesh.positions();
   const std::vector<Vec3> normals = realized ? vertex_normals(realized->mesh()) : vertex_normals(c.mesh);
   layers_.clear();
-  for (int l = 0; l < c.N; ++l)
-    layers_.push_back(std::make_unique<GpuMesh>(c.mesh, positions, normals, l * c.base_faces, c.base_faces));
+  faces_.assign(c.N, {});
+  std::vector<int> station_faces;
+  const std::vector<RealizedPart>* part = realized && realized->tubes ? &realized->tubes->face_part : nullptr;
+  for (int l = 0; l < c.N; ++l) {
+    for (int f = l * c.base_faces; f < (l + 1) * c.base_faces; ++f)
+      (part && (*part)[f] == RealizedPart::station ? station_faces : faces_[l]).push_back(f);
+    layers_.push_back(std::make_unique<GpuMesh>(c.mesh, positions, normals, faces_[l]));
+  }
+  stations_.reset();
+  if (!station_faces.empty()) {
+    stations_ = std::make_unique<GpuMesh>(c.mesh, positions, normals, station_faces);
+    faces_.push_back(std::move(station_faces));
+  }
   frames_ = face_frames(vc.safe.mesh);
   ++generation_;
   glFinish();  // the upload is part of the measured edit
   upload_ms_ = ms_since(t0);
   return true;
+}
+
+int DrawnSurfaces::cover_face(int surface, int face) const {
+  const int i = surface - 1;
+  if (i < 0 || i >= static_cast<int>(faces_.size()) || face < 0 || face >= static_cast<int>(faces_[i].size())) return -1;
+  return faces_[i][face];
 }
 
 void DrawnSurfaces::show_lic_fields(LicView& lic) {

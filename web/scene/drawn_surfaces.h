@@ -6,7 +6,9 @@
 //
 // A realization (core/realize) plugs in at sync(): its per-vertex positions of the cover
 // replace the cover mesh's own (colocated) ones in the layers' buffers, and the layers' model
-// matrices keep only the arrangement's offset.
+// matrices keep only the arrangement's offset. A tube realization's docking stations are drawn
+// apart (drawn surface N + 1, in a neutral colour: a station joins every layer), so each
+// layer's buffer holds its layer's faces and its tubes'.
 #include <memory>
 #include <vector>
 
@@ -29,6 +31,9 @@ class DrawnSurfaces {
   const GpuMesh* base() const { return base_.get(); }
   int num_layers() const { return static_cast<int>(layers_.size()); }
   const GpuMesh* layer(int l) const { return layers_[l].get(); }
+  const GpuMesh* stations() const { return stations_.get(); }  // drawn surface N + 1, or null
+  // The cover face drawn surface `surface` (>= 1) shows as its face `face`; -1 for none.
+  int cover_face(int surface, int face) const;
   // The cover base's face frames (the directions fibers and glyphs carry).
   const FaceFrames& frames() const { return frames_; }
   double upload_ms() const { return upload_ms_; }
@@ -42,6 +47,8 @@ class DrawnSurfaces {
   const std::vector<Vec3>* shown_positions_ = nullptr;  // the realization's positions, or none
   std::unique_ptr<GpuMesh> base_;
   std::vector<std::unique_ptr<GpuMesh>> layers_;
+  std::unique_ptr<GpuMesh> stations_;
+  std::vector<std::vector<int>> faces_;  // per drawn surface 1 + i: its cover faces, in drawing order
   FaceFrames frames_;
   int generation_ = 0, lic_generation_ = -1;  // uploads / uploads whose fields LIC has
   double upload_ms_ = 0;

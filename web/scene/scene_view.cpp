@@ -59,7 +59,20 @@ BoundingSphere SceneView::base_bounds() const { return bounding_sphere(base()); 
 
 glm::mat4 SceneView::model(int surface) const { return layout_.model(surface, base_bounds(), scene_->params().N); }
 
-BoundingSphere SceneView::bounds() const { return layout_.bounds(base_bounds(), scene_->params().N); }
+BoundingSphere SceneView::bounds() const {
+  const BoundingSphere b = layout_.bounds(base_bounds(), scene_->params().N);
+  if (!realized() || surfaces_.empty() || surfaces_.num_layers() == 0) return b;
+  // A realization places the cover itself (a tube layout spreads far past the layers' spheres):
+  // the sphere round its positions, as drawn, joins the layout's, so the camera frames and
+  // clips it whole.
+  const BoundingSphere r = surfaces_.layer(0)->bounds();
+  const glm::vec3 c = glm::vec3(realization_model() * glm::vec4(r.centre, 1.0f));
+  const float d = glm::length(c - b.centre);
+  if (d + r.radius <= b.radius) return b;
+  if (d + b.radius <= r.radius) return {c, r.radius};
+  const float radius = 0.5f * (d + b.radius + r.radius);
+  return {b.centre + (c - b.centre) * ((radius - b.radius) / d), radius};
+}
 
 std::vector<SurfaceLayer> SceneView::layers(bool translucent, float opacity) const {
   std::vector<SurfaceLayer> out;
@@ -77,9 +90,12 @@ std::vector<SurfaceLayer> SceneView::layers(bool translucent, float opacity) con
   };
   const bool built = construction_.cover_built();
   if (layout_.base_drawn(built)) add(surfaces_.base(), 0, glm::vec3(0.80f, 0.81f, 0.84f));
-  if (layout_.cover_drawn(built))
+  if (layout_.cover_drawn(built)) {
     for (int l = 0; l < surfaces_.num_layers(); ++l)
       add(surfaces_.layer(l), 1 + l, palette_colour(colour_by == CoverColouring::component ? layer_component(l) : l));
+    // Docking stations join every layer: neutral, darker than the base so they read as parts.
+    if (surfaces_.stations()) add(surfaces_.stations(), 1 + surfaces_.num_layers(), glm::vec3(0.62f, 0.62f, 0.66f));
+  }
   return out;
 }
 
@@ -97,12 +113,11 @@ std::string SceneView::component_label() const {
 std::optional<std::array<glm::vec3, 3>> SceneView::world_triangle(int surface, int face) const {
   if (surface > 0 && realized()) {  // the realization's cover, at its positions
     const RealizationStage& r = scene_->realization();
-    const std::optional<CoverPart> p = cover_part(r, surface, face);
-    if (!p) return std::nullopt;
+    const int cf = surfaces_.cover_face(surface, face);
+    if (cf < 0) return std::nullopt;
     const glm::mat4 m = model(surface);
     std::array<glm::vec3, 3> out;
-    for (int c = 0; c < 3; ++c)
-      out[c] = glm::vec3(m * glm::vec4(to_glm(r.positions()[r.cover->cover.mesh.triangle(p->cover_face)[c]]), 1.0f));
+    for (int c = 0; c < 3; ++c) out[c] = glm::vec3(m * glm::vec4(to_glm(r.positions()[r.cover->cover.mesh.triangle(cf)[c]]), 1.0f));
     return out;
   }
   if (surface < 0 || surface > scene_->params().N || face < 0 || face >= base().num_faces()) return std::nullopt;
@@ -113,14 +128,20 @@ std::optional<std::array<glm::vec3, 3>> SceneView::world_triangle(int surface, i
 }
 
 std::optional<CoverPart> SceneView::part_at(int surface, int face) const {
-  return cover_part(scene_->realization(), surface, face);
+  return cover_face_part(scene_->realization(), surfaces_.cover_face(surface, face));
 }
 
 glm::vec3 SceneView::cover_face_world(int cf) const {
   const RealizationStage& r = scene_->realization();
-  const int F = r.cover->cover.base_faces;
-  const auto tri = world_triangle(1 + cf / F, cf % F);
-  return tri ? ((*tri)[0] + (*tri)[1] + (*tri)[2]) / 3.0f : glm::vec3(0.0f);
+  const BranchedCover& c = r.cover->cover;
+  if (cf < 0 || cf >= c.mesh.num_faces()) return glm::vec3(0.0f);
+  if (!realized()) {  // layer l drawn by its matrix, faces l * F .. (l + 1) * F - 1
+    const auto tri = world_triangle(1 + cf / c.base_faces, cf % c.base_faces);
+    return tri ? ((*tri)[0] + (*tri)[1] + (*tri)[2]) / 3.0f : glm::vec3(0.0f);
+  }
+  glm::vec3 sum(0.0f);
+  for (int v : c.mesh.triangle(cf)) sum += to_glm(r.positions()[v]);
+  return glm::vec3(realization_model() * glm::vec4(sum / 3.0f, 1.0f));
 }
 
 std::optional<glm::vec3> SceneView::station_world(int c) const {
@@ -185,8 +206,9 @@ bool SceneView::on_pick(int surface, int face, const glm::vec3& world) {
     // A click on the realized cover chooses what to inflate (faces of realization().cover);
     // its fibers are not shown yet.
     if (scene_->params().animation.kind == InflationKind::none) return false;
-    const int F = scene_->realization().cover->cover.base_faces;
-    jobs_.run([&](Scene& s) { s.set_animation_target_at((surface - 1) * F + face); });
+    const int cf = surfaces_.cover_face(surface, face);
+    if (cf < 0) return false;
+    jobs_.run([&](Scene& s) { s.set_animation_target_at(cf); });
     return true;
   }
   if (!world_triangle(surface, face)) return false;
