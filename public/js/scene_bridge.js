@@ -103,6 +103,7 @@ export function sceneMethods(call, getApp, waitFrames) {
     coverFaceScreen: (face) => call('coverFaceScreen', { face }),
     partAt: (x, y) => call('partAt', { x, y }),
     partFaces: (part, { layer = -1, component = -1 } = {}) => call('partFaces', { part, layer, component }),
+    gizmoScreen: () => call('gizmoScreen'),
     selectHandleFaces: (faces, add = false) => call('selectHandleFaces', { faces, add }),
     clearHandleSelection: () => call('clearHandleSelection'),
     makeHandle: () => staged('makeHandle'),

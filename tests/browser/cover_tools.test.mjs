@@ -317,3 +317,36 @@ test('tubes take their layer\'s colour, docking stations a neutral one', async (
     assert.equal(nearest, l, `tube of layer ${l} has its layer's colour (hue ${h.toFixed(0)} vs ${layerHue.map((x) => x.toFixed(0))})`);
   }
 });
+
+test('the handle gizmo: dragging its x arrow translates the handle along x by the dragged amount, one undo step', async () => {
+  await fresh(initial, 'laplacian');
+  await value('setTool', 'selectHandles');
+  const faces = await value('partFaces', 'layer', { layer: 0 });
+  const a = await pixelOf(faces, { part: 'layer', layer: 0 }, 150);
+  assert.ok(a, 'a face of layer 0 shows');
+  await value('selectHandleFaces', [a.face]);
+  const made = await bridgeAsync(page, 'makeHandle');
+  assert.equal(made.error, undefined, made.error);
+  await waitFrames(page, 3);
+  const g = await value('gizmoScreen');
+  assert.ok(g, 'the gizmo shows with the select handles tool');
+  // The arrow with the longest screen extent (x, y or z), pressed near its tip.
+  const ext = g.tips.map((t) => Math.hypot(t.x - g.centre.x, t.y - g.centre.y));
+  const axis = ext.indexOf(Math.max(...ext));
+  const tip = g.tips[axis], dir = { x: (tip.x - g.centre.x) / ext[axis], y: (tip.y - g.centre.y) / ext[axis] };
+  const from = { x: g.centre.x + 0.8 * (tip.x - g.centre.x), y: g.centre.y + 0.8 * (tip.y - g.centre.y) };
+  const pixels = 40;
+  await drag(from, line(from, { x: pixels * dir.x, y: pixels * dir.y }));
+  const s = await scene();
+  assert.equal(s.partDrag.kind, 'handle');
+  const t = s.deformation.motions[0].translate;
+  const expected = pixels / ext[axis] * g.length;
+  assert.ok(Math.abs(t[axis] - expected) < 0.05 * expected, `moved ${t[axis].toFixed(4)} along axis ${axis}, dragged ${expected.toFixed(4)}`);
+  t.forEach((x, i) => { if (i !== axis) assert.equal(x, 0, 'only along the arrow'); });
+  console.log(`handle gizmo drag: ${s.partDrag.moves} moves, mean ${s.partDrag.meanMoveMs.toFixed(1)} ms per move`);
+  const moved = await value('coverFaceScreen', a.face);
+  assert.ok(Math.hypot(moved.x - a.x, moved.y - a.y) > 10, 'the handle triangle moved on screen');
+  await bridge(page, 'undo');
+  assert.deepEqual((await scene()).deformation.motions[0].translate, [0, 0, 0], 'one undo puts the handle back');
+  await value('setTool', 'fibers');
+});

@@ -3,6 +3,7 @@
 #include <imgui.h>
 
 #include "core/realize/tube_path.h"
+#include "web/scene/handle_gizmo.h"
 
 namespace bcs::web {
 
@@ -13,13 +14,26 @@ struct Press {
   glm::vec2 at{0.0f};
   float depth = 0;  // of the plane a dragged part moves in
   bool moved = false;
+  HandleGizmo gizmo;  // a handle's arrow dragged: the gizmo as pressed, and the arrow
+  int axis = -1;
 };
 Press g_press;
 
+ScreenProjection projection(App& app) {
+  return [&app](const glm::vec3& w) { return app.project(w); };
+}
+
 bool begin_press(App& app, SceneView& sv, float x, float y) {
   const SceneTool tool = sv.tool();
-  g_press = {{x, y}, 0, false};
-  if (tool == SceneTool::select_handles) {  // anywhere off the panels: a click or a lasso
+  g_press = {{x, y}, 0, false, {}, -1};
+  if (tool == SceneTool::select_handles) {
+    if (const auto g = handle_gizmo(sv))  // an arrow of the gizmo: move the handle along it
+      if (const int axis = gizmo_axis_at(*g, projection(app), {x, y}); axis >= 0) {
+        g_press.gizmo = *g, g_press.axis = axis;
+        sv.part_drag().begin_handle(sv.scene(), g->handle);
+        return true;
+      }
+    // Anywhere else off the panels: a click or a lasso.
     sv.stroke().begin(StrokeKind::lasso, {x, y}, app.unproject(x, y, kLassoDepth));
     return true;
   }
@@ -101,7 +115,11 @@ bool cover_pointer(App& app, PointerPhase phase, PointerKind, float x, float y, 
   if (phase == PointerPhase::leave) return true;  // the canvas keeps the pointer captured
   if (phase == PointerPhase::move) {
     g_press.moved = g_press.moved || glm::length(glm::vec2(x, y) - g_press.at) > kClickSlop;
-    if (drag.active() && g_press.moved) {
+    if (drag.active() && g_press.moved && drag.kind() == PartDragKind::handle) {
+      Vec3 d = Vec3::Zero();
+      d[g_press.axis] = gizmo_offset(g_press.gizmo, projection(app), g_press.axis, g_press.at, {x, y});
+      drag.aim(d);
+    } else if (drag.active() && g_press.moved) {
       const glm::vec3 d = app.unproject(x, y, g_press.depth) - app.unproject(g_press.at.x, g_press.at.y, g_press.depth);
       drag.aim(Vec3(d.x, d.y, d.z));
     }

@@ -4,6 +4,7 @@
 #include <map>
 
 #include "core/common/error.h"
+#include "web/scene/handle_gizmo.h"
 #include "web/scene/scene_state.h"
 
 namespace bcs::web {
@@ -50,6 +51,14 @@ const std::map<std::string, Command>& table() {
       {"partFaces", [](App&, SceneView& sv, const json& args) {
          const RealizedPart part = parse_enum(kRealizedPartNames, args.at("part").get<std::string>(), "part");
          return json(part_faces(sv.scene().realization(), part, args.value("layer", -1), args.value("component", -1)));
+       }},
+      {"gizmoScreen", [](App& a, SceneView& sv, const json&) {
+         // The active handle's arrows on screen (x, y, z), or null when none is shown.
+         const auto g = handle_gizmo(sv);
+         if (!g) return json(nullptr);
+         json tips = json::array();
+         for (int axis = 0; axis < 3; ++axis) tips.push_back(screen_json(a, g->tip(axis)));
+         return json{{"handle", g->handle}, {"length", g->length}, {"centre", screen_json(a, g->centre)}, {"tips", tips}};
        }},
       {"selectHandleFaces", [](App& a, SceneView& sv, const json& args) {
          const auto faces = args.at("faces").get<std::vector<int>>();

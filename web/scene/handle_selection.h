@@ -20,6 +20,8 @@ class HandleSelection {
   void clear() { faces_.clear(); }
   // Keeps the selection while `cover` is the one it was made on; drops it otherwise.
   void follow(const VerifiedCover* cover);
+  // The handle the Scene panel's sliders and the on-screen gizmo move (clamped by callers).
+  int active_handle = 0;
 
  private:
   std::vector<int> faces_;

@@ -7,17 +7,21 @@
 
 namespace bcs::web {
 
-void PartDrag::begin_station(Scene& scene, int component) {
-  const std::vector<LayerTransform>& stations = scene.realization().layout.stations;
-  if (component < 0 || component >= static_cast<int>(stations.size()))
-    throw Error("docking station " + std::to_string(component) + " does not exist");
-  kind_ = PartDragKind::station;
-  index_ = component;
-  start_ = stations[component];
+void PartDrag::begin(Scene& scene, PartDragKind kind, int index, const LayerTransform& start) {
+  kind_ = kind;
+  index_ = index;
+  start_ = start;
   aim_ = Vec3::Zero(), aimed_ = false;
   figures_ = {};
   revision_ = scene.revision();
   scene.begin_gesture();
+}
+
+void PartDrag::begin_station(Scene& scene, int component) {
+  const std::vector<LayerTransform>& stations = scene.realization().layout.stations;
+  if (component < 0 || component >= static_cast<int>(stations.size()))
+    throw Error("docking station " + std::to_string(component) + " does not exist");
+  begin(scene, PartDragKind::station, component, stations[component]);
 }
 
 void PartDrag::begin_layer(Scene& scene, int layer) {
@@ -25,13 +29,16 @@ void PartDrag::begin_layer(Scene& scene, int layer) {
   const RealizationStage& r = scene.realization();
   const std::vector<LayerTransform>& placed =
       r.mode == RealizationMode::tubes ? r.layout.layers : scene.params().layer_transforms;
-  kind_ = PartDragKind::layer;
-  index_ = layer;
-  start_ = layer < static_cast<int>(placed.size()) ? placed[layer] : LayerTransform{};
-  aim_ = Vec3::Zero(), aimed_ = false;
-  figures_ = {};
-  revision_ = scene.revision();
-  scene.begin_gesture();
+  begin(scene, PartDragKind::layer, layer, layer < static_cast<int>(placed.size()) ? placed[layer] : LayerTransform{});
+}
+
+void PartDrag::begin_handle(Scene& scene, int handle) {
+  const std::vector<HandleMotion>& motions = scene.params().deformation.motions;
+  if (handle < 0 || handle >= static_cast<int>(motions.size())) throw Error("handle " + std::to_string(handle) + " does not exist");
+  LayerTransform start;
+  start.translate = motions[handle].translate;
+  start.rotate_deg = motions[handle].rotate_deg;
+  begin(scene, PartDragKind::handle, handle, start);
 }
 
 bool PartDrag::move_to(SceneJobs& jobs, const Vec3& d, bool report) {
@@ -42,7 +49,8 @@ bool PartDrag::move_to(SceneJobs& jobs, const Vec3& d, bool report) {
   return jobs.run(
       [&](Scene& s) {
         if (kind == PartDragKind::station) s.move_station(i, Vec3(t.translate[0], t.translate[1], t.translate[2]));
-        else s.set_layer_transform(i, t);
+        else if (kind == PartDragKind::layer) s.set_layer_transform(i, t);
+        else s.set_handle_motion(i, HandleMotion{t.translate, t.rotate_deg});
       },
       report);
 }

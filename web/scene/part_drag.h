@@ -1,9 +1,11 @@
 #pragma once
 // Dragging a part of the realized cover: a docking station (tubes) or a layer (stacked,
 // laplacian, tubes) follows the pointer in the plane through where it was grabbed, parallel
-// to the screen. The caller turns each pointer position into a world offset from the grab
-// point (aim); update() makes at most one edit per frame (Scene::move_station or
-// Scene::set_layer_transform: a re-placement, nothing rebuilt) and times it with its upload.
+// to the screen; a deformation handle follows a gizmo arrow along its axis. The caller turns
+// each pointer position into a world offset from where the drag began (aim); update() makes
+// at most one edit per frame (Scene::move_station, Scene::set_layer_transform: a
+// re-placement, nothing rebuilt; Scene::set_handle_motion: a back-substitution) and times
+// it with its upload.
 // The whole drag is one undo step (a scene gesture); a cancelled drag puts the part back.
 // No GL.
 #include <functional>
@@ -13,9 +15,9 @@
 
 namespace bcs::web {
 
-enum class PartDragKind { station, layer };
-inline constexpr EnumName<PartDragKind> kPartDragKindNames[] = {{PartDragKind::station, "station"},
-                                                                {PartDragKind::layer, "layer"}};
+enum class PartDragKind { station, layer, handle };
+inline constexpr EnumName<PartDragKind> kPartDragKindNames[] = {
+    {PartDragKind::station, "station"}, {PartDragKind::layer, "layer"}, {PartDragKind::handle, "handle"}};
 
 // The per-move figures of the last drag (state().scene.partDrag): each move is one edit and
 // the upload of what it re-placed.
@@ -31,6 +33,8 @@ class PartDrag {
   void begin_station(Scene& scene, int component);
   // A layer, from its placement now (tubes: its place in the tube layout; else its transform).
   void begin_layer(Scene& scene, int layer);
+  // A deformation handle, from its motion now: the offset is added to its translation.
+  void begin_handle(Scene& scene, int handle);
   bool active() const { return index_ >= 0; }
   PartDragKind kind() const { return kind_; }
   int index() const { return index_; }  // the component or the layer
@@ -47,7 +51,8 @@ class PartDrag {
   bool move_to(SceneJobs& jobs, const Vec3& offset, bool report);
   PartDragKind kind_ = PartDragKind::station;
   int index_ = -1;
-  LayerTransform start_;  // the station's or layer's placement when the drag began
+  void begin(Scene& scene, PartDragKind kind, int index, const LayerTransform& start);
+  LayerTransform start_;  // the placement (a handle: its motion) when the drag began
   Vec3 aim_{0, 0, 0};
   bool aimed_ = false;
   int revision_ = 0;

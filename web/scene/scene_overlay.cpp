@@ -10,6 +10,7 @@
 #include "core/mesh/geometry.h"
 #include "web/render/glm_vec.h"
 #include "web/render/palette.h"
+#include "web/scene/handle_gizmo.h"
 #include "web/scene/scene_view.h"
 
 namespace bcs::web {
@@ -150,6 +151,14 @@ void cover_tool_glyphs(const SceneView& sv, std::vector<OverlayBatch>& layers, O
     const auto& tri = c.mesh.triangle(cf);
     OverlayBatch& b = layers[cf / c.base_faces];
     for (int k = 0; k < 3; ++k) line(b, to_glm(at[tri[k]]), to_glm(at[tri[(k + 1) % 3]]), kSelected);
+  }
+  if (const auto g = handle_gizmo(sv)) {  // the active handle's arrows: x, y, z
+    const glm::vec4 axis_colour[3] = {{0.84f, 0.19f, 0.15f, 1}, {0.20f, 0.66f, 0.22f, 1}, {0.18f, 0.40f, 0.90f, 1}};
+    for (int a = 0; a < 3; ++a) {
+      line(world, g->centre, g->tip(a), axis_colour[a]);
+      world.points.push_back({g->tip(a), axis_colour[a], 11});
+    }
+    world.points.push_back({g->centre, kSelected, 8});
   }
   const std::vector<glm::vec3>& p = sv.stroke().world;
   for (size_t i = 1; sv.stroke().active() && i < p.size(); ++i) line(world, p[i - 1], p[i], kStroke);

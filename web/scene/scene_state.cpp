@@ -138,6 +138,7 @@ json cover_tools_json(const SceneView& sv) {
           {"stroke", st.active() ? json{{"kind", st.kind == StrokeKind::tube ? "tube" : "lasso"}, {"points", st.points.size()}}
                                  : json(nullptr)},
           {"handleSelection", sv.selection().faces()},
+          {"activeHandle", sv.selection().active_handle},
           {"deformation", {{"handles", def.handles}, {"motions", motions}}}};
 }
 

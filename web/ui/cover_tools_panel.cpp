@@ -17,7 +17,8 @@ const char* tool_hint(SceneTool t) {
   switch (t) {
     case SceneTool::move_layers: return "Drag a layer to move it (tubes: a station too).";
     case SceneTool::reroute_tube: return "Press on a tube and draw its new path.";
-    case SceneTool::select_handles: return "Click triangles to select them, or drag a lasso round them.";
+    case SceneTool::select_handles:
+      return "Click triangles to select them, or drag a lasso round them; drag a handle's arrows to move it.";
     default: return "Drag a docking station to move it (tubes).";
   }
 }
@@ -65,8 +66,8 @@ void cover_tools_section(SceneView& sv) {
     ImGui::TextDisabled("No handles: select triangles and make one.");
     return;
   }
-  static int h = 0;
   static float tr[3] = {0, 0, 0}, rot[3] = {0, 0, 0};
+  int& h = sv.selection().active_handle;  // the gizmo's too
   h = std::clamp(h, 0, H - 1);
   if (H > 1) ImGui::SliderInt("handle", &h, 0, H - 1);
   const HandleMotion& m = def.motions[h];

@@ -161,7 +161,7 @@ const CHECKS = {
     if (m.peels !== undefined && !(isInt(m.peels) && m.peels >= 1 && m.peels <= 16)) throw new SceneError('scene surfaceMode peels must be 1..16', 'surfaceMode');
     return m;
   },
-  tool: (v) => oneOf('tool', v, ['fibers', 'placePair', 'removePair', 'merge', 'split', 'editCut']),
+  tool: (v) => oneOf('tool', v, ['fibers', 'placePair', 'removePair', 'merge', 'split', 'editCut', 'moveLayers', 'rerouteTube', 'selectHandles']),
   fiber: (v) => {
     if (v === null) return null;
     only('fiber', v, ['vertex', 'face']);
