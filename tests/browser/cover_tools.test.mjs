@@ -48,7 +48,8 @@ async function fresh(text = initial, mode = null) {
 // and that it is that very face (not one in front of or behind it): the faces' centroids on
 // screen, tried spread over the list.
 async function pixelOf(faces, want, margin = 40) {
-  return page.evaluate(([fs, w, m, width, height]) => {
+  return page.evaluate(([fs, w, m]) => {
+    const { cssWidth: width, cssHeight: height } = window.bcs.state().canvas;
     const step = Math.max(1, Math.floor(fs.length / 120));
     for (let k = 0; k < step; k += Math.max(1, Math.floor(step / 3)))
       for (let i = k; i < fs.length; i += step) {
@@ -60,7 +61,7 @@ async function pixelOf(faces, want, margin = 40) {
           return { x: s.x, y: s.y, face: fs[i], hit: p };
       }
     return null;
-  }, [faces, want, margin, W, H]);
+  }, [faces, want, margin]);
 }
 
 // A real mouse drag from `from` through `path` (canvas CSS pixels), a frame drawn after each move.
