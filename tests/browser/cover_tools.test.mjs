@@ -100,7 +100,7 @@ test('a docking station dragged on screen moves in the screen plane, re-routes l
   assert.equal(s1.partDrag.kind, 'station');
   assert.equal(s1.partDrag.active, false);
   assert.ok(s1.partDrag.moves >= 2, `the tubes followed the pointer live (${s1.partDrag.moves} moves)`);
-  console.log(`station drag: ${s1.partDrag.moves} moves, mean ${s1.partDrag.meanMoveMs.toFixed(1)} ms, ` +
+  console.log(`station drag (${s1.realization.coverFaces} cover faces): ${s1.partDrag.moves} moves, mean ${s1.partDrag.meanMoveMs.toFixed(1)} ms, ` +
               `max ${s1.partDrag.maxMoveMs.toFixed(1)} ms per move (re-place + upload)`);
   near(await value('stationScreen', 0), { x: centre.x + d.x, y: centre.y + d.y }, 2, 'the station centre followed the pointer');
   const station1 = (await value('realizationParts')).stations[0];
