@@ -351,3 +351,30 @@ test('the handle gizmo: dragging its x arrow translates the handle along x by th
   assert.deepEqual((await scene()).deformation.motions[0].translate, [0, 0, 0], 'one undo puts the handle back');
   await value('setTool', 'fibers');
 });
+
+test('hovering a realized cover names the part under the mouse and what a press there does', async () => {
+  await fresh(tubesPreset);
+  const box = await page.locator('#canvas').boundingBox();
+  const at = await pixelOf(await value('partFaces', 'station', { component: 0 }), { part: 'station', component: 0 });
+  assert.ok(at, 'station 0 shows');
+  await page.mouse.move(box.x + at.x + 1, box.y + at.y);
+  await page.mouse.move(box.x + at.x, box.y + at.y);
+  await waitFrames(page, 3);
+  let h = (await scene()).hover;
+  assert.equal(h?.kind, 'part');
+  assert.equal(h.part, 'station');
+  assert.equal(h.component, 0);
+  assert.match(h.text, /docking station 0/);
+  assert.match(h.text, /drag to move this station/);
+  await value('setTool', 'rerouteTube');
+  const tube = await pixelOf(await value('partFaces', 'tube', { layer: 1 }), { part: 'tube', layer: 1 });
+  assert.ok(tube, 'a tube of layer 1 shows');
+  await page.mouse.move(box.x + tube.x, box.y + tube.y);
+  await waitFrames(page, 3);
+  h = (await scene()).hover;
+  assert.equal(h?.part, 'tube');
+  assert.match(h.text, new RegExp(`tube from layer 1 to docking station ${tube.hit.component}`));
+  assert.match(h.text, /press and draw/);
+  await page.mouse.move(box.x + 2, box.y + 2);
+  await value('setTool', 'fibers');
+});

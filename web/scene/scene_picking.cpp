@@ -85,8 +85,31 @@ Hover point_hover(const VerifiedCover& vc, int surface, int face, const std::arr
   return h;
 }
 
+Hover part_hover(const CoverPart& p, int surface, SceneTool tool) {
+  Hover h;
+  h.kind = HoverKind::part;
+  h.surface = surface;
+  h.face = p.cover_face;
+  h.part = p;
+  const bool station = p.part == RealizedPart::station, tube = p.part == RealizedPart::tube;
+  if (tool == SceneTool::select_handles) h.click = "click: select or drop this triangle; drag: a lasso";
+  else if (station && (tool == SceneTool::fibers || tool == SceneTool::move_layers)) h.click = "drag to move this station";
+  else if (tube && tool == SceneTool::reroute_tube) h.click = "press and draw the tube's new path";
+  else if (p.part == RealizedPart::layer && tool == SceneTool::move_layers) h.click = "drag to move this layer";
+  return h;
+}
+
 std::string hover_text(const Hover& h, const SurfaceMesh& base, int N) {
   char buf[256];
+  if (h.kind == HoverKind::part && h.part) {
+    const CoverPart& p = *h.part;
+    if (p.part == RealizedPart::station)
+      std::snprintf(buf, sizeof buf, "docking station %d: the lift of a disk round cut-graph component %d", p.component, p.component);
+    else if (p.part == RealizedPart::tube)
+      std::snprintf(buf, sizeof buf, "tube from layer %d to docking station %d", p.layer, p.component);
+    else std::snprintf(buf, sizeof buf, "layer %d", p.layer);
+    return std::string(buf) + (h.click.empty() ? "" : "\n" + h.click);
+  }
   if (h.kind == HoverKind::singularity) {
     const int g = std::gcd(std::abs(h.k), N);
     std::string reduced;

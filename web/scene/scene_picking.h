@@ -12,6 +12,7 @@
 #include "core/common/enum_names.h"
 #include "core/cover/fiber.h"
 #include "core/cover/verified_cover.h"
+#include "web/scene/cover_parts.h"
 
 namespace bcs::web {
 
@@ -35,12 +36,14 @@ inline bool cover_tool(SceneTool t) {
 }
 
 // What is under the mouse (no button pressed): a singularity glyph, the glyph of a lift of
-// one (a ramification point), a base edge of the (essential) cut graph, or a point of a surface.
-enum class HoverKind { singularity, ramification, edge, point };
+// one (a ramification point), a base edge of the (essential) cut graph, a point of a surface,
+// or a part of a realized cover (a layer, tube or docking station: what a press there does).
+enum class HoverKind { singularity, ramification, edge, point, part };
 inline constexpr EnumName<HoverKind> kHoverKindNames[] = {{HoverKind::singularity, "singularity"},
                                                           {HoverKind::ramification, "ramification"},
                                                           {HoverKind::edge, "edge"},
-                                                          {HoverKind::point, "point"}};
+                                                          {HoverKind::point, "point"},
+                                                          {HoverKind::part, "part"}};
 
 struct Hover {
   HoverKind kind = HoverKind::point;
@@ -49,6 +52,7 @@ struct Hover {
   int cover_vertex = -1, e = 1, lifted = 0;  // ramification point: its cover vertex, sheets meeting there, lifted index
   int edge = -1, face = -1, gap = 0;         // edge: the base edge, the face the pointer is on, the gap out of it
   std::string click;                         // with the cut-graph tool: what a click here would do, or why it cannot
+  std::optional<CoverPart> part;             // part: which (face is then its cover face)
 };
 bool same_hover(const std::optional<Hover>& a, const std::optional<Hover>& b);
 
@@ -64,6 +68,8 @@ struct EdgeHoverRules {
 };
 // The pointer on drawn surface `surface`, face `face`, at barycentric `bary`.
 Hover point_hover(const VerifiedCover& vc, int surface, int face, const std::array<double, 3>& bary, const EdgeHoverRules& rules);
+// The pointer on a part of the realized cover, with what a press there does with `tool`.
+Hover part_hover(const CoverPart& part, int surface, SceneTool tool);
 // One line for the tooltip ("" for a plain point): a singularity's index and ramification, a
 // ramification point's sheets, cone angle and lifted index, an edge's gap, a click's effect.
 std::string hover_text(const Hover& h, const SurfaceMesh& base, int N);

@@ -95,9 +95,11 @@ json realization_json(const Scene& s) {
 }
 
 json hover_json(const SceneView& sv, const Hover& h) {
-  return {{"kind", enum_name(kHoverKindNames, h.kind)}, {"layer", h.surface}, {"vertex", h.vertex}, {"k", h.k},
+  json out = {{"kind", enum_name(kHoverKindNames, h.kind)}, {"layer", h.surface}, {"vertex", h.vertex}, {"k", h.k},
           {"coverVertex", h.cover_vertex}, {"e", h.e}, {"lifted", h.lifted}, {"edge", h.edge}, {"face", h.face},
           {"gap", h.gap}, {"click", h.click}, {"text", sv.hover_text()}};
+  if (h.part) out.update({{"part", enum_name(kRealizedPartNames, h.part->part)}, {"component", h.part->component}});
+  return out;
 }
 
 json field_json(const Scene& s) {

@@ -237,8 +237,8 @@ bool SceneView::on_hover(int vertex, int surface, int face, const glm::vec3& wor
   const bool had_fiber = picks_.hover_fiber.has_value();
   picks_.clear_hover();
   const VerifiedCover& vc = scene_->cover();
-  if (surface > 0 && realized()) {  // the realized cover's ids are not the scene cover's (tubes)
-    return before.has_value() || had_fiber;
+  if (surface > 0 && realized()) {  // the realized cover's ids are not the scene cover's (tubes): its parts
+    if (const std::optional<CoverPart> p = part_at(surface, face)) picks_.hover = part_hover(*p, surface, tool_);
   } else if (cover_vertex >= 0) {
     picks_.hover = ramification_hover(vc.report, cover_vertex);
   } else if (vertex >= 0 && vertex < base().num_vertices()) {
