@@ -7,7 +7,7 @@
 // partAt); waits are on frames the app reports.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openScenePage, waitFrames, bridge, bridgeAsync, canvasPixels } from './harness.mjs';
+import { launch, openScenePage, waitForReady, waitFrames, bridge, bridgeAsync, canvasPixels } from './harness.mjs';
 
 let env, tab, page, initial;
 const W = 1000, H = 760;
@@ -377,4 +377,42 @@ test('hovering a realized cover names the part under the mouse and what a press 
   assert.match(h.text, /press and draw/);
   await page.mouse.move(box.x + 2, box.y + 2);
   await value('setTool', 'fibers');
+});
+
+test('touch: a finger drags a docking station (one undo step)', async () => {
+  const ctx = await env.browser.newContext({ viewport: { width: W, height: H }, hasTouch: true });
+  const mousePage = page;
+  try {
+    page = await ctx.newPage();  // the helpers above act on `page`: this touch page for this test
+    await page.goto(`${env.baseUrl}?explore=1`);
+    await waitForReady(page);
+    await page.evaluate(() => window.bcs.sceneReady);
+    await bridge(page, 'setPanelsVisible', false);
+    await fresh(tubesPreset);
+    const station0 = (await value('realizationParts')).stations[0];
+    const at = await pixelOf(await value('partFaces', 'station', { component: 0 }), { part: 'station', component: 0 });
+    assert.ok(at, 'station 0 shows');
+    const centre = await value('stationScreen', 0);
+    const cdp = await ctx.newCDPSession(page);
+    const box = await page.locator('#canvas').boundingBox();
+    const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x: box.x + x, y: box.y + y, id: 1 }] });
+    const d = { x: -50, y: 40 };
+    await touch('touchStart', at.x, at.y);
+    await waitFrames(page, 1);
+    for (const p of line(at, d, 6)) {
+      await touch('touchMove', p.x, p.y);
+      await waitFrames(page, 1);
+    }
+    await touch('touchEnd');
+    await waitFrames(page, 3);
+    const s = await scene();
+    assert.equal(s.partDrag.kind, 'station');
+    assert.ok(s.partDrag.moves >= 2, `moved live (${s.partDrag.moves} moves)`);
+    near(await value('stationScreen', 0), { x: centre.x + d.x, y: centre.y + d.y }, 2, 'the station followed the finger');
+    await bridge(page, 'undo');
+    sameVec((await value('realizationParts')).stations[0], station0, 1e-9, 'one undo puts it back');
+  } finally {
+    page = mousePage;
+    await ctx.close();
+  }
 });
