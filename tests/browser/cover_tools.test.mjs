@@ -83,7 +83,7 @@ const near = (a, b, tol, what) => assert.ok(Math.hypot(a.x - b.x, a.y - b.y) <= 
   `${what}: (${a.x.toFixed(1)}, ${a.y.toFixed(1)}) is not within ${tol} px of (${b.x.toFixed(1)}, ${b.y.toFixed(1)})`);
 const sameVec = (a, b, tol, what) => a.forEach((x, i) => assert.ok(Math.abs(x - b[i]) <= tol, `${what}: ${a} != ${b}`));
 
-test('a docking station dragged on screen moves in the screen plane, re-routes live, one undo step', async () => {
+test('a docking station dragged on screen moves in the screen plane, its tubes follow live, one undo step', async () => {
   await fresh(tubesPreset);
   const s0 = await scene();
   assert.equal(s0.realization.mode, 'tubes');
@@ -319,7 +319,7 @@ test('tubes take their layer\'s colour, docking stations a neutral one', async (
   }
 });
 
-test('the handle gizmo: dragging its x arrow translates the handle along x by the dragged amount, one undo step', async () => {
+test('the handle gizmo: dragging an arrow translates the handle along its axis by the dragged amount, one undo step', async () => {
   await fresh(initial, 'laplacian');
   await value('setTool', 'selectHandles');
   const faces = await value('partFaces', 'layer', { layer: 0 });
