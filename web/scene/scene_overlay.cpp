@@ -10,6 +10,7 @@
 #include "core/mesh/geometry.h"
 #include "web/render/glm_vec.h"
 #include "web/render/palette.h"
+#include "web/scene/handle_gizmo.h"
 #include "web/scene/scene_view.h"
 
 namespace bcs::web {
@@ -174,6 +175,31 @@ void loop_glyphs(const SceneView& sv, OverlayBatch& base_batch, std::vector<Over
   if (base_shown) base_batch.points.push_back({to_glm(shadow[marker]), kMarker, 14.0f});
 }
 
+// The cover tools: the selected handle triangles outlined on their layers, the stroke being
+// drawn (a tube's new path or a lasso) in the world.
+constexpr glm::vec4 kSelected{0.94f, 0.89f, 0.26f, 1.0f}, kStroke{0.94f, 0.89f, 0.26f, 1.0f};
+void cover_tool_glyphs(const SceneView& sv, std::vector<OverlayBatch>& layers, OverlayBatch& world) {
+  const RealizationStage& r = sv.scene().realization();
+  const BranchedCover& c = r.cover->cover;
+  const std::vector<Vec3>& at = sv.realized() ? r.positions() : c.mesh.positions();
+  for (int cf : sv.selection().faces()) {
+    if (cf < 0 || cf >= c.mesh.num_faces() || cf / c.base_faces >= static_cast<int>(layers.size())) continue;
+    const auto& tri = c.mesh.triangle(cf);
+    OverlayBatch& b = layers[cf / c.base_faces];
+    for (int k = 0; k < 3; ++k) line(b, to_glm(at[tri[k]]), to_glm(at[tri[(k + 1) % 3]]), kSelected);
+  }
+  if (const auto g = handle_gizmo(sv)) {  // the active handle's arrows: x, y, z
+    const glm::vec4 axis_colour[3] = {{0.84f, 0.19f, 0.15f, 1}, {0.20f, 0.66f, 0.22f, 1}, {0.18f, 0.40f, 0.90f, 1}};
+    for (int a = 0; a < 3; ++a) {
+      line(world, g->centre, g->tip(a), axis_colour[a]);
+      world.points.push_back({g->tip(a), axis_colour[a], 11});
+    }
+    world.points.push_back({g->centre, kSelected, 8});
+  }
+  const std::vector<glm::vec3>& p = sv.stroke().world;
+  for (size_t i = 1; sv.stroke().active() && i < p.size(); ++i) line(world, p[i - 1], p[i], kStroke);
+}
+
 }  // namespace
 
 void draw_scene_overlay(const SceneView& sv, OverlayPass& pass, const FrameView& view) {
@@ -198,9 +224,12 @@ void draw_scene_overlay(const SceneView& sv, OverlayPass& pass, const FrameView&
   if (cv.step < 0) loop_glyphs(sv, base_batch, layers);
   const float d = 2.0f * bounding_sphere(sv.scene().cover_base()).radius;
   if (const auto& shown = sv.picks().shown_fiber()) fiber_glyphs(sv, *shown, sv.picks().fiber.has_value(), d, base_batch, layers);
+  OverlayBatch world;  // identity model
+  if (sv.layout().cover_drawn(built)) cover_tool_glyphs(sv, layers, world);
   std::vector<OverlayBatch> batches;
   batches.push_back(std::move(base_batch));
   for (auto& lb : layers) batches.push_back(std::move(lb));
+  batches.push_back(std::move(world));
   pass.draw(batches, view, 0.004f * d);
 }
 

@@ -12,24 +12,38 @@
 #include "core/common/enum_names.h"
 #include "core/cover/fiber.h"
 #include "core/cover/verified_cover.h"
+#include "web/scene/cover_parts.h"
 
 namespace bcs::web {
 
-// What a click on the base does.
-enum class SceneTool { fibers, place_pair, remove_pair, merge, split, edit_cut };
+// What a click on the base does, or (the last three, cover_tools.h) what a press and drag on
+// the cover does: move a layer, re-route a tube by a stroke, select deformation handles. With
+// the fibers tool a press on a docking station drags it.
+enum class SceneTool { fibers, place_pair, remove_pair, merge, split, edit_cut, move_layers, reroute_tube, select_handles };
 inline constexpr EnumName<SceneTool> kSceneToolNames[] = {
-    {SceneTool::fibers, "fibers"}, {SceneTool::place_pair, "placePair"}, {SceneTool::remove_pair, "removePair"},
-    {SceneTool::merge, "merge"},   {SceneTool::split, "split"},          {SceneTool::edit_cut, "editCut"}};
+    {SceneTool::fibers, "fibers"},           {SceneTool::place_pair, "placePair"},
+    {SceneTool::remove_pair, "removePair"},  {SceneTool::merge, "merge"},
+    {SceneTool::split, "split"},             {SceneTool::edit_cut, "editCut"},
+    {SceneTool::move_layers, "moveLayers"},  {SceneTool::reroute_tube, "rerouteTube"},
+    {SceneTool::select_handles, "selectHandles"}};
 // The tools that take two clicks (a first vertex, then a second).
-inline bool two_click_tool(SceneTool t) { return t != SceneTool::fibers && t != SceneTool::edit_cut; }
+inline bool two_click_tool(SceneTool t) {
+  return t == SceneTool::place_pair || t == SceneTool::remove_pair || t == SceneTool::merge || t == SceneTool::split;
+}
+// The tools that act on the cover by press and drag (cover_tools.h).
+inline bool cover_tool(SceneTool t) {
+  return t == SceneTool::move_layers || t == SceneTool::reroute_tube || t == SceneTool::select_handles;
+}
 
 // What is under the mouse (no button pressed): a singularity glyph, the glyph of a lift of
-// one (a ramification point), a base edge of the (essential) cut graph, or a point of a surface.
-enum class HoverKind { singularity, ramification, edge, point };
+// one (a ramification point), a base edge of the (essential) cut graph, a point of a surface,
+// or a part of a realized cover (a layer, tube or docking station: what a press there does).
+enum class HoverKind { singularity, ramification, edge, point, part };
 inline constexpr EnumName<HoverKind> kHoverKindNames[] = {{HoverKind::singularity, "singularity"},
                                                           {HoverKind::ramification, "ramification"},
                                                           {HoverKind::edge, "edge"},
-                                                          {HoverKind::point, "point"}};
+                                                          {HoverKind::point, "point"},
+                                                          {HoverKind::part, "part"}};
 
 struct Hover {
   HoverKind kind = HoverKind::point;
@@ -38,6 +52,7 @@ struct Hover {
   int cover_vertex = -1, e = 1, lifted = 0;  // ramification point: its cover vertex, sheets meeting there, lifted index
   int edge = -1, face = -1, gap = 0;         // edge: the base edge, the face the pointer is on, the gap out of it
   std::string click;                         // with the cut-graph tool: what a click here would do, or why it cannot
+  std::optional<CoverPart> part;             // part: which (face is then its cover face)
 };
 bool same_hover(const std::optional<Hover>& a, const std::optional<Hover>& b);
 
@@ -53,6 +68,8 @@ struct EdgeHoverRules {
 };
 // The pointer on drawn surface `surface`, face `face`, at barycentric `bary`.
 Hover point_hover(const VerifiedCover& vc, int surface, int face, const std::array<double, 3>& bary, const EdgeHoverRules& rules);
+// The pointer on a part of the realized cover, with what a press there does with `tool`.
+Hover part_hover(const CoverPart& part, int surface, SceneTool tool);
 // One line for the tooltip ("" for a plain point): a singularity's index and ramification, a
 // ramification point's sheets, cone angle and lifted index, an edge's gap, a click's effect.
 std::string hover_text(const Hover& h, const SurfaceMesh& base, int N);

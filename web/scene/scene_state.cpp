@@ -97,9 +97,11 @@ json realization_json(const Scene& s) {
 }
 
 json hover_json(const SceneView& sv, const Hover& h) {
-  return {{"kind", enum_name(kHoverKindNames, h.kind)}, {"layer", h.surface}, {"vertex", h.vertex}, {"k", h.k},
+  json out = {{"kind", enum_name(kHoverKindNames, h.kind)}, {"layer", h.surface}, {"vertex", h.vertex}, {"k", h.k},
           {"coverVertex", h.cover_vertex}, {"e", h.e}, {"lifted", h.lifted}, {"edge", h.edge}, {"face", h.face},
           {"gap", h.gap}, {"click", h.click}, {"text", sv.hover_text()}};
+  if (h.part) out.update({{"part", enum_name(kRealizedPartNames, h.part->part)}, {"component", h.part->component}});
+  return out;
 }
 
 json field_json(const Scene& s) {
@@ -140,6 +142,25 @@ json loop_trace_json(const SceneView& sv) {
   return {{"at", at}, {"vertex", loop->vertex}, {"baseVertex", loop->base_vertex}, {"e", loop->e},
           {"turns", nine(loop->turns)}, {"turnsSoFar", nine(loop_turns_at(*loop, at))},
           {"layer", c.layer(loop->face[marker])}, {"layersPassed", static_cast<int>(passed.size())}};
+}
+
+// The cover tools (cover_parts.h ... handle_selection.h): the last part drag with its per-move
+// figures, the stroke being drawn, the selected handle triangles, the deformation's handles
+// and motions.
+json cover_tools_json(const SceneView& sv) {
+  const PartDrag& d = sv.part_drag();
+  const PartMoveFigures& f = d.figures();
+  const DeformationParams& def = sv.scene().params().deformation;
+  json motions = json::array();
+  for (const HandleMotion& m : def.motions) motions.push_back({{"translate", m.translate}, {"rotate", m.rotate_deg}});
+  const CoverStroke& st = sv.stroke();
+  return {{"partDrag", {{"kind", enum_name(kPartDragKindNames, d.kind())}, {"active", d.active()}, {"index", d.index()},
+                        {"moves", f.moves}, {"lastMoveMs", f.last_ms}, {"maxMoveMs", f.max_ms}, {"meanMoveMs", f.mean_ms()}}},
+          {"stroke", st.active() ? json{{"kind", st.kind == StrokeKind::tube ? "tube" : "lasso"}, {"points", st.points.size()}}
+                                 : json(nullptr)},
+          {"handleSelection", sv.selection().faces()},
+          {"activeHandle", sv.selection().active_handle},
+          {"deformation", {{"handles", def.handles}, {"motions", motions}}}};
 }
 
 json view_json(const SceneView& sv) {
@@ -192,6 +213,7 @@ json scene_state_json(const SceneView& sv) {
   };
   out.update(field_json(s));
   out.update(view_json(sv));
+  out.update(cover_tools_json(sv));
   out.update(jobs_json(sv.jobs()));
   return out;
 }

@@ -162,7 +162,7 @@ const CHECKS = {
     if (m.peels !== undefined && !(isInt(m.peels) && m.peels >= 1 && m.peels <= 16)) throw new SceneError('scene surfaceMode peels must be 1..16', 'surfaceMode');
     return m;
   },
-  tool: (v) => oneOf('tool', v, ['fibers', 'placePair', 'removePair', 'merge', 'split', 'editCut']),
+  tool: (v) => oneOf('tool', v, ['fibers', 'placePair', 'removePair', 'merge', 'split', 'editCut', 'moveLayers', 'rerouteTube', 'selectHandles']),
   // How far round the loop of the inflated ramification point its marker is (0 .. 1), or null.
   loopTrace: (v) => {
     if (v !== null && !(isNum(v) && v >= 0 && v <= 1)) throw new SceneError('scene loopTrace must be a number from 0 to 1 (how far round the loop), or null', 'loopTrace');
