@@ -2,6 +2,7 @@
 // web/README.md). startApp() loads app.js/app.wasm onto a canvas and returns the bridge
 // object at once; everything but `ready` needs `await bridge.ready` first.
 import { forwardInput } from './input.js';
+import { attachTextEntry } from './text_entry.js';
 import { sceneMethods } from './scene_bridge.js';
 
 // The wasm compiles while app.js and the page's modules still load: streaming compilation
@@ -102,7 +103,9 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
       e.preventDefault();
       showMessage('The 3D view lost its graphics context (the GPU was reset or is out of memory): reload the page.');
     });
-    forwardInput(canvas, app);
+    const textEntry = attachTextEntry(canvas, app, call);
+    frameListeners.add(textEntry.sync);
+    forwardInput(canvas, app, textEntry.tapped);
     appStarted();
     await waitFrames(3);  // Dear ImGui shows its windows from the second frame on
   })();

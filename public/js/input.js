@@ -9,7 +9,8 @@
 // (and its ImGui panels) thinking they are down.
 const BUTTON_TO_IMGUI = [0, 2, 1, 3, 4];  // DOM: left, middle, right -> ImGui: left, right, middle
 
-export function forwardInput(canvas, app) {
+// `onPointerUp(pointerType)` runs after each release reached the app (the soft keyboard's hook).
+export function forwardInput(canvas, app, onPointerUp = () => {}) {
   const { PointerPhase: phase, PointerKind: kinds } = app;
   const at = (e) => {
     const r = canvas.getBoundingClientRect();
@@ -25,7 +26,10 @@ export function forwardInput(canvas, app) {
     e.preventDefault();
   });
   canvas.addEventListener('pointermove', (e) => app.pointer(phase.move, e.pointerId, kind(e), ...at(e), e.buttons, e.shiftKey));
-  canvas.addEventListener('pointerup', (e) => app.pointer(phase.up, e.pointerId, kind(e), ...at(e), button(e), e.shiftKey));
+  canvas.addEventListener('pointerup', (e) => {
+    app.pointer(phase.up, e.pointerId, kind(e), ...at(e), button(e), e.shiftKey);
+    onPointerUp(e.pointerType);
+  });
   canvas.addEventListener('pointercancel', (e) => app.pointer(phase.cancel, e.pointerId, kind(e), ...at(e), 0, false));
   canvas.addEventListener('pointerleave', (e) => {
     if (e.pointerType === 'mouse') app.pointer(phase.leave, e.pointerId, kinds.mouse, ...at(e), 0, false);

@@ -1,6 +1,7 @@
 #include "web/platform/app.h"
 
 #include <GLES3/gl3.h>
+#include <emscripten.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/common/error.h"
+#include "imgui_internal.h"
 #include "web/platform/builtin_meshes.h"
 #include "web/platform/page_hooks.h"
 #include "web/platform/scene_commands.h"
@@ -39,6 +41,7 @@ App::App(const char* canvas_selector)
   };
   set_mesh("torus", default_face_count("torus"));
   reset_camera();
+  update_view_area();  // the whole canvas until panels are drawn
 }
 
 void App::set_mesh(const std::string& name, int target_faces) {
@@ -99,7 +102,7 @@ FrameView App::frame_view() const {
   const CanvasSize& s = gl_.size();
   FrameView view;
   view.view = camera_view(camera_);
-  view.proj = camera_projection(camera_, s.css_width / s.css_height, scene_bounds());
+  view.proj = projection();
   view.up_view = glm::normalize(glm::mat3(view.view) * up_vector(camera_.up));
   view.width = s.width;
   view.height = s.height;
@@ -186,6 +189,21 @@ std::optional<PickResult> App::surface_hit(float x, float y) {
 
 void App::request_frames(int n) { pending_frames_ = std::max(pending_frames_, n); }
 
+void App::flush_input() {
+  for (int i = 0; i < 8 && ui_.input_queued(); ++i) draw_frame(emscripten_get_now() / 1000.0);
+}
+
+void App::type_text(const std::string& utf8) {
+  for (size_t i = 0; i < utf8.size();) {
+    unsigned c = 0;
+    const int n = ImTextCharFromUtf8(&c, utf8.c_str() + i, utf8.c_str() + utf8.size());
+    if (n <= 0) break;
+    i += static_cast<size_t>(n);
+    ui_.text(c);
+  }
+  request_frames(3);
+}
+
 SceneView& App::scene() const {
   if (scene_) return *scene_;
   App* self = const_cast<App*>(this);  // made once, on first use: only the cache changes
@@ -212,10 +230,27 @@ MeshFacts App::facts() const {
   return {mesh_name_, mesh_.num_vertices(), mesh_.num_edges(), mesh_.num_faces(), mesh_.euler_characteristic()};
 }
 
+glm::mat4 App::projection() const {
+  const CanvasSize& s = gl_.size();
+  return picture_area_matrix(picture_, glm::vec2(s.css_width, s.css_height)) *
+         camera_projection(camera_, s.css_width / s.css_height, scene_bounds());
+}
+
+void App::update_view_area() {
+  const CanvasSize& s = gl_.size();
+  const ImVec2 canvas(s.css_width, s.css_height);
+  const ScreenRect free = free_view_area(canvas, options_.show_panels ? panel_rects() : std::vector<ScreenRect>{});
+  const PictureArea next = place_picture(free, canvas);
+  // Windows settle over a frame or two after they open or fold: draw until the area does.
+  if (next.centre != picture_.centre || next.scale != picture_.scale) request_frames(2);
+  view_area_ = free;
+  picture_ = next;
+  input_.viewport_height = s.css_height * picture_.scale;  // a pan follows the pointer at this scale
+}
+
 glm::vec3 App::project(const glm::vec3& world) const {
   const CanvasSize& s = gl_.size();
-  const glm::vec4 clip = camera_projection(camera_, s.css_width / s.css_height, scene_bounds()) * camera_view(camera_) *
-                         glm::vec4(world, 1.0f);
+  const glm::vec4 clip = projection() * camera_view(camera_) * glm::vec4(world, 1.0f);
   const glm::vec3 ndc = glm::vec3(clip) / clip.w;
   return {(ndc.x * 0.5f + 0.5f) * s.css_width, (0.5f - ndc.y * 0.5f) * s.css_height,
           clip.w > 0 ? ndc.z * 0.5f + 0.5f : 2.0f};
@@ -244,6 +279,10 @@ nlohmann::json App::state() const {
                                           {"point", {picked_->point.x, picked_->point.y, picked_->point.z}}}
                          : nlohmann::json(nullptr)},
       {"panelsVisible", options_.show_panels},
+      {"windows", ui_windows()},
+      {"viewArea",
+       {{"x", view_area_.x}, {"y", view_area_.y}, {"w", view_area_.w}, {"h", view_area_.h},
+        {"centre", {picture_.centre.x, picture_.centre.y}}, {"scale", picture_.scale}}},
       {"background", {options_.background.x, options_.background.y, options_.background.z}},
       {"surfaceColor", {options_.surface_colour.x, options_.surface_colour.y, options_.surface_colour.z}},
       {"camera",
@@ -287,7 +326,6 @@ void App::tick(double time_ms) {
 
 void App::draw_frame(double time_s) {
   const CanvasSize& s = gl_.size();
-  input_.viewport_height = s.css_height;
   if (scene_ && scene_->jobs().busy()) {  // a heavy edit: a few milliseconds of it per frame
     scene_->jobs().advance();
     request_frames(scene_->jobs().busy() ? 1 : 2);
@@ -305,6 +343,7 @@ void App::draw_frame(double time_s) {
     if (scene_visible()) draw_scene_panels(*this);
   }
   if (scene_visible()) draw_hover_tooltip(*scene_);
+  update_view_area();
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, s.width, s.height);

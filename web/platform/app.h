@@ -25,6 +25,7 @@
 #include "web/render/pick_pass.h"
 #include "web/scene/lic_view.h"
 #include "web/scene/scene_view.h"
+#include "web/ui/view_area.h"
 #include "web/ui/view_options.h"
 #include "web/ui/view_panel.h"
 
@@ -70,7 +71,18 @@ class App {
   void end_hover();
   // Canvas CSS pixel position of a world point (y down), and its depth in [0,1] (>1 behind).
   glm::vec3 project(const glm::vec3& world) const;
+  // Where the picture goes: the part of the canvas no panel covered in the last frame
+  // (web/ui/view_area.h), as a rectangle and as the placement of the framed picture.
+  const ScreenRect& view_area() const { return view_area_; }
+  const PictureArea& picture_area() const { return picture_; }
   void request_frames(int n);
+  // Draws the frames still owed to queued input now (a few at most), so a page handler can
+  // see at once what a tap did: a soft keyboard opens only inside the tap's own handler.
+  void flush_input();
+  // The ImGui field being edited, for the page's soft keyboard (ImGuiLayer::text_entry), and
+  // text typed there (UTF-8) as the field's characters.
+  std::string text_entry() const { return ui_.text_entry(); }
+  void type_text(const std::string& utf8);
   // Shows `message` on the page and keeps it as state().error.
   void report_error(const std::string& message);
 
@@ -90,6 +102,8 @@ class App {
   void apply(const ViewPanelEdits& edits);
   MeshFacts facts() const;
   FrameView frame_view() const;
+  glm::mat4 projection() const;  // the camera's, placed in the view area
+  void update_view_area();       // after the panels of this frame were drawn
   BoundingSphere scene_bounds() const;  // of every drawn layer
   std::vector<SurfaceLayer> surface_layers() const;
 
@@ -107,6 +121,8 @@ class App {
   std::optional<glm::vec2> hover_at_;
   ViewOptions options_;
   OrbitCamera camera_;
+  ScreenRect view_area_;
+  PictureArea picture_;
   InputRouter input_;
 
   std::string mesh_name_;

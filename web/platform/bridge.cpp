@@ -52,6 +52,7 @@ const std::map<std::string, Command>& commands() {
       {"meshes", [](App&, const json&) { return json(builtin_mesh_names()); }},
       {"uiItems", [](App&, const json&) { return ui_items(); }},
       {"uiControls", [](App&, const json&) { return ui_controls(); }},
+      {"textEntry", [](App& a, const json&) { return json{{"mode", a.text_entry()}}; }},
       {"setMesh",
        [](App& a, const json& args) {
          const std::string name = args.at("name").get<std::string>();
@@ -198,6 +199,14 @@ bool key(const std::string& key, bool down, int mods, unsigned codepoint) {
   a->request_frames(3);
   return used;
 }
+// The page's soft-keyboard input (public/js/text_entry.js): what was typed, as characters.
+void type_text(const std::string& utf8) {
+  if (App* a = app()) a->type_text(utf8);
+}
+void flush_input() {
+  if (App* a = app()) a->flush_input();
+}
+
 // One JS object per enum, from its name table: Module.PointerPhase.down, ...
 template <class E, std::size_t n>
 void bind_enum(const char* js_name, const EnumName<E> (&table)[n]) {
@@ -215,4 +224,6 @@ EMSCRIPTEN_BINDINGS(bcs_bridge) {
   emscripten::function("pointer", &bcs::web::pointer);
   emscripten::function("wheel", &bcs::web::wheel);
   emscripten::function("key", &bcs::web::key);
+  emscripten::function("typeText", &bcs::web::type_text);
+  emscripten::function("flushInput", &bcs::web::flush_input);
 }

@@ -2,6 +2,7 @@
 
 #include <cfloat>
 #include <cmath>
+#include <cstdlib>
 
 #include "imgui.h"
 #include "imgui_impl_opengl3.h"
@@ -75,6 +76,18 @@ void ImGuiLayer::modifiers(bool ctrl, bool shift, bool alt, bool super) {
   queue_.push_back({Event::mods, 0, 0, (ctrl ? 1 : 0) | (shift ? 2 : 0) | (alt ? 4 : 0) | (super ? 8 : 0)});
 }
 void ImGuiLayer::text(unsigned c) { queue_.push_back({Event::text, 0, 0, static_cast<int>(c)}); }
+void ImGuiLayer::hover_frame() { queue_.push_back({Event::frame}); }
+
+std::string ImGuiLayer::text_entry() const {
+  const ImGuiContext& g = *GImGui;
+  if (g.ActiveId == 0 || g.InputTextState.ID != g.ActiveId) return "";
+  const char* initial = g.InputTextState.InitialTextA.Data;
+  if (!initial || !*initial) return "text";
+  char* end = nullptr;
+  std::strtod(initial, &end);
+  while (end && *end == ' ') ++end;
+  return end && *end == 0 && end != initial ? "decimal" : "text";
+}
 
 bool ImGuiLayer::new_frame(float width, float height, float pixel_ratio, double time) {
   if (pixel_ratio != font_ratio_) rebuild_font(pixel_ratio);
@@ -104,6 +117,7 @@ bool ImGuiLayer::new_frame(float width, float height, float pixel_ratio, double 
         transition = io.KeysDown[e.code] != e.down;
         io.KeysDown[e.code] = e.down;
         break;
+      case Event::frame: transition = true; break;
     }
     if (transition) break;
   }

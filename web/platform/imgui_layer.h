@@ -6,6 +6,10 @@
 // Input is queued and replayed at most one button or key transition per frame: ImGui 1.86
 // polls state once per frame, so a click that starts and ends between two slow frames
 // (SwiftShader, a busy laptop) would otherwise be lost.
+// A finger does not hover: hover_frame() gives ImGui one frame with the pointer in place
+// before a touch presses, as a mouse would have. Without it the collapse arrow is not yet
+// hovered when pressed, so ImGui also reads a quick second tap there as a double-click on
+// the title bar, which folds the window a second time (taps seemed to be ignored).
 #include <deque>
 #include <string>
 
@@ -25,6 +29,13 @@ class ImGuiLayer {
   void key(const std::string& dom_key, bool down);  // KeyboardEvent.key; unknown keys ignored
   void modifiers(bool ctrl, bool shift, bool alt, bool super);
   void text(unsigned codepoint);
+  void hover_frame();  // what was queued so far is replayed in a frame of its own
+
+  // What an ImGui text field being edited wants typed into it, for the page's soft keyboard:
+  // "" (none is being edited), "decimal" (its text was a number when it was activated: the
+  // app's fields are all numbers, typed N or a slider's value) or "text".
+  std::string text_entry() const;
+  bool input_queued() const { return !queue_.empty(); }
 
   // Begins an ImGui frame for a `width` x `height` CSS-pixel canvas. Returns true when input
   // is still queued (the caller should draw another frame soon).
@@ -37,7 +48,7 @@ class ImGuiLayer {
 
  private:
   struct Event {
-    enum Kind { move, button, wheel, key, mods, text, leave } kind;
+    enum Kind { move, button, wheel, key, mods, text, leave, frame } kind;
     float x = 0, y = 0;
     int code = 0;
     bool down = false;

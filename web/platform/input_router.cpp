@@ -52,6 +52,7 @@ void InputRouter::pointer_down(int id, PointerKind kind, float x, float y, int b
   if (touches_.empty() && ui_touch_ < 0 && ui_.window_at(x, y)) {
     ui_touch_ = id;
     ui_.mouse_move(x, y);
+    ui_.hover_frame();  // ImGui sees the finger over the widget before it presses (imgui_layer.h)
     ui_.mouse_button(0, true);
     return;
   }

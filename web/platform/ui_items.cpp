@@ -54,6 +54,21 @@ nlohmann::json ui_controls() {
   return j;
 }
 
+nlohmann::json ui_windows() {
+  nlohmann::json j = nlohmann::json::array();
+  for (const ImGuiWindow* w : GImGui->Windows) {
+    if (!w->Active || w->Hidden || w->IsFallbackWindow || (w->Flags & ImGuiWindowFlags_ChildWindow)) continue;
+    const ImGuiWindowFlags f = w->Flags;
+    const char* kind = (f & ImGuiWindowFlags_Tooltip) ? "tooltip"
+                       : (f & ImGuiWindowFlags_Popup) ? "popup"
+                       : (f & ImGuiWindowFlags_NoMouseInputs) ? "label"
+                                                             : "panel";
+    j.push_back({{"name", w->Name}, {"x", w->Pos.x}, {"y", w->Pos.y},
+                 {"w", w->Size.x}, {"h", w->Size.y}, {"collapsed", w->Collapsed}, {"kind", kind}});
+  }
+  return j;
+}
+
 }  // namespace bcs::web
 
 // Dear ImGui's item hooks (built with IMGUI_ENABLE_TEST_ENGINE, see web/CMakeLists.txt): each

@@ -13,5 +13,8 @@ void note_ui_window(const std::string& name); // inside a window: its whole rect
 nlohmann::json ui_items();                    // {name: {x, y, w, h}}
 // Every widget drawn in the last frame, in order: [{window, label (as shown), x, y, w, h}].
 nlohmann::json ui_controls();
+// Every ImGui window shown in the last frame (between frames: the one drawn), child windows aside: [{name, x, y, w, h,
+// collapsed, kind}], kind "panel", "popup", "tooltip" or "label" (takes no input).
+nlohmann::json ui_windows();
 
 }  // namespace bcs::web

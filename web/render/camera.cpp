@@ -34,6 +34,18 @@ glm::mat4 camera_projection(const OrbitCamera& c, float aspect, const BoundingSp
   return glm::perspective(c.fov_y, std::max(aspect, 1e-3f), near_plane, far_plane);
 }
 
+glm::mat4 picture_area_matrix(const PictureArea& area, glm::vec2 canvas) {
+  // ndc' = scale * ndc + shift, with shift the area's centre in NDC; in clip space the shift
+  // is multiplied by w (column 3), so clipping stays exact.
+  const glm::vec2 shift(2.0f * area.centre.x / std::max(canvas.x, 1.0f) - 1.0f,
+                        1.0f - 2.0f * area.centre.y / std::max(canvas.y, 1.0f));
+  glm::mat4 m(1.0f);
+  m[0][0] = m[1][1] = area.scale;
+  m[3][0] = shift.x;
+  m[3][1] = shift.y;
+  return m;
+}
+
 OrbitCamera framed_camera(const BoundingSphere& scene, UpAxis up) {
   OrbitCamera c;
   c.up = up;

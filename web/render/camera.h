@@ -25,6 +25,16 @@ glm::mat4 camera_view(const OrbitCamera& c);
 // Near and far planes enclose `scene` with margin, wherever the camera is.
 glm::mat4 camera_projection(const OrbitCamera& c, float aspect, const BoundingSphere& scene);
 
+// Where the picture goes in the canvas: the full-canvas picture scaled by `scale` (<= 1)
+// about the canvas's centre, which lands at `centre` (CSS pixels, y down). The app puts it
+// in the part of the canvas no panel covers (web/ui/view_area.h).
+struct PictureArea {
+  glm::vec2 centre{0.0f};
+  float scale = 1.0f;
+};
+// The clip-space matrix that does it, applied after the projection (depth unchanged).
+glm::mat4 picture_area_matrix(const PictureArea& area, glm::vec2 canvas_css);
+
 // The default view of `scene`: whole sphere visible with a margin, 45 degrees above.
 OrbitCamera framed_camera(const BoundingSphere& scene, UpAxis up);
 

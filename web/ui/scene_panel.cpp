@@ -283,9 +283,9 @@ void draw_scene_panel(App& app) {
   SceneView& sv = app.scene();
   const ImVec2 size = ImGui::GetIO().DisplaySize;
   const PanelLayout& layout = panel_layout();
-  ImGui::SetNextWindowPos(ImVec2(8, size.y - 8), layout.cond, ImVec2(0, 1));
+  // Bottom-left, growing upwards from the canvas's bottom edge (it opens up on a phone).
+  place_panel("Scene", ImVec2(kPanelMargin, size.y - kPanelMargin), ImVec2(0, 1), ImVec2(260, 0), ImVec2(360, size.y));
   ImGui::SetNextWindowCollapsed(layout.compact, layout.cond);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(std::min(260.0f, size.x - 16), 0), ImVec2(std::min(360.0f, size.x - 16), size.y * 0.7f));
   const bool open = ImGui::Begin("Scene", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   note_ui_item("Scene");
   note_ui_window("Scene");

@@ -88,9 +88,8 @@ void draw_topology_panel(const SceneView& view) {
   const ImVec2 size = ImGui::GetIO().DisplaySize;
   const PanelLayout& layout = panel_layout();
   // Compact: under the folded View title, the width of the canvas.
-  if (layout.compact) ImGui::SetNextWindowPos(ImVec2(8, 36), layout.cond);
-  else ImGui::SetNextWindowPos(ImVec2(size.x - 8, 8), layout.cond, ImVec2(1, 0));
-  ImGui::SetNextWindowSizeConstraints(ImVec2(0, 0), ImVec2(size.x - 16, size.y - 16));
+  if (layout.compact) place_panel("Topology", ImVec2(kPanelMargin, 36), ImVec2(0, 0), ImVec2(0, 0), size);
+  else place_panel("Topology", ImVec2(size.x - kPanelMargin, kPanelMargin), ImVec2(1, 0), ImVec2(0, 0), size);
   ImGui::Begin("Topology", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   note_ui_item("Topology");
   note_ui_window("Topology");

@@ -11,9 +11,8 @@ ViewPanelEdits draw_view_panel(ViewOptions& o, const MeshFacts* mesh, int reques
                                bool peeling_supported) {
   ViewPanelEdits edits;
   const PanelLayout& layout = panel_layout();
-  ImGui::SetNextWindowPos(ImVec2(8, 8), layout.cond);
+  place_panel("View", ImVec2(kPanelMargin, kPanelMargin), ImVec2(0, 0), ImVec2(200, 0), ImVec2(300, 10000));
   ImGui::SetNextWindowCollapsed(layout.compact, layout.cond);
-  ImGui::SetNextWindowSizeConstraints(ImVec2(200, 0), ImVec2(300, 10000));
   const bool open = ImGui::Begin("View", nullptr, ImGuiWindowFlags_AlwaysAutoResize);
   note_ui_item("View");
   note_ui_window("View");

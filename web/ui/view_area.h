@@ -1,0 +1,31 @@
+#pragma once
+// The part of the canvas that no panel covers, where the picture goes (issue 13: panels must
+// not hide what they describe). The camera keeps framing the whole canvas as before; the
+// app then shrinks and moves that picture into the largest free square-ish rectangle, every
+// frame, so it follows as windows open, fold or move, and the user's own orbit and zoom stay.
+#include <vector>
+
+#include "imgui.h"
+#include "web/render/camera.h"
+
+namespace bcs::web {
+
+struct ScreenRect {
+  float x = 0, y = 0, w = 0, h = 0;  // CSS pixels, canvas origin, y down
+};
+
+// The rectangle of the canvas meeting none of `covered` with the longest shorter side (the
+// surfaces are framed as a sphere: its image needs a square), ties to the larger area; the
+// whole canvas when nothing is free.
+ScreenRect free_view_area(ImVec2 canvas, const std::vector<ScreenRect>& covered);
+
+// The ImGui windows that cover the canvas this frame: root windows begun this frame and not
+// hidden, less ImGui's implicit "Debug" window, tooltips, popups (a combo's list comes and goes) and windows that take no
+// input (the component label, which follows the surfaces). Call after the windows were drawn.
+std::vector<ScreenRect> panel_rects();
+
+// The full-canvas picture moved into `free`: centred there and scaled so that what fitted the
+// canvas's height fits the rectangle's shorter side (never enlarged).
+PictureArea place_picture(const ScreenRect& free, ImVec2 canvas);
+
+}  // namespace bcs::web
