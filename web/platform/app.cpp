@@ -61,6 +61,7 @@ void App::set_mesh(const std::string& name, int target_faces) {
 
 void App::reset_camera() {
   camera_ = framed_camera(scene_bounds(), options_.up);
+  reframe_ = true;
   request_frames(2);
 }
 
@@ -240,12 +241,54 @@ void App::update_view_area() {
   const CanvasSize& s = gl_.size();
   const ImVec2 canvas(s.css_width, s.css_height);
   const ScreenRect free = free_view_area(canvas, options_.show_panels ? panel_rects() : std::vector<ScreenRect>{});
-  const PictureArea next = place_picture(free, canvas);
-  // Windows settle over a frame or two after they open or fold: draw until the area does.
-  if (next.centre != picture_.centre || next.scale != picture_.scale) request_frames(2);
+  const bool moved = free.x != view_area_.x || free.y != view_area_.y || free.w != view_area_.w || free.h != view_area_.h;
+  if (moved || reframe_) {
+    glm::vec2 lo, hi;
+    picture_bounds(lo, hi);
+    picture_ = place_picture(free, canvas, lo, hi);
+    reframe_ = false;
+    request_frames(2);  // windows settle over a frame or two after they open or fold
+  }
   view_area_ = free;
-  picture_ = next;
   input_.viewport_height = s.css_height * picture_.scale;  // a pan follows the pointer at this scale
+}
+
+void App::picture_bounds(glm::vec2& lo, glm::vec2& hi) const {
+  const CanvasSize& s = gl_.size();
+  const glm::vec2 canvas(s.css_width, s.css_height);
+  const glm::mat4 clip = camera_projection(camera_, s.css_width / s.css_height, scene_bounds()) * camera_view(camera_);
+  const glm::vec3 eye = camera_eye(camera_);
+  lo = glm::vec2(1e30f), hi = glm::vec2(-1e30f);
+  auto add = [&](const glm::vec3& p) {
+    const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+    if (c.w <= 1e-6f) return;
+    const glm::vec2 px((c.x / c.w * 0.5f + 0.5f) * canvas.x, (0.5f - c.y / c.w * 0.5f) * canvas.y);
+    lo = glm::min(lo, px), hi = glm::max(hi, px);
+  };
+  for (const SurfaceLayer& l : surface_layers()) {
+    const BoundingSphere b = l.mesh->bounds();
+    const glm::vec3 c = glm::vec3(l.model * glm::vec4(b.centre, 1.0f));
+    const float r = b.radius * glm::length(glm::vec3(l.model[0]));
+    const glm::vec3 to = c - eye;
+    const float d = glm::length(to);
+    if (d <= r * 1.001f) {  // the eye is inside: the sphere covers the canvas
+      lo = glm::vec2(0.0f), hi = canvas;
+      return;
+    }
+    // The sphere's outline seen from the eye: a circle across the line of sight (96 points,
+    // whose polygon the 1 px below covers for the circle between them).
+    const glm::vec3 n = to / d;
+    const glm::vec3 centre = eye + to * (1.0f - r * r / (d * d));
+    const float rho = r * std::sqrt(1.0f - r * r / (d * d));
+    const glm::vec3 u = glm::normalize(glm::cross(n, std::abs(n.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0)));
+    const glm::vec3 v = glm::cross(n, u);
+    for (int i = 0; i < 96; ++i) {
+      const float t = 2.0f * float(M_PI) * float(i) / 96.0f;
+      add(centre + rho * (std::cos(t) * u + std::sin(t) * v));
+    }
+  }
+  if (lo.x > hi.x) lo = glm::vec2(0.0f), hi = canvas;  // nothing drawn
+  lo -= 1.0f, hi += 1.0f;
 }
 
 glm::vec3 App::project(const glm::vec3& world) const {

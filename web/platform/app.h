@@ -103,7 +103,12 @@ class App {
   MeshFacts facts() const;
   FrameView frame_view() const;
   glm::mat4 projection() const;  // the camera's, placed in the view area
-  void update_view_area();       // after the panels of this frame were drawn
+  // After the panels of this frame were drawn: the view area, and the picture placed in it
+  // again when the area changed or the camera was reset (not as the user orbits or zooms).
+  void update_view_area();
+  // The canvas box (CSS pixels) holding the drawn surfaces' bounding spheres as the camera
+  // frames them on the whole canvas (the picture not yet placed).
+  void picture_bounds(glm::vec2& lo, glm::vec2& hi) const;
   BoundingSphere scene_bounds() const;  // of every drawn layer
   std::vector<SurfaceLayer> surface_layers() const;
 
@@ -123,6 +128,7 @@ class App {
   OrbitCamera camera_;
   ScreenRect view_area_;
   PictureArea picture_;
+  bool reframe_ = true;  // place the picture again on the next frame
   InputRouter input_;
 
   std::string mesh_name_;

@@ -15,6 +15,7 @@ bool g_first = true;
 // Per window and axis: does it grow from its low edge (top, left) or its high edge?
 struct Anchor {
   bool high[2] = {false, false};
+  bool placed = false;  // the start position has taken effect (ImGui defers it while it measures a new window)
 };
 std::map<std::string, Anchor> g_anchors;
 
@@ -38,9 +39,10 @@ void place_panel(const char* name, ImVec2 start, ImVec2 pivot, ImVec2 min_size, 
   const ImGuiWindow* w = ImGui::FindWindowByName(name);
   Anchor& anchor = g_anchors[name];
   ImVec2 limit(std::min(max_size.x, room.x), std::min(max_size.y, room.y));
-  if (!w || g_layout.cond == ImGuiCond_Always) {
+  if (!w || g_layout.cond == ImGuiCond_Always || !anchor.placed) {
     anchor.high[0] = pivot.x > 0.5f;
     anchor.high[1] = pivot.y > 0.5f;
+    anchor.placed = w && w->HiddenFramesCannotSkipItems == 0;
     ImGui::SetNextWindowPos(start, ImGuiCond_Always, pivot);
   } else {
     // Keep the edge it grows from where it is (within the canvas), and let it grow only as

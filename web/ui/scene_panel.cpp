@@ -5,6 +5,7 @@
 
 #include "core/mesh/primitives.h"
 #include "imgui.h"
+#include "imgui_internal.h"
 #include "web/platform/app.h"
 #include "web/platform/ui_items.h"
 #include "web/render/palette.h"
@@ -323,6 +324,8 @@ void draw_hover_tooltip(const SceneView& sv) {
 }
 
 namespace {
+constexpr const char* kComponentLabel = "##cover components";
+
 // The cover's component count beside the picture: under the first cover layer, on the canvas.
 void draw_component_label(App& app) {
   SceneView& sv = app.scene();
@@ -331,13 +334,17 @@ void draw_component_label(App& app) {
   const glm::vec3 centre = glm::vec3(sv.model(1) * glm::vec4(b.centre, 1.0f));
   const glm::vec3 at = app.project(centre - glm::vec3(0.0f, 0.0f, 1.1f * b.radius));
   const ImVec2 size = ImGui::GetIO().DisplaySize;
-  ImGui::SetNextWindowPos(ImVec2(std::clamp(at.x, 80.0f, size.x - 80.0f), std::clamp(at.y, 0.0f, size.y - 30.0f)),
+  // Kept inside the canvas, as every window is, by its size in the last frame.
+  const ImGuiWindow* last = ImGui::FindWindowByName(kComponentLabel);
+  const ImVec2 half = last ? ImVec2(0.5f * last->Size.x, 0.5f * last->Size.y) : ImVec2(80, 16);
+  ImGui::SetNextWindowPos(ImVec2(std::clamp(at.x, half.x, std::max(half.x, size.x - half.x)),
+                                 std::clamp(at.y, 0.0f, std::max(0.0f, size.y - 2 * half.y))),
                           ImGuiCond_Always, ImVec2(0.5f, 0.0f));
   ImGui::SetNextWindowBgAlpha(0.7f);
   constexpr ImGuiWindowFlags flags = ImGuiWindowFlags_NoDecoration | ImGuiWindowFlags_AlwaysAutoResize |
                                      ImGuiWindowFlags_NoFocusOnAppearing | ImGuiWindowFlags_NoNav | ImGuiWindowFlags_NoInputs |
                                      ImGuiWindowFlags_NoSavedSettings;
-  if (ImGui::Begin("##cover components", nullptr, flags)) {
+  if (ImGui::Begin(kComponentLabel, nullptr, flags)) {
     ImGui::TextUnformatted(sv.component_label().c_str());
     note_ui_item("cover components");
   }

@@ -45,10 +45,16 @@ std::vector<ScreenRect> panel_rects() {
   return out;
 }
 
-PictureArea place_picture(const ScreenRect& free, ImVec2 canvas) {
+PictureArea place_picture(const ScreenRect& free, ImVec2 canvas, glm::vec2 lo, glm::vec2 hi) {
+  constexpr float kMargin = 0.95f;
+  const glm::vec2 extent = glm::max(hi - lo, glm::vec2(1.0f));
   PictureArea a;
-  a.centre = glm::vec2(free.x + 0.5f * free.w, free.y + 0.5f * free.h);
-  a.scale = std::min(1.0f, std::min(free.w, free.h) / std::max(canvas.y, 1.0f));
+  a.scale = std::min(1.0f, kMargin * std::min(free.w / extent.x, free.h / extent.y));
+  // The picture is scaled about the canvas's centre c, which lands at a.centre; a point p
+  // goes to a.centre + scale (p - c). The middle of [lo, hi] goes to the middle of `free`.
+  const glm::vec2 c(0.5f * canvas.x, 0.5f * canvas.y);
+  const glm::vec2 middle = glm::vec2(free.x + 0.5f * free.w, free.y + 0.5f * free.h);
+  a.centre = middle - a.scale * (0.5f * (lo + hi) - c);
   return a;
 }
 

@@ -24,8 +24,9 @@ ScreenRect free_view_area(ImVec2 canvas, const std::vector<ScreenRect>& covered)
 // input (the component label, which follows the surfaces). Call after the windows were drawn.
 std::vector<ScreenRect> panel_rects();
 
-// The full-canvas picture moved into `free`: centred there and scaled so that what fitted the
-// canvas's height fits the rectangle's shorter side (never enlarged).
-PictureArea place_picture(const ScreenRect& free, ImVec2 canvas);
+// The full-canvas picture moved into `free`: what lay in [lo, hi] on the whole canvas (CSS
+// pixels, as the camera frames it) is centred in `free` and scaled to fit it with a margin,
+// never enlarged (the camera's own framing and the user's zoom decide the largest size).
+PictureArea place_picture(const ScreenRect& free, ImVec2 canvas, glm::vec2 lo, glm::vec2 hi);
 
 }  // namespace bcs::web
