@@ -44,9 +44,9 @@ async function assertAllInside(page, what) {
   const s = await state(page);
   const [W, H] = [s.canvas.cssWidth, s.canvas.cssHeight];
   assert.ok(s.windows.length >= 3, `${what}: the windows are listed`);
-  for (const w of s.windows)
-    assert.ok(w.x >= 0 && w.y >= 0 && w.x + w.w <= W + 0.5 && w.y + w.h <= H + 0.5,
-              `${what}: window ${w.name} (${w.kind}) at ${JSON.stringify([w.x, w.y, w.w, w.h])} lies inside the ${W} x ${H} canvas`);
+  const outside = s.windows.filter((w) => !(w.x >= 0 && w.y >= 0 && w.x + w.w <= W + 0.5 && w.y + w.h <= H + 0.5))
+    .map((w) => `${w.name} (${w.kind}) at ${JSON.stringify([w.x, w.y, w.w, w.h])}`);
+  assert.deepEqual(outside, [], `${what}: windows past the ${W} x ${H} canvas`);
 }
 
 // Opens one of the Scene window's collapsing headers by its label (pointer: 'mouse' | 'touch').

@@ -322,6 +322,7 @@ nlohmann::json App::state() const {
                                           {"point", {picked_->point.x, picked_->point.y, picked_->point.z}}}
                          : nlohmann::json(nullptr)},
       {"panelsVisible", options_.show_panels},
+      {"inputPending", ui_.input_queued()},
       {"windows", ui_windows()},
       {"viewArea",
        {{"x", view_area_.x}, {"y", view_area_.y}, {"w", view_area_.w}, {"h", view_area_.h},
