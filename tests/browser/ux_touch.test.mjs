@@ -43,8 +43,7 @@ test('8 of 8 quick taps on a fold arrow toggle the window', async () => {
     const toggles = [];
     for (let i = 0; i < 8; ++i) {
       await tap(w.x + 10, w.y + 9);  // the arrow, at the left of the title bar
-      await replayed(page);
-      await waitFrames(page, 1);     // ImGui folds a window in the frame after the press's release
+      await replayed(page);          // ImGui folds it in the frame after the release: the last one replayed
       const now = await windowNamed(page, 'View');
       toggles.push(now.collapsed !== w.collapsed);
       w = now;
