@@ -1,8 +1,10 @@
 #pragma once
 // The part of the canvas that no panel covers, where the picture goes (issue 13: panels must
-// not hide what they describe). The camera keeps framing the whole canvas as before; the
-// app then shrinks and moves that picture into the largest free square-ish rectangle, every
-// frame, so it follows as windows open, fold or move, and the user's own orbit and zoom stay.
+// not hide what they describe). The camera keeps framing the whole canvas as before; the app
+// then moves that picture (the outline of the drawn surfaces' bounding spheres) into the
+// largest free rectangle, shrunk to fit. It does so again whenever that rectangle changes
+// (windows open, fold, move, the canvas resizes) or the camera is reset, and not while the
+// user orbits or zooms, so the picture does not breathe under the pointer.
 #include <vector>
 
 #include "imgui.h"
