@@ -4,9 +4,8 @@
 // Taps: a finger does not hover, and ImGui read a second tap on a fold arrow soon after the
 // first (within its 0.3 s double-click time) as a double-click on the title bar as well,
 // which folded the window back. Each tap here follows the previous one as soon as the app has
-// replayed it (state().inputPending), so the taps come well within that time; the bare shell's
-// View window is used because its frames are cheap, which keeps them so on a slow software
-// renderer.
+// replayed it (state().inputPending), so the taps come well within that time: the bare shell's
+// View window over an 80-face sphere, whose frames are cheap even on a software renderer.
 // Keyboard: a tap on the "type N" box focuses a real HTML input with a numeric keyboard, and
 // "3" + Enter typed there sets N = 3, on a phone and on a tablet.
 import { test, before, after } from 'node:test';
@@ -37,6 +36,7 @@ const replayed = (page) => page.waitForFunction(() => {
 test('8 of 8 quick taps on a fold arrow toggle the window', async () => {
   const { context, page, tap } = await openTouch({ width: 360, height: 640 }, '?shell=1');
   try {
+    await page.evaluate(() => window.bcs.setMesh('icosphere', 80));  // cheap frames
     await waitFrames(page, 3);
     let w = await windowNamed(page, 'View');
     assert.ok(w, 'the View window is shown');
