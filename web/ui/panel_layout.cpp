@@ -44,6 +44,10 @@ void place_panel(const char* name, ImVec2 start, ImVec2 pivot, ImVec2 min_size, 
     anchor.high[1] = pivot.y > 0.5f;
     anchor.placed = w && w->HiddenFramesCannotSkipItems == 0;
     ImGui::SetNextWindowPos(start, ImGuiCond_Always, pivot);
+    for (int a = 0; a < 2; ++a) {  // from the start too it grows no further than the canvas's edge
+      const float from = axis(start, a), room_left = anchor.high[a] ? from - m : axis(canvas, a) - m - from;
+      set_axis(limit, a, std::max(1.0f, std::min(axis(limit, a), room_left)));
+    }
   } else {
     // Keep the edge it grows from where it is (within the canvas), and let it grow only as
     // far as the opposite edge of the canvas; ImGui then scrolls what does not fit.
