@@ -1,6 +1,7 @@
 #include "web/platform/app.h"
 
 #include <GLES3/gl3.h>
+#include <emscripten.h>
 
 #include <algorithm>
 #include <cmath>
@@ -9,6 +10,7 @@
 #include <glm/gtc/matrix_transform.hpp>
 
 #include "core/common/error.h"
+#include "imgui_internal.h"
 #include "web/platform/builtin_meshes.h"
 #include "web/platform/page_hooks.h"
 #include "web/platform/scene_commands.h"
@@ -39,6 +41,7 @@ App::App(const char* canvas_selector)
   };
   set_mesh("torus", default_face_count("torus"));
   reset_camera();
+  update_view_area();  // the whole canvas until panels are drawn
 }
 
 void App::set_mesh(const std::string& name, int target_faces) {
@@ -58,6 +61,7 @@ void App::set_mesh(const std::string& name, int target_faces) {
 
 void App::reset_camera() {
   camera_ = framed_camera(scene_bounds(), options_.up);
+  reframe_ = true;
   request_frames(2);
 }
 
@@ -99,7 +103,7 @@ FrameView App::frame_view() const {
   const CanvasSize& s = gl_.size();
   FrameView view;
   view.view = camera_view(camera_);
-  view.proj = camera_projection(camera_, s.css_width / s.css_height, scene_bounds());
+  view.proj = projection();
   view.up_view = glm::normalize(glm::mat3(view.view) * up_vector(camera_.up));
   view.width = s.width;
   view.height = s.height;
@@ -186,6 +190,21 @@ std::optional<PickResult> App::surface_hit(float x, float y) {
 
 void App::request_frames(int n) { pending_frames_ = std::max(pending_frames_, n); }
 
+void App::flush_input() {
+  for (int i = 0; i < 8 && ui_.input_queued(); ++i) draw_frame(emscripten_get_now() / 1000.0);
+}
+
+void App::type_text(const std::string& utf8) {
+  for (size_t i = 0; i < utf8.size();) {
+    unsigned c = 0;
+    const int n = ImTextCharFromUtf8(&c, utf8.c_str() + i, utf8.c_str() + utf8.size());
+    if (n <= 0) break;
+    i += static_cast<size_t>(n);
+    ui_.text(c);
+  }
+  request_frames(3);
+}
+
 SceneView& App::scene() const {
   if (scene_) return *scene_;
   App* self = const_cast<App*>(this);  // made once, on first use: only the cache changes
@@ -212,12 +231,71 @@ MeshFacts App::facts() const {
   return {mesh_name_, mesh_.num_vertices(), mesh_.num_edges(), mesh_.num_faces(), mesh_.euler_characteristic()};
 }
 
+glm::mat4 App::projection() const {
+  const CanvasSize& s = gl_.size();
+  return picture_area_matrix(picture_, glm::vec2(s.css_width, s.css_height)) *
+         camera_projection(camera_, s.css_width / s.css_height, scene_bounds());
+}
+
+void App::update_view_area() {
+  const CanvasSize& s = gl_.size();
+  const ImVec2 canvas(s.css_width, s.css_height);
+  const ScreenRect free = free_view_area(canvas, options_.show_panels ? panel_rects() : std::vector<ScreenRect>{});
+  const bool moved = free.x != view_area_.x || free.y != view_area_.y || free.w != view_area_.w || free.h != view_area_.h;
+  if (moved || reframe_) {
+    glm::vec2 lo, hi;
+    picture_bounds(lo, hi);
+    picture_ = place_picture(free, canvas, lo, hi);
+    reframe_ = false;
+    request_frames(2);  // windows settle over a frame or two after they open or fold
+  }
+  view_area_ = free;
+  input_.viewport_height = s.css_height * picture_.scale;  // a pan follows the pointer at this scale
+}
+
+void App::picture_bounds(glm::vec2& lo, glm::vec2& hi) const {
+  const CanvasSize& s = gl_.size();
+  const glm::vec2 canvas(s.css_width, s.css_height);
+  const glm::mat4 clip = camera_projection(camera_, s.css_width / s.css_height, scene_bounds()) * camera_view(camera_);
+  const glm::vec3 eye = camera_eye(camera_);
+  lo = glm::vec2(1e30f), hi = glm::vec2(-1e30f);
+  auto add = [&](const glm::vec3& p) {
+    const glm::vec4 c = clip * glm::vec4(p, 1.0f);
+    if (c.w <= 1e-6f) return;
+    const glm::vec2 px((c.x / c.w * 0.5f + 0.5f) * canvas.x, (0.5f - c.y / c.w * 0.5f) * canvas.y);
+    lo = glm::min(lo, px), hi = glm::max(hi, px);
+  };
+  for (const SurfaceLayer& l : surface_layers()) {
+    const BoundingSphere b = l.mesh->bounds();
+    const glm::vec3 c = glm::vec3(l.model * glm::vec4(b.centre, 1.0f));
+    const float r = b.radius * glm::length(glm::vec3(l.model[0]));
+    const glm::vec3 to = c - eye;
+    const float d = glm::length(to);
+    if (d <= r * 1.001f) {  // the eye is inside: the sphere covers the canvas
+      lo = glm::vec2(0.0f), hi = canvas;
+      return;
+    }
+    // The sphere's outline seen from the eye: a circle across the line of sight (96 points,
+    // whose polygon the 1 px below covers for the circle between them).
+    const glm::vec3 n = to / d;
+    const glm::vec3 centre = eye + to * (1.0f - r * r / (d * d));
+    const float rho = r * std::sqrt(1.0f - r * r / (d * d));
+    const glm::vec3 u = glm::normalize(glm::cross(n, std::abs(n.z) < 0.9f ? glm::vec3(0, 0, 1) : glm::vec3(1, 0, 0)));
+    const glm::vec3 v = glm::cross(n, u);
+    for (int i = 0; i < 96; ++i) {
+      const float t = 2.0f * float(M_PI) * float(i) / 96.0f;
+      add(centre + rho * (std::cos(t) * u + std::sin(t) * v));
+    }
+  }
+  if (lo.x > hi.x) lo = glm::vec2(0.0f), hi = canvas;  // nothing drawn
+  lo -= 1.0f, hi += 1.0f;
+}
+
 glm::vec2 App::canvas_css_size() const { return {gl_.size().css_width, gl_.size().css_height}; }
 
-glm::mat4 App::view_projection() const {
-  const CanvasSize& s = gl_.size();
-  return camera_projection(camera_, s.css_width / s.css_height, scene_bounds()) * camera_view(camera_);
-}
+// The picture as drawn, framed into the view area (projection()), so that a drag or a
+// stroke unprojects through the same placement the pixels have.
+glm::mat4 App::view_projection() const { return projection() * camera_view(camera_); }
 
 glm::vec3 App::unproject(float x, float y, float depth) const {
   const CanvasSize& s = gl_.size();
@@ -257,6 +335,11 @@ nlohmann::json App::state() const {
                                           {"point", {picked_->point.x, picked_->point.y, picked_->point.z}}}
                          : nlohmann::json(nullptr)},
       {"panelsVisible", options_.show_panels},
+      {"inputPending", ui_.input_queued()},
+      {"windows", ui_windows()},
+      {"viewArea",
+       {{"x", view_area_.x}, {"y", view_area_.y}, {"w", view_area_.w}, {"h", view_area_.h},
+        {"centre", {picture_.centre.x, picture_.centre.y}}, {"scale", picture_.scale}}},
       {"background", {options_.background.x, options_.background.y, options_.background.z}},
       {"surfaceColor", {options_.surface_colour.x, options_.surface_colour.y, options_.surface_colour.z}},
       {"camera",
@@ -300,7 +383,6 @@ void App::tick(double time_ms) {
 
 void App::draw_frame(double time_s) {
   const CanvasSize& s = gl_.size();
-  input_.viewport_height = s.css_height;
   if (scene_ && scene_->jobs().busy()) {  // a heavy edit: a few milliseconds of it per frame
     scene_->jobs().advance();
     request_frames(scene_->jobs().busy() ? 1 : 2);
@@ -319,6 +401,7 @@ void App::draw_frame(double time_s) {
     if (scene_visible()) draw_scene_panels(*this);
   }
   if (scene_visible()) draw_hover_tooltip(*scene_);
+  update_view_area();
 
   glBindFramebuffer(GL_FRAMEBUFFER, 0);
   glViewport(0, 0, s.width, s.height);

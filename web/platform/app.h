@@ -25,6 +25,7 @@
 #include "web/render/pick_pass.h"
 #include "web/scene/lic_view.h"
 #include "web/scene/scene_view.h"
+#include "web/ui/view_area.h"
 #include "web/ui/view_options.h"
 #include "web/ui/view_panel.h"
 
@@ -77,7 +78,18 @@ class App {
   glm::vec2 canvas_css_size() const;
   // An ImGui window is drawn at CSS pixel (x, y): a press there is the panel's.
   bool over_panel(float x, float y) const { return options_.show_panels && ui_.window_at(x, y); }
+  // Where the picture goes: the part of the canvas no panel covered in the last frame
+  // (web/ui/view_area.h), as a rectangle and as the placement of the framed picture.
+  const ScreenRect& view_area() const { return view_area_; }
+  const PictureArea& picture_area() const { return picture_; }
   void request_frames(int n);
+  // Draws the frames still owed to queued input now (a few at most), so a page handler can
+  // see at once what a tap did: a soft keyboard opens only inside the tap's own handler.
+  void flush_input();
+  // The ImGui field being edited, for the page's soft keyboard (ImGuiLayer::text_entry), and
+  // text typed there (UTF-8) as the field's characters.
+  std::string text_entry() const { return ui_.text_entry(); }
+  void type_text(const std::string& utf8);
   // Shows `message` on the page and keeps it as state().error.
   void report_error(const std::string& message);
 
@@ -97,6 +109,13 @@ class App {
   void apply(const ViewPanelEdits& edits);
   MeshFacts facts() const;
   FrameView frame_view() const;
+  glm::mat4 projection() const;  // the camera's, placed in the view area
+  // After the panels of this frame were drawn: the view area, and the picture placed in it
+  // again when the area changed or the camera was reset (not as the user orbits or zooms).
+  void update_view_area();
+  // The canvas box (CSS pixels) holding the drawn surfaces' bounding spheres as the camera
+  // frames them on the whole canvas (the picture not yet placed).
+  void picture_bounds(glm::vec2& lo, glm::vec2& hi) const;
   BoundingSphere scene_bounds() const;  // of every drawn layer
   std::vector<SurfaceLayer> surface_layers() const;
 
@@ -114,6 +133,9 @@ class App {
   std::optional<glm::vec2> hover_at_;
   ViewOptions options_;
   OrbitCamera camera_;
+  ScreenRect view_area_;
+  PictureArea picture_;
+  bool reframe_ = true;  // place the picture again on the next frame
   InputRouter input_;
 
   std::string mesh_name_;
