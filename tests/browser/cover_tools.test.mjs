@@ -245,7 +245,6 @@ test('handle triangles selected by clicks and a lasso, made a handle and moved w
   assert.deepEqual(s.deformation.handles, [selected]);
   assert.deepEqual(s.handleSelection, []);
   const face = selected[Math.floor(selected.length / 2)];
-  const rest = await value('coverFaceScreen', face);
   await bridge(page, 'setPanelsVisible', true);
   await waitFrames(page, 3);
   let items = await value('uiItems');
@@ -265,6 +264,8 @@ test('handle triangles selected by clicks and a lasso, made a handle and moved w
   await page.mouse.click(box.x + items['Cover tools'].x + 20, box.y + items['Cover tools'].y + items['Cover tools'].h / 2);
   await waitFrames(page, 3);
   items = await value('uiItems');
+  // Where the handle is drawn now, with the windows open (the picture is framed beside them).
+  const rest = await value('coverFaceScreen', face);
   const slider = items['handle move'];
   assert.ok(slider && slider.y + slider.h < H, `the handle slider is drawn on the canvas (${JSON.stringify(slider)})`);
   const x0 = box.x + slider.x + slider.w / 6, y0 = box.y + slider.y + slider.h / 2;  // the x component, at 0

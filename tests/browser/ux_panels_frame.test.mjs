@@ -34,11 +34,15 @@ async function settle(page) {
   throw new Error('the windows did not settle in 60 frames');
 }
 
-// Waits until state() satisfies `ready` (a function of it, run in the page).
-const until = (page, ready, arg) => page.waitForFunction(([f, a]) => {
-  window.bcs.call('requestFrames', { n: 1 });
-  return new Function('s', 'a', `return (${f})(s, a);`)(window.bcs.state(), a);
-}, [ready.toString(), arg], { timeout: 20_000, polling: 50 });
+// Waits, a frame at a time, until state() satisfies `ready(state, arg)` (tested here, not
+// evaluated in the page: the page's CSP refuses code made from strings).
+async function until(page, ready, arg) {
+  for (let i = 0; i < 400; ++i) {
+    const s = await page.evaluate(async () => { await window.bcs.waitFrames(1); return window.bcs.state(); });
+    if (ready(s, arg)) return s;
+  }
+  throw new Error(`the app's state never satisfied ${ready}`);
+}
 
 async function assertAllInside(page, what) {
   const s = await state(page);
