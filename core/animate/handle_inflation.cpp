@@ -74,13 +74,7 @@ void HandleInflation::choose_band(const BranchedCover& cover, const SurfaceMesh&
   const double edge = loop_length_ / static_cast<double>(loop_.size());
   double width = std::max(std::min(kDefaultBandWidthShare * loop_length_, kMaxAutomaticRegionSize * radius_),
                           2 * kMinAutomaticRings * edge);
-  // No ramification point inside the band: its cone angle 2 pi e would be squeezed into the
-  // chart's 2 pi, and slivers round it may turn over on the half torus.
-  double clear = std::numeric_limits<double>::infinity();
-  for (const Ramification& r : cover.ramification)
-    if (r.e > 1)
-      for (int v : r.cover_vertices) clear = std::min(clear, distance[v]);
-  width = std::max(std::min(width, 2 * kRamificationClearance * clear), star);
+  width = std::max(width, star);
   for (int tries = 0; !band_problem(width).empty(); ++tries) {
     if (width <= star || tries == kMaxTries)
       throw CoverError("the faces round handle loop " + std::to_string(index_) + " do not form a band (" +

@@ -10,9 +10,7 @@
 //   `width` apart. It must be a topological cylinder (an annulus: Euler characteristic 0,
 //   two boundary loops; CoverError otherwise). Automatic width: a sixth of the loop's
 //   length, at most kMaxAutomaticRegionSize but at least kMinAutomaticRings mean edges of the
-//   loop on each side, below 2 kRamificationClearance times the loop's distance to the
-//   nearest ramification point (the loops keep clear of them, handle_loops.h, so the band
-//   holds none), shrunk until the band is a cylinder. Ears (faces with two edges on the
+//   loop on each side, shrunk until the band is a cylinder. Ears (faces with two edges on the
 //   band's boundary) are trimmed, and no face may have its three corners on one boundary
 //   (boundary_face_problem).
 // - The ring: the vertices within width / 2 + transition not in the band (automatic
@@ -40,7 +38,6 @@ namespace bcs {
 
 inline constexpr double kDefaultBandWidthShare = 1.0 / 6;  // of the loop's length
 inline constexpr double kMaxTubeShare = 0.6;               // automatic tube radius, of the centre circle's
-inline constexpr double kRamificationClearance = 0.9;    // automatic half width, of the distance to a ramification point
 
 class HandleInflation : public Inflation {
  public:

@@ -10,15 +10,8 @@
 
 namespace bcs {
 
-// Loops keep up to this many rings of the cover's edges from every ramification point (a
-// lift with e > 1): tree-cotree keeps disks of up to that many rings round them out
-// (homology.h), so a band of the automatic width round a loop holds none (handle_inflation.h).
-inline constexpr int kLoopClearanceRings = 4;
-
 // Each loop: closed primal loop of cover halfedges (head of one = tail of the next), simple
-// (no vertex twice), through no ramification point and no vertex inside its clearance disk:
-// the faces within r rings of it, r up to kLoopClearanceRings, less where the disks of two
-// points would meet (each stays a disk, at least the point's fan). `base`: the cover base.
+// (no vertex twice). `base`: the cover base.
 std::vector<std::vector<int>> cover_handle_loops(const BranchedCover& cover, const SurfaceMesh& base);
 
 // The loop's vertices in order (the tail of each halfedge).
