@@ -9,6 +9,7 @@ namespace bcs {
 
 int Fiber::count() const {
   if (from == FiberOrigin::cover) return 1;
+  if (from == FiberOrigin::realized) return static_cast<int>(points.size()) - 1;  // less the base point
   return static_cast<int>(points.size());
 }
 
@@ -60,6 +61,15 @@ Fiber fiber_at(const VerifiedCover& vc, int layer, int face, const std::array<do
   const int cf = c.cover_face(layer, face);
   const FiberPoint own{layer, face, cf, at_vertex ? c.mesh.triangle(cf)[corner] : -1, c.direction(cf)};
   fb.points = {FiberPoint{-1, face}, own};
+  return fb;
+}
+
+Fiber realized_fiber_at(const VerifiedCover& vc, int layer, int face, const std::array<double, 3>& bary) {
+  Fiber fb = fiber_at(vc, layer, face, bary);  // checks the ids
+  Fiber over = fiber_at(vc, -1, face, bary);
+  fb.from = FiberOrigin::realized;
+  fb.points = {FiberPoint{-1, face}};
+  fb.points.insert(fb.points.end(), over.points.begin(), over.points.end());
   return fb;
 }
 

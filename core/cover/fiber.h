@@ -14,9 +14,12 @@
 
 namespace bcs {
 
-// Where the point was picked: on the base, or on a cover layer.
-enum class FiberOrigin { base, cover };
-inline constexpr EnumName<FiberOrigin> kFiberOriginNames[] = {{FiberOrigin::base, "base"}, {FiberOrigin::cover, "cover"}};
+// Where the point was picked: on the base, on a cover layer, or on a layer of a realization
+// that places the cover's vertices itself (its layers no longer lie over the base, so the
+// whole fiber is shown where the realization puts it).
+enum class FiberOrigin { base, cover, realized };
+inline constexpr EnumName<FiberOrigin> kFiberOriginNames[] = {
+    {FiberOrigin::base, "base"}, {FiberOrigin::cover, "cover"}, {FiberOrigin::realized, "realized"}};
 
 struct FiberPoint {
   int layer = -1;         // cover layer, or -1 for the point on the base
@@ -33,8 +36,8 @@ struct Fiber {
   int k = 0;             // index numerator at base_vertex
   std::array<double, 3> bary{1.0 / 3, 1.0 / 3, 1.0 / 3};  // the picked point in base_face
   std::vector<FiberPoint> points;
-  // How many cover points lie over the point: all of them when picked on the base, the one
-  // picked when picked on a layer.
+  // How many cover points lie over the point: all of them when picked on the base or on a
+  // realization, the one picked when picked on a layer.
   int count() const;
 };
 
@@ -53,6 +56,10 @@ std::vector<FiberPoint> face_lifts(const BranchedCover& cover, int f);
 // to 1) in base face `face`, picked on the base (`layer` -1) or on cover layer `layer`.
 // Throws Error (one line) for a face or layer that does not exist.
 Fiber fiber_at(const VerifiedCover& vc, int layer, int face, const std::array<double, 3>& bary);
+// The same point picked on layer `layer` of a realization: FiberOrigin::realized, the base
+// point first (layer -1), then every cover point over it as picked on the base (N over a
+// point inside the face, the gcd(k, N) lifts over a snapped vertex). Throws as fiber_at.
+Fiber realized_fiber_at(const VerifiedCover& vc, int layer, int face, const std::array<double, 3>& bary);
 // The fiber over base vertex `v` as a click on the base there gives it. Throws Error for a
 // vertex that does not exist.
 Fiber vertex_fiber(const VerifiedCover& vc, int v);

@@ -141,6 +141,33 @@ TEST(CoverFiber, PointPickedOnALayerIsItselfAndTheBasePointUnderIt) {
   EXPECT_EQ(vc.cover.base_vertex[cv], vc.safe.mesh.triangle(f)[0]);
 }
 
+// On a realization the layers no longer lie over the base: the whole fiber, the base point
+// first, then every lift as a click on the base gives them.
+TEST(CoverFiber, PointPickedOnARealizationIsTheWholeFiberOverIt) {
+  Scene s;
+  s.set_n(3);
+  const VerifiedCover& vc = s.cover();
+  const int f = 11;
+  const Fiber fb = realized_fiber_at(vc, 1, f, {0.2, 0.3, 0.5});
+  EXPECT_EQ(fb.from, FiberOrigin::realized);
+  EXPECT_EQ(fb.count(), 3);
+  ASSERT_EQ(fb.points.size(), 4u);
+  EXPECT_EQ(fb.points[0].layer, -1);
+  EXPECT_EQ(fb.points[0].base_face, f);
+  for (int l = 0; l < 3; ++l) {
+    EXPECT_EQ(fb.points[1 + l].layer, l);
+    EXPECT_EQ(fb.points[1 + l].cover_face, vc.cover.cover_face(l, f));
+  }
+  EXPECT_EQ(fb.bary, (std::array<double, 3>{0.2, 0.3, 0.5}));
+  // Snapped to a corner: that vertex's lifts, as vertex_fiber gives them.
+  const Fiber corner = realized_fiber_at(vc, 0, f, {0.9, 0.05, 0.05});
+  const Fiber lifts = vertex_fiber(vc, vc.safe.mesh.triangle(f)[0]);
+  EXPECT_EQ(corner.base_vertex, vc.safe.mesh.triangle(f)[0]);
+  ASSERT_EQ(corner.count(), lifts.count());
+  for (int i = 0; i < lifts.count(); ++i) EXPECT_EQ(vc.cover.base_vertex[corner.points[1 + i].cover_vertex], corner.base_vertex);
+  EXPECT_THROW(realized_fiber_at(vc, 3, f, {1, 0, 0}), Error);
+}
+
 TEST(CoverFiber, UnknownFaceLayerOrVertexIsRefusedInOneLine) {
   const Scene s;
   const VerifiedCover& vc = s.cover();
@@ -162,14 +189,14 @@ TEST(CoverFiber, OriginNamesAreTheBridgeWords) {
 }
 
 TEST(CoverFiber, NameTableListsItsChoicesForMessages) {
-  EXPECT_EQ(enum_choices(kFiberOriginNames), "base or cover");
-  EXPECT_EQ(enum_choices(kFiberOriginNames, "'"), "'base' or 'cover'");
+  EXPECT_EQ(enum_choices(kFiberOriginNames), "base, cover or realized");
+  EXPECT_EQ(enum_choices(kFiberOriginNames, "'"), "'base', 'cover' or 'realized'");
   EXPECT_EQ(find_enum(kFiberOriginNames, "cover"), FiberOrigin::cover);
   EXPECT_FALSE(find_enum(kFiberOriginNames, "layer").has_value());
   try {
     parse_enum(kFiberOriginNames, "layer", "fiber origin");
     FAIL() << "no throw";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "fiber origin must be base or cover, got 'layer'");
+    EXPECT_STREQ(e.what(), "fiber origin must be base, cover or realized, got 'layer'");
   }
 }

@@ -4,9 +4,11 @@
 
 #include <chrono>
 
+#include "core/common/error.h"
 #include "core/common/stopwatch.h"
 #include "core/field/rosy_field.h"
 #include "core/mesh/geometry.h"
+#include "core/realize/realized_field.h"
 
 namespace bcs::web {
 
@@ -33,26 +35,39 @@ bool DrawnSurfaces::sync(const VerifiedCover& scene_cover, const RealizationStag
 
 void DrawnSurfaces::show_lic_fields(LicView& lic) {
   if (!base_ || !shown_ || lic_generation_ == generation_) return;
-  lic_generation_ = generation_;
   lic.clear_fields();
   const VerifiedCover& vc = *shown_;
   const BranchedCover& c = vc.cover;
   lic.show_field(base_.get(), vc.safe.mesh, rosy_vectors(frames_, vc.safe.field), c.N);
-  // The lifted field on realized positions needs pushing forward (realized_field.h): until
-  // then LIC draws the base's field only.
-  for (int l = 0; !shown_positions_ && l < num_layers(); ++l) {
-    // Layer l alone (its faces, the cover's vertex ids), with the lifted vector field.
+  // The lifted field per cover face: on a realization pushed forward onto the realized faces
+  // (it turns with a turned layer and shears with a smoothed or swept face), else the base's
+  // direction the face carries. Layers hold all their faces, tubes and stations included.
+  std::vector<Vec3> vectors;
+  SurfaceMesh realized;
+  if (shown_positions_) {
+    try {
+      realized = c.mesh;
+      realized.positions() = *shown_positions_;
+      vectors = rosy_vectors(face_frames(realized), realized_lifted_field(c, vc.safe.mesh, vc.safe.field, realized));
+    } catch (const Error& e) {  // a degenerate realized face has no tangent plane
+      lic.fail(std::string("LIC cannot push the lifted field onto this realization: ") + e.what());
+      return;
+    }
+  } else {
+    vectors.resize(c.mesh.num_faces());
+    for (int cf = 0; cf < c.mesh.num_faces(); ++cf)
+      vectors[cf] = rosy_direction(frames_, vc.safe.field, c.base_face(cf), c.direction(cf));
+  }
+  const std::vector<Vec3>& positions = shown_positions_ ? *shown_positions_ : c.mesh.positions();
+  for (int l = 0; l < num_layers(); ++l) {
+    // Layer l alone (its faces, the cover's vertex ids), with its faces' vectors.
     std::vector<std::array<int, 3>> tris(c.mesh.triangles().begin() + l * c.base_faces,
                                          c.mesh.triangles().begin() + (l + 1) * c.base_faces);
-    std::vector<Vec3> vectors(c.base_faces);
-    for (int f = 0; f < c.base_faces; ++f) {
-      const int cf = c.cover_face(l, f);
-      vectors[f] = rosy_direction(frames_, vc.safe.field, c.base_face(cf), c.direction(cf));
-    }
-    const SurfaceMesh layer = SurfaceMesh::from_gluing(c.mesh.positions(), std::move(tris),
-                                                       std::vector<int>(3 * c.base_faces, -1));
-    lic.show_field(layers_[l].get(), layer, vectors, 1);
+    const SurfaceMesh layer = SurfaceMesh::from_gluing(positions, std::move(tris), std::vector<int>(3 * c.base_faces, -1));
+    lic.show_field(layers_[l].get(), layer,
+                   std::vector<Vec3>(vectors.begin() + l * c.base_faces, vectors.begin() + (l + 1) * c.base_faces), 1);
   }
+  lic_generation_ = generation_;  // after a failure, turning LIC on again tries again
 }
 
 }  // namespace bcs::web

@@ -34,7 +34,9 @@ class DrawnSurfaces {
   double upload_ms() const { return upload_ms_; }
 
   // Hands LIC the fields of what is drawn, once per upload: the base with its N-RoSy, each
-  // layer with the direction its faces carry (N = 1).
+  // layer with the lifted field its faces carry (N = 1): on a realization pushed forward onto
+  // the realized faces (core/realize/realized_field.h), so the streaks follow the drawn
+  // surface. A realized face with no tangent plane turns LIC off with the reason (LicView::fail).
   void show_lic_fields(LicView& lic);
 
  private:

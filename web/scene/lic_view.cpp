@@ -78,6 +78,12 @@ void LicView::show_field(const GpuMesh* drawn, const SurfaceMesh& mesh, const st
   fields_[drawn] = std::make_unique<LicMesh>(mesh, face_vectors, N);
 }
 
+void LicView::fail(const std::string& reason) {
+  settings_.on = false;
+  error_ = reason;
+  notify_error(error_);
+}
+
 void LicView::build(const SurfaceMesh& mesh) {
   if (built_.field == settings_.field && built_.N == settings_.N) return;
   const FaceFrames frames = face_frames(mesh);
@@ -100,9 +106,7 @@ bool LicView::draw(const SurfaceMesh* mesh, const GpuMesh* mesh_gpu, const std::
     if (!pass_) pass_ = std::make_unique<LicPass>();
     if (mesh) build(*mesh);
   } catch (const std::exception& e) {
-    settings_.on = false;
-    error_ = e.what();
-    notify_error(error_);
+    fail(e.what());
     return false;
   }
   if (settings_.animate && last_time_ >= 0) {

@@ -54,6 +54,9 @@ class LicView {
   // neither (another mesh) are drawn shaded, without streaks. Throws as LicMesh does.
   void show_field(const GpuMesh* drawn, const SurfaceMesh& mesh, const std::vector<Vec3>& face_vectors, int N);
   void clear_fields() { fields_.clear(); }
+  // A field that cannot be built: LIC turns off and `reason` (one line) is shown on the page
+  // and kept in facts(), as for the built-in field in draw().
+  void fail(const std::string& reason);
 
   // Draws `layers` (their transforms and colours) with the LIC of the field on `mesh`; the
   // caller cleared framebuffer 0. Returns false, drawing nothing, when the field cannot be
