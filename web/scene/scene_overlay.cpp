@@ -121,17 +121,34 @@ void direction_glyphs(const SceneView& sv, OverlayBatch& base_batch, std::vector
   }
 }
 
+// Tangent vector `v` of cover face `cf`'s base face carried onto the face at `positions` (the
+// linear map of the base triangle's edges onto its own), unit length: on a realization the
+// direction the realized face carries. The base triangle's own vector where they coincide.
+Vec3 pushed_forward(const VerifiedCover& vc, const std::vector<Vec3>& positions, int cf, const Vec3& v) {
+  const auto& bt = vc.safe.mesh.triangle(vc.cover.base_face(cf));
+  const auto& ct = vc.cover.mesh.triangle(cf);
+  const Vec3 e1 = vc.safe.mesh.position(bt[1]) - vc.safe.mesh.position(bt[0]), e2 = vc.safe.mesh.position(bt[2]) - vc.safe.mesh.position(bt[0]);
+  const double a11 = e1.dot(e1), a12 = e1.dot(e2), a22 = e2.dot(e2), det = a11 * a22 - a12 * a12;
+  if (!(det > 0)) return v;
+  const double b1 = v.dot(e1), b2 = v.dot(e2);
+  const double x = (a22 * b1 - a12 * b2) / det, y = (a11 * b2 - a12 * b1) / det;
+  const Vec3 w = x * (positions[ct[1]] - positions[ct[0]]) + y * (positions[ct[2]] - positions[ct[0]]);
+  return w.norm() > 0 ? Vec3(w.normalized()) : v;
+}
+
 // The fiber: its points, and on cover points an arrow along the direction they carry.
 void fiber_glyphs(const SceneView& sv, const Fiber& fb, bool pinned, float d, OverlayBatch& base_batch,
                   std::vector<OverlayBatch>& layers) {
-  const VerifiedCover& vc = sv.scene().cover();
+  const VerifiedCover& vc = sv.drawn_cover();  // on a realization, its points where it draws them
   const glm::vec4 mark(0.95f, 0.95f, 0.95f, pinned ? 1.0f : 0.8f);
   for (const FiberPoint& p : fb.points) {
     OverlayBatch& tb = p.layer < 0 ? base_batch : layers[p.layer];
-    const glm::vec3 at = fiber_point_position(vc, fb, p);
+    const glm::vec3 at = fiber_point_position(vc, sv.drawn_positions(), fb, p);
     tb.points.push_back({at, mark, 12});
     if (p.layer >= 0 && p.direction >= 0) {
-      const glm::vec3 tip = at + 0.06f * d * to_glm(rosy_direction(sv.surfaces().frames(), vc.safe.field, p.base_face, p.direction));
+      const Vec3 dir = pushed_forward(vc, sv.drawn_positions(), p.cover_face,
+                                      rosy_direction(sv.surfaces().frames(), vc.safe.field, p.base_face, p.direction));
+      const glm::vec3 tip = at + 0.06f * d * to_glm(dir);
       line(tb, at, tip, kArrow);
       tb.points.push_back({tip, kArrow, 5});
     }
@@ -160,7 +177,7 @@ void draw_scene_overlay(const SceneView& sv, OverlayPass& pass, const FrameView&
   }
   if (sv.overlay.directions) direction_glyphs(sv, base_batch, layers);
   const float d = 2.0f * bounding_sphere(sv.scene().cover_base()).radius;
-  if (const auto& shown = sv.picks().shown_fiber()) fiber_glyphs(sv, *shown, sv.picks().fiber.has_value(), d, base_batch, layers);
+  if (const auto& shown = sv.picks().shown_fiber(); shown && fiber_fits(sv.drawn_cover(), *shown)) fiber_glyphs(sv, *shown, sv.picks().fiber.has_value(), d, base_batch, layers);
   std::vector<OverlayBatch> batches;
   batches.push_back(std::move(base_batch));
   for (auto& lb : layers) batches.push_back(std::move(lb));

@@ -123,16 +123,27 @@ std::array<double, 3> barycentric(const std::array<glm::vec3, 3>& tri, const glm
   return {1.0f - bv - bw, bv, bw};
 }
 
-glm::vec3 fiber_point_position(const VerifiedCover& vc, const Fiber& fb, const FiberPoint& p) {
-  const SurfaceMesh& mesh = p.layer < 0 ? vc.safe.mesh : vc.cover.mesh;
-  const int face = p.layer < 0 ? fb.base_face : p.cover_face;
-  const auto& tri = mesh.triangle(face);
+bool fiber_fits(const VerifiedCover& vc, const Fiber& fb) {
+  const auto in = [](int id, int n) { return id >= -1 && id < n; };
+  if (fb.base_face < 0 || !in(fb.base_face, vc.safe.mesh.num_faces()) || !in(fb.base_vertex, vc.safe.mesh.num_vertices())) return false;
+  for (const FiberPoint& p : fb.points)
+    if (!in(p.layer, vc.cover.N) || !in(p.base_face, vc.safe.mesh.num_faces()) || !in(p.cover_face, vc.cover.mesh.num_faces()) ||
+        !in(p.cover_vertex, vc.cover.mesh.num_vertices()) || (p.layer >= 0 && p.cover_face < 0))
+      return false;
+  return true;
+}
+
+glm::vec3 fiber_point_position(const VerifiedCover& vc, const std::vector<Vec3>& positions, const Fiber& fb,
+                               const FiberPoint& p) {
+  const bool on_base = p.layer < 0;
+  const auto at = [&](int v) { return on_base ? vc.safe.mesh.position(v) : positions[v]; };
+  const auto& tri = on_base ? vc.safe.mesh.triangle(fb.base_face) : vc.cover.mesh.triangle(p.cover_face);
   if (fb.base_vertex >= 0) {  // the vertex's fiber: on the layers each lift, on the base the vertex
-    if (p.cover_vertex >= 0) return to_glm(mesh.position(p.cover_vertex));
+    if (p.cover_vertex >= 0) return to_glm(at(p.cover_vertex));
     for (int c = 0; c < 3; ++c)
-      if (vc.safe.mesh.triangle(fb.base_face)[c] == fb.base_vertex) return to_glm(mesh.position(tri[c]));
+      if (vc.safe.mesh.triangle(fb.base_face)[c] == fb.base_vertex) return to_glm(at(tri[c]));
   }
-  return to_glm(fb.bary[0] * mesh.position(tri[0]) + fb.bary[1] * mesh.position(tri[1]) + fb.bary[2] * mesh.position(tri[2]));
+  return to_glm(fb.bary[0] * at(tri[0]) + fb.bary[1] * at(tri[1]) + fb.bary[2] * at(tri[2]));
 }
 
 }  // namespace bcs::web

@@ -6,6 +6,7 @@
 #include <array>
 #include <optional>
 #include <string>
+#include <vector>
 
 #include <glm/glm.hpp>
 
@@ -62,10 +63,14 @@ int nearest_edge(const SurfaceMesh& base, int face, const std::array<double, 3>&
 // Barycentric weights of `p` projected onto the triangle, clamped into it.
 std::array<double, 3> barycentric(const std::array<glm::vec3, 3>& triangle, const glm::vec3& p);
 
+// Whether every id of `fiber` exists in `vc` (a fiber kept across an edit until the next
+// upload drops it may belong to the cover drawn before).
+bool fiber_fits(const VerifiedCover& vc, const Fiber& fiber);
 // Model-space position of a fiber point: on the base, the picked point (or its vertex when
-// it snapped); on a layer, the same place on its cover face, from the cover's own positions
-// (so a realization that moves cover vertices moves fiber points with them).
-glm::vec3 fiber_point_position(const VerifiedCover& vc, const Fiber& fiber, const FiberPoint& point);
+// it snapped); on a layer, the same place on its cover face with the cover's vertices at
+// `positions` (the cover's own, or a realization's: the point is where the surface is drawn).
+glm::vec3 fiber_point_position(const VerifiedCover& vc, const std::vector<Vec3>& positions, const Fiber& fiber,
+                               const FiberPoint& point);
 
 // The fibers and hover shown, and the first vertex of a two-click tool.
 struct PickState {

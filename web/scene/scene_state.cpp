@@ -52,7 +52,7 @@ json fiber_json(const SceneView& sv, const Fiber& fb) {
   json pts = json::array();
   for (const FiberPoint& p : fb.points) {
     const glm::vec3 w = sv.fiber_point_world(fb, p);
-    pts.push_back({{"layer", p.layer}, {"face", p.base_face}, {"coverVertex", p.cover_vertex},
+    pts.push_back({{"layer", p.layer}, {"face", p.base_face}, {"coverFace", p.cover_face}, {"coverVertex", p.cover_vertex},
                    {"direction", p.direction}, {"world", {w.x, w.y, w.z}}});
   }
   return {{"from", enum_name(kFiberOriginNames, fb.from)}, {"baseFace", fb.base_face}, {"baseVertex", fb.base_vertex},
@@ -134,10 +134,10 @@ json view_json(const SceneView& sv) {
           {"constructionStep", cv.step},
           {"constructionSteps", ConstructionView::num_steps()},
           {"constructionStepName", cv.step_name()},
-          {"fiber", picks.fiber ? fiber_json(sv, *picks.fiber) : json(nullptr)},
+          {"fiber", picks.fiber && fiber_fits(sv.drawn_cover(), *picks.fiber) ? fiber_json(sv, *picks.fiber) : json(nullptr)},
           {"pending", picks.pending ? json(*picks.pending) : json(nullptr)},
           {"hover", picks.hover ? hover_json(sv, *picks.hover) : json(nullptr)},
-          {"hoverFiberCount", hf && hf->from == FiberOrigin::base ? hf->count() : 0},
+          {"hoverFiberCount", hf && hf->from != FiberOrigin::cover ? hf->count() : 0},
           {"tool", enum_name(kSceneToolNames, sv.tool())},
           {"overlay", {{"cutGraph", o.cut_graph}, {"essential", o.essential}, {"loops", o.generators}, {"glyphs", o.glyphs},
                        {"directions", o.directions},

@@ -91,10 +91,23 @@ std::string SceneView::component_label() const {
   return n == 1 ? "cover: connected (1 component)" : "cover: " + std::to_string(n) + " components";
 }
 
+const VerifiedCover& SceneView::drawn_cover() const { return realized() ? *scene_->realization().cover : scene_->cover(); }
+
+const std::vector<Vec3>& SceneView::drawn_positions() const {
+  return realized() ? scene_->realization().positions() : scene_->cover().cover.mesh.positions();
+}
+
 std::optional<std::array<glm::vec3, 3>> SceneView::world_triangle(int surface, int face) const {
-  if (surface < 0 || surface > scene_->params().N || face < 0 || face >= base().num_faces()) return std::nullopt;
   const glm::mat4 m = model(surface);
   std::array<glm::vec3, 3> out;
+  if (surface > 0 && realized()) {  // the realization's own cover (for tubes on the refined base) at its positions
+    const BranchedCover& c = drawn_cover().cover;
+    if (surface > c.N || face < 0 || face >= c.base_faces) return std::nullopt;
+    const std::vector<Vec3>& x = drawn_positions();
+    for (int k = 0; k < 3; ++k) out[k] = glm::vec3(m * glm::vec4(to_glm(x[c.mesh.triangle(c.cover_face(surface - 1, face))[k]]), 1.0f));
+    return out;
+  }
+  if (surface < 0 || surface > scene_->params().N || face < 0 || face >= base().num_faces()) return std::nullopt;
   for (int c = 0; c < 3; ++c) out[c] = glm::vec3(m * glm::vec4(to_glm(base().position(base().triangle(face)[c])), 1.0f));
   return out;
 }
@@ -113,9 +126,19 @@ int SceneView::nearest_vertex(int f, const glm::vec3& world) const {
 }
 
 std::optional<Fiber> SceneView::fiber_at(int surface, int face, const glm::vec3& world) const {
-  const auto tri = world_triangle(surface, face);
+  const VerifiedCover& vc = drawn_cover();
+  std::optional<std::array<glm::vec3, 3>> tri;
+  if (surface == 0 && realized()) {  // the drawn base: the realization's cover's (for tubes the refined one)
+    if (face < 0 || face >= vc.safe.mesh.num_faces()) return std::nullopt;
+    tri.emplace();
+    for (int c = 0; c < 3; ++c)
+      (*tri)[c] = glm::vec3(model(0) * glm::vec4(to_glm(vc.safe.mesh.position(vc.safe.mesh.triangle(face)[c])), 1.0f));
+  } else {
+    tri = world_triangle(surface, face);
+  }
   if (!tri) return std::nullopt;
-  return bcs::fiber_at(scene_->cover(), surface - 1, face, barycentric(*tri, world));
+  const std::array<double, 3> bary = barycentric(*tri, world);
+  return surface > 0 && realized() ? realized_fiber_at(vc, surface - 1, face, bary) : bcs::fiber_at(vc, surface - 1, face, bary);
 }
 
 void SceneView::tool_click(int face, const glm::vec3& world) {
@@ -150,10 +173,9 @@ bool SceneView::realized() const {
 
 bool SceneView::on_pick(int surface, int face, const glm::vec3& world) {
   if (drag_.active()) return true;
-  if (surface > 0 && realized()) {
-    // A click on the realized cover chooses what to inflate (faces of realization().cover);
-    // its fibers are not shown yet.
-    if (scene_->params().animation.kind == InflationKind::none) return false;
+  if (surface > 0 && realized() && scene_->params().animation.kind != InflationKind::none) {
+    // With an animation, a click on the realized cover chooses what to inflate (faces of
+    // realization().cover); without one it pins the fiber, as on any layer.
     const int F = scene_->realization().cover->cover.base_faces;
     jobs_.run([&](Scene& s) { s.set_animation_target_at((surface - 1) * F + face); });
     return true;
@@ -170,7 +192,7 @@ bool SceneView::on_pick(int surface, int face, const glm::vec3& world) {
 bool SceneView::pin_base_fiber(int vertex, int face) {
   if (vertex >= 0) {
     if (vertex >= base().num_vertices()) return false;
-    picks_.fiber = vertex_fiber(scene_->cover(), vertex);
+    picks_.fiber = vertex_fiber(drawn_cover(), vertex);
     return true;
   }
   const auto tri = world_triangle(0, face);
@@ -184,10 +206,13 @@ bool SceneView::on_hover(int vertex, int surface, int face, const glm::vec3& wor
   const bool had_fiber = picks_.hover_fiber.has_value();
   picks_.clear_hover();
   const VerifiedCover& vc = scene_->cover();
-  if (surface > 0 && realized()) {  // the realized cover's ids are not the scene cover's (tubes)
-    return before.has_value() || had_fiber;
+  if (surface > 0 && realized()) {  // a point of the realized cover (its ids are the realization's cover's)
+    if (world_triangle(surface, face)) {
+      picks_.hover = point_hover(drawn_cover(), surface, face, {1.0 / 3, 1.0 / 3, 1.0 / 3}, {});
+      if (tool_ == SceneTool::fibers && !picks_.fiber) picks_.hover_fiber = fiber_at(surface, face, world);
+    }
   } else if (cover_vertex >= 0) {
-    picks_.hover = ramification_hover(vc.report, cover_vertex);
+    picks_.hover = ramification_hover(drawn_cover().report, cover_vertex);
   } else if (vertex >= 0 && vertex < base().num_vertices()) {
     picks_.hover = singularity_hover(vc, vertex);
   } else if (const auto tri = world_triangle(surface, face)) {
@@ -212,11 +237,12 @@ std::vector<std::pair<int, glm::vec3>> SceneView::singularity_positions() const 
 
 std::vector<SceneView::RamificationGlyph> SceneView::ramification_glyphs() const {
   std::vector<RamificationGlyph> out;
-  const VerifiedCover& vc = scene_->cover();
+  const VerifiedCover& vc = drawn_cover();  // on a realization, where it puts each lift
+  const std::vector<Vec3>& x = drawn_positions();
   for (const auto& r : vc.cover.ramification) {
     if (r.preimages == vc.cover.N) continue;
-    for (const FiberPoint& p : vertex_lifts(vc.cover, base(), r.base_vertex))
-      out.push_back({p.cover_vertex, p.layer, r.k, to_glm(vc.cover.mesh.position(p.cover_vertex))});
+    for (const FiberPoint& p : vertex_lifts(vc.cover, vc.safe.mesh, r.base_vertex))
+      out.push_back({p.cover_vertex, p.layer, r.k, to_glm(x[p.cover_vertex])});
   }
   return out;
 }
@@ -232,7 +258,7 @@ std::vector<std::pair<int, glm::vec3>> SceneView::ramification_positions() const
 }
 
 glm::vec3 SceneView::fiber_point_world(const Fiber& fiber, const FiberPoint& p) const {
-  return glm::vec3(model(p.layer + 1) * glm::vec4(fiber_point_position(scene_->cover(), fiber, p), 1.0f));
+  return glm::vec3(model(p.layer + 1) * glm::vec4(fiber_point_position(drawn_cover(), drawn_positions(), fiber, p), 1.0f));
 }
 
 TriangleSoup SceneView::cover_soup(CoverPositions positions) const { return scene_cover_soup(*scene_, positions); }

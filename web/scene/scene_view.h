@@ -78,7 +78,9 @@ class SceneView {
   std::vector<SurfaceLayer> layers(bool translucent, float opacity) const;
   BoundingSphere bounds() const;
   glm::mat4 model(int surface) const;
-  // World corners of `face` of drawn surface `surface`, or nullopt for an unknown one.
+  // World corners of `face` of drawn surface `surface`, or nullopt for an unknown one. On a
+  // realization (realized()) a layer's are its realized corners, with the ids of the
+  // realization's cover (drawn_cover()); the base's stay the scene cover base's.
   std::optional<std::array<glm::vec3, 3>> world_triangle(int surface, int face) const;
   glm::vec3 base_vertex_world(int v) const;
   int nearest_vertex(int base_face, const glm::vec3& world) const;
@@ -87,7 +89,7 @@ class SceneView {
   // (the camera should then not move).
   bool on_pick(int surface, int face, const glm::vec3& p);
   // Pins the fiber over base vertex `vertex` (when >= 0) or over the centre of base face
-  // `face` (ids of the cover base), as a click there would, for pages and lessons that have
+  // `face` (ids of drawn_cover()'s base), as a click there would, for pages and lessons that have
   // no screen point (keyboard, screen readers). Returns false when the id does not exist.
   bool pin_base_fiber(int vertex, int face);
   // The pointer rests on a singularity glyph (`vertex` >= 0), a ramification glyph
@@ -97,6 +99,11 @@ class SceneView {
   // The realization places the cover's vertices itself (drawn at its positions, with its
   // cover: for tubes the one on the refined base).
   bool realized() const;
+  // The cover drawn (the realization's when realized(), for tubes on the refined base) and
+  // where its vertices are drawn (realized positions, or the cover's own). Fibers, hover and
+  // ramification glyphs use its ids, so on a realization they sit on the drawn surface.
+  const VerifiedCover& drawn_cover() const;
+  const std::vector<Vec3>& drawn_positions() const;
   const PickState& picks() const { return picks_; }
   void clear_fiber() { picks_.fiber.reset(); }
   void clear_hover() { picks_.clear_hover(); }
