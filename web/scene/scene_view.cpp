@@ -110,6 +110,12 @@ std::string SceneView::component_label() const {
   return n == 1 ? "cover: connected (1 component)" : "cover: " + std::to_string(n) + " components";
 }
 
+const VerifiedCover& SceneView::drawn_cover() const { return realized() ? *scene_->realization().cover : scene_->cover(); }
+
+const std::vector<Vec3>& SceneView::drawn_positions() const {
+  return realized() ? scene_->realization().positions() : scene_->cover().cover.mesh.positions();
+}
+
 std::optional<std::array<glm::vec3, 3>> SceneView::world_triangle(int surface, int face) const {
   if (surface > 0 && realized()) {  // the realization's cover, at its positions
     const RealizationStage& r = scene_->realization();
@@ -165,9 +171,24 @@ int SceneView::nearest_vertex(int f, const glm::vec3& world) const {
 }
 
 std::optional<Fiber> SceneView::fiber_at(int surface, int face, const glm::vec3& world) const {
-  const auto tri = world_triangle(surface, face);
+  const VerifiedCover& vc = drawn_cover();
+  std::optional<std::array<glm::vec3, 3>> tri;
+  if (surface == 0 && realized()) {  // the drawn base: the realization's cover's (for tubes the refined one)
+    if (face < 0 || face >= vc.safe.mesh.num_faces()) return std::nullopt;
+    tri.emplace();
+    for (int c = 0; c < 3; ++c)
+      (*tri)[c] = glm::vec3(model(0) * glm::vec4(to_glm(vc.safe.mesh.position(vc.safe.mesh.triangle(face)[c])), 1.0f));
+  } else {
+    tri = world_triangle(surface, face);
+  }
   if (!tri) return std::nullopt;
-  return bcs::fiber_at(scene_->cover(), surface - 1, face, barycentric(*tri, world));
+  const std::array<double, 3> bary = barycentric(*tri, world);
+  if (surface > 0 && realized()) {  // drawn (surface, face) -> the realization's cover face (stations are a surface of their own)
+    const int cf = surfaces_.cover_face(surface, face);
+    if (cf < 0) return std::nullopt;
+    return realized_fiber_at(vc, vc.cover.layer(cf), vc.cover.base_face(cf), bary);
+  }
+  return bcs::fiber_at(vc, surface - 1, face, bary);
 }
 
 void SceneView::tool_click(int face, const glm::vec3& world) {
@@ -202,10 +223,9 @@ bool SceneView::realized() const {
 
 bool SceneView::on_pick(int surface, int face, const glm::vec3& world) {
   if (drag_.active() || part_drag_.active()) return true;
-  if (surface > 0 && realized()) {
-    // A click on the realized cover chooses what to inflate (faces of realization().cover);
-    // its fibers are not shown yet.
-    if (scene_->params().animation.kind == InflationKind::none) return false;
+  if (surface > 0 && realized() && scene_->params().animation.kind != InflationKind::none) {
+    // With an animation, a click on the realized cover chooses what to inflate (faces of
+    // realization().cover); without one it pins the fiber, as on any layer.
     const int cf = surfaces_.cover_face(surface, face);
     if (cf < 0) return false;
     jobs_.run([&](Scene& s) { s.set_animation_target_at(cf); });
@@ -223,7 +243,7 @@ bool SceneView::on_pick(int surface, int face, const glm::vec3& world) {
 bool SceneView::pin_base_fiber(int vertex, int face) {
   if (vertex >= 0) {
     if (vertex >= base().num_vertices()) return false;
-    picks_.fiber = vertex_fiber(scene_->cover(), vertex);
+    picks_.fiber = vertex_fiber(drawn_cover(), vertex);
     return true;
   }
   const auto tri = world_triangle(0, face);
@@ -237,10 +257,11 @@ bool SceneView::on_hover(int vertex, int surface, int face, const glm::vec3& wor
   const bool had_fiber = picks_.hover_fiber.has_value();
   picks_.clear_hover();
   const VerifiedCover& vc = scene_->cover();
-  if (surface > 0 && realized()) {  // the realized cover's ids are not the scene cover's (tubes): its parts
+  if (surface > 0 && realized()) {  // the realized cover's ids are the realization's cover's (tubes): its parts
     if (const std::optional<CoverPart> p = part_at(surface, face)) picks_.hover = part_hover(*p, surface, tool_);
+    if (tool_ == SceneTool::fibers && !picks_.fiber) picks_.hover_fiber = fiber_at(surface, face, world);
   } else if (cover_vertex >= 0) {
-    picks_.hover = ramification_hover(vc.report, cover_vertex);
+    picks_.hover = ramification_hover(drawn_cover().report, cover_vertex);
   } else if (vertex >= 0 && vertex < base().num_vertices()) {
     picks_.hover = singularity_hover(vc, vertex);
   } else if (const auto tri = world_triangle(surface, face)) {
@@ -265,11 +286,12 @@ std::vector<std::pair<int, glm::vec3>> SceneView::singularity_positions() const 
 
 std::vector<SceneView::RamificationGlyph> SceneView::ramification_glyphs() const {
   std::vector<RamificationGlyph> out;
-  const VerifiedCover& vc = scene_->cover();
+  const VerifiedCover& vc = drawn_cover();  // on a realization, where it puts each lift
+  const std::vector<Vec3>& x = drawn_positions();
   for (const auto& r : vc.cover.ramification) {
     if (r.preimages == vc.cover.N) continue;
-    for (const FiberPoint& p : vertex_lifts(vc.cover, base(), r.base_vertex))
-      out.push_back({p.cover_vertex, p.layer, r.k, to_glm(vc.cover.mesh.position(p.cover_vertex))});
+    for (const FiberPoint& p : vertex_lifts(vc.cover, vc.safe.mesh, r.base_vertex))
+      out.push_back({p.cover_vertex, p.layer, r.k, to_glm(x[p.cover_vertex])});
   }
   return out;
 }
@@ -285,7 +307,7 @@ std::vector<std::pair<int, glm::vec3>> SceneView::ramification_positions() const
 }
 
 glm::vec3 SceneView::fiber_point_world(const Fiber& fiber, const FiberPoint& p) const {
-  return glm::vec3(model(p.layer + 1) * glm::vec4(fiber_point_position(scene_->cover(), fiber, p), 1.0f));
+  return glm::vec3(model(p.layer + 1) * glm::vec4(fiber_point_position(drawn_cover(), drawn_positions(), fiber, p), 1.0f));
 }
 
 TriangleSoup SceneView::cover_soup(CoverPositions positions) const { return scene_cover_soup(*scene_, positions); }
