@@ -43,19 +43,7 @@ struct FaceTree {
   }
 };
 
-// Settles face g through up-halfedge `up` (a halfedge of g whose twin lies in a settled face).
-void settle_through(const SurfaceMesh& m, FaceTree& C, int g, int up) {
-  const int parent = SurfaceMesh::face_of(m.twin(up));
-  C.up[g] = up;
-  C.depth[g] = C.depth[parent] + 1;
-  C.dist[g] = C.dist[parent] + C.crossing(m, up);
-}
-
-// A shortest-path tree, except in a kept-out region: the first of its faces to settle takes
-// in the whole region at once, breadth first through the edges between its faces, so the
-// region's own tree crosses all its inner edges but those the primal tree needs to reach
-// its inner vertices from outside.
-FaceTree dual_cotree(const SurfaceMesh& m, int root_face, const std::vector<int>& keep_out) {
+FaceTree dual_cotree(const SurfaceMesh& m, int root_face) {
   const int nf = m.num_faces();
   FaceTree C;
   C.centroid.resize(nf);
@@ -67,38 +55,6 @@ FaceTree dual_cotree(const SurfaceMesh& m, int root_face, const std::vector<int>
   std::vector<bool> done(nf, false);
   using Item = std::pair<double, int>;
   std::priority_queue<Item, std::vector<Item>, std::greater<Item>> heap;
-  const auto region = [&](int f) { return keep_out.empty() ? -1 : keep_out[f]; };
-  std::deque<int> inside;  // faces of the region being taken in, not yet expanded
-  auto settle = [&](int f) {
-    std::vector<int> relax{f};
-    if (region(f) >= 0) inside.push_back(f);
-    while (!inside.empty()) {
-      const int g = inside.front();
-      inside.pop_front();
-      for (int c = 0; c < 3; ++c) {
-        const int t = m.twin(SurfaceMesh::halfedge(g, c));
-        if (t < 0) continue;
-        const int n = SurfaceMesh::face_of(t);
-        if (done[n] || region(n) != region(g)) continue;
-        done[n] = true;
-        settle_through(m, C, n, t);
-        inside.push_back(n);
-        relax.push_back(n);
-      }
-    }
-    for (int g : relax)
-      for (int c = 0; c < 3; ++c) {
-        const int h = SurfaceMesh::halfedge(g, c), t = m.twin(h);
-        if (t < 0) continue;
-        const int n = SurfaceMesh::face_of(t);
-        const double d = C.dist[g] + C.crossing(m, h);
-        if (!done[n] && d < C.dist[n]) {
-          C.dist[n] = d;
-          C.up[n] = t;
-          heap.push({d, n});
-        }
-      }
-  };
   C.dist[root_face] = 0;
   C.depth[root_face] = 0;
   heap.push({0.0, root_face});
@@ -108,7 +64,15 @@ FaceTree dual_cotree(const SurfaceMesh& m, int root_face, const std::vector<int>
     if (done[f]) continue;
     done[f] = true;
     if (C.up[f] >= 0) C.depth[f] = C.depth[SurfaceMesh::face_of(m.twin(C.up[f]))] + 1;
-    settle(f);
+    for (int c = 0; c < 3; ++c) {
+      const int h = SurfaceMesh::halfedge(f, c), g = SurfaceMesh::face_of(m.twin(h));
+      const double d = C.dist[f] + C.crossing(m, h);
+      if (!done[g] && d < C.dist[g]) {
+        C.dist[g] = d;
+        C.up[g] = m.twin(h);
+        heap.push({d, g});
+      }
+    }
   }
   C.has_edge.assign(m.num_edges(), false);
   for (int f = 0; f < nf; ++f)
@@ -196,7 +160,7 @@ HomologyBasis generators_of(const SurfaceMesh& m, const FaceTree& C, const Verte
 
 }  // namespace
 
-HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex, int root_face, const std::vector<int>& keep_out) {
+HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex, int root_face) {
   if (m.num_faces() == 0) throw MeshError("mesh has no faces: homology generators need a closed surface");
   for (int h = 0; h < m.num_halfedges(); ++h)
     if (m.twin(h) < 0)
@@ -207,10 +171,7 @@ HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex, int roo
   if (root_vertex >= m.num_vertices() || root_face < 0 || root_face >= m.num_faces())
     throw Error("homology root out of range");
 
-  if (!keep_out.empty() && static_cast<int>(keep_out.size()) != m.num_faces())
-    throw InternalError("homology: keep_out has " + std::to_string(keep_out.size()) + " entries for " +
-                        std::to_string(m.num_faces()) + " faces");
-  const FaceTree C = dual_cotree(m, root_face, keep_out);
+  const FaceTree C = dual_cotree(m, root_face);
   const VertexTree T = primal_tree(m, C, root_vertex);
   HomologyBasis basis = generators_of(m, C, T);
   // Euler's formula over the used vertices: exactly 2 - chi edges are left.

@@ -30,13 +30,7 @@ struct HomologyBasis {
 };
 
 // root_vertex < 0: the tail of halfedge 0; root_face: the cotree root.
-// keep_out: empty, or per face of m a region id (-1: none). C takes in a whole region as soon
-// as one of its faces joins, through the edges between its own faces, so no primal loop
-// passes through a vertex inside a region that is a disk (every face round the vertex in
-// it): such a vertex is on no generator edge and on no path of T between two others. A
-// vertex's fan is the smallest such region. The loops stay a basis whatever is kept out.
-HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex = -1, int root_face = 0,
-                                  const std::vector<int>& keep_out = {});
+HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex = -1, int root_face = 0);
 
 // True when `loop` is a non-empty closed chain of dual crossings of m.
 bool is_closed_dual_loop(const SurfaceMesh& m, const DualLoop& loop);

@@ -29,12 +29,10 @@ inline int rank_mod2(std::vector<std::vector<int>> a) {
 // Checks the basis of m: 2g valid closed loops, independent in homology. Independence is
 // shown with the Z_2 intersection pairing against the primal loops of a SECOND tree-cotree
 // (other roots): a non-degenerate matrix means no combination of the dual loops bounds.
-// `keep_out`: as homology_generators takes it (the basis is checked all the same).
-inline HomologyBasis expect_homology_basis(const SurfaceMesh& m, int genus, const std::vector<int>& keep_out = {}) {
-  const HomologyBasis b = homology_generators(m, -1, 0, keep_out);
-  EXPECT_EQ(static_cast<int>(b.dual_loops.size()), 2 * genus);
-  EXPECT_EQ(static_cast<int>(b.primal_loops.size()), 2 * genus);
-  if (static_cast<int>(b.dual_loops.size()) != 2 * genus || static_cast<int>(b.primal_loops.size()) != 2 * genus) return b;
+inline void expect_homology_basis(const SurfaceMesh& m, int genus) {
+  const HomologyBasis b = homology_generators(m);
+  ASSERT_EQ(static_cast<int>(b.dual_loops.size()), 2 * genus);
+  ASSERT_EQ(static_cast<int>(b.primal_loops.size()), 2 * genus);
   for (int i = 0; i < 2 * genus; ++i) {
     EXPECT_TRUE(is_closed_dual_loop(m, b.dual_loops[i])) << "dual loop " << i;
     EXPECT_TRUE(is_closed_primal_loop(m, b.primal_loops[i])) << "primal loop " << i;
@@ -49,7 +47,6 @@ inline HomologyBasis expect_homology_basis(const SurfaceMesh& m, int genus, cons
     }
   EXPECT_EQ(rank_mod2(same), 2 * genus);
   EXPECT_EQ(rank_mod2(cross), 2 * genus) << "dual loops are dependent in homology";
-  return b;
 }
 
 
