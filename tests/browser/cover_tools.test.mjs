@@ -355,6 +355,8 @@ test('the handle gizmo: dragging an arrow translates the handle along its axis b
 
 test('hovering a realized cover names the part under the mouse and what a press there does', async () => {
   await fresh(tubesPreset);
+  // The station holds ramification points, whose glyphs a hover would find first: hide them.
+  await value('setSceneOverlay', { glyphs: false });
   const box = await page.locator('#canvas').boundingBox();
   const at = await pixelOf(await value('partFaces', 'station', { component: 0 }), { part: 'station', component: 0 });
   assert.ok(at, 'station 0 shows');
@@ -378,6 +380,7 @@ test('hovering a realized cover names the part under the mouse and what a press 
   assert.match(h.text, /press and draw/);
   await page.mouse.move(box.x + 2, box.y + 2);
   await value('setTool', 'fibers');
+  await value('setSceneOverlay', { glyphs: true });
 });
 
 test('touch: a finger drags a docking station (one undo step)', async () => {

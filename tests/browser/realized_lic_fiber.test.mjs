@@ -96,7 +96,8 @@ for (const [label, json, mode] of [['laplacian', null, 'laplacian'], ['tubes', T
     const plain = await canvasPixels(page);
     const { img, lic } = await licShot();
     assert.equal(lic.error, '', lic.error);
-    assert.equal(lic.shownFields, 1 + s.N, 'the base and every realized layer have a field');
+    const stations = s.realization.stations > 0 ? 1 : 0;  // tubes: the docking stations are a drawn surface of their own
+    assert.equal(lic.shownFields, 1 + s.N + stations, 'the base, every realized layer and the stations have a field');
     const mask = coverMask(plain);
     const a = localContrast(plain, mask), b = localContrast(img, mask);
     t.diagnostic(`${label}: ${a.pixels} cover pixels, contrast ${a.contrast.toFixed(2)} shaded, ${b.contrast.toFixed(2)} with LIC`);
@@ -161,8 +162,8 @@ async function pickedThere(world, coverFace, F) {
   const tryNow = async () => {
     const p = (await bridge(page, 'project', world)).value;
     if (!(p.x >= 0 && p.x < W && p.y >= 0 && p.y < H)) return false;
-    const hit = (await bridge(page, 'hitTest', p.x, p.y)).value;
-    return !!hit && hit.layer >= 1 && (hit.layer - 1) * F + hit.face === coverFace;
+    const part = (await bridge(page, 'partAt', p.x, p.y)).value;  // the realized cover face drawn there
+    return part?.coverFace === coverFace;
   };
   let ok = await tryNow();
   for (let pitch = -60; pitch <= 60 && !ok; pitch += 30)
@@ -193,7 +194,7 @@ for (const [label, json, mode] of [['laplacian', null, 'laplacian'], ['tubes', T
     if (fb.baseVertex < 0) assert.equal(fb.count, N, 'N points over a point inside a face');
     assert.equal(lifts.length, fb.count);
     if (fb.baseVertex < 0) assert.deepEqual(lifts.map((p) => p.layer), [...Array(N).keys()], 'one on each layer');
-    const clicked = (at.hit.layer - 1) * F + at.hit.face;
+    const clicked = (await bridge(page, 'partAt', at.x, at.y)).value.coverFace;
     assert.ok(lifts.some((p) => p.coverFace === clicked), 'the clicked face carries one of them');
     for (const p of lifts) {
       assert.equal(p.coverFace % F, fb.baseFace, 'every point lies over the picked base face');
@@ -212,7 +213,8 @@ test('hovering a realized layer lights up the fiber under the pointer', async ()
   await page.mouse.move(box.x + at.x, box.y + at.y);
   await page.waitForFunction(() => window.bcs.sceneState().hoverFiberCount > 0, null, { timeout: 10_000 });
   const h = await scene();
-  assert.equal(h.hover.kind, 'point');
+  assert.equal(h.hover.kind, 'part', 'the realized cover names its part');
+  assert.equal(h.hover.part, 'layer');
   assert.equal(h.hover.layer, at.hit.layer);
   assert.ok(h.hoverFiberCount >= 1 && h.hoverFiberCount <= s.N, `the hover fiber has ${h.hoverFiberCount} points`);
   assert.equal(h.fiber, null, 'a hover pins nothing');

@@ -298,7 +298,8 @@ std::vector<SceneView::RamificationGlyph> SceneView::ramification_glyphs() const
 
 std::vector<std::pair<int, glm::vec3>> SceneView::ramification_positions() const {
   std::vector<std::pair<int, glm::vec3>> out;
-  if (construction_.step >= 0 || layout_.arrangement == Arrangement::base_only) return out;
+  // Hidden glyphs catch no hover or click.
+  if (!overlay.glyphs || construction_.step >= 0 || layout_.arrangement == Arrangement::base_only) return out;
   const BoundingSphere b = base_bounds();
   const int N = scene_->params().N;
   for (const auto& g : ramification_glyphs())
