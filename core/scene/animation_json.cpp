@@ -4,6 +4,7 @@
 #include <vector>
 
 #include "core/common/error.h"
+#include "core/scene/json_value.h"
 
 namespace bcs {
 
@@ -20,11 +21,7 @@ void put(json& j, const char* key, const std::optional<T>& v) {
 template <class T>
 void read(const json& j, const char* key, const std::string& where, T& out) {
   if (!j.contains(key)) return;
-  try {
-    out = j.at(key).get<T>();
-  } catch (const json::exception&) {
-    throw Error("scene: " + where + "." + key + " has the wrong type");
-  }
+  out = json_value<T>(j.at(key), "scene: " + where + "." + key);
 }
 
 template <class T>

@@ -5,6 +5,7 @@
 #include "core/common/error.h"
 #include "core/scene/animation_json.h"
 #include "core/scene/base64.h"
+#include "core/scene/json_value.h"
 #include "core/scene/preset_scene.h"
 
 namespace bcs {
@@ -100,11 +101,7 @@ namespace {
 template <class T>
 T get(const json& j, const char* key, const std::string& where) {
   if (!j.contains(key)) throw Error("scene: " + where + " has no \"" + key + "\"");
-  try {
-    return j.at(key).get<T>();
-  } catch (const json::exception&) {
-    throw Error("scene: " + where + "." + key + " has the wrong type");
-  }
+  return json_value<T>(j.at(key), "scene: " + where + "." + key);
 }
 
 SingularitySet singularities_from_json(const json& list, const std::string& where) {
@@ -113,7 +110,7 @@ SingularitySet singularities_from_json(const json& list, const std::string& wher
   for (const auto& s : list) {
     if (!s.is_array() || s.size() != 2 || !s[0].is_number_integer() || !s[1].is_number_integer())
       throw Error("scene: " + where + " entries must be [vertex, k] pairs of integers");
-    out.push_back({s[0].get<int>(), s[1].get<int>()});
+    out.push_back({json_value<int>(s[0], "scene: " + where + " vertex"), json_value<int>(s[1], "scene: " + where + " k")});
   }
   return normalized(out);
 }
@@ -237,7 +234,7 @@ SceneParams scene_from_json(const std::string& text) {
   if (f.contains("holonomy"))
     for (const auto& h : f.at("holonomy")) {
       if (h.is_null()) p.holonomy.push_back(std::nullopt);
-      else if (h.is_number_integer()) p.holonomy.push_back(h.get<int>());
+      else if (h.is_number_integer()) p.holonomy.push_back(json_value<int>(h, "scene: field.holonomy"));
       else throw Error("scene: field.holonomy entries must be integers or null");
     }
   if (j.contains("seed_face")) p.seed_face = get<int>(j, "seed_face", "scene");
@@ -248,7 +245,7 @@ SceneParams scene_from_json(const std::string& text) {
       if (!e.is_array() || e.size() != 3 || !e[0].is_string() || !e[1].is_number_integer() || !e[2].is_number_integer())
         throw Error("scene: cut_edits entries must be [\"edge_by_two\" or \"two_by_third\", edge, face]");
       p.cut_edits.push_back({parse_enum(kCutGraphEditKindNames, e[0].get<std::string>(), "scene: cut_edits kind"),
-                             e[1].get<int>(), e[2].get<int>()});
+                             json_value<int>(e[1], "scene: cut_edits edge"), json_value<int>(e[2], "scene: cut_edits face")});
     }
   }
   read_realization(j, p);

@@ -504,3 +504,29 @@ TEST(Scene, SettingAHolonomyInSmoothestModeContinuesAsADesignAndSaysSo) {
   ASSERT_TRUE(s.undo());  // one step back to the smoothest field
   EXPECT_EQ(s.params().field_mode, FieldMode::smoothest);
 }
+
+// Found by fuzzing (tests/fuzz/seeds/scene/found_faces_1e23.json): a whole-number key given a
+// number beyond int's range was converted by nlohmann's get<int>(): undefined behaviour for a
+// float such as 1.2e23, a silent wrap for a big integer. Each is now refused in one line.
+TEST(Scene, WholeNumbersOutOfRangeAreRefusedInOneLine) {
+  const auto message = [](const std::string& json) {
+    try {
+      scene_from_json(json);
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  std::ifstream found(std::string(BCS_TEST_DATA_DIR) + "/../fuzz/seeds/scene/found_faces_1e23.json");
+  const std::string fuzzed((std::istreambuf_iterator<char>(found)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(fuzzed.empty());
+  EXPECT_EQ(message(fuzzed), "scene: mesh.faces must be a whole number from -2147483648 to 2147483647");
+  const std::string mesh = R"("mesh":{"kind":"primitive","name":"torus","faces":1200})";
+  EXPECT_EQ(message(R"({"schema":1,"mesh":{"kind":"primitive","name":"torus","faces":1099511627776},"N":2})"),
+            "scene: mesh.faces must be a whole number from -2147483648 to 2147483647");
+  EXPECT_EQ(message(R"({"schema":1,)" + mesh + R"(,"N":2.5})"), "scene: scene.N must be a whole number from -2147483648 to 2147483647");
+  EXPECT_EQ(message(R"({"schema":1,)" + mesh + R"(,"N":2,"field":{"mode":"prescribed","singularities":[[4294967296,1]]}})"),
+            "scene: field.singularities vertex must be a whole number from -2147483648 to 2147483647");
+  // A float with no fraction is still a whole number.
+  EXPECT_EQ(scene_from_json(R"({"schema":1,)" + mesh + R"(,"N":3.0,"field":{"mode":"prescribed","singularities":[]}})").N, 3);
+}
