@@ -116,6 +116,8 @@ const Case kCorpus[] = {
     // Found by fuzzing (tests/fuzz): a value quoted in the message keeps it one short line.
     {"rosy_carriage_return_in_count.rosy", "rosy_carriage_return_in_count.rosy:1: first line must be `rosy N F`"},
     {"rosy_long_number.rosy", ":1: N must be a whole number from 1 to 100000, got '777777777777777777777777777777'"},
+    // Found by fuzzing: a buffer URI with a CR in it, quoted by the loader's message.
+    {"gltf_uri_carriage_return.gltf", "data:application/octet-st"},
 };
 
 // The message of the ParseError reading `path` throws ("" if it does not throw one): a field

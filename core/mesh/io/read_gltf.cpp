@@ -20,8 +20,12 @@ namespace {
 
 constexpr int kMaxNodeDepth = 1000;
 
+// The first line of a loader message, for a one-line refusal: it ends at a CR as well as an
+// LF (a fuzzed buffer URI held a CR), and other control characters become spaces.
 std::string first_line(const std::string& s) {
-  std::string line = s.substr(0, s.find('\n'));
+  std::string line = s.substr(0, s.find_first_of("\r\n"));
+  for (char& c : line)
+    if (static_cast<unsigned char>(c) < 0x20) c = ' ';
   if (line.size() > 200) line = line.substr(0, 200) + "...";
   return line.empty() ? "unknown error" : line;
 }
