@@ -12,6 +12,7 @@
 #include <string_view>
 
 #include "core/common/error.h"
+#include "core/common/quoted.h"
 
 namespace bcs {
 
@@ -50,7 +51,7 @@ std::string enum_choices(const EnumName<E> (&table)[n], std::string_view quote =
 template <class E, std::size_t n>
 E parse_enum(const EnumName<E> (&table)[n], std::string_view text, std::string_view what) {
   if (const std::optional<E> value = find_enum(table, text)) return *value;
-  throw Error(std::string(what) + " must be " + enum_choices(table) + ", got '" + std::string(text) + "'");
+  throw Error(std::string(what) + " must be " + enum_choices(table) + ", got " + quoted(text));
 }
 
 }  // namespace bcs

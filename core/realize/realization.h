@@ -33,7 +33,7 @@ inline constexpr EnumName<RealizationMode> kRealizationModeNames[] = {
 inline RealizationMode parse_scene_realization_mode(std::string_view text, std::string_view what) {
   for (RealizationMode m : {RealizationMode::colocated, RealizationMode::stacked})
     if (text == enum_name(kRealizationModeNames, m)) return m;
-  throw Error(std::string(what) + " must be colocated or stacked, got '" + std::string(text) + "'");
+  throw Error(std::string(what) + " must be colocated or stacked, got " + quoted(text));
 }
 
 // What part of a realization a cover face belongs to (for colouring and hit tests).

@@ -530,3 +530,18 @@ TEST(Scene, WholeNumbersOutOfRangeAreRefusedInOneLine) {
   // A float with no fraction is still a whole number.
   EXPECT_EQ(scene_from_json(R"({"schema":1,)" + mesh + R"(,"N":3.0,"field":{"mode":"prescribed","singularities":[]}})").N, 3);
 }
+
+// Found by fuzzing (tests/fuzz/seeds/scene/found_mode_line_break.json): an unknown mode is
+// quoted in the refusal, and a line break in it made the message two lines. Quoted values are
+// now one line, at most 40 characters.
+TEST(Scene, AQuotedUnknownValueStaysOneLine) {
+  std::string message;
+  try {
+    scene_from_json(R"({"schema":1,"mesh":{"kind":"primitive","name":"torus","faces":1200},"N":2,)"
+                    R"("field":{"mode":"presc\r\nribed )" + std::string(200, 'x') + R"(","singularities":[]}})");
+  } catch (const Error& e) {
+    message = e.what();
+  }
+  EXPECT_EQ(message.find_first_of("\r\n"), std::string::npos) << message;
+  EXPECT_EQ(message, "scene: field.mode must be prescribed or smoothest, got 'presc  ribed " + std::string(27, 'x') + "...'");
+}
