@@ -7,7 +7,7 @@
 // partAt); waits are on frames the app reports.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openScenePage, waitForReady, waitFrames, bridge, bridgeAsync, canvasPixels } from './harness.mjs';
+import { waitForReady, waitFrames, bridge, bridgeAsync, canvasPixels, launchScenePage } from './harness.mjs';
 
 let env, tab, page, initial;
 const W = 1000, H = 760;
@@ -20,18 +20,13 @@ const value = async (name, ...args) => {
 const json = async () => JSON.parse(await value('sceneJson', false));
 const tubesPreset = JSON.stringify({ schema: 1, preset: 'sphere-4', realization: { mode: 'tubes' } });
 
+let shared;
 before(async () => {
-  env = await launch();
-  tab = await openScenePage(env, { width: W, height: H });
-  page = tab.page;
-  await bridge(page, 'setPanelsVisible', false);
-  initial = await page.evaluate(() => window.bcs.sceneJson(false));
+  shared = await launchScenePage({ width: W, height: H });
+  ({ env, tab, page, initial } = shared);
 });
 
-after(async () => {
-  await tab?.close();
-  await env?.close();
-});
+after(async () => { await shared?.close(); });
 
 async function fresh(text = initial, mode = null) {
   const r = await bridgeAsync(page, 'loadSceneJson', text);

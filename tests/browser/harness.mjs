@@ -77,6 +77,16 @@ export const bridgeAsync = (page, name, ...args) => page.evaluate(async ([n, a])
   try { return { value: await window.bcs[n](...a) }; } catch (e) { return { error: e.message }; }
 }, [name, args]);
 
+// The set-up the scene tests share: a browser, the default scene page with its panels
+// hidden, and the scene JSON it opened with (what a test's fresh() goes back to).
+export async function launchScenePage(viewport) {
+  const env = await launch();
+  const tab = await openScenePage(env, viewport);
+  await tab.page.evaluate(() => window.bcs.setPanelsVisible(false));
+  const initial = await tab.page.evaluate(() => window.bcs.sceneJson(false));
+  return { env, tab, page: tab.page, initial, close: async () => { await tab.close(); await env.close(); } };
+}
+
 // A page showing the default scene (the bridge ready, the scene shown).
 export async function openScenePage(env, viewport = { width: 900, height: 600 }) {
   const tab = await openPage(env, { viewport });

@@ -5,24 +5,19 @@
 // the cover, and refusals as one line with the scene kept.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openScenePage, waitFrames, canvasPixels, differingFraction, bridge, bridgeAsync } from './harness.mjs';
+import { waitFrames, canvasPixels, differingFraction, bridge, bridgeAsync, launchScenePage } from './harness.mjs';
 
 let env, tab, page, initial;
 const W = 900, H = 600;
 const scene = () => page.evaluate(() => window.bcs.sceneState());
 
+let shared;
 before(async () => {
-  env = await launch();
-  tab = await openScenePage(env, { width: W, height: H });
-  page = tab.page;
-  await bridge(page, 'setPanelsVisible', false);
-  initial = await page.evaluate(() => window.bcs.sceneJson(false));
+  shared = await launchScenePage({ width: W, height: H });
+  ({ env, tab, page, initial } = shared);
 });
 
-after(async () => {
-  await tab?.close();
-  await env?.close();
-});
+after(async () => { await shared?.close(); });
 
 async function fresh(json = initial) {
   const r = await bridgeAsync(page, 'loadSceneJson', json);

@@ -7,25 +7,20 @@
 // the hover shows that fiber too.
 import { test, before, after } from 'node:test';
 import assert from 'node:assert/strict';
-import { launch, openScenePage, waitFrames, canvasPixels, bridge, bridgeAsync, state } from './harness.mjs';
+import { waitFrames, canvasPixels, bridge, bridgeAsync, state, launchScenePage } from './harness.mjs';
 
 let env, tab, page, initial;
 const W = 900, H = 600;
 const scene = () => page.evaluate(() => window.bcs.sceneState());
 const TUBES = JSON.stringify({ schema: 1, preset: 'sphere-4', realization: { mode: 'colocated' } });
 
+let shared;
 before(async () => {
-  env = await launch();
-  tab = await openScenePage(env, { width: W, height: H });
-  page = tab.page;
-  await bridge(page, 'setPanelsVisible', false);
-  initial = await page.evaluate(() => window.bcs.sceneJson(false));
+  shared = await launchScenePage({ width: W, height: H });
+  ({ env, tab, page, initial } = shared);
 });
 
-after(async () => {
-  await tab?.close();
-  await env?.close();
-});
+after(async () => { await shared?.close(); });
 
 // The scene `json` shown alone (no base) in realization `mode`, LIC off.
 async function realized(json, mode) {
