@@ -11,7 +11,7 @@ scripts/build_native.sh
 ctest --preset native -j2 --timeout 1800
 scripts/build_wasm.sh
 node tests/wasm/run_core_tests.mjs
-node --test tests/lessons/lesson_format.test.mjs tests/lessons/lesson_mutation.test.mjs
+node --test tests/lessons/*.test.mjs
 node scripts/lint_lessons.mjs
 # Test files, not a folder: which files a folder stands for differs between Node releases.
 node --test --test-concurrency=1 tests/browser/*.test.mjs
