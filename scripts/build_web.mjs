@@ -3,12 +3,16 @@
 //   (an ES module for browsers and Node alike);
 // - public/vendor/katex/: KaTeX's stylesheet and fonts (served from the site, no CDN);
 // - public/vendor/licences/: the licence of every package shipped, listed in LICENCES.md;
-// - public/lessons/: a copy of lessons/ (the lesson files are data the page fetches).
+// - public/lessons/: a copy of lessons/ (the lesson files are data the page fetches), and
+//   step_scenes.json: every lesson file's SHA-256 and the scene JSON of each of its steps, so
+//   the page can build the first step's scene while the lesson code still loads
+//   (public/js/lessons/first_scene.js; a file edited after the build no longer matches).
 // Run by scripts/build_wasm.sh (so by serve.sh and test.sh) and by scripts/lint_lessons.mjs.
 // Usage: node scripts/build_web.mjs
 import fs from 'node:fs';
 import path from 'node:path';
-import { fileURLToPath } from 'node:url';
+import { fileURLToPath, pathToFileURL } from 'node:url';
+import crypto from 'node:crypto';
 import * as esbuild from 'esbuild';
 
 const root = path.resolve(path.dirname(fileURLToPath(import.meta.url)), '..');
@@ -62,6 +66,25 @@ function copyLessons() {
   fs.cpSync(path.join(root, 'lessons'), dst, { recursive: true, filter: (f) => !f.endsWith('README.md') });
 }
 
+// A lesson that does not parse is left out: the page reads it as usual and shows its error.
+async function writeStepScenes() {
+  const dir = path.join(root, 'public/lessons');
+  const at = (f) => pathToFileURL(path.join(root, f)).href;
+  const { parseDocument } = await import(at('public/vendor/lesson_libs.js'));
+  const { parseLesson } = await import(at('public/js/lessons/lesson_format.js'));
+  const { sceneJson } = await import(at('public/js/lessons/step_scene.js'));
+  const index = parseDocument(fs.readFileSync(path.join(dir, 'index.yaml'), 'utf8')).toJS() ?? {};
+  const files = {};
+  for (const f of fs.readdirSync(dir).filter((n) => n.endsWith('.md')).sort()) {
+    const text = fs.readFileSync(path.join(dir, f), 'utf8');
+    let lesson;
+    try { lesson = parseLesson(text, `lessons/${f}`); } catch { continue; }
+    files[f] = { sha256: crypto.createHash('sha256').update(text).digest('hex'), scenes: lesson.steps.map((st) => sceneJson(st.scene)) };
+  }
+  const out = { lessons: Array.isArray(index.lessons) ? index.lessons.map(String) : [], files };
+  fs.writeFileSync(path.join(dir, 'step_scenes.json'), `${JSON.stringify(out)}\n`);
+}
+
 export async function buildWeb({ quiet = false } = {}) {
   const t0 = performance.now();
   fs.mkdirSync(vendor, { recursive: true });
@@ -74,6 +97,7 @@ export async function buildWeb({ quiet = false } = {}) {
   writeLicences(shippedPackages(result.metafile));
   copyKatexAssets();
   copyLessons();
+  await writeStepScenes();
   if (!quiet) console.log(`build_web: public/vendor and public/lessons in ${Math.round(performance.now() - t0)} ms`);
 }
 

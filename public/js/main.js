@@ -5,6 +5,7 @@
 import { startApp } from './bridge.js';
 import { setupScenePage } from './scene_page.js';
 import { LESSON_MODULES, LESSON_INDEX } from './lessons/lesson_modules.js';
+import { guessFirstScene } from './lessons/first_scene.js';
 
 const status = document.getElementById('status');
 const box = document.getElementById('message');
@@ -49,15 +50,24 @@ if (!explorer) {
   for (const m of LESSON_MODULES) document.head.append(Object.assign(document.createElement('link'), { rel: 'modulepreload', href: new URL(m, site).href }));
   document.head.append(Object.assign(document.createElement('link'), { rel: 'preload', as: 'fetch', crossOrigin: 'anonymous', href: new URL(LESSON_INDEX, site).href }));
 }
+// The page's layout classes first: the lesson mode's wider side panel and the embed layout
+// set later would resize the canvas, and its render targets, while the first scene is built.
+document.body.classList.toggle('explorer-mode', explorer);
+document.body.classList.toggle('lesson-mode', !explorer);
+document.body.classList.toggle('embed', !explorer && params.get('embed') === '1');
 const lessonLoad = explorer ? null : import('./lessons/lesson_page.js').then((m) => m.loadLessons(params), (e) => e);
 const bcs = startApp({ canvas: document.getElementById('canvas'), showMessage, hideMessage, options });
 window.bcs = bcs;
-document.body.classList.toggle('explorer-mode', explorer);
 // The lesson page names its first step's scene as soon as it has read it, and the app builds
 // that scene first, not the default one the lesson would replace at once (two builds, and the
 // frames of the first, before the step shows).
+// The build's copy of that scene (first_scene.js) comes sooner still, when the lesson file is
+// unchanged since the build: then the app need not wait for the lesson code at all.
 let giveFirstScene = () => {};
-const firstScene = lessonLoad ? new Promise((resolve) => { giveFirstScene = resolve; }) : null;
+const firstScene = lessonLoad ? new Promise((resolve) => {
+  giveFirstScene = resolve;
+  guessFirstScene(params).then((json) => { if (json) resolve(json); });
+}) : null;
 setupScenePage(bcs, showMessage, params, { controls: explorer, firstScene });
 if (lessonLoad) {
   bcs.lessonsReady = lessonLoad.then((lessonPage) => (lessonPage instanceof Error ? Promise.reject(lessonPage) : lessonPage.start(bcs, showMessage, giveFirstScene)))

@@ -26,7 +26,8 @@ function button(parent, label, id, onClick) {
 
 // `controls`: build the explorer's scene controls beside the view (the lesson mode has its own).
 // `firstScene`: a promise of the scene JSON to build first instead of the default scene (the
-// lesson page's first step), or of null.
+// lesson page's first step), or of null; `bcs.firstSceneOpened` then holds that JSON once it is
+// shown (null when it failed and the default scene shows).
 export function setupScenePage(bcs, showMessage, params, { controls = true, firstScene = null } = {}) {
   const guard = (fn) => async (...args) => {
     try { return await fn(...args); } catch (e) { showMessage(e.message); }
@@ -99,6 +100,7 @@ export function setupScenePage(bcs, showMessage, params, { controls = true, firs
       try { await bcs.loadSceneJson(first); opened = true; } catch { /* the lesson page says what is wrong */ }
     }
     if (!opened) bcs.showScene(true);
+    bcs.firstSceneOpened = opened ? first : null;  // the lesson page need not build it again
     const shownAt = bcs.state().frames;
     const s = params.get('scene');
     if (s !== null) {

@@ -21,17 +21,46 @@ export function stepIndex(bcs, step) {
   return j;
 }
 
-const sameParams = (shown, wanted) => {
-  const a = JSON.parse(shown);
+// Equal as JSON values; the order of keys does not count (the app writes them sorted).
+function sameValue(a, b) {
+  if (a === b) return true;
+  if (typeof a !== 'object' || typeof b !== 'object' || a === null || b === null || Array.isArray(a) !== Array.isArray(b)) return false;
+  const ka = Object.keys(a), kb = Object.keys(b);
+  return ka.length === kb.length && ka.every((k) => Object.hasOwn(b, k) && sameValue(a[k], b[k]));
+}
+
+function shownParams(bcs) {
+  const a = JSON.parse(bcs.sceneJson(false));
   delete a.view;
-  return JSON.stringify(a) === JSON.stringify(wanted);
-};
+  return a;
+}
+
+// Per app: the scene parameters a step last asked for and the app's own scene JSON right
+// after it built them. The app writes a scene in its own normal form (singularities sorted,
+// defaults filled in), so a step's parameters rarely equal the JSON shown even when they
+// describe it; this pair says "that is the scene shown" without copying the app's rules.
+const lastBuilt = new WeakMap();
+
+// Records that the app now shows step scene `s` (the page built it itself, or applyScene did).
+export function noteSceneShown(bcs, s) {
+  lastBuilt.set(bcs, { wanted: JSON.parse(JSON.stringify(sceneParams(s))), shown: shownParams(bcs) });
+}
+
+// Whether step scene `s` is what the app shows, the view aside. Then it is not rebuilt: the
+// student's camera stays, and the first step does not build again the scene the app has just
+// built for it.
+export function isSceneShown(bcs, s) {
+  const wanted = JSON.parse(JSON.stringify(sceneParams(s)));
+  const shown = shownParams(bcs);
+  if (sameValue(shown, wanted)) return true;
+  const last = lastBuilt.get(bcs);
+  return Boolean(last) && sameValue(last.wanted, wanted) && sameValue(last.shown, shown);
+}
 
 export async function applyScene(bcs, s, { reducedMotion = false } = {}) {
-  const wanted = sceneParams(s);
-  const shown = bcs.sceneJson(false);
-  if (!sameParams(shown, wanted)) {
+  if (!isSceneShown(bcs, s)) {
     await bcs.loadSceneJson(sceneJson(s));
+    noteSceneShown(bcs, s);
   } else {
     if (bcs.sceneState().arrangement !== s.arrangement) bcs.setArrangement(s.arrangement);
     if (s.camera) bcs.setCamera(s.camera);

@@ -3,7 +3,7 @@
 // lessons/glossary.<language>.yaml. A lesson that cannot be fetched or read becomes an
 // entry with its error (file, line, what is wrong); every other lesson still works.
 import { parseDocument } from '../../vendor/lesson_libs.js';
-import { parseLesson, renderMarkdown, LessonError } from './lesson_format.js';
+import { parseLesson, renderMarkdown, lazyProperty, LessonError } from './lesson_format.js';
 
 const lessonsUrl = new URL('../../lessons/', import.meta.url);
 
@@ -76,7 +76,8 @@ async function loadGlossary(lang, base) {
     let text;
     try { text = await fetchText(new URL(`glossary.${l}.yaml`, base)); } catch { continue; }
     const raw = yaml(text, `lessons/glossary.${l}.yaml`) ?? {};
-    return Object.fromEntries(Object.entries(raw).map(([term, v]) => [term, { title: v.title ?? term, html: renderMarkdown(v.text ?? '') }]));
+    // The terms' math is rendered when the glossary is first opened, not before the first step.
+    return Object.fromEntries(Object.entries(raw).map(([term, v]) => [term, lazyProperty({ title: v.title ?? term }, 'html', () => renderMarkdown(v.text ?? ''))]));
   }
   return {};
 }

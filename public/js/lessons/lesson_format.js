@@ -4,8 +4,8 @@
 // the Markdown (markdown-it-front-matter the header, @vscode/markdown-it-katex the math),
 // the yaml package reads every header and block, jsep (expressions.js) every expression.
 // parseLesson() returns plain data; a mistake throws a LessonError naming the file, the line
-// and what is wrong. The HTML it returns is not sanitised: the page passes it through
-// DOMPurify before showing it (dom.js).
+// and what is wrong. Its HTML (step text, tasks' texts) is rendered when first read, and is
+// not sanitised: the page passes it through DOMPurify before showing it (dom.js).
 import { MarkdownIt, markdownItFrontMatter, markdownItKatex, parseDocument, LineCounter } from '../../vendor/lesson_libs.js';
 import { compileExpression, ExpressionError } from './expressions.js';
 import { checkStepScene, resolveScene, SceneError, DEFAULT_SCENE, oneLine } from './step_scene.js';
@@ -46,6 +46,22 @@ const mdi = () => (md ??= markdown());
 export function renderMarkdown(text) {
   return mdi().render(String(text ?? ''));
 }
+
+// Sets obj[key] to a value made on first read, then kept: a lesson's Markdown and math are
+// rendered when a step is first shown, not when the file is read (reading the whole prologue
+// with its math rendered took about a third more; only the first step is needed at once).
+export function lazyProperty(obj, key, make) {
+  let made = false, value;
+  Object.defineProperty(obj, key, {
+    enumerable: true, configurable: true,
+    get() {
+      if (!made) { value = make(); made = true; }
+      return value;
+    },
+  });
+  return obj;
+}
+const lazyHtml = (obj, key, text) => lazyProperty(obj, key, () => renderMarkdown(text));
 
 // One YAML text (a header or a block) starting at file line `firstLine`.
 function readYaml(file, text, firstLine, what) {
@@ -115,10 +131,18 @@ function scene(file, block, line, what, lineOf = null, path = []) {
   }
 }
 
-function hintsOf(file, t, line) {
+function checkHints(file, t, line) {
   const hints = t.hints ?? [];
   if (!Array.isArray(hints) || !hints.every((h) => typeof h === 'string')) throw new LessonError(file, line, `task '${t.id}': hints must be a list of texts`);
-  return hints.map(renderMarkdown);
+  return hints;
+}
+
+// A task's texts (question or prompt, hints, explanation) as HTML, rendered when first read.
+function taskTexts(task, t, mainKey) {
+  lazyHtml(task, mainKey, t[mainKey]);
+  lazyHtml(task, 'explanation', t.explanation ?? '');
+  const hints = t.hints ?? [];
+  return lazyProperty(task, 'hints', () => hints.map(renderMarkdown));
 }
 
 function unknownKeys(file, obj, allowed, lineOf, what) {
@@ -145,12 +169,11 @@ function predictTask(file, t, lineOf, ids) {
   }
   if (t.tolerance !== undefined && !(typeof t.tolerance === 'number' && t.tolerance >= 0))
     throw new LessonError(file, lineOf(['tolerance']), `task '${t.id}': tolerance must be a number >= 0`);
-  return {
-    id: t.id, kind: 'predict', line: lineOf([]), question: renderMarkdown(t.question), answer, choices,
-    tolerance: t.tolerance ?? 1e-6, hints: hintsOf(file, t, lineOf(['hints'])),
-    explanation: renderMarkdown(t.explanation ?? ''),
+  checkHints(file, t, lineOf(['hints']));
+  return taskTexts({
+    id: t.id, kind: 'predict', line: lineOf([]), answer, choices, tolerance: t.tolerance ?? 1e-6,
     reveal: t.reveal === undefined ? null : scene(file, t.reveal, lineOf(['reveal']), `task '${t.id}' reveal`, lineOf, ['reveal']),
-  };
+  }, t, 'question');
 }
 
 function solutionOf(file, t, lineOf) {
@@ -177,11 +200,8 @@ function doTask(file, t, lineOf, ids) {
   if (!Array.isArray(controls)) throw new LessonError(file, lineOf(['controls']), `task '${t.id}': controls must be a list`);
   for (const c of controls)
     if (!CONTROLS.includes(c)) throw new LessonError(file, lineOf(['controls']), `task '${t.id}': unknown control '${c}': use ${CONTROLS.join(', ')}`);
-  return {
-    id: t.id, kind: 'do', line: lineOf([]), prompt: renderMarkdown(t.prompt), done, controls,
-    hints: hintsOf(file, t, lineOf(['hints'])), explanation: renderMarkdown(t.explanation ?? ''),
-    solution: solutionOf(file, t, lineOf),
-  };
+  checkHints(file, t, lineOf(['hints']));
+  return taskTexts({ id: t.id, kind: 'do', line: lineOf([]), done, controls, solution: solutionOf(file, t, lineOf) }, t, 'prompt');
 }
 
 function factsOf(file, value, lineOf) {
@@ -225,7 +245,8 @@ function closeKind(info) {
 
 function parseStep(file, tokens, index, previousScene, ids) {
   const line = (tokens[0]?.map?.[0] ?? 0) + 1;
-  const step = { index, line, title: null, html: '', precise: null, scene: null, sceneBlock: {}, facts: [], claims: [], tasks: [] };
+  const step = { index, line, title: null, scene: null, sceneBlock: {}, facts: [], claims: [], tasks: [] };
+  let precise = null;
   const text = [];
   let sawScene = false;
   for (let i = 0; i < tokens.length; ++i) {
@@ -240,8 +261,8 @@ function parseStep(file, tokens, index, previousScene, ids) {
     const kind = t.info.trim();
     const first = t.map[0] + 2;  // the block's first line in the file
     if (kind === 'precise') {
-      if (step.precise !== null) throw new LessonError(file, t.map[0] + 1, 'a step has at most one precise block');
-      step.precise = renderMarkdown(t.content);
+      if (precise !== null) throw new LessonError(file, t.map[0] + 1, 'a step has at most one precise block');
+      precise = t.content;
       continue;
     }
     const { value, lineOf } = readYaml(file, t.content, first, `${kind} block`);
@@ -252,7 +273,8 @@ function parseStep(file, tokens, index, previousScene, ids) {
     } else if (kind === 'predict' || kind === 'do') {
       if (!value || typeof value !== 'object' || Array.isArray(value)) throw new LessonError(file, first, `a ${kind} block is a map (id, ${kind === 'do' ? 'prompt, done, solution' : 'question, answer'}, ...)`);
       const task = kind === 'predict' ? predictTask(file, value, lineOf, ids) : doTask(file, value, lineOf, ids);
-      step.tasks.push({ ...task, step: index });
+      task.step = index;
+      step.tasks.push(task);
     } else if (kind === 'facts') {
       step.facts.push(...factsOf(file, value, lineOf));
     } else if (kind === 'claims') {
@@ -261,7 +283,8 @@ function parseStep(file, tokens, index, previousScene, ids) {
     }
   }
   step.scene = resolveScene(previousScene, step.sceneBlock);
-  step.html = mdi().renderer.render(text, mdi().options, {});
+  lazyProperty(step, 'html', () => mdi().renderer.render(text, mdi().options, {}));
+  lazyProperty(step, 'precise', () => (precise === null ? null : renderMarkdown(precise)));
   step.title ??= `Step ${index + 1}`;
   return step;
 }

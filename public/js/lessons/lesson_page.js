@@ -14,6 +14,8 @@ import { renderSummary } from './summary_view.js';
 import { describeScene } from './scene_description.js';
 import { setupEmbed } from './embed_api.js';
 import { sceneJson } from './step_scene.js';
+import { noteSceneShown } from './apply_scene.js';
+import { deepLink } from './first_scene.js';
 import { createGlossary } from './glossary.js';
 
 function assignmentOf(params) {
@@ -22,14 +24,6 @@ function assignmentOf(params) {
   const ids = list.split(',').map((s) => s.trim()).filter(Boolean);
   const title = params.get('title') ?? '';
   return ids.length ? { ids, title, key: `${ids.join(',')}|${title}` } : null;
-}
-
-function deepLink() {
-  const h = new URLSearchParams(location.hash.slice(1));
-  const lesson = h.get('lesson');
-  if (!lesson) return null;
-  const n = Number.parseInt(h.get('step') ?? '1', 10);
-  return { lesson, step: Number.isInteger(n) && n >= 1 ? n - 1 : 0 };
 }
 
 function panelSkeleton(root) {
@@ -92,6 +86,7 @@ class LessonPage {
     this.glossary = createGlossary(catalogue.glossary);
     this.embedApi = setupEmbed({ runner: this.runner, bcs, params, reducedMotion: this.reducedMotion });
     this.view = null;
+    this.firstScene = null;  // the first step's scene, which the app builds before the lesson opens
     this.lastUpdate = 0;
     this.pending = false;
   }
@@ -291,7 +286,8 @@ class LessonPage {
   firstSceneJson({ lesson, step }) {
     try {
       const entry = this.runner.find(lesson);
-      return sceneJson(this.runner.sceneOf(entry.lesson, step));
+      this.firstScene = this.runner.sceneOf(entry.lesson, step);
+      return sceneJson(this.firstScene);
     } catch {
       return null;  // openLesson will say what is wrong
     }
@@ -335,6 +331,8 @@ class LessonPage {
       this.giveFirstScene(first ? this.firstSceneJson(first) : null);
     }
     await this.bcs.sceneReady;
+    const json = this.firstScene ? sceneJson(this.firstScene) : null;
+    if (json && this.bcs.firstSceneOpened === json) noteSceneShown(this.bcs, this.firstScene);
     this.bcs.setPanelsVisible(false);  // a lesson shows only what it needs; "Explore freely" brings them back
     this.refreshNotice();
     if (first) await this.openLesson(first.lesson, first.step).catch(() => this.openList());
@@ -350,8 +348,6 @@ class LessonPage {
 // that scene first).
 export function loadLessons(params) {
   setLanguage(params.get('lang') ?? 'en');
-  if (params.get('embed') === '1') document.body.classList.add('embed');
-  document.body.classList.add('lesson-mode');
   const catalogue = loadCatalogue({ lang: params.get('lang') ?? 'en' });
   return {
     async start(bcs, showMessage, giveFirstScene) {
