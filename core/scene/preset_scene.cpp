@@ -9,7 +9,7 @@ SceneParams preset_scene_params(const std::string& name) {
   const RealizationPreset& preset = realization_preset(name);
   const PresetField field = preset_field(preset);  // the holonomies the tubes need, and the groups
   SceneParams p;
-  p.mesh = {MeshSourceKind::primitive, preset.primitive, preset.faces, nullptr};
+  p.mesh = {MeshSourceKind::primitive, preset.primitive, preset.faces, nullptr, {}};
   p.N = preset.N;
   p.field_mode = FieldMode::prescribed;
   p.singularities = normalized(preset_singularities(preset, SurfaceMesh::from_soup(make_primitive(preset.primitive, preset.faces))));

@@ -63,7 +63,7 @@ void drop_stale_realization(const SceneParams& before, SceneParams& next, bool f
 
 SceneParams default_scene_params() {
   SceneParams p;
-  p.mesh = {MeshSourceKind::primitive, "torus", 1200, nullptr};
+  p.mesh = {MeshSourceKind::primitive, "torus", 1200, nullptr, {}};
   p.N = 2;
   const SurfaceMesh torus = SurfaceMesh::from_soup(make_primitive("torus", 1200));
   const auto [a, b] = far_pair(torus);
@@ -577,7 +577,9 @@ void Scene::begin_gesture() { gesture_ = Gesture{params_, revision_}; }
 
 void Scene::end_gesture() {
   if (!gesture_) return;
-  if (gesture_->revision != revision_) {
+  // A gesture that came back to where it began (a drag cancelled, or moved there and back)
+  // leaves no step that would change nothing.
+  if (gesture_->revision != revision_ && !(gesture_->before == params_)) {
     undo_.push_back(std::move(gesture_->before));
     redo_.clear();
   }

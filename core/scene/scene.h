@@ -192,7 +192,8 @@ class Scene {
   void measure_realization();
 
   // A continuous edit (dragging a singularity): the edits made between begin_gesture() and
-  // end_gesture() are shown as they happen but make one undo step (none if nothing changed).
+  // end_gesture() are shown as they happen but make one undo step (none when the parameters
+  // end as they began).
   void begin_gesture();
   void end_gesture();
 

@@ -41,6 +41,7 @@ struct MeshSource {
   std::shared_ptr<const std::string> data;
   // Repairs run on the soup as read (a page's "Fill 1 hole and open"; apply_repairs' order).
   RepairOptions repairs;
+  bool operator==(const MeshSource&) const = default;  // the same bytes by the same pointer
 };
 
 enum class FieldMode {
@@ -112,6 +113,7 @@ struct SceneParams {
   // loop inflated to t. Stale (dropped) when the realized cover changes, as handles are.
   InflationParams animation;
   std::string view_json;                  // opaque camera/view state of the app, kept verbatim
+  bool operator==(const SceneParams&) const = default;
 };
 
 // The realization's parameters in one value, as the realization stage reads them.

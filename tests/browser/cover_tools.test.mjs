@@ -378,7 +378,7 @@ test('hovering a realized cover names the part under the mouse and what a press 
   await value('setSceneOverlay', { glyphs: true });
 });
 
-test('touch: a finger drags a docking station (one undo step)', async () => {
+test('touch: a finger drags a docking station (one undo step); a cancelled touch leaves none', async () => {
   const ctx = await env.browser.newContext({ viewport: { width: W, height: H }, hasTouch: true });
   const mousePage = page;
   try {
@@ -410,6 +410,20 @@ test('touch: a finger drags a docking station (one undo step)', async () => {
     near(await value('stationScreen', 0), { x: centre.x + d.x, y: centre.y + d.y }, 2, 'the station followed the finger');
     await bridge(page, 'undo');
     sameVec((await value('realizationParts')).stations[0], station0, 1e-9, 'one undo puts it back');
+    // A touch the browser cancels mid-drag (a system gesture, an incoming call) puts the station
+    // back and leaves no undo step that would change nothing.
+    const undoBefore = (await scene()).canUndo;
+    await touch('touchStart', at.x, at.y);
+    await waitFrames(page, 1);
+    for (const p of line(at, d, 4)) {
+      await touch('touchMove', p.x, p.y);
+      await waitFrames(page, 1);
+    }
+    assert.ok((await value('stationScreen', 0)).x < centre.x - 10, 'the station moved before the cancel');
+    await cdp.send('Input.dispatchTouchEvent', { type: 'touchCancel', touchPoints: [] });
+    await waitFrames(page, 3);
+    sameVec((await value('realizationParts')).stations[0], station0, 1e-9, 'a cancelled drag puts the station back');
+    assert.equal((await scene()).canUndo, undoBefore, 'and makes no undo step');
   } finally {
     page = mousePage;
     await ctx.close();

@@ -272,6 +272,18 @@ TEST(Scene, AGestureIsOneUndoStep) {
   s.end_gesture();
   EXPECT_FALSE(s.can_undo());
   EXPECT_TRUE(s.can_redo());
+  // Nor does one that moves away and back (a cancelled drag puts the singularity back).
+  const int from = s.params().singularities[0].vertex;
+  int to = -1;
+  for (int h : m.outgoing_halfedges(from))
+    if (k_at(s.params().singularities, m.head(h)) == 0) to = m.head(h);
+  s.begin_gesture();
+  s.move_singularity(from, to);
+  EXPECT_NE(s.params().singularities, start);
+  s.move_singularity(to, from);
+  s.end_gesture();
+  EXPECT_EQ(s.params().singularities, start);
+  EXPECT_FALSE(s.can_undo());
 }
 
 TEST(Scene, ChangingNSaysHowTheIndicesWereRescaled) {
