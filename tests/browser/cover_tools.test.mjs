@@ -348,6 +348,50 @@ test('the handle gizmo: dragging an arrow translates the handle along its axis b
   await value('setTool', 'fibers');
 });
 
+// R = Rz Ry Rx of a rotation in degrees about x, y, z (core/realize/layer_transform.h).
+function rotationOf([x, y, z]) {
+  const r = (d) => d * Math.PI / 180;
+  const [cx, sx, cy, sy, cz, sz] = [Math.cos(r(x)), Math.sin(r(x)), Math.cos(r(y)), Math.sin(r(y)), Math.cos(r(z)), Math.sin(r(z))];
+  const mul = (a, b) => a.map((row) => [0, 1, 2].map((j) => row.reduce((acc, v, k) => acc + v * b[k][j], 0)));
+  return mul(mul([[cz, -sz, 0], [sz, cz, 0], [0, 0, 1]], [[cy, 0, sy], [0, 1, 0], [-sy, 0, cy]]), [[1, 0, 0], [0, cx, -sx], [0, sx, cx]]);
+}
+
+test('the handle gizmo: dragging a ring a quarter round turns the handle a quarter turn about its axis, one undo step', async () => {
+  await fresh(initial, 'laplacian');
+  await value('setTool', 'selectHandles');
+  const faces = await value('partFaces', 'layer', { layer: 0 });
+  const a = await pixelOf(faces, { part: 'layer', layer: 0 }, 150);
+  assert.ok(a, 'a face of layer 0 shows');
+  await value('selectHandleFaces', [a.face]);
+  const made = await bridgeAsync(page, 'makeHandle');
+  assert.equal(made.error, undefined, made.error);
+  await waitFrames(page, 3);
+  const g = await value('gizmoScreen');
+  assert.equal(g.rings.length, 3, 'three rings');
+  // The ring seen most face-on (the largest area on screen).
+  const area = (ring) => Math.abs(ring.reduce((acc, p, i) => { const q = ring[(i + 1) % ring.length]; return acc + (p.x - g.centre.x) * (q.y - g.centre.y) - (q.x - g.centre.x) * (p.y - g.centre.y); }, 0) / 2);
+  const areas = g.rings.map(area);
+  const axis = areas.indexOf(Math.max(...areas));
+  const ring = g.rings[axis];
+  // From 45 to 135 degrees round the ring (16 points a turn), in small steps along its chords;
+  // the ring at 0 degrees crosses the next axis's arrow, which a press there would take.
+  const path = [];
+  for (let i = 2; i < 6; ++i) path.push(...line(ring[i], { x: ring[i + 1].x - ring[i].x, y: ring[i + 1].y - ring[i].y }, 4));
+  await drag(ring[2], path);
+  const s = await scene();
+  assert.equal(s.partDrag.kind, 'handle');
+  const m = s.deformation.motions[0];
+  sameVec(m.translate, [0, 0, 0], 1e-9, 'a turn does not move the handle\'s centre');
+  const R = rotationOf(m.rotate);
+  const c = Math.cos(Math.PI / 2), sn = Math.sin(Math.PI / 2);
+  const want = [[[1, 0, 0], [0, c, -sn], [0, sn, c]], [[c, 0, sn], [0, 1, 0], [-sn, 0, c]], [[c, -sn, 0], [sn, c, 0], [0, 0, 1]]][axis];
+  const err = Math.max(...R.flatMap((row, i) => row.map((v, j) => Math.abs(v - want[i][j]))));
+  assert.ok(err < 0.07, `a quarter turn about axis ${axis}: rotate ${m.rotate.map((x) => x.toFixed(1))}, largest entry error ${err.toFixed(3)}`);
+  await bridge(page, 'undo');
+  sameVec((await scene()).deformation.motions[0].rotate, [0, 0, 0], 1e-9, 'one undo turns the handle back');
+  await value('setTool', 'fibers');
+});
+
 test('hovering a realized cover names the part under the mouse and what a press there does', async () => {
   await fresh(tubesPreset);
   // The station holds ramification points, whose glyphs a hover would find first: hide them.

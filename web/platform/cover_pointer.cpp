@@ -2,6 +2,9 @@
 
 #include <imgui.h>
 
+#include <cmath>
+#include <numbers>
+
 #include "core/realize/tube_path.h"
 #include "web/scene/handle_gizmo.h"
 
@@ -14,8 +17,11 @@ struct Press {
   glm::vec2 at{0.0f};
   float depth = 0;  // of the plane a dragged part moves in
   bool moved = false;
-  HandleGizmo gizmo;  // a handle's arrow dragged: the gizmo as pressed, and the arrow
+  HandleGizmo gizmo;  // a handle's arrow or ring dragged: the gizmo as pressed, and which
   int axis = -1;
+  int ring = -1;
+  float ring_angle = 0;  // the ring's angle under the pointer last seen (radians)
+  double turned = 0;     // the turn so far (radians), which may pass a whole turn
 };
 Press g_press;
 
@@ -25,7 +31,8 @@ ScreenProjection projection(App& app) {
 
 bool begin_press(App& app, SceneView& sv, float x, float y) {
   const SceneTool tool = sv.tool();
-  g_press = {{x, y}, 0, false, {}, -1};
+  g_press = Press{};
+  g_press.at = {x, y};
   if (tool == SceneTool::select_handles) {
     if (const auto g = handle_gizmo(sv))  // an arrow of the gizmo: move the handle along it
       if (const int axis = gizmo_axis_at(*g, projection(app), {x, y}); axis >= 0) {
@@ -33,6 +40,13 @@ bool begin_press(App& app, SceneView& sv, float x, float y) {
         sv.part_drag().begin_handle(sv.scene(), g->handle);
         return true;
       }
+    if (const auto g = handle_gizmo(sv))  // a ring: turn the handle about its axis
+      if (const int ring = gizmo_ring_at(*g, projection(app), {x, y}); ring >= 0)
+        if (const auto angle = gizmo_ring_angle(*g, projection(app), ring, {x, y})) {
+          g_press.gizmo = *g, g_press.ring = ring, g_press.ring_angle = *angle;
+          sv.part_drag().begin_handle(sv.scene(), g->handle);
+          return true;
+        }
     // Anywhere else off the panels: a click or a lasso.
     sv.stroke().begin(StrokeKind::lasso, {x, y}, app.unproject(x, y, kLassoDepth));
     return true;
@@ -115,7 +129,13 @@ bool cover_pointer(App& app, PointerPhase phase, PointerKind, float x, float y, 
   if (phase == PointerPhase::leave) return true;  // the canvas keeps the pointer captured
   if (phase == PointerPhase::move) {
     g_press.moved = g_press.moved || glm::length(glm::vec2(x, y) - g_press.at) > kClickSlop;
-    if (drag.active() && g_press.moved && drag.kind() == PartDragKind::handle) {
+    if (drag.active() && g_press.moved && g_press.ring >= 0) {
+      if (const auto angle = gizmo_ring_angle(g_press.gizmo, projection(app), g_press.ring, {x, y})) {
+        g_press.turned += std::remainder(*angle - g_press.ring_angle, 2 * std::numbers::pi);
+        g_press.ring_angle = *angle;
+        drag.aim_turn(g_press.ring, g_press.turned * 180 / std::numbers::pi);
+      }
+    } else if (drag.active() && g_press.moved && drag.kind() == PartDragKind::handle) {
       Vec3 d = Vec3::Zero();
       d[g_press.axis] = gizmo_offset(g_press.gizmo, projection(app), g_press.axis, g_press.at, {x, y});
       drag.aim(d);

@@ -2,6 +2,7 @@
 
 #include <functional>
 #include <map>
+#include <numbers>
 
 #include "core/common/error.h"
 #include "web/scene/handle_gizmo.h"
@@ -53,12 +54,17 @@ const std::map<std::string, Command>& table() {
          return json(part_faces(sv.scene().realization(), part, args.value("layer", -1), args.value("component", -1)));
        }},
       {"gizmoScreen", [](App& a, SceneView& sv, const json&) {
-         // The active handle's arrows on screen (x, y, z), or null when none is shown.
+         // The active handle's arrows and rings on screen (x, y, z), or null when none is shown.
          const auto g = handle_gizmo(sv);
          if (!g) return json(nullptr);
-         json tips = json::array();
-         for (int axis = 0; axis < 3; ++axis) tips.push_back(screen_json(a, g->tip(axis)));
-         return json{{"handle", g->handle}, {"length", g->length}, {"centre", screen_json(a, g->centre)}, {"tips", tips}};
+         json tips = json::array(), rings = json::array();
+         for (int axis = 0; axis < 3; ++axis) {
+           tips.push_back(screen_json(a, g->tip(axis)));
+           json ring = json::array();  // 16 points at growing angles (a positive turn)
+           for (int i = 0; i < 16; ++i) ring.push_back(screen_json(a, g->ring_point(axis, 2 * std::numbers::pi_v<float> * i / 16)));
+           rings.push_back(std::move(ring));
+         }
+         return json{{"handle", g->handle}, {"length", g->length}, {"centre", screen_json(a, g->centre)}, {"tips", tips}, {"rings", rings}};
        }},
       {"selectHandleFaces", [](App& a, SceneView& sv, const json& args) {
          const auto faces = args.at("faces").get<std::vector<int>>();

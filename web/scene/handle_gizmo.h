@@ -1,8 +1,10 @@
 #pragma once
 // The on-screen gizmo of the active deformation handle (no GL): with the "select handles"
 // tool and at least one handle, three arrows from the handle's centroid as drawn, along the
-// world's x, y and z; pressing an arrow and dragging translates the handle along that axis
-// by the pointer's motion projected onto the arrow on screen (PartDrag, kind handle).
+// world's x, y and z, and three rings round them. Pressing an arrow and dragging translates
+// the handle along that axis by the pointer's motion projected onto the arrow on screen;
+// pressing a ring and dragging turns it about that axis so that the ring's point under the
+// pointer follows the pointer round the centre (PartDrag, kind handle).
 #include <array>
 #include <functional>
 #include <optional>
@@ -22,6 +24,10 @@ struct HandleGizmo {
     t[axis] += length;
     return t;
   }
+  float ring_radius() const { return 0.75f * length; }
+  // The point at `angle` (radians) of the ring round `axis`, which turns positively (right
+  // hand) about the axis as the angle grows: from the next axis towards the one after it.
+  glm::vec3 ring_point(int axis, float angle) const;
 };
 
 // The gizmo shown, or nullopt (another tool, no handle).
@@ -34,5 +40,10 @@ int gizmo_axis_at(const HandleGizmo& g, const ScreenProjection& project, glm::ve
 // World units along `axis` for the pointer moved from `from` to `to`: the motion's component
 // along the arrow's screen direction, scaled by the arrow's length on screen.
 float gizmo_offset(const HandleGizmo& g, const ScreenProjection& project, int axis, glm::vec2 from, glm::vec2 to);
+// The ring (about 0 x, 1 y, 2 z) that passes within `slop` CSS pixels of `at` (the nearest), or -1.
+int gizmo_ring_at(const HandleGizmo& g, const ScreenProjection& project, glm::vec2 at, float slop = 6);
+// The angle (radians, in [0, 2 pi)) of the point of ring `axis` seen in the direction of `at`
+// from the gizmo's centre on screen, or nullopt when the ring is seen edge-on.
+std::optional<float> gizmo_ring_angle(const HandleGizmo& g, const ScreenProjection& project, int axis, glm::vec2 at);
 
 }  // namespace bcs::web

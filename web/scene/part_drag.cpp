@@ -1,6 +1,9 @@
 #include "web/scene/part_drag.h"
 
 #include <chrono>
+#include <numbers>
+
+#include <Eigen/Geometry>
 
 #include "core/common/error.h"
 #include "core/common/stopwatch.h"
@@ -12,6 +15,7 @@ void PartDrag::begin(Scene& scene, PartDragKind kind, int index, const LayerTran
   index_ = index;
   start_ = start;
   aim_ = Vec3::Zero(), aimed_ = false;
+  turn_deg_ = 0;
   figures_ = {};
   revision_ = scene.revision();
   scene.begin_gesture();
@@ -41,9 +45,13 @@ void PartDrag::begin_handle(Scene& scene, int handle) {
   begin(scene, PartDragKind::handle, handle, start);
 }
 
-bool PartDrag::move_to(SceneJobs& jobs, const Vec3& d, bool report) {
+bool PartDrag::move_to(SceneJobs& jobs, const Vec3& d, double turn_deg, bool report) {
   LayerTransform t = start_;
   for (int a = 0; a < 3; ++a) t.translate[a] += d[a];
+  if (turn_deg != 0) {  // a turn about a world axis, composed with the rotation it began with
+    const Eigen::Matrix3d turn(Eigen::AngleAxisd(turn_deg * std::numbers::pi / 180, Vec3::Unit(turn_axis_)));
+    t = layer_transform_of(turn * layer_rotation(t), Vec3(t.translate[0], t.translate[1], t.translate[2]), t.scale);
+  }
   const PartDragKind kind = kind_;
   const int i = index_;
   return jobs.run(
@@ -61,7 +69,7 @@ bool PartDrag::update(SceneJobs& jobs, const std::function<void()>& upload) {
   const auto t0 = std::chrono::steady_clock::now();
   // A refused place leaves the part where it is, silently: the pointer moves on. Only the
   // release reports.
-  if (!move_to(jobs, aim_, false)) return false;
+  if (!move_to(jobs, aim_, turn_deg_, false)) return false;
   upload();
   const double ms = ms_since(t0);
   ++figures_.moves;
@@ -74,9 +82,9 @@ bool PartDrag::update(SceneJobs& jobs, const std::function<void()>& upload) {
 bool PartDrag::end(Scene& scene, SceneJobs& jobs, bool cancel) {
   if (!active()) return false;
   if (cancel) {
-    if (scene.revision() != revision_) move_to(jobs, Vec3::Zero(), true);
+    if (scene.revision() != revision_) move_to(jobs, Vec3::Zero(), 0, true);
   }
-  else if (aimed_) move_to(jobs, aim_, true);
+  else if (aimed_) move_to(jobs, aim_, turn_deg_, true);
   index_ = -1;
   aimed_ = false;
   scene.end_gesture();

@@ -1,8 +1,9 @@
 #pragma once
 // Dragging a part of the realized cover: a docking station (tubes) or a layer (stacked,
 // laplacian, tubes) follows the pointer in the plane through where it was grabbed, parallel
-// to the screen; a deformation handle follows a gizmo arrow along its axis. The caller turns
-// each pointer position into a world offset from where the drag began (aim); update() makes
+// to the screen; a deformation handle follows a gizmo arrow along its axis, or turns about a
+// world axis with a gizmo ring. The caller turns each pointer position into a world offset
+// (aim) or a turn (aim_turn) from where the drag began; update() makes
 // at most one edit per frame (Scene::move_station, Scene::set_layer_transform: a
 // re-placement, nothing rebuilt; Scene::set_handle_motion: a back-substitution) and times
 // it with its upload.
@@ -39,6 +40,9 @@ class PartDrag {
   PartDragKind kind() const { return kind_; }
   int index() const { return index_; }  // the component or the layer
   void aim(const Vec3& offset) { aim_ = offset, aimed_ = true; }
+  // A handle: turned by `degrees` about the world axis `axis` (0 x, 1 y, 2 z) through its
+  // centre, after its rotation when the drag began.
+  void aim_turn(int axis, double degrees) { turn_axis_ = axis, turn_deg_ = degrees, aimed_ = true; }
   // Once per frame: moves the part by the latest aim; `upload` (the GPU sync) is timed with
   // the edit. Returns whether the scene changed.
   bool update(SceneJobs& jobs, const std::function<void()>& upload);
@@ -48,12 +52,14 @@ class PartDrag {
   const PartMoveFigures& figures() const { return figures_; }
 
  private:
-  bool move_to(SceneJobs& jobs, const Vec3& offset, bool report);
+  bool move_to(SceneJobs& jobs, const Vec3& offset, double turn_deg, bool report);
   PartDragKind kind_ = PartDragKind::station;
   int index_ = -1;
   void begin(Scene& scene, PartDragKind kind, int index, const LayerTransform& start);
   LayerTransform start_;  // the placement (a handle: its motion) when the drag began
   Vec3 aim_{0, 0, 0};
+  int turn_axis_ = 2;
+  double turn_deg_ = 0;
   bool aimed_ = false;
   int revision_ = 0;
   PartMoveFigures figures_;

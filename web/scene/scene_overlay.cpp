@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <cmath>
 #include <cstdlib>
+#include <numbers>
 
 #include "core/cover/edit_cut_graph.h"
 #include "core/field/rosy_field.h"
@@ -205,11 +206,15 @@ void cover_tool_glyphs(const SceneView& sv, std::vector<OverlayBatch>& layers, O
     OverlayBatch& b = layers[cf / c.base_faces];
     for (int k = 0; k < 3; ++k) line(b, to_glm(at[tri[k]]), to_glm(at[tri[(k + 1) % 3]]), kSelected);
   }
-  if (const auto g = handle_gizmo(sv)) {  // the active handle's arrows: x, y, z
+  if (const auto g = handle_gizmo(sv)) {  // the active handle's arrows and rings: x, y, z
     const glm::vec4 axis_colour[3] = {{0.84f, 0.19f, 0.15f, 1}, {0.20f, 0.66f, 0.22f, 1}, {0.18f, 0.40f, 0.90f, 1}};
     for (int a = 0; a < 3; ++a) {
       line(world, g->centre, g->tip(a), axis_colour[a]);
       world.points.push_back({g->tip(a), axis_colour[a], 11});
+      constexpr int kSegments = 64;  // the ring that turns the handle about this axis
+      for (int i = 0; i < kSegments; ++i)
+        line(world, g->ring_point(a, 2 * std::numbers::pi_v<float> * i / kSegments),
+             g->ring_point(a, 2 * std::numbers::pi_v<float> * (i + 1) / kSegments), axis_colour[a]);
     }
     world.points.push_back({g->centre, kSelected, 8});
   }

@@ -18,7 +18,7 @@ const char* tool_hint(SceneTool t) {
     case SceneTool::move_layers: return "Drag a layer to move it (tubes: a station too).";
     case SceneTool::reroute_tube: return "Press on a tube and draw its new path.";
     case SceneTool::select_handles:
-      return "Click triangles to select them, or drag a lasso round them; drag a handle's arrows to move it.";
+      return "Click triangles to select them, or drag a lasso round them; drag a handle's arrows to move it, its rings to turn it.";
     default: return "Drag a docking station to move it (tubes).";
   }
 }
