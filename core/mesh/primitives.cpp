@@ -6,6 +6,7 @@
 #include <string>
 
 #include "core/common/error.h"
+#include "core/common/quoted.h"
 #include "core/mesh/catmull_clark.h"
 
 namespace bcs {
@@ -184,7 +185,7 @@ TriangleSoup make_primitive(const std::string& name, int target_faces) {
     return make_genus_surface(name[5] - '0', target_faces);
   std::string list;
   for (const auto& n : primitive_names()) list += (list.empty() ? "" : ", ") + n;
-  throw Error("unknown primitive '" + name + "': choose one of " + list);
+  throw Error("unknown primitive " + quoted(name) + ": choose one of " + list);
 }
 
 }  // namespace bcs

@@ -10,14 +10,17 @@ const status = document.getElementById('status');
 const box = document.getElementById('message');
 const text = document.getElementById('message-text');
 const actions = document.getElementById('message-actions');
+const live = document.getElementById('message-live');
 
 // One message at a time, until the next successful edit (the app calls hideMessage) or until
 // dismissed. `repair` ({label, run}) adds a button that runs the repair the message names;
 // `note` shows it as information rather than an error. The same text again (a caller
-// repeating the app's own refusal) keeps the button the app offered.
+// repeating the app's own refusal) keeps the button the app offered. The text also goes to
+// the live region #message-live, which screen readers announce.
 function showMessage(message, { repair = null, note = false } = {}) {
   if (!box.hidden && text.textContent === message && !repair) return;
   text.textContent = message;
+  live.textContent = message;
   box.classList.toggle('note', note);
   actions.replaceChildren();
   if (repair) {
@@ -32,6 +35,7 @@ function showMessage(message, { repair = null, note = false } = {}) {
 }
 function hideMessage() {
   box.hidden = true;
+  live.textContent = '';
   actions.replaceChildren();
 }
 document.getElementById('message-close').addEventListener('click', hideMessage);

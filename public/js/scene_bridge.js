@@ -192,8 +192,8 @@ export function sceneMethods(call, getApp, waitFrames) {
     // Opens the scene of a ?scene= value; a broken one throws one line (the scene is kept).
     openSceneParam: async (value) => {
       let text;
-      try { text = fromBase64url(value); } catch (e) { throw new Error(`the scene in this link is broken (${e.message}): showing the default scene`); }
-      try { return await loadSceneJson(text); } catch (e) { throw new Error(`the scene in this link is broken (${e.message}): showing the default scene`); }
+      try { text = fromBase64url(value); } catch (e) { throw new Error(`the scene in this link is broken (${e.message}): keeping the scene shown`); }
+      try { return await loadSceneJson(text); } catch (e) { throw new Error(`the scene in this link is broken (${e.message}): keeping the scene shown`); }
     },
     coverGlb: () => new Uint8Array(getApp().sceneCoverGlb()),
     // 'as-shown' (default: the positions on screen, the realization's) or 'exact' (colocated).

@@ -88,6 +88,18 @@ export function setupScenePage(bcs, showMessage, params, { controls = true, firs
     else openFile(file);
   });
 
+  // A ?scene= value opened as the page opens its own link: a broken one is shown in the
+  // message area and the scene shown is kept. Resolves with true when it opened.
+  bcs.openSceneLink = async (value) => {
+    try {
+      await bcs.openSceneParam(value);
+      return true;
+    } catch (e) {
+      showMessage(e.message);
+      return false;
+    }
+  };
+
   // The scene is computed after the app's first frame (a surface on screen first), while
   // `ready` waits for its frames; those frames then already show it.
   bcs.sceneReady = bcs.started.then(async () => {
@@ -101,9 +113,7 @@ export function setupScenePage(bcs, showMessage, params, { controls = true, firs
     if (!opened) bcs.showScene(true);
     const shownAt = bcs.state().frames;
     const s = params.get('scene');
-    if (s !== null) {
-      try { await bcs.openSceneParam(s); } catch (e) { showMessage(e.message); }
-    }
+    if (s !== null) await bcs.openSceneLink(s);
     await bcs.ready;
     if (bcs.state().frames <= shownAt || s !== null) await bcs.waitFrames(1);
     performance.mark('bcs-scene-shown');  // for the benchmarks: the explorer's scene is drawn

@@ -85,3 +85,17 @@ TEST(Primitives, UnknownNameListsTheValidOnes) {
   EXPECT_THROW(make_genus_surface(1, 1000), Error);
   EXPECT_THROW(make_primitive("torus", 3), Error);
 }
+
+// A scene link can name any primitive (found through the page: a 2-million-character name
+// made a 2-million-character message); the name is quoted short, on one line.
+TEST(Primitives, AnUnknownNameIsQuotedShortInOneLine) {
+  try {
+    make_primitive(std::string(2'000'000, 'x') + "\n", 1000);
+    FAIL();
+  } catch (const Error& e) {
+    const std::string msg = e.what();
+    EXPECT_LT(msg.size(), 200u) << msg.substr(0, 200);
+    EXPECT_EQ(msg.find('\n'), std::string::npos);
+    EXPECT_NE(msg.find("unknown primitive 'xxxx"), std::string::npos) << msg;
+  }
+}

@@ -12,6 +12,7 @@
 #include "core/common/error.h"
 #include "imgui_internal.h"
 #include "web/platform/builtin_meshes.h"
+#include "web/platform/memory_facts.h"
 #include "web/platform/page_hooks.h"
 #include "web/platform/scene_commands.h"
 #include "web/platform/ui_items.h"
@@ -358,6 +359,7 @@ nlohmann::json App::state() const {
         {"floatRenderTargets", gl_.float_render_targets()},
         {"floatBlending", gl_.float_blending()}}},
       {"lic", lic_.facts(scene_n())},
+      {"memory", memory_facts()},
       {"scene", scene_state_json(scene())},
       {"error", last_error_},
   };

@@ -1,6 +1,7 @@
 #include "web/platform/builtin_meshes.h"
 
 #include "core/common/error.h"
+#include "core/common/quoted.h"
 #include "core/mesh/primitives.h"
 
 namespace bcs::web {
@@ -18,7 +19,7 @@ TriangleSoup make_builtin_mesh(const std::string& name, int target_faces) {
   if (name == "icosphere") return make_icosphere(target_faces);
   std::string known;
   for (const auto& n : builtin_mesh_names()) known += (known.empty() ? "" : ", ") + n;
-  throw Error("there is no built-in mesh called '" + name + "': choose one of " + known);
+  throw Error("there is no built-in mesh called " + quoted(name) + ": choose one of " + known);
 }
 
 }  // namespace bcs::web

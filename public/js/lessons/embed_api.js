@@ -2,8 +2,9 @@
 // events to the host (bcs:ready, bcs:step-shown, bcs:step-completed, bcs:lesson-completed,
 // bcs:error) and commands from it (bcs:goto {lesson, step}, bcs:set-scene {scene}). With
 // ?origin=ORIGIN only that origin may command, and events go only to it. Every command is
-// checked before it acts; a refused one is answered with bcs:error.
-import { checkStepScene, resolveScene, DEFAULT_SCENE, oneLine } from './step_scene.js';
+// checked before it acts; a refused one is answered with bcs:error and shown on the page
+// (showMessage: the message area and its live region), so the student sees why too.
+import { checkStepScene, resolveScene, DEFAULT_SCENE, oneLine, quoted } from './step_scene.js';
 import { applyScene } from './apply_scene.js';
 
 function originParam(params) {
@@ -17,10 +18,15 @@ function originParam(params) {
   }
 }
 
-export function setupEmbed({ runner, bcs, params, reducedMotion }) {
+export function setupEmbed({ runner, bcs, params, reducedMotion, showMessage = () => {} }) {
   const parent = window.parent !== window ? window.parent : null;
   const origin = originParam(params);
   const post = (type, detail = {}) => parent?.postMessage({ type, ...detail }, origin ?? '*');
+  const refuse = (command, message) => {
+    const text = oneLine(message);
+    post('bcs:error', { command, message: text });
+    showMessage(text);
+  };
 
   runner.on('step-completed', (d) => post('bcs:step-completed', d));
   runner.on('lesson-completed', (d) => post('bcs:lesson-completed', d));
@@ -47,11 +53,11 @@ export function setupEmbed({ runner, bcs, params, reducedMotion }) {
     const m = e.data;
     if (!m || typeof m !== 'object' || typeof m.type !== 'string' || !m.type.startsWith('bcs:')) return;
     const run = commands[m.type];
-    if (!run) { post('bcs:error', { command: m.type, message: oneLine(`unknown command ${m.type}: use ${Object.keys(commands).join(', ')}`) }); return; }
+    if (!run) { refuse(m.type, `unknown command ${quoted(m.type)}: use ${Object.keys(commands).join(', ')}`); return; }
     try {
       await run(m);
     } catch (err) {
-      post('bcs:error', { command: m.type, message: oneLine(err?.message ?? err) });
+      refuse(m.type, err?.message ?? err);
     }
   });
   return { ready: (detail) => post('bcs:ready', detail) };

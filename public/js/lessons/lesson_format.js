@@ -8,7 +8,7 @@
 // DOMPurify before showing it (dom.js).
 import { MarkdownIt, markdownItFrontMatter, markdownItKatex, parseDocument, LineCounter } from '../../vendor/lesson_libs.js';
 import { compileExpression, ExpressionError } from './expressions.js';
-import { checkStepScene, resolveScene, SceneError, DEFAULT_SCENE, oneLine } from './step_scene.js';
+import { checkStepScene, resolveScene, SceneError, DEFAULT_SCENE, oneLine, quoted } from './step_scene.js';
 import { FACTS } from './lesson_facts.js';
 
 export class LessonError extends Error {
@@ -32,7 +32,7 @@ export const SOLUTION_METHODS = ['setN', 'smoothest', 'prescribed', 'addPair', '
   'setRealization', 'setLayerTransform', 'resetLayerTransforms', 'setConstructionStep', 'setTool', 'editCutGraph',
   'clearCutEdits', 'setSceneOverlay', 'setLic', 'setCamera', 'resetCamera', 'fiberAt', 'clearFiber', 'setAnimation', 'setAnimationT', 'traceLoop'];
 
-const ID = /^[a-z0-9][a-z0-9-]*$/;
+const ID = /^[a-z0-9][a-z0-9-]{0,63}$/;  // at most 64 characters: ids go into links and messages
 
 function markdown() {
   const md = new MarkdownIt({ html: false, linkify: false, typographer: false });
@@ -96,12 +96,12 @@ function checkHeader(file, header, lineOf) {
     if (!ok) throw new LessonError(file, lineOf([key]), `header '${key}' must be a ${type === 'list' ? 'list' : type === 'map' ? 'map of scene keys' : type}`);
   }
   for (const key of Object.keys(header))
-    if (!HEADER_KEYS[key]) throw new LessonError(file, lineOf([key]), `unknown header key '${key}': use ${Object.keys(HEADER_KEYS).join(', ')}`);
-  if (!ID.test(header.id)) throw new LessonError(file, lineOf(['id']), `id '${header.id}' must be lower-case letters, digits and dashes`);
+    if (!HEADER_KEYS[key]) throw new LessonError(file, lineOf([key]), `unknown header key ${quoted(key)}: use ${Object.keys(HEADER_KEYS).join(', ')}`);
+  if (!ID.test(header.id)) throw new LessonError(file, lineOf(['id']), `id ${quoted(header.id)} must be lower-case letters, digits and dashes (at most 64)`);
   if (!(header.minutes > 0)) throw new LessonError(file, lineOf(['minutes']), 'minutes must be a positive number');
-  if (!/^[a-z]{2}(-[A-Z]{2})?$/.test(header.language)) throw new LessonError(file, lineOf(['language']), `language '${header.language}' must be a code such as en or pt-BR`);
+  if (!/^[a-z]{2}(-[A-Z]{2})?$/.test(header.language)) throw new LessonError(file, lineOf(['language']), `language ${quoted(header.language)} must be a code such as en or pt-BR`);
   for (const p of header.prerequisites ?? [])
-    if (typeof p !== 'string' || !ID.test(p)) throw new LessonError(file, lineOf(['prerequisites']), `prerequisite '${p}' is not a lesson id`);
+    if (typeof p !== 'string' || !ID.test(p)) throw new LessonError(file, lineOf(['prerequisites']), `prerequisite ${quoted(p)} is not a lesson id`);
 }
 
 // A scene block checked; an error names the line of the key that is wrong (lineOf and the
@@ -126,7 +126,7 @@ function unknownKeys(file, obj, allowed, lineOf, what) {
 }
 
 function taskId(file, t, lineOf, ids, kind) {
-  if (typeof t.id !== 'string' || !ID.test(t.id)) throw new LessonError(file, lineOf(['id']), `a ${kind} task needs an id of lower-case letters, digits and dashes`);
+  if (typeof t.id !== 'string' || !ID.test(t.id)) throw new LessonError(file, lineOf(['id']), `a ${kind} task needs an id of lower-case letters, digits and dashes (at most 64)`);
   if (ids.has(t.id)) throw new LessonError(file, lineOf(['id']), `task id '${t.id}' is used twice in this lesson`);
   ids.add(t.id);
 }

@@ -13,7 +13,7 @@ import { renderList } from './lesson_list.js';
 import { renderSummary } from './summary_view.js';
 import { describeScene } from './scene_description.js';
 import { setupEmbed } from './embed_api.js';
-import { sceneJson } from './step_scene.js';
+import { sceneJson, quoted } from './step_scene.js';
 import { createGlossary } from './glossary.js';
 
 function assignmentOf(params) {
@@ -90,7 +90,7 @@ class LessonPage {
     this.assignment = assignmentOf(params);
     this.runner = new LessonRunner({ bcs, catalogue, store: this.store, assignment: this.assignment, reducedMotion: this.reducedMotion });
     this.glossary = createGlossary(catalogue.glossary);
-    this.embedApi = setupEmbed({ runner: this.runner, bcs, params, reducedMotion: this.reducedMotion });
+    this.embedApi = setupEmbed({ runner: this.runner, bcs, params, reducedMotion: this.reducedMotion, showMessage });
     this.view = null;
     this.lastUpdate = 0;
     this.pending = false;
@@ -122,13 +122,13 @@ class LessonPage {
     setTimeout(() => requestAnimationFrame(() => this.update()), wait);
   }
 
-  // Runs one edit of the page's controls; a failure is shown and announced, never thrown.
+  // Runs one edit of the page's controls; a failure is shown (and so announced: the page's
+  // messages go to its live region, main.js), never thrown.
   async act(fn) {
     try {
       await fn();
     } catch (e) {
       this.showMessage(t('controls.error', { error: e.message }));
-      this.announce(t('controls.error', { error: e.message }));
     }
     await this.bcs.waitFrames(1);
     this.update();
@@ -170,7 +170,7 @@ class LessonPage {
   openList() {
     renderList(this.ui.list, this.runner, {
       open: (id) => this.openLesson(id, this.store.lesson(id)?.step ?? 0),
-      openFile: (file) => this.openFile(file),
+      openFile: (file) => this.openFile(file).catch(() => {}),  // openLesson has shown why
       isCustom: (id) => this.catalogue.entries.some((e) => e.id === id && e.custom),
       embed: this.embed,
       openSummary: () => this.openSummary(),
@@ -315,7 +315,7 @@ class LessonPage {
     if (!this.assignment && !link && last && entry(last.lesson)?.lesson) return last;
     if (!this.assignment && !link && entry(this.catalogue.entries[0]?.id)?.lesson) return { lesson: this.catalogue.entries[0].id, step: 0 };
     const ok = this.runner.lessons();
-    if (link) this.showMessage(`there is no lesson '${link.lesson}' here: showing ${ok[0]?.title ?? 'the list'}`);
+    if (link) this.showMessage(`there is no lesson ${quoted(link.lesson)} here: showing ${ok[0]?.title ?? 'the list'}`);
     if (this.assignment) {
       const open = ok.find((l) => !l.completed) ?? ok[0];
       return open ? { lesson: open.id, step: last?.lesson === open.id ? last.step : (this.store.lesson(open.id)?.step ?? 0) } : null;

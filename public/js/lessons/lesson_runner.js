@@ -3,7 +3,7 @@
 // do-task predicates over state(), solutions, step and lesson completion, the assignment
 // summary. No DOM: the page (lesson_page.js) renders what it reports through on().
 import { applyScene, stepIndex } from './apply_scene.js';
-import { resolveScene } from './step_scene.js';
+import { resolveScene, quoted } from './step_scene.js';
 
 // A typed answer as a number: "3", "-1/2", "0.5", with a Unicode minus allowed.
 export function parseNumber(value) {
@@ -66,7 +66,7 @@ export class LessonRunner {
 
   find(id) {
     const e = this.catalogue.entries.find((x) => x.id === id && (x.lesson || x.error));
-    if (!e) throw new Error(`there is no lesson '${id}': the lessons are ${this.catalogue.entries.filter((x) => x.lesson).map((x) => x.id).join(', ')}`);
+    if (!e) throw new Error(`there is no lesson ${quoted(id)}: the lessons are ${this.catalogue.entries.filter((x) => x.lesson).map((x) => x.id).join(', ')}`);
     if (!e.lesson) throw new Error(e.error);
     return e;
   }
@@ -74,9 +74,9 @@ export class LessonRunner {
   currentTask(id, kind) {
     if (!this.lesson) throw new Error('no lesson is open: call openLesson(id, step) first');
     const task = this.lesson.tasks.find((x) => x.id === id);
-    if (!task) throw new Error(`lesson ${this.lesson.id} has no task '${id}'`);
-    if (task.step !== this.open.step) throw new Error(`task '${id}' is on step ${task.step + 1}, not on the step shown (${this.open.step + 1})`);
-    if (kind && task.kind !== kind) throw new Error(`task '${id}' is a ${task.kind} task`);
+    if (!task) throw new Error(`lesson ${this.lesson.id} has no task ${quoted(id)}`);
+    if (task.step !== this.open.step) throw new Error(`task ${quoted(id)} is on step ${task.step + 1}, not on the step shown (${this.open.step + 1})`);
+    if (kind && task.kind !== kind) throw new Error(`task ${quoted(id)} is a ${task.kind} task`);
     return task;
   }
 
@@ -107,12 +107,25 @@ export class LessonRunner {
     const e = this.find(id);
     const n = e.lesson.steps.length;
     if (!Number.isInteger(index) || index < 0 || index >= n) throw new Error(`lesson ${id} has steps 1 to ${n} (openLesson takes 0 to ${n - 1}), not ${index}`);
+    const before = this.open;
     this.open = { entry: e, step: index };
+    this.emit('step', { lesson: id, step: index });
+    try {
+      await this.show();
+    } catch (err) {
+      // The step's scene was refused (a custom lesson's, a host's goto): back to the step
+      // that was open, with its scene, so the student loses nothing; the caller shows why.
+      this.open = before;
+      if (before) {
+        this.emit('step', { lesson: before.entry.id, step: before.step });
+        await this.show().catch(() => {});
+        this.emit('shown', { lesson: before.entry.id, step: before.step });
+      }
+      throw err;
+    }
     this.store.updateLesson(id, (r) => { r.step = index; r.startedAt ??= this.now(); });
     if (this.assignment?.ids.includes(id)) this.store.updateAssignment(this.assignment.key, (a) => { a.startedAt ??= this.now(); });
     this.store.setLast({ lesson: id, step: index });
-    this.emit('step', { lesson: id, step: index });
-    await this.show();
     this.checkTasks();
     this.emit('shown', { lesson: id, step: index });
     return this.lessonState();

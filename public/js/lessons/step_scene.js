@@ -8,6 +8,14 @@
 
 // A message is one line for a person: line breaks in a value it quotes become spaces.
 export const oneLine = (text) => String(text).replace(/\s*[\r\n\u2028\u2029]+\s*/g, ' ');
+// A value from a lesson file or a host quoted in a message: in single quotes, at most `max`
+// characters (then "..."), control characters as spaces, as core/common/quoted.h quotes
+// (a host can send a million-character lesson id; the message stays a short line).
+export const quoted = (value, max = 40) => {
+  const text = String(value);
+  // eslint-disable-next-line no-control-regex
+  return `'${text.slice(0, max).replace(/[\u0000-\u001f\u007f\u2028\u2029]/g, ' ')}${text.length > max ? "...'" : "'"}`;
+};
 
 export class SceneError extends Error {
   constructor(message, key) { super(oneLine(message)); this.key = key; }
@@ -44,13 +52,13 @@ const isInt = (v) => Number.isInteger(v);
 const isNum = (v) => typeof v === 'number' && Number.isFinite(v);
 const isObj = (v) => v !== null && typeof v === 'object' && !Array.isArray(v);
 const oneOf = (key, v, options) => {
-  if (!options.includes(v)) throw new SceneError(`scene ${key} must be one of ${options.join(', ')}, got ${JSON.stringify(v)}`, key);
+  if (!options.includes(v)) throw new SceneError(`scene ${key} must be one of ${options.join(', ')}, got ${quoted(JSON.stringify(v))}`, key);
   return v;
 };
 const only = (key, obj, allowed) => {
   if (!isObj(obj)) throw new SceneError(`scene ${key} must be a map of ${allowed.join(', ')}`, key);
   for (const k of Object.keys(obj))
-    if (!allowed.includes(k)) throw new SceneError(`scene ${key} has no '${k}': use ${allowed.join(', ')}`, key);
+    if (!allowed.includes(k)) throw new SceneError(`scene ${key} has no ${quoted(k)}: use ${allowed.join(', ')}`, key);
   return obj;
 };
 const triple = (key, v) => {
@@ -63,7 +71,7 @@ const CHECKS = {
   surface: (v) => {
     if (typeof v !== 'string') throw new SceneError('scene surface must be a name such as torus, icosphere, genus2 or sample:FILE', 'surface');
     if (v.startsWith('sample:')) {
-      if (!/^sample:[A-Za-z0-9_.-]+$/.test(v)) throw new SceneError(`scene surface ${v}: a sample is sample:FILE with a file name from public/samples`, 'surface');
+      if (!/^sample:[A-Za-z0-9_.-]+$/.test(v)) throw new SceneError(`scene surface ${quoted(v)}: a sample is sample:FILE with a file name from public/samples`, 'surface');
       return v;
     }
     return oneOf('surface', v, PRIMITIVES);
@@ -185,7 +193,7 @@ export function checkStepScene(block) {
   const out = {};
   for (const [key, value] of Object.entries(block)) {
     const check = CHECKS[key];
-    if (!check) throw new SceneError(`unknown scene key '${key}': use ${SCENE_KEYS.join(', ')}`, key);
+    if (!check) throw new SceneError(`unknown scene key ${quoted(key)}: use ${SCENE_KEYS.join(', ')}`, key);
     out[key] = check(value);
   }
   if (out.surface && out.faces === undefined && !out.surface.startsWith('sample:')) out.faces = PRIMITIVE_FACES[out.surface] ?? 2000;
