@@ -26,8 +26,10 @@ function compileEarly(appUrl) {
 // the app's messages: an error, with `repair` ({label, run}) when a repair fixes it, or a
 // `note` saying what an edit did; hideMessage() is called when an edit succeeds (a message
 // lives until then or until dismissed).
-export function startApp({ canvas, showMessage = (text) => console.error(text), hideMessage = () => {},
+export function startApp({ canvas, showMessage: show = (text) => console.error(text), hideMessage = () => {},
                            appUrl = new URL('../app.js', import.meta.url).href, options = {} }) {
+  let lastMessage = null;  // the last one the app showed (the context-loss note goes when restored)
+  const showMessage = (text, how) => { lastMessage = text; show(text, how); };
   let app = null;
   let frames = 0;
   let waiters = [];
@@ -99,9 +101,18 @@ export function startApp({ canvas, showMessage = (text) => console.error(text), 
     });
     performance.mark('bcs-app-started');  // the wasm compiled, main() ran (the App exists)
     call('meshes');  // throws when the app could not create its WebGL2 view (state() would make the scene)
+    // A lost WebGL context (a GPU reset, too many contexts) is restored by the browser when
+    // it can (preventDefault asks for that); the app then makes its GPU resources again from
+    // the scene it kept, so the student loses nothing (state().gl.lost, .restores).
+    const lostNote = 'The 3D view lost its graphics context (the GPU was reset or is busy): it comes back by itself when the browser restores it.';
     canvas.addEventListener('webglcontextlost', (e) => {
       e.preventDefault();
-      showMessage('The 3D view lost its graphics context (the GPU was reset or is out of memory): reload the page.');
+      call('graphicsLost');
+      showMessage(lostNote, { note: true });
+    });
+    canvas.addEventListener('webglcontextrestored', () => {
+      call('graphicsRestored');
+      if (lastMessage === lostNote) hideMessage();
     });
     const textEntry = attachTextEntry(canvas, app, call);
     frameListeners.add(textEntry.sync);

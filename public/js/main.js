@@ -5,6 +5,8 @@
 import { startApp } from './bridge.js';
 import { setupScenePage } from './scene_page.js';
 import { LESSON_MODULES, LESSON_INDEX } from './lessons/lesson_modules.js';
+import { createAutosave } from './autosave.js';
+import { forgetSaved } from './saved_state.js';
 
 const status = document.getElementById('status');
 const box = document.getElementById('message');
@@ -61,8 +63,20 @@ document.body.classList.toggle('explorer-mode', explorer);
 // that scene first, not the default one the lesson would replace at once (two builds, and the
 // frames of the first, before the step shows).
 let giveFirstScene = () => {};
-const firstScene = lessonLoad ? new Promise((resolve) => { giveFirstScene = resolve; }) : null;
+// The explorer's scene is saved as it changes and opened again on the next visit, unless
+// the link names one (public/js/autosave.js); a lesson's scene is its step's.
+const autosave = explorer && params.get('shell') !== '1' ? createAutosave(bcs, { notice: document.getElementById('storage-notice') }) : null;
+const firstScene = lessonLoad ? new Promise((resolve) => { giveFirstScene = resolve; })
+  : autosave && !params.has('scene') ? Promise.resolve(autosave.savedScene()) : null;
 setupScenePage(bcs, showMessage, params, { controls: explorer, firstScene });
+if (autosave) bcs.sceneReady.then(() => autosave.start(), () => {});
+// "Reset saved work": forget the saved scene and lesson progress, and open the page afresh.
+document.getElementById('reset-saved').addEventListener('click', () => {
+  forgetSaved();
+  const url = new URL(location.pathname, location.href);
+  if (explorer) url.searchParams.set('explore', '1');
+  location.assign(url.href);
+});
 if (lessonLoad) {
   bcs.lessonsReady = lessonLoad.then((lessonPage) => (lessonPage instanceof Error ? Promise.reject(lessonPage) : lessonPage.start(bcs, showMessage, giveFirstScene)))
     .catch((e) => { giveFirstScene(null); showMessage(`the lessons could not start: ${e.message}`); throw e; });

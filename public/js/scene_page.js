@@ -108,7 +108,7 @@ export function setupScenePage(bcs, showMessage, params, { controls = true, firs
     const first = firstScene ? await firstScene : null;
     let opened = false;
     if (first) {
-      try { await bcs.loadSceneJson(first); opened = true; } catch { /* the lesson page says what is wrong */ }
+      try { await bcs.loadSceneJson(first); opened = true; } catch { /* the app showed why (a lesson step's or a saved scene) */ }
     }
     if (!opened) bcs.showScene(true);
     const shownAt = bcs.state().frames;

@@ -354,7 +354,9 @@ nlohmann::json App::state() const {
        {{"width", s.width}, {"height", s.height}, {"cssWidth", s.css_width}, {"cssHeight", s.css_height},
         {"pixelRatio", s.pixel_ratio}}},
       {"gl",
-       {{"version", gl_.version()},
+       {{"lost", graphics_lost_},
+        {"restores", restores_},
+        {"version", gl_.version()},
         {"renderer", gl_.renderer()},
         {"floatRenderTargets", gl_.float_render_targets()},
         {"floatBlending", gl_.float_blending()}}},
@@ -375,7 +377,26 @@ void App::apply(const ViewPanelEdits& e) {
   if (e.reset_camera || e.up_changed) reset_camera();
 }
 
+void App::graphics_lost() { graphics_lost_ = true; }
+
+void App::graphics_restored() {
+  gl_.restored();
+  ui_.graphics_restored();
+  opaque_ = OpaquePass();
+  peel_ = PeelPass(gl_.float_render_targets(), gl_.float_blending());
+  blend_ = BlendPass();
+  pick_ = PickPass();
+  overlay_ = OverlayPass();
+  lic_.graphics_lost();
+  gpu_mesh_ = std::make_unique<GpuMesh>(mesh_);
+  if (scene_) scene_->graphics_lost();
+  graphics_lost_ = false;
+  ++restores_;
+  request_frames(3);
+}
+
 void App::tick(double time_ms) {
+  if (graphics_lost_) return;  // frames asked for meanwhile are drawn once restored
   const CanvasSize before = gl_.size();
   if (!(gl_.sync_size() == before)) request_frames(2);
   if (pending_frames_ <= 0) return;

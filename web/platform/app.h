@@ -92,6 +92,12 @@ class App {
   void type_text(const std::string& utf8);
   // Shows `message` on the page and keeps it as state().error.
   void report_error(const std::string& message);
+  // The browser took the WebGL context away (a GPU reset, too many contexts, a test's
+  // WEBGL_lose_context): nothing is drawn until graphics_restored(), which makes every GPU
+  // resource again from what the app keeps (the scene, camera, view and LIC settings).
+  // state().gl.lost and .restores report it.
+  void graphics_lost();
+  void graphics_restored();
 
   ViewOptions& options() { return options_; }
   OrbitCamera& camera() { return camera_; }
@@ -145,6 +151,8 @@ class App {
 
   int frames_ = 0;
   int pending_frames_ = 0;
+  bool graphics_lost_ = false;
+  int restores_ = 0;
   std::string last_error_;
 };
 

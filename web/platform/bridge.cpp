@@ -144,6 +144,9 @@ const std::map<std::string, Command>& commands() {
          a.request_frames(2);
          return facts;
        }},
+      // The page's webglcontextlost / webglcontextrestored handlers (public/js/bridge.js).
+      {"graphicsLost", [](App& a, const json&) { a.graphics_lost(); return json(true); }},
+      {"graphicsRestored", [](App& a, const json&) { a.graphics_restored(); return json(true); }},
       {"requestFrames",
        [](App& a, const json& args) {
          a.request_frames(std::max(1, args.value("n", 1)));

@@ -28,15 +28,24 @@ GlContext::GlContext(const char* canvas_selector) : selector_(canvas_selector) {
                 "hardware acceleration");
   handle_ = static_cast<int>(h);
   emscripten_webgl_make_context_current(h);
-  // The page may turn float targets off (bcsOptions.floatTargets = false) to try the fallback.
-  if (page_option("floatTargets", true)) {
-    float_targets_ = emscripten_webgl_enable_extension(h, "EXT_color_buffer_float");
-    float_blend_ = emscripten_webgl_enable_extension(h, "EXT_float_blend");
-  }
+  enable_extensions();
   auto str = [](GLenum e) { const auto* s = reinterpret_cast<const char*>(glGetString(e)); return std::string(s ? s : ""); };
   renderer_ = str(GL_RENDERER);
   version_ = str(GL_VERSION);
   sync_size();
+}
+
+void GlContext::enable_extensions() {
+  // The page may turn float targets off (bcsOptions.floatTargets = false) to try the fallback.
+  if (page_option("floatTargets", true)) {
+    float_targets_ = emscripten_webgl_enable_extension(handle_, "EXT_color_buffer_float");
+    float_blend_ = emscripten_webgl_enable_extension(handle_, "EXT_float_blend");
+  }
+}
+
+void GlContext::restored() {
+  emscripten_webgl_make_context_current(handle_);
+  enable_extensions();
 }
 
 GlContext::~GlContext() {

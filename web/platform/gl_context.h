@@ -22,6 +22,9 @@ class GlContext {
 
   // Resizes the drawing buffer when the CSS size or the pixel ratio changed.
   CanvasSize sync_size();
+  // After the browser restored a lost context (webglcontextrestored): the same context
+  // object, but its extensions must be enabled again (objects made before are gone).
+  void restored();
   const CanvasSize& size() const { return size_; }
 
   bool float_render_targets() const { return float_targets_; }  // EXT_color_buffer_float
@@ -30,6 +33,8 @@ class GlContext {
   const std::string& version() const { return version_; }       // GL_VERSION
 
  private:
+  void enable_extensions();  // the float-target extensions, unless the page turned them off
+
   std::string selector_;
   int handle_ = 0;
   CanvasSize size_;

@@ -50,6 +50,12 @@ ImGuiLayer::~ImGuiLayer() {
   ImGui::DestroyContext();
 }
 
+void ImGuiLayer::graphics_restored() {
+  ImGui_ImplOpenGL3_Shutdown();  // deletes the lost objects (no-ops on a restored context)
+  ImGui_ImplOpenGL3_Init("#version 300 es");
+  rebuild_font(font_ratio_);
+}
+
 void ImGuiLayer::rebuild_font(float pixel_ratio) {
   ImGuiIO& io = ImGui::GetIO();
   io.Fonts->Clear();

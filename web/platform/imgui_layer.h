@@ -41,6 +41,9 @@ class ImGuiLayer {
   // is still queued (the caller should draw another frame soon).
   bool new_frame(float width, float height, float pixel_ratio, double time_seconds);
   void render();  // ends the frame and draws it into the bound framebuffer
+  // The WebGL context was lost and restored: the renderer's shaders, buffers and font
+  // texture are made again (the windows, their places and input are ImGui's, kept).
+  void graphics_restored();
 
   // Is a visible ImGui window (or popup) under this point, as of the last frame?
   bool window_at(float x, float y) const;

@@ -54,6 +54,9 @@ class LicView {
   // neither (another mesh) are drawn shaded, without streaks. Throws as LicMesh does.
   void show_field(const GpuMesh* drawn, const SurfaceMesh& mesh, const std::vector<Vec3>& face_vectors, int N);
   void clear_fields() { fields_.clear(); }
+  // The WebGL context was lost: its buffers, fields and pass are dropped (made again on the
+  // next draw, the scene's fields handed in again); the settings and phase are kept.
+  void graphics_lost() { built_ = {}; gpu_.reset(); fields_.clear(); pass_.reset(); }
   // A field that cannot be built: LIC turns off and `reason` (one line) is shown on the page
   // and kept in facts(), as for the built-in field in draw().
   void fail(const std::string& reason);

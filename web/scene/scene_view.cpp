@@ -55,6 +55,11 @@ void SceneView::sync_gpu() {
   construction_.step = std::min(construction_.step, ConstructionView::num_steps() - 1);
 }
 
+void SceneView::graphics_lost() {
+  surfaces_ = DrawnSurfaces();
+  uploaded_revision_ = -1;
+}
+
 BoundingSphere SceneView::base_bounds() const { return bounding_sphere(base()); }
 
 glm::mat4 SceneView::model(int surface) const { return layout_.model(surface, base_bounds(), scene_->params().N); }

@@ -59,6 +59,9 @@ class SceneView {
   // Re-uploads what changed since the last call (needs the GL context); a new cover drops the
   // fiber, hover and pending click (their ids were of the old one).
   void sync_gpu();
+  // The WebGL context was lost: the drawn surfaces' buffers are dropped, so that the next
+  // sync_gpu() uploads them all again (the scene and every view choice are kept).
+  void graphics_lost();
   static constexpr int kMeasureAtOnceFaces = 80000;  // realized covers up to this are measured in sync_gpu
   const DrawnSurfaces& surfaces() const { return surfaces_; }
   void show_lic_fields(LicView& lic) { surfaces_.show_lic_fields(lic); }

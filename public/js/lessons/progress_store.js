@@ -1,41 +1,17 @@
-// Lesson progress in localStorage, under one key. When the browser blocks storage (private
-// modes, a sandboxed iframe) or it is full, the progress is kept in memory for this visit and
-// `problem` says why ('blocked' | 'full'); nothing else changes for the student.
-const KEY = 'bcs-lessons-v1';
-
-function openStorage() {
-  try {
-    const s = window.localStorage;
-    s.getItem(KEY);
-    return s;
-  } catch {
-    return null;
-  }
-}
+// Lesson progress, saved under one key (public/js/saved_state.js): in localStorage, or in
+// memory for this visit when the browser blocks storage (private modes, a sandboxed iframe)
+// or it is full; `problem` then says why ('blocked' | 'full'); nothing else changes for the
+// student.
+import { SAVED_KEYS, openStorage, savedValue } from '../saved_state.js';
 
 export function createProgressStore(storage = openStorage()) {
-  let problem = storage ? null : 'blocked';
+  const saved = savedValue(SAVED_KEYS.lessons, storage);
   let data = { lessons: {}, assignments: {}, last: null };
-  try {
-    const text = storage?.getItem(KEY);
-    if (text) {
-      const parsed = JSON.parse(text);
-      if (parsed && typeof parsed === 'object' && parsed.lessons) data = { assignments: {}, last: null, ...parsed };
-    }
-  } catch {
-    data = { lessons: {}, assignments: {}, last: null };  // damaged: start again rather than fail
-  }
-  const save = () => {
-    if (!storage || problem === 'blocked') return;
-    try {
-      storage.setItem(KEY, JSON.stringify(data));
-      problem = null;
-    } catch (e) {
-      problem = e?.name === 'SecurityError' ? 'blocked' : 'full';
-    }
-  };
+  const stored = saved.read();
+  if (stored && typeof stored === 'object' && stored.lessons && typeof stored.lessons === 'object') data = { assignments: {}, last: null, ...stored };
+  const save = () => saved.write(data);
   return {
-    get problem() { return problem; },
+    get problem() { return saved.problem; },
     lesson: (id) => data.lessons[id] ?? null,
     // fn(record) changes the record of lesson `id` (created empty) and the store saves it.
     updateLesson(id, fn) {
