@@ -82,3 +82,11 @@ if (lessonLoad) {
     .catch((e) => { giveFirstScene(null); showMessage(`the lessons could not start: ${e.message}`); throw e; });
 }
 bcs.ready.then(() => { status.hidden = true; }, () => { status.hidden = true; });
+// Offline use (a student on a train): once the page is up, the service worker (public/sw.js,
+// written by scripts/build_web.mjs) caches the site's files; it answers only when the
+// network cannot. Registered after the first scene, so its downloads do not delay it.
+if ('serviceWorker' in navigator) {
+  (bcs.lessonsReady ?? bcs.sceneReady).catch(() => {})
+    .then(() => navigator.serviceWorker.register(new URL('../sw.js', import.meta.url)))
+    .catch(() => {});  // no worker (a host that refuses it): the page works online as before
+}

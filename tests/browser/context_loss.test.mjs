@@ -53,6 +53,16 @@ test('a lost WebGL context is restored with the scene, camera, LIC and lesson pr
     await window.bcs.waitFrames(4);
   });
   const before = await facts();
+  // A canvas point on a surface, to pick there again once restored.
+  const probe = await page.evaluate(() => {
+    for (let f = 0; f < 400; f += 7) {
+      const p = window.bcs.project(window.bcs.faceWorld(f, 0));
+      const hit = window.bcs.hitTest(p.x, p.y);
+      if (hit) return { x: p.x, y: p.y, hit };
+    }
+    return null;
+  });
+  assert.ok(probe, 'some base face is under its projected centre');
   assert.equal(before.lic.on, true);
   assert.ok(before.lic.shownFields > 0, 'LIC shows the scene\'s fields');
   const shot = await canvasPixels(page);
@@ -84,9 +94,6 @@ test('a lost WebGL context is restored with the scene, camera, LIC and lesson pr
   console.log(`context_loss: ${drawn(shot)} surface pixels before, ${drawn(shot2)} after; ${(100 * changed).toFixed(3)} % of pixels differ by more than 24`);
   assert.ok(changed < 0.005, `the picture is the one before: ${(100 * changed).toFixed(3)} % of the pixels differ`);
   // Picking (its own render target) works on the new context.
-  const hit = await page.evaluate(() => {
-    const c = window.bcs.state().viewArea.centre;
-    return window.bcs.hitTest(c[0], c[1]);
-  });
-  assert.ok(hit && hit.face >= 0, `a pick at the centre hits a surface: ${JSON.stringify(hit)}`);
+  const hit = await page.evaluate(({ x, y }) => window.bcs.hitTest(x, y), probe);
+  assert.deepEqual(hit, probe.hit, 'a pick at the same point hits the same face');
 });
