@@ -9,7 +9,7 @@ export const LESSON_MODULES = [
   'js/lessons/step_scene.js', 'js/lessons/lesson_facts.js', 'js/lessons/progress_store.js',
   'js/lessons/lesson_runner.js', 'js/lessons/apply_scene.js', 'js/lessons/lesson_view.js',
   'js/lessons/lesson_controls.js', 'js/lessons/lesson_list.js', 'js/lessons/summary_view.js',
-  'js/lessons/scene_description.js', 'js/lessons/embed_api.js', 'js/lessons/glossary.js',
+  'js/lessons/scene_description.js', 'js/lessons/embed_api.js', 'js/lessons/glossary.js', 'js/saved_state.js',
 ];
 // Fetched by the catalogue first (lesson_catalogue.js).
 export const LESSON_INDEX = 'lessons/index.yaml';
