@@ -119,6 +119,9 @@ void SceneJob::step() {
       }
       break;
     case Step::safe_base: {
+      // The device's budget first: its refusal offers an N within both limits.
+      check_cover_budget(budget_, next_.N, field_->mesh.num_faces(),
+                         static_cast<int>(std::min<long long>(kMaxRosyN, kMaxSceneCoverFaces / field_->mesh.num_faces())));
       const long long faces = static_cast<long long>(next_.N) * field_->mesh.num_faces();
       if (faces > kMaxSceneCoverFaces)
         throw CoverError("the " + std::to_string(next_.N) + "-fold cover would have " + std::to_string(faces) +
@@ -209,6 +212,7 @@ double SceneJob::progress() const {
 std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, History history, bool measure) const {
   check_rosy_n(next.N);
   auto job = std::make_unique<SceneJob>();
+  job->budget_ = budget_;
   job->history_ = history;
   job->start_revision_ = revision_;
   job->mesh_ = mesh_;

@@ -16,6 +16,7 @@
 
 #include "core/cover/verified_cover.h"
 #include "core/field/smoothest_field.h"
+#include "core/scene/memory_budget.h"
 #include "core/scene/realization_stage.h"
 #include "core/scene/scene_params.h"
 #include "core/scene/scene_stages.h"
@@ -63,6 +64,7 @@ class SceneJob {
   void advance_to_field();
   void advance_to_realization();
   SceneParams next_;
+  MemoryBudget budget_;  // the scene's, when the job was made
   std::string note_;  // Scene::last_note() once committed
   History history_ = History::none;
   int start_revision_ = 0;  // the scene's revision the job was made from
@@ -196,6 +198,12 @@ class Scene {
   void begin_gesture();
   void end_gesture();
 
+  // The device's memory budget for covers (core/scene/memory_budget.h): a cover whose
+  // estimated peak exceeds it is refused before it is built. Default: none (the cover
+  // memory limit, kSceneCoverMemoryLimitMB, only).
+  void set_memory_budget(MemoryBudget budget) { budget_ = std::move(budget); }
+  const MemoryBudget& memory_budget() const { return budget_; }
+
   bool can_undo() const { return !undo_.empty(); }
   bool can_redo() const { return !redo_.empty(); }
   bool undo();
@@ -208,6 +216,7 @@ class Scene {
   const TubeRealization& tubes_or_throw(const char* what) const;
 
   SceneParams params_;
+  MemoryBudget budget_;
   std::shared_ptr<MeshStage> mesh_;
   std::shared_ptr<FieldStage> field_;
   std::shared_ptr<VerifiedCover> cover_;

@@ -7,6 +7,7 @@ import { setupScenePage } from './scene_page.js';
 import { LESSON_MODULES, LESSON_INDEX } from './lessons/lesson_modules.js';
 import { createAutosave } from './autosave.js';
 import { forgetSaved } from './saved_state.js';
+import { memoryBudget } from './memory_budget.js';
 
 const status = document.getElementById('status');
 const box = document.getElementById('message');
@@ -44,7 +45,9 @@ document.getElementById('message-close').addEventListener('click', hideMessage);
 
 // ?floatTargets=0 shows the app as a browser without float render targets sees it.
 const params = new URLSearchParams(location.search);
-const options = params.get('floatTargets') === '0' ? { floatTargets: false } : {};
+// The device's memory budget for covers (?memory=MB, or by the class of device).
+const budget = memoryBudget(params);
+const options = { memoryMB: budget.mb, ...(params.get('floatTargets') === '0' ? { floatTargets: false } : {}) };
 const explorer = ['explore', 'scene', 'shell', 'floatTargets'].some((k) => params.has(k));
 // In lesson mode the lesson code (its libraries are most of the page's JavaScript) loads
 // beside the app, not before it: the wasm is fetched and compiled, and the lesson files
@@ -58,6 +61,7 @@ if (!explorer) {
 const lessonLoad = explorer ? null : import('./lessons/lesson_page.js').then((m) => m.loadLessons(params), (e) => e);
 const bcs = startApp({ canvas: document.getElementById('canvas'), showMessage, hideMessage, options });
 window.bcs = bcs;
+bcs.memoryBudget = budget;
 document.body.classList.toggle('explorer-mode', explorer);
 // The lesson page names its first step's scene as soon as it has read it, and the app builds
 // that scene first, not the default one the lesson would replace at once (two builds, and the

@@ -219,6 +219,10 @@ SceneView& App::scene() const {
     if (!note.empty()) notify_note(note);
   };
   scene_ = std::make_unique<SceneView>(std::move(listener));
+  // The device's budget for covers (public/js/memory_budget.js: ?memory=MB or the device's
+  // class); the default scene above is far below any.
+  if (const double mb = page_number_option("memoryMB", 0); mb > 0)
+    scene_->scene().set_memory_budget({static_cast<std::int64_t>(mb * 1048576.0), memory_in_use});
   notify_mark("bcs-scene-computed");  // the default scene (for the first-frame test and benchmark)
   return *scene_;
 }
@@ -361,7 +365,7 @@ nlohmann::json App::state() const {
         {"floatRenderTargets", gl_.float_render_targets()},
         {"floatBlending", gl_.float_blending()}}},
       {"lic", lic_.facts(scene_n())},
-      {"memory", memory_facts()},
+      {"memory", memory_facts(scene().scene().memory_budget().bytes)},
       {"scene", scene_state_json(scene())},
       {"error", last_error_},
   };

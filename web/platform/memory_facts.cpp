@@ -5,10 +5,15 @@
 
 namespace bcs::web {
 
-nlohmann::json memory_facts() {
-  // mallinfo walks dlmalloc's bins: cheap at the sizes the app reaches (it is read per state()).
-  const struct mallinfo m = mallinfo();
-  return {{"heapBytes", static_cast<double>(emscripten_get_heap_size())}, {"usedBytes", static_cast<double>(m.uordblks)}};
+std::int64_t memory_in_use() {
+  // mallinfo walks dlmalloc's bins: cheap at the sizes the app reaches (read per state()).
+  return static_cast<std::int64_t>(mallinfo().uordblks);
+}
+
+nlohmann::json memory_facts(std::int64_t budget_bytes) {
+  return {{"heapBytes", static_cast<double>(emscripten_get_heap_size())},
+          {"usedBytes", static_cast<double>(memory_in_use())},
+          {"budgetBytes", static_cast<double>(budget_bytes)}};
 }
 
 }  // namespace bcs::web

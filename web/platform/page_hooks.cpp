@@ -31,6 +31,11 @@ EM_JS(int, bcs_js_option, (const char* name, int fallback), {
   return typeof value === 'boolean' ? (value ? 1 : 0) : fallback;
 });
 
+EM_JS(double, bcs_js_number_option, (const char* name, double fallback), {
+  const value = (Module['bcsOptions'] || {})[UTF8ToString(name)];
+  return typeof value === 'number' && isFinite(value) ? value : fallback;
+});
+
 namespace bcs::web {
 
 void notify_frame_drawn(int frames, int surfaces) { bcs_js_frame_drawn(frames, surfaces); }
@@ -41,5 +46,6 @@ void notify_note(const std::string& message) { bcs_js_app_note(message.c_str());
 void notify_edit_done() { bcs_js_edit_done(); }
 void notify_mark(const char* name) { bcs_js_mark(name); }
 bool page_option(const char* name, bool fallback) { return bcs_js_option(name, fallback ? 1 : 0) != 0; }
+double page_number_option(const char* name, double fallback) { return bcs_js_number_option(name, fallback); }
 
 }  // namespace bcs::web

@@ -18,5 +18,7 @@ void notify_edit_done();
 void notify_mark(const char* name);
 // Module.bcsOptions[name] when it is a boolean, else `fallback` (startApp's `options`).
 bool page_option(const char* name, bool fallback);
+// A number the page gives the app in bcsOptions (e.g. memoryMB), or `fallback`.
+double page_number_option(const char* name, double fallback);
 
 }  // namespace bcs::web

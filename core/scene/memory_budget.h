@@ -1,0 +1,40 @@
+#pragma once
+// A device's memory budget for a scene's cover (issue 12). Phones and tablets fail to grow a
+// page's wasm memory, or kill the tab, far below the app's 2 GB cap (Android Chrome around
+// 250-300 MB, iOS Safari near 600 MB), so the page gives the scene the budget of the device
+// it runs on. Before a cover is built its peak is estimated: the bytes in use now (the mesh
+// and field stages, the cover shown, which is kept until the new one replaces it) plus
+// kCoverBytesPerTriangle per cover triangle (core/cover/cover_memory.h; in the wasm app the
+// heap grew by 150-195 bytes per cover triangle for covers of 0.2-0.6 M triangles, heap
+// growth's over-allocation included). Above the budget the edit is refused in one line with
+// the estimate and what fits: "4.1 GB needed, 600 MB available here: try N <= 12 or a
+// 20k-face surface".
+#include <cstdint>
+#include <functional>
+#include <string>
+
+namespace bcs {
+
+struct MemoryBudget {
+  std::int64_t bytes = 0;                 // 0: no budget but the cover memory limit's
+  std::function<std::int64_t()> in_use;  // bytes in use now (the app: malloc's); none: 0
+};
+
+// "4.1 GB", "600 MB", "12 kB": one decimal below 10 of a unit.
+std::string memory_size(std::int64_t bytes);
+
+// The estimated peak while a cover of N x faces triangles is built, with `in_use` bytes in use.
+std::int64_t cover_peak_bytes(std::int64_t in_use, int N, int faces);
+
+// The largest N (at most `max_n`) whose cover of `faces` faces fits `budget`; 0 if none does.
+int largest_n_within(std::int64_t budget, std::int64_t in_use, int faces, int max_n);
+// The largest face count whose N-fold cover fits `budget`, rounded down to two significant
+// digits (what a message can offer); 0 if none does.
+int largest_faces_within(std::int64_t budget, std::int64_t in_use, int N);
+
+// Throws CoverError ("X needed, Y available here: try N <= n or a F-face surface") when the
+// N-fold cover of `faces` faces does not fit the budget; does nothing without a budget.
+// `max_n`: the largest N the scene may have (also bounded by its largest cover).
+void check_cover_budget(const MemoryBudget& budget, int N, int faces, int max_n);
+
+}  // namespace bcs
