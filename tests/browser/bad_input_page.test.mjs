@@ -1,6 +1,7 @@
 // Issue 12, bad input through the page: every file of tests/bad_inputs dropped on the view
-// (the page's own drop handler) and put in a scene link (a scene whose mesh is that file, as
-// the page opens ?scene=), malformed scene links, bad lesson files through the lesson list's
+// (the page's own drop handler), chosen in the explorer's file input, and put in a scene link
+// (a scene whose mesh is that file, as the page opens ?scene=; two of them also as the link
+// a page is opened with), malformed scene links, bad lesson files through the lesson list's
 // file input, and bad host messages (deep nesting, huge strings, wrong types, unknown
 // commands, another origin) posted to an embedded lesson page. Each refused case must show
 // one line in the message area and in its live region (#message-live), leave the scene,
@@ -22,6 +23,7 @@ const phraseOnPage = ({ file, phrase }) => (file.endsWith('.rosy') ? "unknown me
 
 let env, hostServer, context, page;
 let memoryBefore;
+let shown;  // the lesson step's scene (JSON), the one the links below replace the mesh of
 const counts = { drop: 0, link: 0, lesson: 0, host: 0, ignored: 0 };
 
 // Every unhandled rejection and page error of every page of the context.
@@ -111,6 +113,7 @@ before(async () => {
   // One refused file first, so that what the first refusal allocates for good is in the baseline.
   await expectRefused(page, 'warm-up', () => drop(page, 'warm_up.obj', Buffer.from('v 0 0 0\n')), /warm_up\.obj/);
   memoryBefore = await memory(page);
+  shown = JSON.parse(await page.evaluate(() => window.bcs.sceneJson(false)));
 });
 
 after(async () => {
@@ -132,9 +135,7 @@ test('every bad file dropped on the view is refused in one line naming it, and n
   }
 });
 
-let shown;  // the lesson step's scene (JSON), the one the links below replace the mesh of
 test('every bad file as the mesh of a scene link, and malformed links, are refused and the scene kept', async () => {
-  shown = JSON.parse(await page.evaluate(() => window.bcs.sceneJson(false)));
   const link = (value) => () => page.evaluate((v) => window.bcs.openSceneLink(v), value);
   for (const c of corpus) {
     const data = fs.readFileSync(path.join(BAD, c.file));
@@ -270,7 +271,7 @@ test('bad host messages to an embedded lesson are refused on the page and to the
   }
 });
 
-test('a page opened with a broken ?scene= link says so in one line and shows the default scene', async () => {
+test('a page opened with a broken ?scene= link says so in one line and shows the default scene; the explorer\'s file input refuses every bad file', async () => {
   const tab = await context.newPage();
   try {
     const bad = JSON.stringify({ ...shown, mesh: { kind: 'file', name: 'obj_index_zero.obj', data_base64: base64(fs.readFileSync(path.join(BAD, 'obj_index_zero.obj'))) } });
@@ -286,6 +287,12 @@ test('a page opened with a broken ?scene= link says so in one line and shows the
       assert.equal(s.mesh.name, 'torus', 'the default scene is shown');
       assert.equal(s.cover.checks.riemannHurwitz, true);
       assert.deepEqual(await tab.evaluate(() => window.__problems), []);
+    }
+    // The explorer's own file input ("Open a mesh"), with every file of the corpus.
+    for (const c of corpus) {
+      const buffer = fs.readFileSync(path.join(BAD, c.file));
+      await expectRefused(tab, `file input ${c.file}`, () => tab.locator('#mesh-file').setInputFiles({ name: c.file, mimeType: 'application/octet-stream', buffer }),
+        [new RegExp(`^${escape(c.file)}`), phraseOnPage(c)]);
     }
   } finally {
     await tab.close();
