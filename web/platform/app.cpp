@@ -12,6 +12,7 @@
 #include "core/common/error.h"
 #include "imgui_internal.h"
 #include "web/platform/builtin_meshes.h"
+#include "web/platform/memory_facts.h"
 #include "web/platform/page_hooks.h"
 #include "web/platform/scene_commands.h"
 #include "web/platform/ui_items.h"
@@ -218,6 +219,10 @@ SceneView& App::scene() const {
     if (!note.empty()) notify_note(note);
   };
   scene_ = std::make_unique<SceneView>(std::move(listener));
+  // The device's budget for covers (public/js/memory_budget.js: ?memory=MB or the device's
+  // class); the default scene above is far below any.
+  if (const double mb = page_number_option("memoryMB", 0); mb > 0)
+    scene_->scene().set_memory_budget({static_cast<std::int64_t>(mb * 1048576.0), memory_in_use});
   notify_mark("bcs-scene-computed");  // the default scene (for the first-frame test and benchmark)
   return *scene_;
 }
@@ -353,11 +358,14 @@ nlohmann::json App::state() const {
        {{"width", s.width}, {"height", s.height}, {"cssWidth", s.css_width}, {"cssHeight", s.css_height},
         {"pixelRatio", s.pixel_ratio}}},
       {"gl",
-       {{"version", gl_.version()},
+       {{"lost", graphics_lost_},
+        {"restores", restores_},
+        {"version", gl_.version()},
         {"renderer", gl_.renderer()},
         {"floatRenderTargets", gl_.float_render_targets()},
         {"floatBlending", gl_.float_blending()}}},
       {"lic", lic_.facts(scene_n())},
+      {"memory", memory_facts(scene().scene().memory_budget().bytes)},
       {"scene", scene_state_json(scene())},
       {"error", last_error_},
   };
@@ -373,7 +381,26 @@ void App::apply(const ViewPanelEdits& e) {
   if (e.reset_camera || e.up_changed) reset_camera();
 }
 
+void App::graphics_lost() { graphics_lost_ = true; }
+
+void App::graphics_restored() {
+  gl_.restored();
+  ui_.graphics_restored();
+  opaque_ = OpaquePass();
+  peel_ = PeelPass(gl_.float_render_targets(), gl_.float_blending());
+  blend_ = BlendPass();
+  pick_ = PickPass();
+  overlay_ = OverlayPass();
+  lic_.graphics_lost();
+  gpu_mesh_ = std::make_unique<GpuMesh>(mesh_);
+  if (scene_) scene_->graphics_lost();
+  graphics_lost_ = false;
+  ++restores_;
+  request_frames(3);
+}
+
 void App::tick(double time_ms) {
+  if (graphics_lost_) return;  // frames asked for meanwhile are drawn once restored
   const CanvasSize before = gl_.size();
   if (!(gl_.sync_size() == before)) request_frames(2);
   if (pending_frames_ <= 0) return;
