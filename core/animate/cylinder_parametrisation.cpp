@@ -40,11 +40,15 @@ CylinderParametrisation::CylinderParametrisation(const SurfaceMesh& annulus, Fac
   for (int h : loops[0]) loop_a_.push_back(annulus.tail(h));
   find_cut(annulus, length);
   shift_right_of_cut(annulus);
-  set_boundary_values(annulus, loops, length);
+  set_boundary_values(annulus, loops);
   const std::vector<double> cot = positive_cotangents(annulus);
   set_jump(annulus, cot);
-  solver_.emplace(cotan_laplacian(annulus, cot), on_loops_, when);
-  if (solver_->ready()) prepare(0);
+  const Eigen::SparseMatrix<double> K = cotan_laplacian(annulus, cot);
+  solver_x_.emplace(K, on_loops_, when);
+  std::vector<char> pinned(n, 0);
+  pinned[cut_.front()] = 1;  // y is free up to a constant: y = 0 at the cut's start
+  solver_y_.emplace(K, pinned, when);
+  if (solver_x_->ready() && solver_y_->ready()) prepare(0);
 }
 
 // P: Dijkstra from loop A, then back from the nearest vertex of loop B. A shortest path from
@@ -115,25 +119,20 @@ void CylinderParametrisation::shift_right_of_cut(const SurfaceMesh& annulus) {
   }
 }
 
-// x = 0 on loop A and 1 on loop B; y by arc length from the cut's ends, against A's
-// boundary direction and along B's, so that y increases to the left of x.
-void CylinderParametrisation::set_boundary_values(const SurfaceMesh& annulus, const std::vector<std::vector<int>>& loops,
-                                                  const std::vector<double>& length) {
+// x = 0 on loop A and 1 on loop B; the loops' vertices in increasing y from the cut's ends
+// (against A's boundary direction and along B's: y increases to the left of x).
+void CylinderParametrisation::set_boundary_values(const SurfaceMesh& annulus, const std::vector<std::vector<int>>& loops) {
   values_.setZero(annulus.num_vertices(), 2);
   const auto walk = [&](const std::vector<int>& loop, int start, int direction, double x, std::vector<int>& order) {
     const int k = static_cast<int>(loop.size());
     int i = 0;
     while (annulus.tail(loop[i]) != start) ++i;
-    double total = 0, arc = 0;
-    for (int h : loop) total += length[h];
     order.clear();
     for (int step = 0; step < k; ++step) {
       const int v = annulus.tail(loop[i]);
       order.push_back(v);
-      values_.row(v) << x, arc / total;
-      const int next = (i + direction + k) % k;
-      arc += length[direction > 0 ? loop[i] : loop[next]];
-      i = next;
+      values_(v, 0) = x;
+      i = (i + direction + k) % k;
     }
   };
   walk(loops[0], cut_.front(), -1, 0.0, loop_a_);
@@ -157,11 +156,15 @@ void CylinderParametrisation::set_jump(const SurfaceMesh& annulus, const std::ve
 
 bool CylinderParametrisation::prepare(double budget_ms) {
   if (ready()) return true;
-  if (!solver_->prepare(budget_ms)) return false;
-  const Eigen::MatrixXd x = solver_->solve(values_, &rhs_);
+  if (!solver_x_->prepare(budget_ms) || !solver_y_->prepare(budget_ms)) return false;
+  const Eigen::MatrixXd x = solver_x_->solve(values_, &rhs_), y = solver_y_->solve(values_, &rhs_);
   xy_.resize(x.rows());
-  for (Eigen::Index v = 0; v < x.rows(); ++v) xy_[v] = {x(v, 0), x(v, 1)};
+  for (Eigen::Index v = 0; v < x.rows(); ++v) xy_[v] = {x(v, 0), y(v, 1)};
   return true;
+}
+
+double CylinderParametrisation::prepare_progress() const {
+  return 0.5 * (solver_x_->prepare_progress() + solver_y_->prepare_progress());
 }
 
 const std::vector<Eigen::Vector2d>& CylinderParametrisation::xy() const {

@@ -54,21 +54,14 @@ void for_default_handles(const std::function<void(const VerifiedCover&, const Ha
 }
 
 // Band faces at t = 1 whose normal does not point out of the tube: compared with the torus's
-// own outward direction at the face's chart centroid (y shifted across the cut).
-// Faces round a ramification point on the loop are left out: there the flat chart squeezes a
-// cone angle of 2 pi e into 2 pi, and such a sliver may lie edge-on (a known defect: the loops
-// should avoid ramification points; on wasm one face of the sphere's 3-fold cover turns over).
-int inward_faces(const HandleInflation& h, const std::vector<int>& ramification) {
+// own outward direction at the face's chart centroid (y shifted across the cut). Every face
+// counts, those round a ramification point on or near the loop included.
+int inward_faces(const HandleInflation& h) {
   const std::vector<Vec3> x = h.positions(1);
   const SurfaceMesh& band = h.band().mesh;
   const SurfaceFrame& f = h.frame();
-  std::vector<char> on_loop_point(band.num_vertices(), 0);
-  for (int v : h.loop())
-    if (std::find(ramification.begin(), ramification.end(), v) != ramification.end()) on_loop_point[h.band().local[v]] = 1;
   int inward = 0;
   for (int j = 0; j < band.num_faces(); ++j) {
-    const auto& t = band.triangle(j);
-    if (on_loop_point[t[0]] || on_loop_point[t[1]] || on_loop_point[t[2]]) continue;
     Eigen::Vector2d q = Eigen::Vector2d::Zero();
     Vec3 p[3];
     for (int k = 0; k < 3; ++k) {
@@ -141,7 +134,7 @@ TEST(AnimateHandle, DefaultsAreSensibleOnATorusPairAndOnASphereWithThirds) {
     }
     EXPECT_EQ(folded, 0);
     EXPECT_EQ(band_crossings(h.positions(1), h), 0);
-    EXPECT_EQ(inward_faces(h, ramification_points(c.cover)), 0);
+    EXPECT_EQ(inward_faces(h), 0);
   });
 }
 
