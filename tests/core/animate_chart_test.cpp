@@ -90,8 +90,8 @@ TEST(AnimateCharts, DiskChartRefusesACentreOnItsBoundary) {
 }
 
 // On a round annulus the chart is known: x = log(r / r0) / log(r1 / r0) (harmonic, 0 and 1
-// on the circles) and y the angle from the cut over 2 pi (harmonic with period 1, and by arc
-// length on the circles), up to the discretisation.
+// on the circles) and y the angle from the cut over 2 pi (harmonic with period 1, free on the
+// circles), up to the discretisation.
 TEST(AnimateCharts, CylinderChartUnfoldsARoundAnnulusOntoTheRectangle) {
   const SurfaceMesh annulus = bcs_test::polar_mesh(1, 2, 12, 64);
   ASSERT_EQ(region_shape_problem(annulus, 0, 2), "");
@@ -119,8 +119,9 @@ TEST(AnimateCharts, CylinderChartUnfoldsARoundAnnulusOntoTheRectangle) {
     worst_y = std::max(worst_y, std::abs(wrap(xy[v].y() - (a_inside ? turn : -turn))));
   }
   EXPECT_LT(worst_x, 1e-4);  // measured 3e-5
-  // The cut's two ends lie on rings turned half a sector (1/128) apart, and y starts at each.
-  EXPECT_LT(worst_y, 0.6 / 64);
+  // Free on the circles, y is the angle itself (measured 2e-14; held by arc length from the
+  // cut's two ends, which lie on rings turned half a sector apart, it was off by 1/128).
+  EXPECT_LT(worst_y, 1e-9);
   EXPECT_EQ(folded_faces(annulus, xy, &chart.corner_shift()), 0);
   // Shifts sit only on the cut's vertices.
   std::vector<char> on_cut(annulus.num_vertices(), 0);
@@ -133,6 +134,37 @@ TEST(AnimateCharts, CylinderChartUnfoldsARoundAnnulusOntoTheRectangle) {
         ++shifted;
       }
   EXPECT_GT(shifted, 0);
+}
+
+// A boundary much longer than the band beside it (a zigzag over a quarter of the outer
+// circle, as a band's boundary that passes a ramification point) must not shear the chart:
+// y is free on the boundaries, so it still follows the angle inside and on both circles.
+// (Held by arc length on the circles, y on the outer circle ran ahead by the zigzag's extra
+// length and the rings in between were sheared.)
+TEST(AnimateCharts, CylinderChartIsNotShearedByALongBoundary) {
+  SurfaceMesh annulus = bcs_test::polar_mesh(1, 2, 12, 64);
+  std::vector<Vec3>& p = annulus.positions();
+  for (Vec3& q : p) {
+    const double angle = std::atan2(q.y(), q.x());
+    if (q.norm() > 1.99 && angle > 0 && angle < std::numbers::pi / 2) {
+      const int j = static_cast<int>(std::lround(angle / (2 * std::numbers::pi / 64)));
+      q *= j % 2 ? 1.15 : 0.92;  // in and out: the outer circle is half as long again there
+    }
+  }
+  ASSERT_EQ(region_shape_problem(annulus, 0, 2), "");
+  const CylinderParametrisation chart(annulus);
+  const std::vector<Eigen::Vector2d>& xy = chart.xy();
+  const bool a_inside = annulus.position(chart.loop_a()[0]).norm() < 1.5;
+  const Vec3 c0 = annulus.position(chart.cut()[0]);
+  const double angle0 = std::atan2(c0.y(), c0.x());
+  double worst = 0;
+  for (int v = 0; v < annulus.num_vertices(); ++v) {
+    const Vec3 q = annulus.position(v);
+    const double turn = (std::atan2(q.y(), q.x()) - angle0) / (2 * std::numbers::pi);
+    worst = std::max(worst, std::abs(wrap(xy[v].y() - (a_inside ? turn : -turn))));
+  }
+  EXPECT_LT(worst, 0.04);  // measured 0.025 (1.6 sectors); held by arc length: 0.113 (7 sectors)
+  EXPECT_EQ(folded_faces(annulus, xy, &chart.corner_shift()), 0);
 }
 
 TEST(AnimateCharts, EarsAreTrimmedAndAFaceOnOneBoundaryIsRefused) {
