@@ -8,6 +8,7 @@
 #include <string>
 
 #include "core/animate/handle_loops.h"
+#include "core/animate/loop_band.h"
 #include "core/common/error.h"
 #include "core/common/number_text.h"
 #include "core/realize/edge_distances.h"
@@ -57,19 +58,13 @@ HandleInflation::HandleInflation(const BranchedCover& cover, const SurfaceMesh& 
 // The band and the widths: the automatic width first (a message suggests it), then the user's.
 void HandleInflation::choose_band(const BranchedCover& cover, const SurfaceMesh& base, const std::vector<double>& distance) {
   const SurfaceMesh& m = cover.mesh;
-  std::vector<char> next_to_loop(m.num_vertices(), 0);
   double star = 0;  // the band never gets thinner than the loop's neighbours
   for (int v : loop_)
-    for (int h : m.outgoing_halfedges(v)) {
-      next_to_loop[m.head(h)] = 1;
-      star = std::max(star, 2 * distance[m.head(h)]);
-    }
+    for (int h : m.outgoing_halfedges(v)) star = std::max(star, 2 * distance[m.head(h)]);
   const auto band_problem = [&](double width) {
-    std::vector<char> inside(m.num_vertices());
-    for (int v = 0; v < m.num_vertices(); ++v) inside[v] = next_to_loop[v] || distance[v] <= 0.5 * width;
-    band_ = region_patch(cover, base, without_ears(m, faces_within(m, inside)));
-    const std::string problem = region_shape_problem(band_.mesh, 0, 2);
-    return problem.empty() ? boundary_face_problem(band_.mesh) : problem;
+    LoopBand b = loop_band(cover, base, loop_, distance, width);
+    band_ = std::move(b.patch);
+    return b.problem;
   };
   const double edge = loop_length_ / static_cast<double>(loop_.size());
   double width = std::max(std::min(kDefaultBandWidthShare * loop_length_, kMaxAutomaticRegionSize * radius_),

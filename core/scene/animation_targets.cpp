@@ -34,6 +34,12 @@ int ramification_point_near(const BranchedCover& cover, const std::vector<Vec3>&
 int handle_loop_near(const SurfaceMesh& cover_mesh, const std::vector<std::vector<int>>& loops,
                      const std::vector<Vec3>& positions, int face) {
   const Vec3 c = face_centroid(cover_mesh, positions, face);
+  // A loop along an edge of the face itself first: layers drawn on top of each other put
+  // other sheets' loops at the same places (on a colocated cover, deck images of a loop).
+  for (int i = 0; i < static_cast<int>(loops.size()); ++i)
+    for (int h : loops[i])
+      if (SurfaceMesh::face_of(h) == face || (cover_mesh.twin(h) >= 0 && SurfaceMesh::face_of(cover_mesh.twin(h)) == face))
+        return i;
   int best = -1;
   double nearest = std::numeric_limits<double>::infinity();
   for (int i = 0; i < static_cast<int>(loops.size()); ++i)

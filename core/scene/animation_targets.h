@@ -12,8 +12,9 @@ namespace bcs {
 // has none. Throws CoverError for a face that does not exist.
 int ramification_point_near(const BranchedCover& cover, const std::vector<Vec3>& positions, int face);
 
-// The index of the handle loop (cover_handle_loops) with an edge (its midpoint) nearest the
-// face; -1 without loops (loops may share edges: then the first). Throws CoverError for a face that does not exist.
+// The index of the handle loop (cover_handle_loops) along an edge of the face (the first such
+// loop), else the one with an edge (its midpoint) nearest the face; -1 without loops. Throws
+// CoverError for a face that does not exist.
 int handle_loop_near(const SurfaceMesh& cover_mesh, const std::vector<std::vector<int>>& loops,
                      const std::vector<Vec3>& positions, int face);
 

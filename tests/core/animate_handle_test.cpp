@@ -14,12 +14,15 @@
 #include "core/realize/laplacian_connection.h"
 #include "core/realize/self_intersections.h"
 #include "tests/core/animate_test_support.h"
+#include "tests/core/homology_checks.h"
 
 using namespace bcs;
 
 namespace {
 
 Scene torus_pair() { return bcs_test::realize_scene("torus", 1200, 2, {{10, 1}, {300, -1}}); }
+// e = 4 at both points: loops through them made faces nearly edge-on (worst cosine 0.03).
+Scene torus_pair_n4() { return bcs_test::realize_scene("torus", 2000, 4, {{10, 1}, {500, -1}}); }
 Scene sphere_thirds() { return bcs_test::realize_scene("icosphere", 1280, 3, {{0, 1}, {5, 1}, {20, 1}, {40, 1}, {60, 1}, {100, 1}}); }
 
 // Pairs of band faces that cross (the band on its own).
@@ -40,7 +43,7 @@ void expect_inflation_contract(const VerifiedCover& c, const HandleInflation& h)
 
 // Each handle loop of both scenes, inflated with the automatic values.
 void for_default_handles(const std::function<void(const VerifiedCover&, const HandleInflation&)>& check) {
-  for (const Scene& s : {torus_pair(), sphere_thirds()}) {
+  for (const Scene& s : {torus_pair(), sphere_thirds(), torus_pair_n4()}) {
     const VerifiedCover& c = s.cover();
     const std::vector<std::vector<int>> loops = cover_handle_loops(c.cover, c.safe.mesh);
     for (int i = 0; i < static_cast<int>(loops.size()); ++i) {
@@ -89,6 +92,31 @@ TEST(AnimateHandle, CoverLoopsAreSimpleClosedGeneratorsOfEveryComponent) {
       const std::vector<int> v = loop_vertices(c.cover.mesh, loop);
       EXPECT_EQ(std::set<int>(v.begin(), v.end()).size(), v.size());
     }
+  }
+}
+
+// The loops form a basis of the cover's homology (Z_2 intersections with tree-cotree's dual
+// loops have full rank) and keep clear of every ramification point, by edge-path distance:
+// measured 4.1, 1.8 and 4.0 mean edges on the three scenes (the penalty is soft: on the
+// sphere with six points two loops pass nearer than kLoopClearanceRings).
+TEST(AnimateHandle, CoverLoopsAreABasisClearOfRamificationPoints) {
+  for (const Scene& s : {torus_pair(), sphere_thirds(), torus_pair_n4()}) {
+    const VerifiedCover& c = s.cover();
+    SCOPED_TRACE("N = " + std::to_string(c.cover.N));
+    const std::vector<std::vector<int>> loops = cover_handle_loops(c.cover, c.safe.mesh);
+    const HomologyBasis b = homology_generators(c.cover.mesh);
+    std::vector<std::vector<int>> pairing(loops.size(), std::vector<int>(b.dual_loops.size()));
+    for (size_t i = 0; i < loops.size(); ++i)
+      for (size_t j = 0; j < b.dual_loops.size(); ++j) pairing[i][j] = intersection_mod2(c.cover.mesh, b.dual_loops[j], loops[i]);
+    EXPECT_EQ(bcs::test::rank_mod2(pairing), static_cast<int>(loops.size()));
+    const std::vector<double> length = cover_halfedge_lengths(c.cover, c.safe.mesh);
+    double mean = 0;
+    for (double l : length) mean += l / static_cast<double>(length.size());
+    const std::vector<double> d = edge_distances(c.cover.mesh, length, ramification_points(c.cover));
+    double nearest = INFINITY;
+    for (const std::vector<int>& loop : loops)
+      for (int v : loop_vertices(c.cover.mesh, loop)) nearest = std::min(nearest, d[v]);
+    EXPECT_GE(nearest, 1.5 * mean);
   }
 }
 
