@@ -226,9 +226,12 @@ BranchedCover build_cover(const SurfaceMesh& base, const CutGraph& cut, const st
   return cover;
 }
 
+// Layer by layer (the ids' layout, without a division per face).
 std::vector<int> cover_face_base_faces(const BranchedCover& cover) {
   std::vector<int> out(cover.mesh.num_faces());
-  for (int cf = 0; cf < cover.mesh.num_faces(); ++cf) out[cf] = cover.base_face(cf);
+  const int F = cover.base_faces;
+  for (int cf = 0; cf < cover.mesh.num_faces(); cf += F)
+    for (int f = 0; f < F && cf + f < cover.mesh.num_faces(); ++f) out[cf + f] = f;
   return out;
 }
 
@@ -240,7 +243,13 @@ std::vector<int> cover_face_layers(const BranchedCover& cover) {
 
 std::vector<int> cover_face_directions(const BranchedCover& cover) {
   std::vector<int> out(cover.mesh.num_faces());
-  for (int cf = 0; cf < cover.mesh.num_faces(); ++cf) out[cf] = cover.direction(cf);
+  const int F = cover.base_faces, N = cover.N;
+  for (int cf = 0, l = 0; cf < cover.mesh.num_faces(); cf += F, ++l)
+    for (int f = 0; f < F && cf + f < cover.mesh.num_faces(); ++f) {
+      const int o = cover.offset[f];
+      const int d = l + o;  // (l + o) mod N by one subtraction when o is in [0, N)
+      out[cf + f] = o >= 0 && o < N && l < N ? (d >= N ? d - N : d) : d % N;
+    }
   return out;
 }
 

@@ -1,11 +1,15 @@
 #include "core/cover/verify_cover.h"
 
+#include <array>
+#include <cmath>
+#include <cstdint>
 #include <numbers>
 #include <numeric>
 #include <string>
 
 #include "core/common/error.h"
 #include "core/cover/lifted_field.h"
+#include "core/field/base_geometry.h"
 #include "core/field/face_frames.h"
 #include "core/field/matching.h"
 #include "core/field/singularities.h"
@@ -48,12 +52,15 @@ struct CoverCheck::Impl {
   Failures fail{r.failures};
   bool structure_ok = false;  // the lifted indices are measured only on a sound surface
   // From the structure half, for the lifted one.
-  FaceFrames base_frames;
-  std::vector<double> base_transport;
   EdgeMatching base_matching;
   std::vector<int> k, preimages, corners;
 
-  Impl(const SurfaceMesh& b, const RosyField& f, const SurfaceMesh& c) : base(b), field(f), cover(c) {}
+  // The base's geometry: the caller's (shared, read only) or measured here.
+  std::shared_ptr<const BaseGeometry> own_geometry;
+  const BaseGeometry* geometry = nullptr;
+
+  Impl(const SurfaceMesh& b, const RosyField& f, const SurfaceMesh& c, const BaseGeometry* g)
+      : base(b), field(f), cover(c), geometry(g) {}
 
   bool check_sizes();
   void measure_base_indices();
@@ -65,7 +72,8 @@ struct CoverCheck::Impl {
   void check_riemann_hurwitz();
 
   std::vector<int> measure_lifted_indices();
-  void colocated_lifted_geometry(RosyField& lifted, std::vector<double>& transport, std::vector<double>& defects) const;
+  std::vector<int> colocated_lifted_indices();
+  bool report_covering_face(int cf, bool twice, const std::vector<int>& gap);
   void check_lifted_indices(const std::vector<int>& lifted);
   void list_ramification(const std::vector<int>& lifted);
 };
@@ -87,16 +95,18 @@ bool CoverCheck::Impl::check_sizes() {
     bad("the map lists " + to_string(base_vertex->size()) + " vertices but the cover has " +
         to_string(cover.num_vertices()));
   if (!ok) return false;
-  for (size_t f = 0; f < base_face->size(); ++f)
-    if ((*base_face)[f] < 0 || (*base_face)[f] >= base.num_faces() || (*direction)[f] < 0 || (*direction)[f] >= N) {
-      bad("cover face " + to_string(f) + " maps to base face " + to_string((*base_face)[f]) + " with direction " +
-          to_string((*direction)[f]) + ", out of range (" + to_string(base.num_faces()) + " faces, N = " +
-          to_string(N) + ")");
+  // One unsigned comparison per id finds the negative ones too; the loops stop at the first.
+  const unsigned nbf = base.num_faces(), nbv = base.num_vertices(), n = N;
+  const std::vector<int>&bf = *base_face, &dir = *direction, &bv = *base_vertex;
+  for (size_t f = 0; f < bf.size(); ++f)
+    if (static_cast<unsigned>(bf[f]) >= nbf || static_cast<unsigned>(dir[f]) >= n) {
+      bad("cover face " + to_string(f) + " maps to base face " + to_string(bf[f]) + " with direction " +
+          to_string(dir[f]) + ", out of range (" + to_string(base.num_faces()) + " faces, N = " + to_string(N) + ")");
       break;
     }
-  for (size_t p = 0; p < base_vertex->size(); ++p)
-    if ((*base_vertex)[p] < 0 || (*base_vertex)[p] >= base.num_vertices()) {
-      bad("cover vertex " + to_string(p) + " maps to base vertex " + to_string((*base_vertex)[p]) + ", out of range");
+  for (size_t p = 0; p < bv.size(); ++p)
+    if (static_cast<unsigned>(bv[p]) >= nbv) {
+      bad("cover vertex " + to_string(p) + " maps to base vertex " + to_string(bv[p]) + ", out of range");
       break;
     }
   return ok;
@@ -104,33 +114,48 @@ bool CoverCheck::Impl::check_sizes() {
 
 // The base's side: the matching the cover must follow and the indices the formulas use.
 void CoverCheck::Impl::measure_base_indices() {
-  base_frames = face_frames(base);
-  base_transport = edge_transport(base, base_frames);
-  base_matching = principal_matching(base, base_transport, field);
-  k = vertex_index_k(base, base_matching, angle_defects(base));
+  if (!geometry) {
+    own_geometry = measure_base_geometry(base);
+    geometry = own_geometry.get();
+  }
+  base_matching = principal_matching(base, geometry->transport, field);
+  k = vertex_index_k(base, base_matching, geometry->defects);
 }
+
+namespace {
+constexpr int kNextCorner[3] = {1, 2, 0};
+constexpr int kPrevCorner[3] = {2, 0, 1};
+}  // namespace
 
 // Closed and orientable: every halfedge glued to one that runs the other way.
 bool CoverCheck::Impl::check_closed_and_orientable() {
   r.closed = true;
   r.orientable = true;
-  for (int h = 0; h < cover.num_halfedges(); ++h) {
-    const int t = cover.twin(h);
-    if (t < 0) {
-      if (r.closed) fail.add("cover halfedge " + to_string(h) + " is not glued: the cover is not closed");
-      r.closed = false;
-    } else if (cover.twin(t) != h || cover.tail(t) != cover.head(h) || cover.head(t) != cover.tail(h)) {
-      if (r.orientable)
-        fail.add("cover halfedges " + to_string(h) + " and " + to_string(t) +
-                 " are glued but do not run opposite between the same vertices: not an oriented surface");
-      r.orientable = false;
+  const std::vector<std::array<int, 3>>& tri = cover.triangles();
+  const std::vector<int>& twin = cover.twins();
+  for (int f = 0; f < cover.num_faces(); ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int h = 3 * f + i, t = twin[h];
+      if (t < 0) {
+        if (r.closed) fail.add("cover halfedge " + to_string(h) + " is not glued: the cover is not closed");
+        r.closed = false;
+        continue;
+      }
+      const int tf = t / 3, tc = t - 3 * tf;  // tail(t) = head(h) and head(t) = tail(h)
+      if (twin[t] != h || tri[tf][tc] != tri[f][kNextCorner[i]] || tri[tf][kNextCorner[tc]] != tri[f][i]) {
+        if (r.orientable)
+          fail.add("cover halfedges " + to_string(h) + " and " + to_string(t) +
+                   " are glued but do not run opposite between the same vertices: not an oriented surface");
+        r.orientable = false;
+      }
     }
-  }
   return r.closed && r.orientable;
 }
 
 // Covering map, face for face: corner i over corner i, each glued edge over the base edge,
 // directions matched across it, and the N faces over a base face carry each direction once.
+// Each face is tested in one pass of comparisons; a face that fails one is gone through
+// again, check by check in that order, for the message of its first failure.
 bool CoverCheck::Impl::check_covering_map() {
   const int N = field.N;
   const std::vector<int>&bf = *base_face, &dir = *direction, &bv = *base_vertex;
@@ -139,74 +164,103 @@ bool CoverCheck::Impl::check_covering_map() {
   // The gap of each base crossing, once per base halfedge rather than once per cover one.
   std::vector<int> gap(base.num_halfedges());
   for (int h = 0; h < base.num_halfedges(); ++h) gap[h] = btwin[h] < 0 ? 0 : base_matching.crossing_gap(base, h);
+  std::vector<std::uint64_t> carried((static_cast<size_t>(base.num_faces()) * N + 63) / 64, 0);  // a bit per (f, d)
   r.covering_map = true;
-  std::vector<bool> carried(static_cast<size_t>(base.num_faces()) * N, false);
-  for (int cf = 0; cf < cover.num_faces() && r.covering_map; ++cf) {
-    const int f = bf[cf];
-    const size_t slot = static_cast<size_t>(f) * N + dir[cf];
-    if (carried[slot]) {
-      fail.add("direction " + to_string(dir[cf]) + " of base face " + to_string(f) + " is carried by two cover faces (one is " +
-               to_string(cf) + ")");
-      r.covering_map = false;
-    }
-    carried[slot] = true;
-    for (int i = 0; i < 3 && r.covering_map; ++i) {
-      const int H = 3 * cf + i, h = 3 * f + i;
-      if (bv[ctri[cf][i]] != btri[f][i]) {
-        fail.add("corner " + to_string(i) + " of cover face " + to_string(cf) + " lies over base vertex " +
-                 to_string(bv[ctri[cf][i]]) + " but corner " + to_string(i) + " of base face " + to_string(f) +
-                 " is base vertex " + to_string(btri[f][i]));
-        r.covering_map = false;
-        break;
-      }
-      const int T = ctwin[H], t = btwin[h];  // T >= 0: the cover is closed (checked before)
-      const int Tf = T / 3, Tc = T - 3 * Tf;
-      const int g = bf[Tf];
-      if (t < 0 || 3 * g + Tc != t) {
-        fail.add("cover halfedge " + to_string(H) + " over base halfedge " + to_string(h) +
-                 " is glued to a cover halfedge over base halfedge " + to_string(3 * g + Tc) +
-                 ", not over its base twin " + to_string(t));
-        r.covering_map = false;
-        break;
-      }
-      int want = dir[cf] + gap[h];  // both in [0, N): mod N by one subtraction
+  for (int cf = 0; cf < cover.num_faces(); ++cf) {
+    const int f = bf[cf], d = dir[cf];
+    const size_t slot = static_cast<size_t>(f) * N + d;
+    const bool twice = carried[slot >> 6] >> (slot & 63) & 1;
+    carried[slot >> 6] |= std::uint64_t{1} << (slot & 63);
+    bool ok = !twice;
+    const std::array<int, 3>&ct = ctri[cf], &bt = btri[f];
+    ok = ok && bv[ct[0]] == bt[0] && bv[ct[1]] == bt[1] && bv[ct[2]] == bt[2];
+    for (int i = 0; i < 3 && ok; ++i) {
+      const int T = ctwin[3 * cf + i], Tf = T / 3;  // T >= 0: the cover is closed (checked before)
+      int want = d + gap[3 * f + i];  // both in [0, N): mod N by one subtraction
       if (want >= N) want -= N;
-      if (dir[Tf] != want) {
-        fail.add("cover face " + to_string(cf) + " (direction " + to_string(dir[cf]) + " of base face " + to_string(f) +
-                 ") is glued to direction " + to_string(dir[Tf]) + " of base face " + to_string(g) +
-                 " but the field matches it to direction " + to_string(want));
-        r.covering_map = false;
-      }
+      ok = 3 * bf[Tf] + (T - 3 * Tf) == btwin[3 * f + i] && dir[Tf] == want;
     }
+    if (!ok && !report_covering_face(cf, twice, gap)) return r.covering_map = false;
   }
   return r.covering_map;
 }
 
-// Manifold vertex links: the corners of each cover vertex form exactly one fan.
-bool CoverCheck::Impl::check_manifold() {
-  const int ncv = cover.num_vertices();
-  r.manifold = true;
-  corners.assign(ncv, 0);
-  for (int h = 0; h < cover.num_halfedges(); ++h) ++corners[cover.tail(h)];
-  for (int p = 0; p < ncv; ++p) {
-    const int h0 = cover.vertex_halfedge(p);
-    if (h0 < 0) {
-      fail.add("cover vertex " + to_string(p) + " is used by no face");
-      r.manifold = false;
-      continue;
+// The checks of one cover face in their order, the first that fails added (false then).
+bool CoverCheck::Impl::report_covering_face(int cf, bool twice, const std::vector<int>& gap) {
+  const int N = field.N;
+  const std::vector<int>&bf = *base_face, &dir = *direction, &bv = *base_vertex;
+  const auto &ctri = cover.triangles(), &btri = base.triangles();
+  const std::vector<int>&ctwin = cover.twins(), &btwin = base.twins();
+  const int f = bf[cf];
+  if (twice) {
+    fail.add("direction " + to_string(dir[cf]) + " of base face " + to_string(f) + " is carried by two cover faces (one is " +
+             to_string(cf) + ")");
+    return false;
+  }
+  for (int i = 0; i < 3; ++i) {
+    const int H = 3 * cf + i, h = 3 * f + i;
+    if (bv[ctri[cf][i]] != btri[f][i]) {
+      fail.add("corner " + to_string(i) + " of cover face " + to_string(cf) + " lies over base vertex " +
+               to_string(bv[ctri[cf][i]]) + " but corner " + to_string(i) + " of base face " + to_string(f) +
+               " is base vertex " + to_string(btri[f][i]));
+      return false;
     }
-    int turns = 0, h = h0;
-    do {
-      h = cover.rotate_ccw(h);
-      ++turns;
-    } while (h >= 0 && h != h0 && turns <= corners[p]);
-    if (h != h0 || turns != corners[p]) {
-      fail.add("cover vertex " + to_string(p) + " (over base vertex " + to_string((*base_vertex)[p]) + ") has " +
-               to_string(corners[p]) + " corners but its fan closes after " + to_string(turns) +
-               ": not a manifold vertex");
-      r.manifold = false;
+    const int T = ctwin[H], t = btwin[h];
+    const int Tf = T / 3, Tc = T - 3 * Tf;
+    const int g = bf[Tf];
+    if (t < 0 || 3 * g + Tc != t) {
+      fail.add("cover halfedge " + to_string(H) + " over base halfedge " + to_string(h) +
+               " is glued to a cover halfedge over base halfedge " + to_string(3 * g + Tc) + ", not over its base twin " +
+               to_string(t));
+      return false;
+    }
+    int want = dir[cf] + gap[h];
+    if (want >= N) want -= N;
+    if (dir[Tf] != want) {
+      fail.add("cover face " + to_string(cf) + " (direction " + to_string(dir[cf]) + " of base face " + to_string(f) +
+               ") is glued to direction " + to_string(dir[Tf]) + " of base face " + to_string(g) +
+               " but the field matches it to direction " + to_string(want));
+      return false;
     }
   }
+  return true;
+}
+
+// Manifold vertex links: the corners of each cover vertex form exactly one fan. The fans are
+// walked in halfedge order, each from the first corner of its vertex met, so that one walk
+// reads the faces the walks before it read (faster than walking them in vertex order).
+bool CoverCheck::Impl::check_manifold() {
+  const int ncv = cover.num_vertices();
+  const std::vector<std::array<int, 3>>& tri = cover.triangles();
+  const std::vector<int>& twin = cover.twins();
+  r.manifold = true;
+  corners.assign(ncv, 0);
+  for (const auto& t : tri) ++corners[t[0]], ++corners[t[1]], ++corners[t[2]];
+  for (int p = 0; p < ncv; ++p)
+    if (corners[p] == 0) {
+      fail.add("cover vertex " + to_string(p) + " is used by no face");
+      r.manifold = false;
+    }
+  std::vector<char> walked(ncv, 0);
+  for (int f = 0; f < cover.num_faces(); ++f)
+    for (int i = 0; i < 3; ++i) {
+      const int p = tri[f][i];
+      if (walked[p]) continue;
+      walked[p] = 1;
+      const int h0 = 3 * f + i;
+      int turns = 0, h = h0;
+      do {  // rotate_ccw: the twin of the previous halfedge of the face
+        const int q = h / 3;
+        h = twin[3 * q + kPrevCorner[h - 3 * q]];
+        ++turns;
+      } while (h >= 0 && h != h0 && turns <= corners[p]);
+      if (h != h0 || turns != corners[p]) {
+        fail.add("cover vertex " + to_string(p) + " (over base vertex " + to_string((*base_vertex)[p]) + ") has " +
+                 to_string(corners[p]) + " corners but its fan closes after " + to_string(turns) +
+                 ": not a manifold vertex");
+        r.manifold = false;
+      }
+    }
   return r.manifold;
 }
 
@@ -216,9 +270,17 @@ void CoverCheck::Impl::measure_topology() {
   int nc = 0;
   const std::vector<int> comp = face_components(cover, &nc);
   std::vector<long long> chi(nc, 0);
-  for (int f = 0; f < cover.num_faces(); ++f) ++chi[comp[f]];
-  for (int e = 0; e < cover.num_edges(); ++e) --chi[comp[SurfaceMesh::face_of(cover.edge_halfedge(e))]];
-  for (int p = 0; p < cover.num_vertices(); ++p) ++chi[comp[SurfaceMesh::face_of(cover.vertex_halfedge(p))]];
+  if (nc == 1) {
+    chi[0] = r.chi_cover;
+  } else {  // each edge counted at its canonical (smaller) halfedge, in face order
+    const std::vector<int>& twin = cover.twins();
+    for (int f = 0; f < cover.num_faces(); ++f) {
+      long long& c = chi[comp[f]];
+      ++c;
+      for (int h = 3 * f; h < 3 * f + 3; ++h) c -= twin[h] < 0 || h < twin[h];
+    }
+    for (int p = 0; p < cover.num_vertices(); ++p) ++chi[comp[SurfaceMesh::face_of(cover.vertex_halfedge(p))]];
+  }
   r.components = nc;
   for (int c = 0; c < nc; ++c) {
     if (chi[c] > 2 || (2 - chi[c]) % 2 != 0)
@@ -280,50 +342,86 @@ void CoverCheck::Impl::check_riemann_hurwitz() {
   }
 }
 
-// The construction puts every cover vertex at its base vertex, and the covering map (checked)
-// puts corner i of each cover face over corner i of its base face: then each cover face is its
-// base face exactly, and its frame, the transport across its edges and its corner angles are
-// the base's, looked up instead of recomputed (the same functions of the same coordinates).
-void CoverCheck::Impl::colocated_lifted_geometry(RosyField& lifted, std::vector<double>& transport,
-                                                  std::vector<double>& defects) const {
-  // Direction d of base face f, in f's frame (the cover face's own here): its angle is
-  // angle_f + 2 pi d / N, the angle rosy_direction's vector has (without its sine, cosine and
-  // atan2 round trip; the matching below wraps differences, so no wrapping here either).
-  const std::vector<int>&bf = *base_face, &dir = *direction;
-  const double sector = 2 * std::numbers::pi / field.N;
-  for (int cf = 0; cf < cover.num_faces(); ++cf) lifted.angle[cf] = field.angle[bf[cf]] + sector * dir[cf];
-  const auto base_halfedge = [&](int H) { return 3 * bf[SurfaceMesh::face_of(H)] + SurfaceMesh::corner_of(H); };
-  transport.resize(cover.num_edges());
-  for (int e = 0; e < cover.num_edges(); ++e)
-    transport[e] = crossing_transport(base, base_transport, base_halfedge(cover.edge_halfedge(e)));
-  std::vector<double> base_corner(base.num_halfedges());
-  for (int h = 0; h < base.num_halfedges(); ++h) base_corner[h] = corner_angle(base, h);
-  defects.assign(cover.num_vertices(), 2 * std::numbers::pi);
-  for (int H = 0; H < cover.num_halfedges(); ++H) defects[cover.tail(H)] -= base_corner[base_halfedge(H)];
+// The lifted index on a colocated cover, from the base's geometry. The construction puts every
+// cover vertex at its base vertex, and the covering map (checked) puts corner i of each cover
+// face over corner i of its base face: each cover face is then its base face exactly, with its
+// frame, the transport across its edges and its corner angles. The lifted field's principal
+// rotation across a cover edge is the wrap to (-pi, pi] of the base's principal rotation
+// across the edge below plus 2 pi/N times j, j = turns + d' - d (the base's turns across it, the
+// directions d, d' either side), and the covering map checked that d' - d is the base's gap,
+// -turns mod N: j is a multiple of N, and the rotation is the base's, wrapped. So vertex_index_k
+// on the cover (N = 1) sums, at each cover vertex, over its own corners (its faces, from the
+// cover's triangles): the corner's angle (in the defect) and the rotation across the edge
+// before it (from face(h) to the next face counter-clockwise), both per base halfedge; then its
+// index is the whole number of turns those make, checked to be whole (within 1e-7 rad), and
+// the indices' sum is checked against chi of the cover (Poincare-Hopf). The numbers are those
+// vertex_index_k would give on the lifted field, without its per-cover-edge matching.
+std::vector<int> CoverCheck::Impl::colocated_lifted_indices() {
+  constexpr double kTwoPi = 2 * std::numbers::pi;
+  const std::vector<int>& bf = *base_face;
+  // Per base halfedge h: the rotation of the crossing prev(h) minus the corner angle at h,
+  // and the N = 1 field's turns across it (nonzero only for a rotation of exactly +-pi).
+  const int nbh = base.num_halfedges();
+  std::vector<double> w(nbh);
+  std::vector<int> turns(nbh, 0);
+  bool any_turns = false;
+  for (int h = 0; h < nbh; ++h) {
+    const int c = SurfaceMesh::prev(h);
+    if (base.twin(c) < 0) throw CoverError("the base is open at halfedge " + to_string(c));
+    const double d = wrap_pi(base_matching.crossing_rotation(base, c));
+    turns[h] = static_cast<int>(std::round(d / kTwoPi));
+    any_turns = any_turns || turns[h] != 0;
+    w[h] = d - geometry->corner_angle[h];  // vertex_index_k adds rotation + 2 pi turns = d
+  }
+  const int ncv = cover.num_vertices();
+  std::vector<double> raw(ncv, kTwoPi);
+  std::vector<int> vertex_turns(any_turns ? ncv : 0, 0);
+  const std::vector<std::array<int, 3>>& tri = cover.triangles();
+  for (int cf = 0; cf < cover.num_faces(); ++cf) {
+    const int h = 3 * bf[cf];
+    const std::array<int, 3>& t = tri[cf];
+    raw[t[0]] += w[h];
+    raw[t[1]] += w[h + 1];
+    raw[t[2]] += w[h + 2];
+    if (any_turns)
+      for (int i = 0; i < 3; ++i) vertex_turns[t[i]] += turns[h + i];
+  }
+  std::vector<int> index(ncv);
+  long long total = 0;
+  for (int p = 0; p < ncv; ++p) {
+    const double q = raw[p] / kTwoPi;
+    const double m = static_cast<double>(static_cast<long long>(q + (q < 0 ? -0.5 : 0.5)));  // std::round, inline
+    if (std::abs(raw[p] - kTwoPi * m) > 1e-7)
+      throw InternalError("index of cover vertex " + to_string(p) + " is not whole (residual " +
+                          to_string(raw[p] - kTwoPi * m) + " rad): transport or defects are inconsistent");
+    index[p] = static_cast<int>(m) - (any_turns ? vertex_turns[p] : 0);
+    total += index[p];
+  }
+  if (total != cover.euler_characteristic())
+    throw InternalError("Poincare-Hopf fails on the cover: lifted indices sum to " + to_string(total) + " but chi = " +
+                        to_string(cover.euler_characteristic()));
+  return index;
 }
 
 // Lifted index: the N = 1 field the cover carries, measured on the cover itself with
-// principal matching (vertex_index_k checks Poincare-Hopf on the cover). A cover whose
-// vertices were moved (a realization) is measured from its own geometry, with the field
-// pushed forward onto each moved face (lifted_field.h). Empty when it cannot be measured.
+// principal matching (vertex_index_k checks Poincare-Hopf on the cover). A colocated cover is
+// measured from the base's geometry, above; a cover whose vertices were moved (a realization)
+// from its own, with the field pushed forward onto each moved face (lifted_field.h). Empty
+// when it cannot be measured.
 std::vector<int> CoverCheck::Impl::measure_lifted_indices() {
   try {
-    RosyField lifted{1, std::vector<double>(cover.num_faces())};
-    std::vector<double> transport, defects;
     bool colocated = true;
     for (int p = 0; p < cover.num_vertices() && colocated; ++p)
       colocated = cover.position(p) == base.position((*base_vertex)[p]);
+    std::vector<int> index;
     if (colocated) {
-      colocated_lifted_geometry(lifted, transport, defects);
+      index = colocated_lifted_indices();
     } else {
       const FaceFrames frames = face_frames(cover);
-      lifted = lifted_field(base, base_frames, field, cover, frames, *base_face, *direction);
-      transport = edge_transport(cover, frames);
-      defects = angle_defects(cover);
+      const RosyField lifted = lifted_field(base, geometry->frames, field, cover, frames, *base_face, *direction);
+      const EdgeMatching m = principal_matching(cover, edge_transport(cover, frames), lifted);
+      index = vertex_index_k(cover, m, angle_defects(cover));
     }
-    const EdgeMatching m = principal_matching(cover, transport, lifted);
-    transport = {};
-    std::vector<int> index = vertex_index_k(cover, m, defects);
     r.lifted_indices = true;
     return index;
   } catch (const Error& e) {
@@ -375,15 +473,16 @@ void CoverCheck::Impl::list_ramification(const std::vector<int>& lifted) {
 
 CoverCheck::CoverCheck(const SurfaceMesh& base, const RosyField& field, const SurfaceMesh& cover,
                        const std::vector<int>& base_face, const std::vector<int>& direction,
-                       const std::vector<int>& base_vertex)
-    : impl_(std::make_unique<Impl>(base, field, cover)) {
+                       const std::vector<int>& base_vertex, const BaseGeometry* base_geometry)
+    : impl_(std::make_unique<Impl>(base, field, cover, base_geometry)) {
   impl_->base_face = &base_face;
   impl_->direction = &direction;
   impl_->base_vertex = &base_vertex;
 }
 
-CoverCheck::CoverCheck(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover)
-    : impl_(std::make_unique<Impl>(base, field, cover.mesh)) {
+CoverCheck::CoverCheck(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover,
+                       const BaseGeometry* base_geometry)
+    : impl_(std::make_unique<Impl>(base, field, cover.mesh, base_geometry)) {
   impl_->own_base_face = cover_face_base_faces(cover);
   impl_->own_direction = cover_face_directions(cover);
   impl_->base_face = &impl_->own_base_face;
@@ -439,8 +538,9 @@ void throw_unless_verified(const CoverReport& r) {
                      (r.failures.size() > 1 ? " (" + to_string(r.failures.size()) + " failures in all)" : ""));
 }
 
-CoverReport verify_cover(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover) {
-  CoverCheck c(base, field, cover);
+CoverReport verify_cover(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover,
+                         const BaseGeometry* base_geometry) {
+  CoverCheck c(base, field, cover, base_geometry);
   c.check_structure();
   c.check_lifted();
   CoverReport r = c.take_report();

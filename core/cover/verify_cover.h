@@ -20,12 +20,17 @@
 //    measured with principal matching on the cover (Poincare-Hopf on the cover is checked
 //    with it). The formulas: docs/math.md, sections 5 to 7.
 // At most 20 failures are listed, then one line with how many more.
+//
+// The base's geometry (frames, transport, corner angles, defects: base_geometry.h) may be
+// given, measured once for the base and shared with the build (it is the base's, not the
+// cover's); without it the check measures its own.
 #include <memory>
 #include <optional>
 #include <string>
 #include <vector>
 
 #include "core/cover/branched_cover.h"
+#include "core/field/base_geometry.h"
 #include "core/field/rosy_field.h"
 
 namespace bcs {
@@ -68,12 +73,15 @@ CoverReport check_cover(const SurfaceMesh& base, const RosyField& field, const S
 // check_cover in its two halves, for callers that show progress between them: the structure
 // (sizes, closed, orientable, covering map, manifold, topology, preimages, Riemann-Hurwitz),
 // then the lifted indices (skipped when the structure failed). The arrays given must outlive
-// the check; made from a BranchedCover it keeps its own.
+// the check; made from a BranchedCover it keeps its own. `base_geometry`, when given, is that
+// of `base` and must outlive the check too.
 class CoverCheck {
  public:
   CoverCheck(const SurfaceMesh& base, const RosyField& field, const SurfaceMesh& cover,
-             const std::vector<int>& base_face, const std::vector<int>& direction, const std::vector<int>& base_vertex);
-  CoverCheck(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover);
+             const std::vector<int>& base_face, const std::vector<int>& direction, const std::vector<int>& base_vertex,
+             const BaseGeometry* base_geometry = nullptr);
+  CoverCheck(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover,
+             const BaseGeometry* base_geometry = nullptr);
   ~CoverCheck();
   void check_structure();
   void check_lifted();
@@ -88,6 +96,7 @@ class CoverCheck {
 void throw_unless_verified(const CoverReport& r);
 
 // check_cover on a built cover; throws CoverError (first failure, how many in all) unless ok.
-CoverReport verify_cover(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover);
+CoverReport verify_cover(const SurfaceMesh& base, const RosyField& field, const BranchedCover& cover,
+                         const BaseGeometry* base_geometry = nullptr);
 
 }  // namespace bcs

@@ -211,6 +211,7 @@ DesignedField design_field(const SurfaceMesh& mesh, const std::vector<DualLoop>&
       for (size_t i = 0; i < a.holonomy.size(); ++i)
         if (a.holonomy[i] != *hol[i]) throw InternalError("a representable designed field reads back other holonomies");
       out.analysis = std::move(a);
+      out.geometry = current->geometry();
       out.refine_rounds = round;
       out.faces_added = out.mesh.num_faces() - f0;
       out.vertices_added = out.mesh.num_vertices() - mesh.num_vertices();

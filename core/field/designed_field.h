@@ -30,6 +30,7 @@ struct DesignedField {
   std::vector<int> parent_face;         // per face of `mesh`: the input face it lies in
   RosyField field;
   FieldAnalysis analysis;               // re-measured from `field` (k, holonomies, energy...)
+  std::shared_ptr<const BaseGeometry> geometry;  // of `mesh` (the solver's, or the refined mesh's)
   int faces_added = 0, vertices_added = 0, refine_rounds = 0;
 };
 

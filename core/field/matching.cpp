@@ -7,12 +7,12 @@ namespace bcs {
 
 namespace {
 constexpr double kPi = std::numbers::pi;
-double wrap_pi(double a) {  // to (-pi, pi]
-  if (std::abs(a) < kPi) return a;  // what std::remainder gives there, without its cost
+}  // namespace
+
+double wrap_pi_far(double a) {
   a = std::remainder(a, 2 * kPi);
   return a <= -kPi ? a + 2 * kPi : a;
 }
-}  // namespace
 
 int EdgeMatching::crossing_turns(const SurfaceMesh& m, int h) const {
   const int e = m.edge(h);

@@ -6,11 +6,25 @@
 //   rotation = d - 2 pi turns / N, the principal rotation in [-pi/N, pi/N];
 //   gap = -turns mod N: direction i of f is matched to direction (i + gap) mod N of g.
 // Crossing g -> f negates turns and rotation (gap becomes (N - gap) mod N).
+#include <numbers>
 #include <vector>
 
 #include "core/field/rosy_field.h"
 
 namespace bcs {
+
+// An angle reduced to (-pi, pi]: std::remainder(a, 2 pi), then -pi taken to pi. Up to 9 rad
+// away (the angle differences of fields and transports, |a| < 3 pi) one addition of -+2 pi
+// gives the same double (it is exact there, by Sterbenz's lemma, and remainder's quotient is
+// -+1), without remainder's cost; wrap_pi_far does the rest.
+double wrap_pi_far(double a);
+inline double wrap_pi(double a) {
+  constexpr double kPi = std::numbers::pi;
+  if (a > -kPi && a <= kPi) return a;
+  if (a > kPi && a <= 9.0) return a - 2 * kPi;
+  if (a <= -kPi && a >= -9.0) return a + 2 * kPi;
+  return wrap_pi_far(a);
+}
 
 struct EdgeMatching {
   int N = 1;

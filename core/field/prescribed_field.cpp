@@ -54,8 +54,7 @@ void check_singularity_request(int N, int num_vertices, int chi, const std::vect
 struct PrescribedFieldSolver::Impl {
   const SurfaceMesh& mesh;
   std::vector<DualLoop> loops;
-  FaceFrames frames;
-  std::vector<double> transport, defects;
+  std::shared_ptr<const BaseGeometry> geometry;      // frames, transport, corner angles, defects
   std::vector<double> loop_transport;               // sum of transport along each loop
   Eigen::SparseMatrix<double> Av, Ag;               // constraint rows (vertex 0 dropped) x edges
   Eigen::VectorXd inv_weight;                        // 1 / w_e; empty: every w_e = 1
@@ -87,9 +86,7 @@ PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vecto
   for (int h = 0; h < mesh.num_halfedges(); ++h)
     if (mesh.twin(h) < 0) throw MeshError("mesh has boundary edges: fields with prescribed singularities need a closed surface; add --fill-holes");
   I.loops = std::move(generators);
-  I.frames = face_frames(mesh);
-  I.transport = edge_transport(mesh, I.frames);
-  I.defects = bcs::angle_defects(mesh);
+  I.geometry = measure_base_geometry(mesh);
   const int nv = mesh.num_vertices(), ne = mesh.num_edges(), ng = static_cast<int>(I.loops.size());
 
   auto sign = [&](int h) { return mesh.edge_halfedge(mesh.edge(h)) == h ? 1.0 : -1.0; };
@@ -103,7 +100,7 @@ PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vecto
   for (int i = 0; i < ng; ++i)
     for (int c : I.loops[i].halfedges) {
       tg.emplace_back(i, mesh.edge(c), sign(c));
-      I.loop_transport[i] += crossing_transport(mesh, I.transport, c);
+      I.loop_transport[i] += crossing_transport(mesh, I.geometry->transport, c);
     }
   I.Av.resize(nv - 1, ne);
   I.Av.setFromTriplets(tv.begin(), tv.end());
@@ -164,9 +161,10 @@ PrescribedFieldSolver::~PrescribedFieldSolver() = default;
 
 int PrescribedFieldSolver::num_generators() const { return static_cast<int>(impl_->loops.size()); }
 const std::vector<DualLoop>& PrescribedFieldSolver::generators() const { return impl_->loops; }
-const FaceFrames& PrescribedFieldSolver::frames() const { return impl_->frames; }
-const std::vector<double>& PrescribedFieldSolver::transport() const { return impl_->transport; }
-const std::vector<double>& PrescribedFieldSolver::angle_defects() const { return impl_->defects; }
+const FaceFrames& PrescribedFieldSolver::frames() const { return impl_->geometry->frames; }
+const std::vector<double>& PrescribedFieldSolver::transport() const { return impl_->geometry->transport; }
+const std::vector<double>& PrescribedFieldSolver::angle_defects() const { return impl_->geometry->defects; }
+const std::shared_ptr<const BaseGeometry>& PrescribedFieldSolver::geometry() const { return impl_->geometry; }
 
 namespace {
 
@@ -229,7 +227,7 @@ PrescribedField PrescribedFieldSolver::solve(int N, const std::vector<Singularit
   std::vector<int> k(mesh.num_vertices(), 0);
   for (const auto& s : sing) k[s.vertex] = s.k;
   Eigen::VectorXd bv(mesh.num_vertices() - 1);
-  for (int v = 1; v < mesh.num_vertices(); ++v) bv[v - 1] = sector * k[v] - I.defects[v];
+  for (int v = 1; v < mesh.num_vertices(); ++v) bv[v - 1] = sector * k[v] - I.geometry->defects[v];
   if (!target.empty()) bv -= I.Av * t;
   auto weighted = [&](Eigen::VectorXd x) {
     if (I.inv_weight.size()) x.array() *= I.inv_weight.array();
@@ -277,7 +275,7 @@ RosyField PrescribedFieldSolver::integrate(int N, const std::vector<double>& rot
     const int g = I.tree_order[i], c = I.tree_crossing[g];
     const int e = mesh.edge(c);
     const double d = mesh.edge_halfedge(e) == c ? rotation[e] : -rotation[e];
-    field.angle[g] = std::remainder(field.angle[SurfaceMesh::face_of(c)] + crossing_transport(mesh, I.transport, c) + d, kTwoPi);
+    field.angle[g] = std::remainder(field.angle[SurfaceMesh::face_of(c)] + crossing_transport(mesh, I.geometry->transport, c) + d, kTwoPi);
   }
   return field;
 }

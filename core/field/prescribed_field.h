@@ -14,6 +14,7 @@
 #include <optional>
 #include <vector>
 
+#include "core/field/base_geometry.h"
 #include "core/field/matching.h"
 #include "core/field/rosy_field.h"
 #include "core/field/singularities.h"
@@ -65,6 +66,8 @@ class PrescribedFieldSolver {
   const FaceFrames& frames() const;
   const std::vector<double>& transport() const;
   const std::vector<double>& angle_defects() const;
+  // All of the mesh's geometry above (and its corner angles), for sharing with the cover steps.
+  const std::shared_ptr<const BaseGeometry>& geometry() const;
 
  private:
   struct Impl;

@@ -9,30 +9,30 @@
 namespace bcs {
 
 std::vector<int> face_components(const SurfaceMesh& m, int* num_components) {
-  // A search from each face not reached yet, in face order: components are numbered by their
-  // smallest face, and each face is visited once (a union-find over the halfedges cost
-  // several times more on million-face covers).
-  std::vector<int> id(m.num_faces(), -1), stack;
-  int count = 0;
-  for (int f0 = 0; f0 < m.num_faces(); ++f0) {
-    if (id[f0] >= 0) continue;
-    id[f0] = count;
-    stack.push_back(f0);
-    while (!stack.empty()) {
-      const int f = stack.back();
-      stack.pop_back();
-      for (int c = 0; c < 3; ++c) {
-        const int t = m.twin(SurfaceMesh::halfedge(f, c));
-        if (t < 0) continue;
-        const int g = SurfaceMesh::face_of(t);
-        if (id[g] < 0) {
-          id[g] = count;
-          stack.push_back(g);
-        }
-      }
+  // Union-find over the faces in face order, each set rooted at its smallest face (the larger
+  // root is linked under the smaller, paths halved on the way): the twins of face f lie near
+  // it in memory on a mesh with any locality, where a search's frontier would jump about (on
+  // million-face covers the search spent most of its time waiting for memory).
+  const int nf = m.num_faces();
+  std::vector<int> id(nf);
+  for (int f = 0; f < nf; ++f) id[f] = f;
+  auto root = [&](int f) {
+    while (id[f] != f) f = id[f] = id[id[f]];
+    return f;
+  };
+  const std::vector<int>& twin = m.twins();
+  for (int f = 0; f < nf; ++f)
+    for (int h = 3 * f; h < 3 * f + 3; ++h) {
+      const int g = twin[h] < 0 ? f : SurfaceMesh::face_of(twin[h]);
+      if (g >= f) continue;  // each interior edge once, from its later face
+      const int a = root(f), b = root(g);
+      if (a != b) id[std::max(a, b)] = std::min(a, b);
     }
-    ++count;
-  }
+  // Every parent is a smaller face, so in face order each face's parent already points at its
+  // root; then the roots are numbered in face order (a root comes before the rest of its set).
+  for (int f = 0; f < nf; ++f) id[f] = id[id[f]];
+  int count = 0;
+  for (int f = 0; f < nf; ++f) id[f] = id[f] == f ? count++ : id[id[f]];
   if (num_components) *num_components = count;
   return id;
 }

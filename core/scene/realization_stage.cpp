@@ -343,7 +343,8 @@ void RealizationMeasure::step() {
   switch (step_) {
     case Step::structure: {
       // This half reads no positions: the cover mesh itself stands for the realized one.
-      CoverCheck check(c.safe.mesh, c.safe.field, c.cover.mesh, base_face_, direction_, c.cover.base_vertex);
+      CoverCheck check(c.safe.mesh, c.safe.field, c.cover.mesh, base_face_, direction_, c.cover.base_vertex,
+                       c.safe_geometry.get());
       check.check_structure();
       out_->check.emplace();
       out_->check->report = check.take_report();

@@ -125,7 +125,8 @@ void SceneJob::step() {
                          " triangles (the app builds up to " + std::to_string(kMaxSceneCoverFaces) +
                          "): lower N or use a coarser mesh; bcs cover builds larger ones");
       build_ = std::make_unique<CoverBuild>();
-      cover_safe_base_step(*build_, field_->mesh, field_->field, field_->analysis.k, kSceneCoverMemoryLimitMB);
+      cover_safe_base_step(*build_, field_->mesh, field_->field, field_->analysis.k, kSceneCoverMemoryLimitMB,
+                           field_->geometry);
       step_ = Step::stitch;
       break;
     }

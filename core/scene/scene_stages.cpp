@@ -47,6 +47,7 @@ std::shared_ptr<FieldStage> designed_field_stage(const MeshStage& m, const Scene
   st->field = std::move(d.field);
   st->faces_added = d.faces_added;
   st->analysis = std::move(d.analysis);
+  st->geometry = std::move(d.geometry);
   return st;
 }
 
@@ -56,6 +57,7 @@ std::shared_ptr<FieldStage> smoothest_field_stage(const MeshStage& m, const Rosy
   st->mesh = m.input;
   st->generators = m.generators;
   st->analysis = analyze_field(st->mesh, m.solver->transport(), m.solver->angle_defects(), st->field, st->generators);
+  st->geometry = m.solver->geometry();
   return st;
 }
 

@@ -28,6 +28,7 @@ struct FieldStage {
   std::vector<DualLoop> generators;  // on `mesh`
   RosyField field;
   FieldAnalysis analysis;            // measured from `field`
+  std::shared_ptr<const BaseGeometry> geometry;  // of `mesh`, shared with the cover steps
   int faces_added = 0;
 };
 
