@@ -21,6 +21,9 @@
 #include <memory>
 #include <string>
 #include <vector>
+#if defined(__GLIBC__)
+#include <malloc.h>
+#endif
 
 #include "core/animate/handle_inflation.h"
 #include "core/animate/handle_loops.h"
@@ -227,6 +230,14 @@ void large_cover_timings(int runs) {
 }  // namespace
 
 int main(int argc, char** argv) {
+  // Natively, keep freed memory for the next run as the app's WebAssembly memory does (and as
+  // `bcs` does: cli/main.cpp): else glibc hands each large block back to the kernel, and the
+  // next run's page faults, on this virtual machine, cost more than a 1M-triangle cover build,
+  // so the two columns of the table would not compare like with like.
+#if defined(__GLIBC__)
+  mallopt(M_MMAP_MAX, 0);
+  mallopt(M_TRIM_THRESHOLD, -1);
+#endif
   bool quick = false, table = false;
   for (int i = 1; i < argc; ++i) {
     quick = quick || std::strcmp(argv[i], "--quick") == 0;

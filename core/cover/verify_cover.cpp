@@ -125,6 +125,8 @@ void CoverCheck::Impl::measure_base_indices() {
 namespace {
 constexpr int kNextCorner[3] = {1, 2, 0};
 constexpr int kPrevCorner[3] = {2, 0, 1};
+// Face of a halfedge id known to be >= 0: unsigned division by 3 is a multiply and a shift.
+inline int face_of(int h) { return static_cast<int>(static_cast<unsigned>(h) / 3u); }
 }  // namespace
 
 // Closed and orientable: every halfedge glued to one that runs the other way.
@@ -141,8 +143,9 @@ bool CoverCheck::Impl::check_closed_and_orientable() {
         r.closed = false;
         continue;
       }
-      const int tf = t / 3, tc = t - 3 * tf;  // tail(t) = head(h) and head(t) = tail(h)
-      if (twin[t] != h || tri[tf][tc] != tri[f][kNextCorner[i]] || tri[tf][kNextCorner[tc]] != tri[f][i]) {
+      // tail(t) = head(h) and head(t) = tail(h), compared once per mutual pair (at its smaller id)
+      const int tf = face_of(t), tc = t - 3 * tf;
+      if (twin[t] != h || (h < t && (tri[tf][tc] != tri[f][kNextCorner[i]] || tri[tf][kNextCorner[tc]] != tri[f][i]))) {
         if (r.orientable)
           fail.add("cover halfedges " + to_string(h) + " and " + to_string(t) +
                    " are glued but do not run opposite between the same vertices: not an oriented surface");
@@ -175,7 +178,7 @@ bool CoverCheck::Impl::check_covering_map() {
     const std::array<int, 3>&ct = ctri[cf], &bt = btri[f];
     ok = ok && bv[ct[0]] == bt[0] && bv[ct[1]] == bt[1] && bv[ct[2]] == bt[2];
     for (int i = 0; i < 3 && ok; ++i) {
-      const int T = ctwin[3 * cf + i], Tf = T / 3;  // T >= 0: the cover is closed (checked before)
+      const int T = ctwin[3 * cf + i], Tf = face_of(T);  // T >= 0: the cover is closed (checked before)
       int want = d + gap[3 * f + i];  // both in [0, N): mod N by one subtraction
       if (want >= N) want -= N;
       ok = 3 * bf[Tf] + (T - 3 * Tf) == btwin[3 * f + i] && dir[Tf] == want;
@@ -250,8 +253,8 @@ bool CoverCheck::Impl::check_manifold() {
       const int h0 = 3 * f + i;
       int turns = 0, h = h0;
       do {  // rotate_ccw: the twin of the previous halfedge of the face
-        const int q = h / 3;
-        h = twin[3 * q + kPrevCorner[h - 3 * q]];
+        const int q = 3 * face_of(h);
+        h = twin[q + kPrevCorner[h - q]];
         ++turns;
       } while (h >= 0 && h != h0 && turns <= corners[p]);
       if (h != h0 || turns != corners[p]) {

@@ -195,23 +195,51 @@ typename SteppedLDLT<Scalar>::Dense SteppedLDLT<Scalar>::solve(const Dense& b) c
 template <class Scalar>
 template <int Width>
 void SteppedLDLT<Scalar>::substitute(Scalar* v, Eigen::Index width) const {
-  const Eigen::Index m = Width > 0 ? Width : width;
-  for (int j = 0; j < n_; ++j) {  // L z = b
-    const Scalar* xj = v + j * m;
-    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
-      Scalar* xr = v + static_cast<Eigen::Index>(Li_[p]) * m;
-      const Scalar l = Lx_[p];
-      for (Eigen::Index c = 0; c < m; ++c) sub_product(xr[c], l, xj[c]);
+  if constexpr (Width == 0) {
+    const Eigen::Index m = width;
+    for (int j = 0; j < n_; ++j) {  // L z = b
+      const Scalar* xj = v + j * m;
+      for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
+        Scalar* xr = v + static_cast<Eigen::Index>(Li_[p]) * m;
+        const Scalar l = Lx_[p];
+        for (Eigen::Index c = 0; c < m; ++c) sub_product(xr[c], l, xj[c]);
+      }
     }
-  }
-  for (int j = 0; j < n_; ++j)
-    for (Eigen::Index c = 0; c < m; ++c) v[j * m + c] /= D_[j];
-  for (int j = n_ - 1; j >= 0; --j) {  // L^H x = z / D
-    Scalar* xj = v + j * m;
-    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
-      const Scalar* xr = v + static_cast<Eigen::Index>(Li_[p]) * m;
-      const Scalar l = Lx_[p];
-      for (Eigen::Index c = 0; c < m; ++c) sub_conj_product(xj[c], l, xr[c]);
+    for (int j = 0; j < n_; ++j)
+      for (Eigen::Index c = 0; c < m; ++c) v[j * m + c] /= D_[j];
+    for (int j = n_ - 1; j >= 0; --j) {  // L^H x = z / D
+      Scalar* xj = v + j * m;
+      for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
+        const Scalar* xr = v + static_cast<Eigen::Index>(Li_[p]) * m;
+        const Scalar l = Lx_[p];
+        for (Eigen::Index c = 0; c < m; ++c) sub_conj_product(xj[c], l, xr[c]);
+      }
+    }
+  } else {
+    // The same passes, row j held in registers: through the pointers the compiler must assume
+    // that a store to row Li[p] may change row j, and would read it again after each one.
+    const int* Li = Li_.data();
+    const Scalar* Lx = Lx_.data();
+    for (int j = 0; j < n_; ++j) {  // L z = b
+      Scalar xj[Width];
+      for (int c = 0; c < Width; ++c) xj[c] = v[j * Width + c];
+      for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
+        Scalar* xr = v + static_cast<Eigen::Index>(Li[p]) * Width;
+        const Scalar l = Lx[p];
+        for (int c = 0; c < Width; ++c) sub_product(xr[c], l, xj[c]);
+      }
+    }
+    for (int j = 0; j < n_; ++j)
+      for (int c = 0; c < Width; ++c) v[j * Width + c] /= D_[j];
+    for (int j = n_ - 1; j >= 0; --j) {  // L^H x = z / D
+      Scalar acc[Width];
+      for (int c = 0; c < Width; ++c) acc[c] = v[j * Width + c];
+      for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
+        const Scalar* xr = v + static_cast<Eigen::Index>(Li[p]) * Width;
+        const Scalar l = Lx[p];
+        for (int c = 0; c < Width; ++c) sub_conj_product(acc[c], l, xr[c]);
+      }
+      for (int c = 0; c < Width; ++c) v[j * Width + c] = acc[c];
     }
   }
 }

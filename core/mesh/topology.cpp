@@ -23,7 +23,7 @@ std::vector<int> face_components(const SurfaceMesh& m, int* num_components) {
   const std::vector<int>& twin = m.twins();
   for (int f = 0; f < nf; ++f)
     for (int h = 3 * f; h < 3 * f + 3; ++h) {
-      const int g = twin[h] < 0 ? f : SurfaceMesh::face_of(twin[h]);
+      const int g = twin[h] < 0 ? f : static_cast<int>(static_cast<unsigned>(twin[h]) / 3u);
       if (g >= f) continue;  // each interior edge once, from its later face
       const int a = root(f), b = root(g);
       if (a != b) id[std::max(a, b)] = std::min(a, b);
