@@ -145,6 +145,22 @@ TEST(CoverVerify, AnOpenCoverIsRejected) {
   EXPECT_TRUE(mentions(r, "not closed"));
 }
 
+TEST(CoverVerify, AGluingBetweenOtherVerticesIsRejected) {
+  // Two glued pairs re-paired across each other: every twin is still mutual, but each new pair
+  // joins edges between other vertices (the check compares them once per pair).
+  const Fixture x = make(3);
+  std::vector<int> twin = x.cover.mesh.twins();
+  const int h = 10, t = twin[h], h2 = x.cover.mesh.num_halfedges() / 2, t2 = twin[h2];
+  ASSERT_NE(h2, t);
+  twin[h] = t2, twin[t2] = h, twin[h2] = t, twin[t] = h2;
+  const SurfaceMesh twisted =
+      SurfaceMesh::from_gluing(x.cover.mesh.positions(), x.cover.mesh.triangles(), twin, /*check_gluing=*/false);
+  const CoverReport r = check(x, twisted);
+  EXPECT_TRUE(r.closed);
+  EXPECT_FALSE(r.orientable);
+  EXPECT_TRUE(mentions(r, "do not run opposite between the same vertices"));
+}
+
 TEST(CoverVerify, MergedLiftsAreRejected) {
   // Relabel one lift of a regular base vertex as another: the twins still pair the same
   // vertices, but that cover vertex now has two fans and the base vertex too few preimages.
