@@ -26,7 +26,7 @@ const passes = args.includes('--full') ? [] : ['--quick'];
 const withWasm = !args.includes('--no-wasm');
 
 // Lines of pipeline_timings: "<what> faces <F>  <ms> ms wall[  <ms> ms cpu]",
-// and after each scene move "cover build <ms> ms, verification <ms> ms (means)".
+// and after each scene move "cover build <ms> ms, verification <ms> ms (medians)".
 function parseTimings(text) {
   const rows = new Map();
   let last = null;

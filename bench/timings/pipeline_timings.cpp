@@ -218,6 +218,7 @@ void large_cover_timings(int runs) {
     faces = c.cover.mesh.num_faces();
   });
   const auto median = [](std::vector<double> v) {
+    v.erase(v.begin());  // the warm-up run
     std::sort(v.begin(), v.end());
     return v[v.size() / 2];
   };
@@ -276,17 +277,21 @@ int main(int argc, char** argv) {
     p.singularities = {{10, 1}, {faces / 4 + 13, -1}};
     Scene scene(p);
     const int F = scene.input_mesh().num_faces();
-    double build = 0, verify = 0;
-    int count = 0;
+    std::vector<double> build, verify;  // per run, the warm-up's first (V8 optimises late: left out)
     const double total = median_ms(runs, [&] {
       const int v = scene.params().singularities[0].vertex;
       scene.move_singularity(v, scene.input_mesh().head(scene.input_mesh().vertex_halfedge(v)));
-      build += scene.cover().build_ms;
-      verify += scene.cover().verify_ms;
-      ++count;
+      build.push_back(scene.cover().build_ms);
+      verify.push_back(scene.cover().verify_ms);
     });
+    const auto timed_median = [](std::vector<double> v) {
+      v.erase(v.begin());
+      std::sort(v.begin(), v.end());
+      return v[v.size() / 2];
+    };
     report(("scene move, N=4 (field + cover + verify), " + std::to_string(F) + " faces").c_str(), F, total);
-    std::printf("%-52s               cover build %.2f ms, verification %.2f ms (means)\n", "", build / count, verify / count);
+    std::printf("%-52s               cover build %.2f ms, verification %.2f ms (medians)\n", "", timed_median(build),
+                timed_median(verify));
   }
   large_cover_timings(runs);
   if (table) return 0;
