@@ -18,7 +18,11 @@
 //    direction, pushed forward onto the cover's own geometry: lifted_field.h) has, at every
 //    cover vertex over v, the index (k_v - N)/gcd(k_v, N) + 1 (0 over regular vertices),
 //    measured with principal matching on the cover (Poincare-Hopf on the cover is checked
-//    with it). The formulas: docs/math.md, sections 5 to 7.
+//    with it). On a colocated cover (every cover vertex at its base vertex, as built) each
+//    cover face is its base face, and the checked covering map makes the lifted field's
+//    rotation across each cover edge the base's: the sum is then taken at each cover vertex
+//    over its own corners with per-base-halfedge angles and rotations (verify_cover.cpp says
+//    why that is the same measurement). The formulas: docs/math.md, sections 5 to 7.
 // At most 20 failures are listed, then one line with how many more.
 //
 // The base's geometry (frames, transport, corner angles, defects: base_geometry.h) may be
