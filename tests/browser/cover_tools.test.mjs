@@ -315,7 +315,9 @@ test('tubes take their layer\'s colour, docking stations a neutral one', async (
   }
 });
 
-test('the handle gizmo: dragging an arrow translates the handle along its axis by the dragged amount, one undo step', async () => {
+// A Laplacian-connected cover with one handle, a face of layer 0 seen on screen (`a`), and
+// its gizmo (`g`) with the select handles tool.
+async function oneHandle() {
   await fresh(initial, 'laplacian');
   await value('setTool', 'selectHandles');
   const faces = await value('partFaces', 'layer', { layer: 0 });
@@ -327,6 +329,11 @@ test('the handle gizmo: dragging an arrow translates the handle along its axis b
   await waitFrames(page, 3);
   const g = await value('gizmoScreen');
   assert.ok(g, 'the gizmo shows with the select handles tool');
+  return { a, g };
+}
+
+test('the handle gizmo: dragging an arrow translates the handle along its axis by the dragged amount, one undo step', async () => {
+  const { a, g } = await oneHandle();
   // The arrow with the longest screen extent (x, y or z), pressed near its tip.
   const ext = g.tips.map((t) => Math.hypot(t.x - g.centre.x, t.y - g.centre.y));
   const axis = ext.indexOf(Math.max(...ext));
@@ -357,16 +364,7 @@ function rotationOf([x, y, z]) {
 }
 
 test('the handle gizmo: dragging a ring a quarter round turns the handle a quarter turn about its axis, one undo step', async () => {
-  await fresh(initial, 'laplacian');
-  await value('setTool', 'selectHandles');
-  const faces = await value('partFaces', 'layer', { layer: 0 });
-  const a = await pixelOf(faces, { part: 'layer', layer: 0 }, 150);
-  assert.ok(a, 'a face of layer 0 shows');
-  await value('selectHandleFaces', [a.face]);
-  const made = await bridgeAsync(page, 'makeHandle');
-  assert.equal(made.error, undefined, made.error);
-  await waitFrames(page, 3);
-  const g = await value('gizmoScreen');
+  const { g } = await oneHandle();
   assert.equal(g.rings.length, 3, 'three rings');
   // The ring seen most face-on (the largest area on screen).
   const area = (ring) => Math.abs(ring.reduce((acc, p, i) => { const q = ring[(i + 1) % ring.length]; return acc + (p.x - g.centre.x) * (q.y - g.centre.y) - (q.x - g.centre.x) * (p.y - g.centre.y); }, 0) / 2);
