@@ -21,114 +21,92 @@ function compileEarly(appUrl) {
   return { instantiateWasm, compileFailure };
 }
 
-// `options` (optional): { floatTargets: false } runs the app as if the browser lacked float
-// render targets (to see the translucency fallback). showMessage(text, {repair, note}) shows
-// the app's messages: an error, with `repair` ({label, run}) when a repair fixes it, or a
-// `note` saying what an edit did; hideMessage() is called when an edit succeeds (a message
-// lives until then or until dismissed).
-export function startApp({ canvas, showMessage: show = (text) => console.error(text), hideMessage = () => {},
-                           appUrl = new URL('../app.js', import.meta.url).href, options = {} }) {
-  let lastMessage = null;  // the last one the app showed (the context-loss note goes when restored)
-  const showMessage = (text, how) => { lastMessage = text; show(text, how); };
-  let app = null;
+// Frames drawn as the app reports them: waits for a frame count, per-frame listeners, and
+// screenshots read inside the frame that draws them.
+function frameTracker(canvas) {
   let frames = 0;
   let waiters = [];
   let grabs = [];  // screenshot requests, served right after the next frame is drawn
-  const frameListeners = new Set();
-
   let surfaceMarked = false;
-  const frameDrawn = (n, surfaces) => {
-    frames = n;
-    // For the first-frame benchmark and test: the first frame with a surface in it.
-    if (!surfaceMarked && surfaces > 0) { surfaceMarked = true; performance.mark('bcs-first-surface'); }
-    waiters = waiters.filter((w) => (n >= w.target ? (w.resolve(n), false) : true));
-    frameListeners.forEach((fn) => fn(n));
-    // The drawing buffer is readable only until the browser presents it (no
-    // preserveDrawingBuffer, which would cost every frame): read it now, inside the frame.
-    if (grabs.length) {
-      const url = canvas.toDataURL('image/png');
-      grabs.forEach((resolve) => resolve(url));
-      grabs = [];
-    }
+  const listeners = new Set();
+  return {
+    listeners,
+    drawn(n, surfaces) {
+      frames = n;
+      // For the first-frame benchmark and test: the first frame with a surface in it.
+      if (!surfaceMarked && surfaces > 0) { surfaceMarked = true; performance.mark('bcs-first-surface'); }
+      waiters = waiters.filter((w) => (n >= w.target ? (w.resolve(n), false) : true));
+      listeners.forEach((fn) => fn(n));
+      // The drawing buffer is readable only until the browser presents it (no
+      // preserveDrawingBuffer, which would cost every frame): read it now, inside the frame.
+      if (grabs.length) {
+        const url = canvas.toDataURL('image/png');
+        grabs.forEach((resolve) => resolve(url));
+        grabs = [];
+      }
+    },
+    // Resolves once `count` more frames have been drawn (the caller asks the app for them).
+    after: (count) => new Promise((resolve) => waiters.push({ target: frames + count, resolve })),
+    nextImage: () => new Promise((resolve) => grabs.push(resolve)),
   };
+}
 
-  // Calls a C++ bridge command; a C++ exception arrives as {ok:false,error} (and the app
-  // has already shown it on the page): it is thrown here as an Error with that message.
-  const call = (name, args = {}) => {
-    if (!app) throw new Error('the 3D view is not ready yet: await bcs.ready first');
-    const result = JSON.parse(app.call(name, JSON.stringify(args)));
-    if (!result.ok) throw new Error(result.error);
-    return result.value;
-  };
-
-  const waitFrames = (n = 1) => new Promise((resolve) => {
-    const count = Math.max(1, Math.floor(n));
-    waiters.push({ target: frames + count, resolve });
-    call('requestFrames', { n: count });
-  });
-
+// Imports app.js and runs its factory on the canvas with the page's hooks; resolves with the
+// module once main() has run, or rejects with a one-line reason.
+async function loadApp({ appUrl, canvas, options, onFrameDrawn, showMessage, hideMessage, applyRepair }) {
   const { instantiateWasm, compileFailure } = compileEarly(appUrl);
+  let factory;
+  try {
+    factory = (await import(appUrl)).default;
+  } catch (e) {
+    throw new Error(`cannot load the app (${appUrl}): ${e.message}`);
+  }
+  let aborted = null;
+  performance.mark('bcs-app-imported');  // for the first-frame benchmark: app.js is here
+  const app = await Promise.race([compileFailure, factory({
+    instantiateWasm,
+    // For the first-frame benchmark: the wasm is instantiated, main() (the App) comes next.
+    onRuntimeInitialized: () => performance.mark('bcs-wasm-instantiated'),
+    canvas,
+    bcsOptions: options,
+    onFrameDrawn,
+    onAppError: (text, repairLabel) => showMessage(text, repairLabel ? { repair: { label: repairLabel, run: applyRepair } } : {}),
+    onAppNote: (text) => showMessage(text, { note: true }),
+    onAppEditDone: () => hideMessage(),
+    onAbort: (what) => { aborted = String(what); },
+    print: (text) => console.log(text),
+    printErr: (text) => console.error(text),
+  })]).catch((e) => {
+    throw new Error(`the app could not start: ${aborted || e.message || e}`);
+  });
+  performance.mark('bcs-app-started');  // the wasm compiled, main() ran (the App exists)
+  return app;
+}
 
-  // `started`: the app exists (calls work) but has not drawn its first frames yet.
-  let appStarted, appFailed;
-  const started = new Promise((resolve, reject) => { appStarted = resolve; appFailed = reject; });
-  started.catch(() => {});  // `ready` reports it
-  const ready = (async () => {
-    let factory;
-    try {
-      factory = (await import(appUrl)).default;
-    } catch (e) {
-      throw new Error(`cannot load the app (${appUrl}): ${e.message}`);
-    }
-    let aborted = null;
-    performance.mark('bcs-app-imported');  // for the first-frame benchmark: app.js is here
-    app = await Promise.race([compileFailure, factory({
-      instantiateWasm,
-      // For the first-frame benchmark: the wasm is instantiated, main() (the App) comes next.
-      onRuntimeInitialized: () => performance.mark('bcs-wasm-instantiated'),
-      canvas,
-      bcsOptions: options,
-      onFrameDrawn: frameDrawn,
-      onAppError: (text, repairLabel) => showMessage(text, repairLabel
-        ? { repair: { label: repairLabel, run: () => bridge.applyRepair() } } : {}),
-      onAppNote: (text) => showMessage(text, { note: true }),
-      onAppEditDone: () => hideMessage(),
-      onAbort: (what) => { aborted = String(what); },
-      print: (text) => console.log(text),
-      printErr: (text) => console.error(text),
-    })]).catch((e) => {
-      throw new Error(`the app could not start: ${aborted || e.message || e}`);
-    });
-    performance.mark('bcs-app-started');  // the wasm compiled, main() ran (the App exists)
-    call('meshes');  // throws when the app could not create its WebGL2 view (state() would make the scene)
-    // A lost WebGL context (a GPU reset, too many contexts) is restored by the browser when
-    // it can (preventDefault asks for that); the app then makes its GPU resources again from
-    // the scene it kept, so the student loses nothing (state().gl.lost, .restores).
-    const lostNote = 'The 3D view lost its graphics context (the GPU was reset or is busy): it comes back by itself when the browser restores it.';
-    canvas.addEventListener('webglcontextlost', (e) => {
-      e.preventDefault();
-      call('graphicsLost');
-      showMessage(lostNote, { note: true });
-    });
-    canvas.addEventListener('webglcontextrestored', () => {
-      call('graphicsRestored');
-      if (lastMessage === lostNote) hideMessage();
-    });
-    const textEntry = attachTextEntry(canvas, app, call);
-    frameListeners.add(textEntry.sync);
-    forwardInput(canvas, app, textEntry.tapped);
-    appStarted();
-    await waitFrames(3);  // Dear ImGui shows its windows from the second frame on
-  })();
-  ready.catch((e) => { appFailed(e); showMessage(e.message); });
+// A lost WebGL context (a GPU reset, too many contexts) is restored by the browser when it
+// can (preventDefault asks for that); the app then makes its GPU resources again from the
+// scene it kept, so the student loses nothing (state().gl.lost, .restores). The note shown
+// meanwhile goes once restored, unless another message has replaced it (`lastMessage()`).
+function keepThroughContextLoss(canvas, call, { showMessage, hideMessage, lastMessage }) {
+  const lostNote = 'The 3D view lost its graphics context (the GPU was reset or is busy): it comes back by itself when the browser restores it.';
+  canvas.addEventListener('webglcontextlost', (e) => {
+    e.preventDefault();
+    call('graphicsLost');
+    showMessage(lostNote, { note: true });
+  });
+  canvas.addEventListener('webglcontextrestored', () => {
+    call('graphicsRestored');
+    if (lastMessage() === lostNote) hideMessage();
+  });
+}
 
-  const bridge = {
-    ready,
-    started,
+// The bridge's view methods (the scene's are in scene_bridge.js).
+function viewMethods(call, frames, waitFrames) {
+  return {
     state: () => call('state'),
     waitFrames,
     // fn(frames) after every frame drawn (the app draws on demand); returns the unsubscribe.
-    onFrame: (fn) => { frameListeners.add(fn); return () => frameListeners.delete(fn); },
+    onFrame: (fn) => { frames.listeners.add(fn); return () => frames.listeners.delete(fn); },
     meshes: () => call('meshes'),
     uiItems: () => call('uiItems'),
     uiControls: () => call('uiControls'),
@@ -147,13 +125,61 @@ export function startApp({ canvas, showMessage: show = (text) => console.error(t
     resetCamera: () => call('resetCamera'),
     project: (point) => call('project', { point }),
     // PNG data URL of the 3D view (ImGui panels included) as the next frame draws it.
-    screenshot: () => new Promise((resolve) => {
-      grabs.push(resolve);
+    screenshot: () => {
+      const image = frames.nextImage();
       call('requestFrames', { n: 1 });
-    }),
+      return image;
+    },
     setLic: (options) => call('setLic', options),
-    ...sceneMethods(call, () => app, waitFrames),
-    call,
   };
+}
+
+// `options` (optional): { floatTargets: false } runs the app as if the browser lacked float
+// render targets (to see the translucency fallback). showMessage(text, {repair, note}) shows
+// the app's messages: an error, with `repair` ({label, run}) when a repair fixes it, or a
+// `note` saying what an edit did; hideMessage() is called when an edit succeeds (a message
+// lives until then or until dismissed). Steps: track frames, load the app, wire the canvas
+// (context loss, text entry, input), and return the bridge at once.
+export function startApp({ canvas, showMessage: show = (text) => console.error(text), hideMessage = () => {},
+                           appUrl = new URL('../app.js', import.meta.url).href, options = {} }) {
+  let lastMessage = null;  // the last one the app showed (the context-loss note goes when restored)
+  const showMessage = (text, how) => { lastMessage = text; show(text, how); };
+  let app = null;
+  const frames = frameTracker(canvas);
+
+  // Calls a C++ bridge command; a C++ exception arrives as {ok:false,error} (and the app
+  // has already shown it on the page): it is thrown here as an Error with that message.
+  const call = (name, args = {}) => {
+    if (!app) throw new Error('the 3D view is not ready yet: await bcs.ready first');
+    const result = JSON.parse(app.call(name, JSON.stringify(args)));
+    if (!result.ok) throw new Error(result.error);
+    return result.value;
+  };
+
+  const waitFrames = (n = 1) => {
+    const count = Math.max(1, Math.floor(n));
+    const done = frames.after(count);
+    call('requestFrames', { n: count });
+    return done;
+  };
+
+  // `started`: the app exists (calls work) but has not drawn its first frames yet.
+  let appStarted, appFailed;
+  const started = new Promise((resolve, reject) => { appStarted = resolve; appFailed = reject; });
+  started.catch(() => {});  // `ready` reports it
+  const ready = (async () => {
+    app = await loadApp({ appUrl, canvas, options, onFrameDrawn: frames.drawn, showMessage, hideMessage,
+                          applyRepair: () => bridge.applyRepair() });
+    call('meshes');  // throws when the app could not create its WebGL2 view (state() would make the scene)
+    keepThroughContextLoss(canvas, call, { showMessage, hideMessage, lastMessage: () => lastMessage });
+    const textEntry = attachTextEntry(canvas, app, call);
+    frames.listeners.add(textEntry.sync);
+    forwardInput(canvas, app, textEntry.tapped);
+    appStarted();
+    await waitFrames(3);  // Dear ImGui shows its windows from the second frame on
+  })();
+  ready.catch((e) => { appFailed(e); showMessage(e.message); });
+
+  const bridge = { ready, started, ...viewMethods(call, frames, waitFrames), ...sceneMethods(call, () => app, waitFrames), call };
   return bridge;
 }
