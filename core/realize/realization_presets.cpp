@@ -5,6 +5,7 @@
 #include <optional>
 
 #include "core/common/error.h"
+#include "core/common/quoted.h"
 #include "core/field/designed_field.h"
 #include "core/mesh/homology.h"
 #include "core/mesh/primitives.h"
@@ -87,7 +88,7 @@ const RealizationPreset& realization_preset(const std::string& name) {
     if (p.name == name) return p;
     names += (names.empty() ? "" : ", ") + p.name;
   }
-  throw Error("unknown realization preset '" + name + "': choose one of " + names);
+  throw Error("unknown realization preset " + bcs::quoted(name) + ": choose one of " + names);
 }
 
 std::vector<Singularity> preset_singularities(const RealizationPreset& p, const SurfaceMesh& mesh) {

@@ -3,6 +3,7 @@
 #include <nlohmann/json.hpp>
 
 #include "core/common/error.h"
+#include "core/common/quoted.h"
 #include "core/scene/animation_json.h"
 #include "core/scene/base64.h"
 #include "core/scene/json_value.h"
@@ -207,7 +208,7 @@ SceneParams scene_from_json(const std::string& text) {
   if (p.mesh.kind == MeshSourceKind::primitive) {
     p.mesh.faces = get<int>(m, "faces", "mesh");
   } else if (p.mesh.kind == MeshSourceKind::file) {
-    if (!m.contains("data_base64")) throw Error("scene: the mesh file \"" + p.mesh.name + "\" is not in the scene (open the file again)");
+    if (!m.contains("data_base64")) throw Error("scene: the mesh file " + bcs::quoted(p.mesh.name) + " is not in the scene (open the file again)");
     p.mesh.data = std::make_shared<const std::string>(base64_decode(get<std::string>(m, "data_base64", "mesh")));
   }
   if (m.contains("repairs")) {

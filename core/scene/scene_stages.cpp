@@ -3,6 +3,7 @@
 #include <span>
 
 #include "core/common/error.h"
+#include "core/common/quoted.h"
 #include "core/field/designed_field.h"
 #include "core/mesh/io/mesh_io.h"
 #include "core/mesh/primitives.h"
@@ -17,8 +18,8 @@ std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src) {
   } else {
     const std::string* bytes = src.data.get();
     if (!bytes)
-      throw Error("the " + std::string(enum_name(kMeshSourceKindNames, src.kind)) + " mesh \"" + src.name +
-                  "\" was not provided to the scene");
+      throw Error("the " + std::string(enum_name(kMeshSourceKindNames, src.kind)) + " mesh " + bcs::quoted(src.name) +
+                  " was not provided to the scene");
     const auto* p = reinterpret_cast<const std::uint8_t*>(bytes->data());
     LoadOptions load;  // glTF is welded by the reader itself
     st->soup = read_mesh_from_memory(std::span<const std::uint8_t>(p, bytes->size()), mesh_format_from_path(src.name),

@@ -406,7 +406,7 @@ TEST(Scene, ASampleArrivesWithItsBytesInTheMeshSource) {
     s.set_mesh({MeshSourceKind::sample, "tet.obj", 0, nullptr});
     ADD_FAILURE() << "a sample without its bytes was accepted";
   } catch (const Error& e) {
-    EXPECT_STREQ(e.what(), "the sample mesh \"tet.obj\" was not provided to the scene");
+    EXPECT_STREQ(e.what(), "the sample mesh 'tet.obj' was not provided to the scene");
   }
   EXPECT_EQ(s.params().mesh.kind, MeshSourceKind::primitive);
   s.set_mesh({MeshSourceKind::sample, "tet.obj", 0, std::make_shared<const std::string>(obj)});
@@ -556,4 +556,33 @@ TEST(Scene, AQuotedUnknownValueStaysOneLine) {
   }
   EXPECT_EQ(message.find_first_of("\r\n"), std::string::npos) << message;
   EXPECT_EQ(message, "scene: field.mode must be prescribed or smoothest, got 'presc  ribed " + std::string(27, 'x') + "...'");
+}
+
+// Found by fuzzing (tests/fuzz/seeds/scene/found_file_name_line_break.json): a file's name is
+// the user's text, and a scene naming a file without its bytes put the raw name, line breaks
+// and all, in the refusal. Names now reach messages on one line, cut short: in the scene's
+// refusals and in the mesh readers' (which open a scene's file under its name).
+TEST(Scene, AFileNameStaysOneLineInEveryRefusal) {
+  const auto message = [](const auto& f) {
+    try {
+      f();
+    } catch (const Error& e) {
+      return std::string(e.what());
+    }
+    return std::string("(accepted)");
+  };
+  std::ifstream found(std::string(BCS_TEST_DATA_DIR) + "/../fuzz/seeds/scene/found_file_name_line_break.json");
+  const std::string fuzzed((std::istreambuf_iterator<char>(found)), std::istreambuf_iterator<char>());
+  ASSERT_FALSE(fuzzed.empty());
+  EXPECT_EQ(message([&] { scene_from_json(fuzzed); }),
+            R"(scene: the mesh file 'gAuNDcx\\\\ ibgLTAuNDQ4yNbQ5NDMKdiAtNi41...' is not in the scene (open the file again))");
+
+  const std::string name = "bad\r\nname " + std::string(300, 'x') + ".obj";
+  const std::string shown = "bad  name " + std::string(190, 'x') + "...";
+  Scene s;
+  EXPECT_EQ(message([&] { s.set_mesh({MeshSourceKind::file, name, 0, std::make_shared<const std::string>("v 0 0\n")}); }),
+            shown + ":1: vertex has 2 coordinates, needs x y z");
+  EXPECT_EQ(message([&] { s.set_mesh({MeshSourceKind::file, "a\nb", 0, std::make_shared<const std::string>("")}); }),
+            "a b: unknown mesh format '(no extension)': use .obj, .off, .ply, .gltf or .glb");
+  EXPECT_EQ(s.params().mesh.kind, MeshSourceKind::primitive);
 }

@@ -10,6 +10,7 @@
 #include <string_view>
 
 #include "core/common/error.h"
+#include "core/common/quoted.h"
 #include "core/mesh/triangle_soup.h"
 
 namespace bcs::detail {
@@ -22,16 +23,21 @@ TriangleSoup parse_ply(std::span<const std::uint8_t> bytes, const std::string& s
 TriangleSoup parse_gltf(std::span<const std::uint8_t> bytes, bool binary,
                         const std::string& source, const std::string& base_dir);
 
+// A refusal names its source first. A scene's file name is the user's text, so the name is
+// kept to one line and 200 characters, like the words of the file quoted in `what`.
+[[noreturn]] inline void fail_after(std::string where, const std::string& what) {
+  throw ParseError(where + ": " + one_line(what));
+}
+[[noreturn]] inline void fail(const std::string& source, const std::string& what) {
+  fail_after(one_line(source, 200), what);
+}
 [[noreturn]] inline void fail_at_line(const std::string& source, std::size_t line,
                                       const std::string& what) {
-  throw ParseError(source + ":" + std::to_string(line) + ": " + what);
+  fail_after(one_line(source, 200) + ":" + std::to_string(line), what);
 }
 [[noreturn]] inline void fail_at_byte(const std::string& source, std::size_t offset,
                                       const std::string& what) {
-  throw ParseError(source + ": byte " + std::to_string(offset) + ": " + what);
-}
-[[noreturn]] inline void fail(const std::string& source, const std::string& what) {
-  throw ParseError(source + ": " + what);
+  fail_after(one_line(source, 200) + ": byte " + std::to_string(offset), what);
 }
 
 // The text of an OBJ/OFF file without a UTF-8 byte-order mark; a NUL byte means binary data.
