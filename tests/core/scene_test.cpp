@@ -7,8 +7,9 @@
 #include "core/scene/cover_export.h"
 #include "core/scene/scene.h"
 
-#include <fstream>
 #include <algorithm>
+#include <fstream>
+#include <functional>
 #include <optional>
 #include <sstream>
 
@@ -16,6 +17,16 @@ using namespace bcs;
 
 namespace {
 int chi_of(const SurfaceMesh& m) { return m.num_vertices() - m.num_edges() + m.num_faces(); }
+
+// The message of the bcs::Error `f` throws, or "(accepted)".
+std::string refusal_of(const std::function<void()>& f) {
+  try {
+    f();
+  } catch (const Error& e) {
+    return e.what();
+  }
+  return "(accepted)";
+}
 }  // namespace
 
 TEST(Scene, DefaultSceneIsAGenusTwoCoverOfTheTorus) {
@@ -374,18 +385,11 @@ TEST(Scene, TheLayerLayoutIsWrittenAsRealizationAndTheOldLayersKeyStillReads) {
 }
 
 TEST(Scene, ModeNamesOutsideTheirTablesAreRefusedWithTheAcceptedOnes) {
-  auto message = [](const std::string& json) {
-    try {
-      scene_from_json(json);
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("accepted");
-  };
+  const auto message = [](const std::string& json) { return refusal_of([&] { scene_from_json(json); }); };
   const std::string head = R"({"schema":1,"mesh":{"kind":"primitive","name":"torus","faces":1200},"N":2,)";
   const std::string smoothest = R"("field":{"mode":"smoothest","singularities":[]})";
   // Every realization mode reads, from the realization key and the older layers key.
-  EXPECT_EQ(message(head + smoothest + R"(,"realization":{"mode":"laplacian"}})"), "accepted");
+  EXPECT_EQ(message(head + smoothest + R"(,"realization":{"mode":"laplacian"}})"), "(accepted)");
   EXPECT_EQ(scene_from_json(head + smoothest + R"(,"layers":{"mode":"tubes"}})").realization, RealizationMode::tubes);
   EXPECT_EQ(message(head + smoothest + R"(,"layers":{"mode":"exploded"}})"),
             "scene: layers.mode must be colocated, stacked, laplacian or tubes, got 'exploded'");
@@ -521,14 +525,7 @@ TEST(Scene, SettingAHolonomyInSmoothestModeContinuesAsADesignAndSaysSo) {
 // number beyond int's range was converted by nlohmann's get<int>(): undefined behaviour for a
 // float such as 1.2e23, a silent wrap for a big integer. Each is now refused in one line.
 TEST(Scene, WholeNumbersOutOfRangeAreRefusedInOneLine) {
-  const auto message = [](const std::string& json) {
-    try {
-      scene_from_json(json);
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("(accepted)");
-  };
+  const auto message = [](const std::string& json) { return refusal_of([&] { scene_from_json(json); }); };
   std::ifstream found(std::string(BCS_TEST_DATA_DIR) + "/../fuzz/seeds/scene/found_faces_1e23.json");
   const std::string fuzzed((std::istreambuf_iterator<char>(found)), std::istreambuf_iterator<char>());
   ASSERT_FALSE(fuzzed.empty());
@@ -563,26 +560,18 @@ TEST(Scene, AQuotedUnknownValueStaysOneLine) {
 // and all, in the refusal. Names now reach messages on one line, cut short: in the scene's
 // refusals and in the mesh readers' (which open a scene's file under its name).
 TEST(Scene, AFileNameStaysOneLineInEveryRefusal) {
-  const auto message = [](const auto& f) {
-    try {
-      f();
-    } catch (const Error& e) {
-      return std::string(e.what());
-    }
-    return std::string("(accepted)");
-  };
   std::ifstream found(std::string(BCS_TEST_DATA_DIR) + "/../fuzz/seeds/scene/found_file_name_line_break.json");
   const std::string fuzzed((std::istreambuf_iterator<char>(found)), std::istreambuf_iterator<char>());
   ASSERT_FALSE(fuzzed.empty());
-  EXPECT_EQ(message([&] { scene_from_json(fuzzed); }),
+  EXPECT_EQ(refusal_of([&] { scene_from_json(fuzzed); }),
             R"(scene: the mesh file 'gAuNDcx\\\\ ibgLTAuNDQ4yNbQ5NDMKdiAtNi41...' is not in the scene (open the file again))");
 
   const std::string name = "bad\r\nname " + std::string(300, 'x') + ".obj";
   const std::string shown = "bad  name " + std::string(190, 'x') + "...";
   Scene s;
-  EXPECT_EQ(message([&] { s.set_mesh({MeshSourceKind::file, name, 0, std::make_shared<const std::string>("v 0 0\n")}); }),
+  EXPECT_EQ(refusal_of([&] { s.set_mesh({MeshSourceKind::file, name, 0, std::make_shared<const std::string>("v 0 0\n")}); }),
             shown + ":1: vertex has 2 coordinates, needs x y z");
-  EXPECT_EQ(message([&] { s.set_mesh({MeshSourceKind::file, "a\nb", 0, std::make_shared<const std::string>("")}); }),
+  EXPECT_EQ(refusal_of([&] { s.set_mesh({MeshSourceKind::file, "a\nb", 0, std::make_shared<const std::string>("")}); }),
             "a b: unknown mesh format '(no extension)': use .obj, .off, .ply, .gltf or .glb");
   EXPECT_EQ(s.params().mesh.kind, MeshSourceKind::primitive);
 }
