@@ -14,33 +14,47 @@ bool is_proper_face(const std::array<int, 3>& t, int n) {
 
 SoupEdges build_soup_edges(const TriangleSoup& soup) {
   const int nv = static_cast<int>(soup.positions.size());
-  const int nh = 3 * static_cast<int>(soup.triangles.size());
+  const int nf = static_cast<int>(soup.triangles.size());
   SoupEdges se;
-  se.edge_of.assign(nh, -1);
+  se.edge_of.assign(3 * static_cast<std::size_t>(nf), -1);
   // Bucket halfedges by their smaller endpoint (counting sort), then order each bucket by
-  // the larger one: linear time apart from the small per-vertex sorts.
-  auto lo = [&](int h) { return std::min(soup_tail(soup, h), soup_head(soup, h)); };
-  auto hi = [&](int h) { return std::max(soup_tail(soup, h), soup_head(soup, h)); };
+  // the larger one: linear time apart from the small per-vertex sorts. Each bucket holds
+  // (larger endpoint, halfedge) pairs, so the sorts read no face (a 200k-face soup is checked
+  // in the page between frames: issue 12).
   std::vector<int> start(nv + 1, 0);
-  for (int h = 0; h < nh; ++h)
-    if (is_proper_face(soup.triangles[h / 3], nv)) ++start[lo(h) + 1];
+  std::vector<char> proper(nf);
+  for (int f = 0; f < nf; ++f) {
+    const auto& t = soup.triangles[f];
+    if (!(proper[f] = is_proper_face(t, nv))) continue;
+    for (int c = 0; c < 3; ++c) ++start[std::min(t[c], t[(c + 1) % 3]) + 1];
+  }
   for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
-  se.halfedges.resize(start[nv]);
+  std::vector<std::pair<int, int>> bucket(start[nv]);  // (larger endpoint, halfedge)
   {
     std::vector<int> fill(start.begin(), start.end() - 1);
-    for (int h = 0; h < nh; ++h)
-      if (is_proper_face(soup.triangles[h / 3], nv)) se.halfedges[fill[lo(h)]++] = h;
-  }
-  for (int v = 0; v < nv; ++v) {
-    int* b = se.halfedges.data() + start[v];
-    int* e = se.halfedges.data() + start[v + 1];
-    std::sort(b, e, [&](int x, int y) { return hi(x) != hi(y) ? hi(x) < hi(y) : x < y; });
-    for (int* p = b; p < e; ++p) {
-      if (p == b || hi(*p) != hi(p[-1])) {
-        se.first.push_back(static_cast<int>(p - se.halfedges.data()));
-        se.vertices.push_back({v, hi(*p)});
+    for (int f = 0; f < nf; ++f) {
+      if (!proper[f]) continue;
+      const auto& t = soup.triangles[f];
+      for (int c = 0; c < 3; ++c) {
+        const auto [lo, hi] = std::minmax(t[c], t[(c + 1) % 3]);
+        bucket[fill[lo]++] = {hi, 3 * f + c};
       }
-      se.edge_of[*p] = static_cast<int>(se.vertices.size()) - 1;
+    }
+  }
+  se.halfedges.resize(bucket.size());
+  se.first.reserve(bucket.size() / 2 + 2);  // a closed manifold has two halfedges per edge
+  se.vertices.reserve(bucket.size() / 2 + 1);
+  for (int v = 0; v < nv; ++v) {
+    const auto b = bucket.begin() + start[v], e = bucket.begin() + start[v + 1];
+    std::sort(b, e);
+    for (auto p = b; p < e; ++p) {
+      const int i = static_cast<int>(p - bucket.begin());
+      if (p == b || p->first != p[-1].first) {
+        se.first.push_back(i);
+        se.vertices.push_back({v, p->first});
+      }
+      se.halfedges[i] = p->second;
+      se.edge_of[p->second] = static_cast<int>(se.vertices.size()) - 1;
     }
   }
   se.first.push_back(static_cast<int>(se.halfedges.size()));

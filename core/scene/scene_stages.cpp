@@ -29,7 +29,22 @@ std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src) {
   return st;
 }
 
-void validate_mesh_stage(MeshStage& m) { m.input = require_closed_manifold(m.soup); }
+bool validate_mesh_stage(MeshStage& m) {
+  if (!m.validation) m.validation = std::make_unique<SteppedValidation>(m.soup);
+  if (!m.validation->done()) {
+    m.validation->step();
+    return false;
+  }
+  require_closed_manifold(m.validation->report());
+  m.input = SurfaceMesh::from_soup(m.soup);  // a step of its own: as long as the longest check
+  m.validation.reset();
+  return true;
+}
+
+std::string validate_mesh_step_name(const MeshStage& m) {
+  const std::string next = m.validation ? m.validation->next_check() : "edges";
+  return "checking the mesh: " + (next.empty() ? std::string("building its halfedges") : next);
+}
 
 void generators_mesh_stage(MeshStage& m) { m.generators = homology_generators(m.input).dual_loops; }
 

@@ -10,6 +10,7 @@
 #include "core/field/prescribed_field.h"
 #include "core/mesh/homology.h"
 #include "core/mesh/repair/repair.h"
+#include "core/mesh/repair/validate.h"
 #include "core/mesh/triangle_soup.h"
 #include "core/scene/scene_params.h"
 
@@ -18,6 +19,7 @@ namespace bcs {
 struct MeshStage {
   TriangleSoup soup;   // as read, with the source's repairs applied
   std::vector<RepairReport> repairs;  // what those repairs did
+  std::unique_ptr<SteppedValidation> validation;  // of `soup`, until `input` is made
   SurfaceMesh input;   // the input mesh: the soup as a closed manifold
   std::vector<DualLoop> generators;
   std::unique_ptr<PrescribedFieldSolver> solver;  // factorised once per mesh
@@ -33,11 +35,13 @@ struct FieldStage {
 };
 
 // Mesh in steps: read the file (a sample's or file's bytes are in src.data; throws Error with
-// the reader's line, or when a sample arrives without its bytes) and run src.repairs, validate it into a closed
-// manifold (the validator's line), find the homology generators, then factorise the field
-// solver for about budget_ms per call (true once ready).
+// the reader's line, or when a sample arrives without its bytes) and run src.repairs;
+// validate it into a closed manifold, one check per call, then the gate (the validator's
+// line) and the mesh (true once `input` is made); find the homology generators; then
+// factorise the field solver for about budget_ms per call (true once ready).
 std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src);
-void validate_mesh_stage(MeshStage& m);
+bool validate_mesh_stage(MeshStage& m);
+std::string validate_mesh_step_name(const MeshStage& m);  // "checking the mesh: orientation"
 void generators_mesh_stage(MeshStage& m);
 bool factorise_mesh_stage(MeshStage& m, double budget_ms);
 

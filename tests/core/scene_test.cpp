@@ -1,6 +1,7 @@
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"
+#include "core/mesh/io/mesh_io.h"
 #include "core/mesh/repair/require_closed_manifold.h"
 #include "core/realize/layer_placement.h"
 #include "core/scene/base64.h"
@@ -241,6 +242,56 @@ TEST(SceneJob, StagedEditsRunInStepsAndCommitLikeTheDirectOnes) {
   EXPECT_TRUE(staged.can_redo());
   EXPECT_EQ(staged.params().field_mode, FieldMode::prescribed);
   EXPECT_EQ(staged.make_job([](Scene& s) { s.undo(); }), nullptr);  // nothing to undo: no job
+}
+
+// Issue 12 (no step blocks the page long): a new mesh is checked one validation check per
+// step, then made into halfedges in a step of its own; a mesh the gate refuses is refused
+// with the gate's line, at the step after the last check, and the scene stays.
+TEST(SceneJob, AMeshIsCheckedOneCheckPerStep) {
+  const auto read = [](const std::string& file) {
+    std::ifstream f(std::string(BCS_TEST_DATA_DIR) + "/" + file, std::ios::binary);
+    std::stringstream ss;
+    ss << f.rdbuf();
+    return std::make_shared<const std::string>(ss.str());
+  };
+  Scene s;
+  std::unique_ptr<SceneJob> job = s.make_job([&](Scene& sc) { sc.set_mesh({MeshSourceKind::file, "eight.off", 0, read("genus2_eight.off")}); });
+  ASSERT_TRUE(job);
+  std::vector<std::string> checks;
+  while (!job->done()) {
+    const std::string name = job->step_name();
+    if (name.starts_with("checking the mesh: ")) checks.push_back(name.substr(19));
+    job->step();
+  }
+  EXPECT_EQ(checks, (std::vector<std::string>{"edges", "vertices and faces", "duplicate faces", "components",
+                                              "vertices per component", "boundary and non-manifold edges",
+                                              "pinch vertices", "orientation", "Euler characteristic and genus",
+                                              "building its halfedges"}));
+  s.finish(*job);
+  EXPECT_EQ(s.input_mesh().euler_characteristic(), -2);
+
+  const int rev = s.revision();
+  const auto pinch = read("bad_nonmanifold_vertex_hourglass_ico.obj");
+  job = s.make_job([&](Scene& sc) { sc.set_mesh({MeshSourceKind::file, "hourglass.obj", 0, pinch}); });
+  std::string refusal;
+  int steps = 0;
+  try {
+    while (!job->done()) {
+      job->step();
+      ++steps;
+    }
+  } catch (const MeshError& e) {
+    refusal = e.what();
+  }
+  EXPECT_EQ(steps, 10);  // reading, the nine checks; the gate's step throws
+  EXPECT_EQ(refusal, closed_manifold_problem(validate(read_mesh(std::string(BCS_TEST_DATA_DIR) + "/bad_nonmanifold_vertex_hourglass_ico.obj"))));
+  EXPECT_NE(refusal.find("non-manifold vert"), std::string::npos) << refusal;
+  EXPECT_EQ(s.revision(), rev);
+  EXPECT_EQ(s.input_mesh().euler_characteristic(), -2);
+
+  const TriangleSoup empty;
+  SteppedValidation v(empty);
+  EXPECT_THROW(v.report(), InternalError);  // read before its last check ran
 }
 
 TEST(SceneJob, BadArgumentsFailAtOnceFailedStepsAndStaleJobsKeepTheScene) {

@@ -82,11 +82,16 @@ std::string closed_manifold_problem(const ValidationReport& r) {
   return problems.empty() ? "" : problems.front();
 }
 
-SurfaceMesh require_closed_manifold(const TriangleSoup& soup) {
-  const std::vector<MeshProblem> problems = closed_manifold_problem_list(validate(soup));
-  if (problems.empty()) return SurfaceMesh::from_soup(soup);
+void require_closed_manifold(const ValidationReport& r) {
+  const std::vector<MeshProblem> problems = closed_manifold_problem_list(r);
+  if (problems.empty()) return;
   if (problems.front().repair) throw RepairableMeshError(problems.front());
   throw MeshError(problems.front().line);
+}
+
+SurfaceMesh require_closed_manifold(const TriangleSoup& soup) {
+  require_closed_manifold(validate(soup));
+  return SurfaceMesh::from_soup(soup);
 }
 
 }  // namespace bcs

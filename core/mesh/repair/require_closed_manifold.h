@@ -40,8 +40,10 @@ std::vector<std::string> closed_manifold_problems(const ValidationReport& r);
 // The first of them; empty when the mesh is acceptable.
 std::string closed_manifold_problem(const ValidationReport& r);
 
-// Throws MeshError with closed_manifold_problem(validate(soup)) unless it is empty
-// (RepairableMeshError when a repair fixes that problem).
+// Throws MeshError with closed_manifold_problem(r) unless it is empty (RepairableMeshError
+// when a repair fixes that problem).
+void require_closed_manifold(const ValidationReport& r);
+// require_closed_manifold(validate(soup)), then the soup as a mesh.
 SurfaceMesh require_closed_manifold(const TriangleSoup& soup);
 
 }  // namespace bcs

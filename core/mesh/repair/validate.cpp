@@ -2,8 +2,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <deque>
+#include <iterator>
 
+#include "core/common/error.h"
 #include "core/mesh/soup_edges.h"
 
 namespace bcs {
@@ -22,11 +23,19 @@ double finite_bbox_diagonal(const std::vector<Vec3>& p) {
   return lo.x() <= hi.x() ? (hi - lo).norm() : 0.0;
 }
 
-// One representative corner per fan: corners at a vertex are joined when their faces share
-// an edge through that vertex (whatever the number of faces on the edge).
-std::vector<int> fan_root_corners(const TriangleSoup& s, const SoupEdges& se) {
-  const int nh = 3 * static_cast<int>(s.triangles.size());
-  UnionFind corners(nh);  // corner 3f+i sits at vertex triangle(f)[i]
+// The fans at each vertex: corners at a vertex are joined when their faces share an edge
+// through that vertex (whatever the number of faces on the edge). A vertex has as many fans
+// as corners less the joins that merged two fans, so only a pinch vertex's fans are named.
+struct Fans {
+  UnionFind corners;     // corner 3f+i sits at vertex triangle(f)[i]
+  std::vector<int> count;  // per vertex
+};
+Fans vertex_fans(const TriangleSoup& s, const SoupEdges& se, const std::vector<bool>& proper) {
+  const int nf = static_cast<int>(s.triangles.size());
+  Fans fans{UnionFind(3 * nf), std::vector<int>(s.positions.size(), 0)};
+  for (int f = 0; f < nf; ++f)
+    if (proper[f])
+      for (int v : s.triangles[f]) ++fans.count[v];
   auto corner_at = [&](int h, int v) {
     const int f = h / 3;
     for (int c = 0; c < 3; ++c)
@@ -37,13 +46,10 @@ std::vector<int> fan_root_corners(const TriangleSoup& s, const SoupEdges& se) {
     for (int end = 0; end < 2; ++end) {
       const int v = se.vertices[e][end];
       const int c0 = corner_at(*se.begin(e), v);
-      for (const int* h = se.begin(e) + 1; h != se.end(e); ++h) corners.unite(c0, corner_at(*h, v));
+      for (const int* h = se.begin(e) + 1; h != se.end(e); ++h)
+        if (fans.corners.unite(c0, corner_at(*h, v))) --fans.count[v];
     }
-  std::vector<int> roots;
-  const int nv = static_cast<int>(s.positions.size());
-  for (int c = 0; c < nh; ++c)
-    if (is_proper_face(s.triangles[c / 3], nv) && corners.find(c) == c) roots.push_back(c);
-  return roots;
+  return fans;
 }
 
 }  // namespace
@@ -72,7 +78,8 @@ std::vector<bool> degenerate_face_mask(const TriangleSoup& s) {
 
 namespace {
 
-// The soup being validated, what the checks share, and the report they fill.
+// The soup being validated, what the checks share, and the report they fill. The soup's
+// edges are the first check (build_edges), so that no step does two checks' work.
 struct SoupCheck {
   const TriangleSoup& s;
   ValidationReport& r;
@@ -83,8 +90,8 @@ struct SoupCheck {
   std::vector<int> comp_id;  // per proper face: its component (index into r.component_reports)
 
   SoupCheck(const TriangleSoup& soup, ValidationReport& report)
-      : s(soup), r(report), nv(static_cast<int>(soup.positions.size())), nf(static_cast<int>(soup.triangles.size())),
-        se(build_soup_edges(soup)) {}
+      : s(soup), r(report), nv(static_cast<int>(soup.positions.size())), nf(static_cast<int>(soup.triangles.size())) {}
+  void build_edges() { se = build_soup_edges(s); }
   int component_of_edge(int e) const { return comp_id[*se.begin(e) / 3]; }
 
   void count_vertices_and_faces();
@@ -215,15 +222,14 @@ void SoupCheck::measure_boundary_loops(UnionFind& boundary_graph) {
 // Pinch vertices. A component is non-manifold only where one vertex has several fans inside
 // it (two spheres touching at a point are two manifold components and one pinch).
 void SoupCheck::check_pinch_vertices() {
-  const std::vector<int> fan_roots = fan_root_corners(s, se);
-  std::vector<int> fans(nv, 0);
-  std::vector<std::pair<int, int>> vertex_comp;  // (vertex, component) per fan
-  for (int c : fan_roots) {
+  Fans fans = vertex_fans(s, se, proper);
+  for (int v = 0; v < nv; ++v) r.nonmanifold_vertices += fans.count[v] > 1 ? 1 : 0;
+  if (r.nonmanifold_vertices == 0) return;
+  std::vector<std::pair<int, int>> vertex_comp;  // (vertex, component) per fan of a pinch vertex
+  for (int c = 0; c < 3 * nf; ++c) {
     const int v = s.triangles[c / 3][c % 3];
-    ++fans[v];
-    vertex_comp.emplace_back(v, comp_id[c / 3]);
+    if (proper[c / 3] && fans.count[v] > 1 && fans.corners.find(c) == c) vertex_comp.emplace_back(v, comp_id[c / 3]);
   }
-  for (int v = 0; v < nv; ++v) r.nonmanifold_vertices += fans[v] > 1 ? 1 : 0;
   std::sort(vertex_comp.begin(), vertex_comp.end());
   for (size_t i = 1; i < vertex_comp.size(); ++i)
     if (vertex_comp[i] == vertex_comp[i - 1]) r.component_reports[vertex_comp[i].second].manifold = false;
@@ -237,6 +243,7 @@ void SoupCheck::check_orientation() {
   std::vector<int> adj_first(nf + 1, 0);
   std::vector<std::pair<int, bool>> adj_list;
   std::vector<std::array<int, 3>> links;  // (f, g, same)
+  links.reserve(2 * static_cast<std::size_t>(se.num_edges()));
   for (int e = 0; e < se.num_edges(); ++e) {
     if (se.num_faces_on(e) != 2) continue;
     const int h0 = se.begin(e)[0], h1 = se.begin(e)[1];
@@ -255,14 +262,15 @@ void SoupCheck::check_orientation() {
   for (const auto& l : links) adj_list[fill[l[0]]++] = {l[1], l[2] != 0};
 
   std::vector<int> sign(nf, 0);
-  std::deque<int> queue;
+  std::vector<int> queue;  // every face enters once: a plain array read from `next`
+  queue.reserve(nf);
+  std::size_t next = 0;
   for (int f0 = 0; f0 < nf; ++f0) {
     if (!proper[f0] || sign[f0] != 0) continue;
     sign[f0] = 1;
     queue.push_back(f0);
-    while (!queue.empty()) {
-      const int f = queue.front();
-      queue.pop_front();
+    while (next < queue.size()) {
+      const int f = queue[next++];
       for (int i = adj_first[f]; i < adj_first[f + 1]; ++i) {
         const auto [g, same] = adj_list[i];
         const int want = same ? -sign[f] : sign[f];
@@ -295,19 +303,58 @@ void SoupCheck::measure_euler_and_genus() {
 
 }  // namespace
 
+namespace {
+
+// The checks in the order they run (each needs the ones before it), with their names.
+struct CheckStep {
+  void (SoupCheck::*run)();
+  const char* name;
+};
+constexpr CheckStep kChecks[] = {
+    {&SoupCheck::build_edges, "edges"},
+    {&SoupCheck::count_vertices_and_faces, "vertices and faces"},
+    {&SoupCheck::count_duplicate_faces, "duplicate faces"},
+    {&SoupCheck::label_components, "components"},
+    {&SoupCheck::count_component_vertices, "vertices per component"},
+    {&SoupCheck::check_edges, "boundary and non-manifold edges"},
+    {&SoupCheck::check_pinch_vertices, "pinch vertices"},
+    {&SoupCheck::check_orientation, "orientation"},
+    {&SoupCheck::measure_euler_and_genus, "Euler characteristic and genus"},
+};
+constexpr int kCheckCount = static_cast<int>(std::size(kChecks));
+
+}  // namespace
+
+struct SteppedValidation::Checks {
+  ValidationReport report;
+  SoupCheck check;
+  explicit Checks(const TriangleSoup& s) : check(s, report) { report.name = s.name; }
+};
+
+SteppedValidation::SteppedValidation(const TriangleSoup& soup) : checks_(std::make_unique<Checks>(soup)) {}
+SteppedValidation::~SteppedValidation() = default;
+
+bool SteppedValidation::step() {
+  if (next_ < kCheckCount) (checks_->check.*kChecks[next_++].run)();
+  return done();
+}
+
+bool SteppedValidation::done() const { return next_ == kCheckCount; }
+
+std::string SteppedValidation::next_check() const { return done() ? "" : kChecks[next_].name; }
+
+double SteppedValidation::progress() const { return static_cast<double>(next_) / kCheckCount; }
+
+const ValidationReport& SteppedValidation::report() const {
+  if (!done()) throw InternalError("the validation report was read before its last check ran");
+  return checks_->report;
+}
+
 ValidationReport validate(const TriangleSoup& s) {
-  ValidationReport r;
-  r.name = s.name;
-  SoupCheck check(s, r);
-  check.count_vertices_and_faces();
-  check.count_duplicate_faces();
-  check.label_components();
-  check.count_component_vertices();
-  check.check_edges();
-  check.check_pinch_vertices();
-  check.check_orientation();
-  check.measure_euler_and_genus();
-  return r;
+  SteppedValidation v(s);
+  while (!v.step()) {
+  }
+  return v.report();
 }
 
 }  // namespace bcs

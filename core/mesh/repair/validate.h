@@ -17,6 +17,7 @@
 //  - orientation: orientability and consistency, judged over edges with exactly two faces;
 //  - Euler characteristic and genus: chi = (used vertices) - E + (proper faces), so unused
 //    vertices do not change it; the genus per component and of the whole soup.
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -66,5 +67,25 @@ inline constexpr double kDegenerateRelativeArea = 1e-12;
 
 ValidationReport validate(const TriangleSoup& soup);
 std::vector<bool> degenerate_face_mask(const TriangleSoup& soup);
+
+// validate() one check at a time, so an interactive caller stays responsive on a large mesh
+// (a 200k-face soup takes hundreds of milliseconds in wasm in all). `soup` must outlive it.
+// step() runs the next check and returns true once the report is complete; report() is
+// valid then (it throws InternalError before). The report does not depend on the steps.
+class SteppedValidation {
+ public:
+  explicit SteppedValidation(const TriangleSoup& soup);
+  ~SteppedValidation();
+  bool step();
+  bool done() const;
+  std::string next_check() const;  // what step() runs next ("orientation"), "" when done
+  double progress() const;         // 0 .. 1, by checks run
+  const ValidationReport& report() const;
+
+ private:
+  struct Checks;
+  std::unique_ptr<Checks> checks_;
+  int next_ = 0;
+};
 
 }  // namespace bcs
