@@ -80,13 +80,14 @@ struct PrescribedFieldSolver::Impl {
 };
 
 PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vector<DualLoop> generators, Factorise when,
-                                             const std::vector<double>& edge_weight)
+                                             const std::vector<double>& edge_weight,
+                                             std::shared_ptr<const BaseGeometry> geometry)
     : impl_(std::make_unique<Impl>(mesh)) {
   Impl& I = *impl_;
   for (int h = 0; h < mesh.num_halfedges(); ++h)
     if (mesh.twin(h) < 0) throw MeshError("mesh has boundary edges: fields with prescribed singularities need a closed surface; add --fill-holes");
   I.loops = std::move(generators);
-  I.geometry = measure_base_geometry(mesh);
+  I.geometry = geometry ? std::move(geometry) : measure_base_geometry(mesh);
   const int nv = mesh.num_vertices(), ne = mesh.num_edges(), ng = static_cast<int>(I.loops.size());
 
   auto sign = [&](int h) { return mesh.edge_halfedge(mesh.edge(h)) == h ? 1.0 : -1.0; };

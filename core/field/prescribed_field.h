@@ -37,8 +37,11 @@ class PrescribedFieldSolver {
   // the solver. Throws MeshError for an open or disconnected mesh. With Factorise::in_steps
   // the factorisation is left to prepare(), which must have returned true before solve().
   // `edge_weight` (one per edge, positive; empty: all 1) makes the objective sum w_e delta_e^2.
+  // `geometry`: measure_base_geometry(mesh) when the caller has it (a scene measures it in a
+  // step of its own); null: measured here.
   PrescribedFieldSolver(const SurfaceMesh& mesh, std::vector<DualLoop> generators, Factorise when = Factorise::now,
-                        const std::vector<double>& edge_weight = {});
+                        const std::vector<double>& edge_weight = {},
+                        std::shared_ptr<const BaseGeometry> geometry = nullptr);
   // Factorises for about budget_ms more (then the generators' Schur complement); true when ready.
   bool prepare(double budget_ms);
   double prepare_progress() const;

@@ -46,6 +46,7 @@ void SteppedLDLT<Scalar>::refactorise(const Matrix& A) {
   if (!analysed_) {
     if (A.rows() != n_ || A.cols() != n_) throw InternalError("SteppedLDLT::refactorise: a matrix of another size");
     A_ = A;
+    ordered_ = false;  // ordered for the old pattern
     factorise();
     return;
   }
@@ -64,11 +65,17 @@ void SteppedLDLT<Scalar>::refactorise(const Matrix& A) {
 }
 
 template <class Scalar>
-void SteppedLDLT<Scalar>::analyse() {
-  // Fill-reducing ordering on the full pattern, then C = P A P^T with its upper part stored.
+void SteppedLDLT<Scalar>::order() {
+  // Fill-reducing ordering on the full pattern.
   Eigen::AMDOrdering<int> amd;
   amd(A_, Pinv_);
   P_ = Pinv_.inverse();
+  ordered_ = true;
+}
+
+template <class Scalar>
+void SteppedLDLT<Scalar>::analyse() {
+  // C = P A P^T with its upper part stored.
   A_ = permuted_upper(A_);
   // Elimination tree and the number of entries in each column of L.
   parent_.assign(n_, -1);
@@ -150,6 +157,10 @@ double SteppedLDLT<Scalar>::progress() const {
 template <class Scalar>
 bool SteppedLDLT<Scalar>::step(double budget_ms) {
   const auto t0 = std::chrono::steady_clock::now();
+  if (!ordered_) {  // a unit of its own: half the analysis (a 200k-face Laplacian: 190 M instructions)
+    order();
+    if (ms_since(t0) >= budget_ms && n_ > 0) return false;
+  }
   if (!analysed_) {
     analyse();
     if (ms_since(t0) >= budget_ms && n_ > 0) return false;

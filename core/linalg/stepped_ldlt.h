@@ -29,8 +29,8 @@ class SteppedLDLT {
   using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
   explicit SteppedLDLT(Matrix A);
-  // Runs the next part of the work for about budget_ms (at least one unit: the ordering and
-  // symbolic analysis are one unit, then rows of L in blocks). Returns true once factorised.
+  // Runs the next part of the work for about budget_ms (at least one unit: the ordering, the
+  // symbolic analysis, then rows of L in blocks). Returns true once factorised.
   bool step(double budget_ms);
   bool done() const { return row_ == n_ && analysed_; }
   // Share of the work done, the analysis counted as a tenth; rows weighted by their entries.
@@ -46,7 +46,8 @@ class SteppedLDLT {
   long long nonzeros() const { return analysed_ ? static_cast<long long>(Lp_[n_]) : 0; }
 
  private:
-  void analyse();
+  void order();    // the fill-reducing ordering P
+  void analyse();  // P A P^T, the elimination tree and column counts
   Matrix permuted_upper(const Matrix& A) const;  // P A P^T, upper part (A's lower part read)
   // The two triangular passes on `width` right-hand sides stored row by row (Width > 0: fixed).
   template <int Width>
@@ -55,7 +56,7 @@ class SteppedLDLT {
 
   Matrix A_;  // the input, then (after analyse) P A P^T, upper part used
   int n_ = 0, row_ = 0;
-  bool analysed_ = false;
+  bool ordered_ = false, analysed_ = false;
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P_, Pinv_;
   std::vector<int> parent_, Lp_, Li_, Lnz_, flag_, pattern_;
   std::vector<long long> row_work_;  // prefix sums of the entries per row of L (+1 for D)

@@ -187,8 +187,7 @@ std::string SceneJob::step_name() const {
     case Step::read_mesh: return "reading the mesh";
     case Step::validate_mesh: return validate_mesh_step_name(*mesh_);
     case Step::generators: return "finding the homology generators";
-    case Step::factorise:
-      return "factorising the surface's Laplacian" + percent(mesh_->solver ? mesh_->solver->prepare_progress() : 0.0);
+    case Step::factorise: return factorise_mesh_step_name(*mesh_);
     case Step::field: return next_.field_mode == FieldMode::smoothest ? "setting up the connection Laplacian" : "solving for the field";
     case Step::smoothest_factorise: return "factorising the connection Laplacian" + percent(smoothest_->prepare_progress());
     case Step::smoothest:
@@ -234,8 +233,8 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, History history, bool
   job->next_ = std::move(next);
   if (job->mesh_changed_) job->step_ = SceneJob::Step::read_mesh;
   else job->advance_to_field();
-  // Steps, estimated for progress(): mesh 12 (reading, 10 of validation, the generators) +
-  // factorisation, field 1 (+ factorisation and the
+  // Steps, estimated for progress(): mesh 14 (reading, 10 of validation, the generators, the
+  // geometry, the assembly) + factorisation, field 1 (+ factorisation and the
   // most iterations for the smoothest), cover 4; a factorisation counts as 10 steps. A job
   // that runs longer than the estimate shows 99% until it is done.
   const int smoothest = job->next_.field_mode == FieldMode::smoothest ? 10 + SmoothestFieldSolver::kMaxIterations : 0;
@@ -245,7 +244,7 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, History history, bool
   if (job->realization_needed_ && !after.deformation.handles.empty() && !job->same_deformation_) realize += 12;
   if (job->realization_needed_ && after.animation.kind != InflationKind::none)
     realize += before.animation.kind == after.animation.kind && job->same_parts_ ? 1 : 12;
-  job->steps_total_ = std::max(1, (job->mesh_changed_ ? 22 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
+  job->steps_total_ = std::max(1, (job->mesh_changed_ ? 24 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
                                       (job->cover_needed_ ? 4 : 0) + realize + (measure ? 3 : 0));
   return job;
 }

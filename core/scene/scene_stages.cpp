@@ -49,8 +49,22 @@ std::string validate_mesh_step_name(const MeshStage& m) {
 void generators_mesh_stage(MeshStage& m) { m.generators = homology_generators(m.input).dual_loops; }
 
 bool factorise_mesh_stage(MeshStage& m, double budget_ms) {
-  if (!m.solver) m.solver = std::make_unique<PrescribedFieldSolver>(m.input, m.generators, Factorise::in_steps);
+  if (!m.geometry) {
+    m.geometry = measure_base_geometry(m.input);
+    return false;
+  }
+  if (!m.solver) {
+    m.solver = std::make_unique<PrescribedFieldSolver>(m.input, m.generators, Factorise::in_steps,
+                                                       std::vector<double>{}, m.geometry);
+    return false;
+  }
   return m.solver->prepare(budget_ms);
+}
+
+std::string factorise_mesh_step_name(const MeshStage& m) {
+  if (!m.geometry) return "measuring the surface: frames, angles, transport";
+  if (!m.solver) return "assembling the surface's Laplacian";
+  return "factorising the surface's Laplacian (" + std::to_string(static_cast<int>(100 * m.solver->prepare_progress())) + "%)";
 }
 
 std::shared_ptr<FieldStage> designed_field_stage(const MeshStage& m, const SceneParams& p) {

@@ -22,6 +22,7 @@ struct MeshStage {
   std::unique_ptr<SteppedValidation> validation;  // of `soup`, until `input` is made
   SurfaceMesh input;   // the input mesh: the soup as a closed manifold
   std::vector<DualLoop> generators;
+  std::shared_ptr<const BaseGeometry> geometry;   // of `input`, for the solver
   std::unique_ptr<PrescribedFieldSolver> solver;  // factorised once per mesh
 };
 
@@ -38,12 +39,14 @@ struct FieldStage {
 // the reader's line, or when a sample arrives without its bytes) and run src.repairs;
 // validate it into a closed manifold, one check per call, then the gate (the validator's
 // line) and the mesh (true once `input` is made); find the homology generators; then
-// factorise the field solver for about budget_ms per call (true once ready).
+// measure the base geometry, assemble the field solver and factorise it for about budget_ms
+// per call, each a call of its own (true once ready).
 std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src);
 bool validate_mesh_stage(MeshStage& m);
 std::string validate_mesh_step_name(const MeshStage& m);  // "checking the mesh: orientation"
 void generators_mesh_stage(MeshStage& m);
 bool factorise_mesh_stage(MeshStage& m, double budget_ms);
+std::string factorise_mesh_step_name(const MeshStage& m);  // "factorising the surface's Laplacian (40%)"
 
 // Field of "prescribed" mode in one step (a back-substitution on the factorised solver).
 std::shared_ptr<FieldStage> designed_field_stage(const MeshStage& m, const SceneParams& p);

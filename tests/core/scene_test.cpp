@@ -246,7 +246,8 @@ TEST(SceneJob, StagedEditsRunInStepsAndCommitLikeTheDirectOnes) {
 
 // Issue 12 (no step blocks the page long): a new mesh is checked one validation check per
 // step, then made into halfedges in a step of its own; a mesh the gate refuses is refused
-// with the gate's line, at the step after the last check, and the scene stays.
+// with the gate's line, at the step after the last check, and the scene stays. The field
+// solver's set-up is split the same way.
 TEST(SceneJob, AMeshIsCheckedOneCheckPerStep) {
   const auto read = [](const std::string& file) {
     std::ifstream f(std::string(BCS_TEST_DATA_DIR) + "/" + file, std::ios::binary);
@@ -257,12 +258,20 @@ TEST(SceneJob, AMeshIsCheckedOneCheckPerStep) {
   Scene s;
   std::unique_ptr<SceneJob> job = s.make_job([&](Scene& sc) { sc.set_mesh({MeshSourceKind::file, "eight.off", 0, read("genus2_eight.off")}); });
   ASSERT_TRUE(job);
-  std::vector<std::string> checks;
+  std::vector<std::string> checks, names;
   while (!job->done()) {
     const std::string name = job->step_name();
     if (name.starts_with("checking the mesh: ")) checks.push_back(name.substr(19));
+    names.push_back(name);
     job->step();
   }
+  // After the checks and the generators, the field solver's set-up is two steps before its
+  // factorisation (whose ordering and analysis are units of their own: SteppedLDLT's test).
+  const auto at = std::find(names.begin(), names.end(), "finding the homology generators");
+  ASSERT_GE(names.end() - at, 4);
+  EXPECT_EQ(at[1], "measuring the surface: frames, angles, transport");
+  EXPECT_EQ(at[2], "assembling the surface's Laplacian");
+  EXPECT_EQ(at[3], "factorising the surface's Laplacian (0%)");
   EXPECT_EQ(checks, (std::vector<std::string>{"edges", "vertices and faces", "duplicate faces", "components",
                                               "vertices per component", "boundary and non-manifold edges",
                                               "pinch vertices", "orientation", "Euler characteristic and genus",

@@ -49,6 +49,12 @@ TEST(SteppedLDLT, ComplexSolvesMatchEigenWhateverTheSteps) {
 
   SteppedLDLT<C> stepped(A);
   EXPECT_THROW(stepped.solve(b), InternalError);
+  // The ordering and the symbolic analysis are a step each (a page shows progress between).
+  EXPECT_FALSE(stepped.step(0.0));
+  EXPECT_EQ(stepped.nonzeros(), 0);  // ordered, not analysed
+  EXPECT_FALSE(stepped.step(0.0));
+  EXPECT_EQ(stepped.nonzeros(), whole.nonzeros());
+  EXPECT_DOUBLE_EQ(stepped.progress(), 0.1);  // analysed, no row of L yet
   int steps = 0;
   double last = -1;
   while (!stepped.step(0.0)) {  // the smallest steps: one block of rows each
