@@ -1,10 +1,9 @@
 #include "core/field/smoothest_field.h"
 
 #include <Eigen/Dense>
-#include <algorithm>
 #include <cmath>
-#include <complex>
 #include <optional>
+#include <complex>
 
 #include "core/common/error.h"
 #include "core/mesh/geometry.h"
@@ -14,19 +13,33 @@ namespace bcs {
 namespace {
 using C = std::complex<double>;
 constexpr double kShift = 1e-8;
+constexpr int kBlock = 4;
+
+// Makes the columns of W M-orthonormal (W^H M W = I) by Cholesky QR, W <- W R^-1 with
+// R^H R = W^H M W, and returns R; false where W is too ill-conditioned for it (a pivot below
+// 1e-6 of the largest), leaving W as it was.
+bool cholesky_qr(Eigen::MatrixXcd& W, const Eigen::VectorXd& area, Eigen::MatrixXcd& R) {
+  // Products of an n x k block with a k x k matrix or another block are written as lazy
+  // (coefficient-wise) products: Eigen's general product spends more packing such thin
+  // shapes than multiplying them.
+  const Eigen::MatrixXcd MW = area.asDiagonal() * W;
+  const Eigen::MatrixXcd G = W.adjoint().lazyProduct(MW);
+  const Eigen::LLT<Eigen::MatrixXcd> llt(0.5 * (G + G.adjoint()));
+  if (llt.info() != Eigen::Success) return false;
+  const Eigen::VectorXd d = llt.matrixLLT().diagonal().real();
+  if (!(d.minCoeff() > 1e-6 * d.maxCoeff())) return false;
+  R = llt.matrixU();
+  const Eigen::MatrixXcd Rinv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXcd::Identity(R.rows(), R.cols()));
+  W = W.lazyProduct(Rinv).eval();
+  return true;
+}
 }  // namespace
 
 struct SmoothestFieldSolver::Impl {
   Eigen::SparseMatrix<C> A;
   std::optional<SteppedLDLT<C>> solver;
-  Eigen::VectorXd area;
-  // Krylov basis of T = A^-1 M, M-orthonormal; columns 0..size-1 span it, column `size` is the
-  // next vector to expand. H = V^H M T V on the first `size` columns (Hermitian: T is
-  // self-adjoint in the M inner product).
-  Eigen::MatrixXcd V, H;
-  int size = 0;
-  Eigen::VectorXcd ritz = Eigen::VectorXcd::Ones(1);  // the top Ritz vector is V.leftCols(ritz.size()) * ritz
-  double m_norm(const Eigen::VectorXcd& v) const { return std::sqrt(v.cwiseAbs2().dot(area)); }
+  Eigen::VectorXd area, sqrt_area;
+  Eigen::MatrixXcd X;
 };
 
 SmoothestFieldSolver::SmoothestFieldSolver(const SurfaceMesh& mesh, const std::vector<double>& transport, int N,
@@ -58,16 +71,13 @@ SmoothestFieldSolver::SmoothestFieldSolver(const SurfaceMesh& mesh, const std::v
   m.A.setFromTriplets(t.begin(), t.end());
   m.solver.emplace(m.A);
   if (when == Factorise::now) m.solver->factorise();
+  m.sqrt_area = m.area.cwiseSqrt();
   // Plain inverse iteration converges like lambda1/lambda2, close to 1 on surfaces with
-  // near-degenerate optima (tori, symmetric shapes), and block subspace iteration like
-  // lambda1/lambda(b+1) for b solves a step. Lanczos converges with the square root of the
-  // relative gap instead (Kaniel-Paige): 25 single solves on the 40k-face torus, where block
-  // iteration took 16 steps of 4 and stopped at 2e-4 above the smallest eigenvalue.
-  const int width = std::min(kBasis, nf) + 1;
-  m.V.resize(nf, width);
-  m.H = Eigen::MatrixXcd::Zero(width, width);
-  for (int f = 0; f < nf; ++f) m.V(f, 0) = std::polar(1.0, 0.37 * f);
-  m.V.col(0) /= m.m_norm(m.V.col(0));
+  // near-degenerate optima (tori, symmetric shapes). Subspace iteration on a block of vectors
+  // with a Rayleigh-Ritz step converges like lambda1/lambda(b+1) instead.
+  m.X.resize(nf, kBlock);
+  for (int j = 0; j < kBlock; ++j)
+    for (int f = 0; f < nf; ++f) m.X(f, j) = std::polar(1.0, 0.37 * f * (j + 1) + 0.11 * j);
 }
 
 SmoothestFieldSolver::~SmoothestFieldSolver() = default;
@@ -79,68 +89,38 @@ bool SmoothestFieldSolver::iterate() {
   if (done_) return true;
   Impl& m = *impl_;
   if (!m.solver->done()) m.solver->factorise();
-  const int j = m.size, n = j + 1;
-  Eigen::VectorXcd w = m.solver->solve(Eigen::VectorXcd(m.area.asDiagonal() * m.V.col(j)));  // T v_j
-  // Orthogonalise in the M inner product. First against the last two vectors, the three-term
-  // recurrence, which takes out almost all of w; then one pass against the whole basis, for
-  // the rounding that Lanczos otherwise lets grow along the converged Ritz vectors; and a
-  // second pass where that one removed much (DGKS criterion: after a restart the kept Ritz
-  // vectors are coupled to the new one, and one classical pass does not leave w orthogonal).
-  const int lo = std::max(j - 1, 0);
-  Eigen::VectorXcd h = Eigen::VectorXcd::Zero(n);
-  for (int i = j; i >= lo; --i) {
-    const C c = m.V.col(i).dot(m.area.asDiagonal() * w);
-    w -= c * m.V.col(i);
-    h[i] += c;
+  // W = A^-1 M X; Rayleigh-Ritz on its span. Q = W R^-1 (M-orthonormal, Cholesky QR twice:
+  // once is not orthonormal to rounding when W is ill-conditioned, as in the first
+  // iterations) and, since A W = M X, Q^H A Q = R^-H (W^H M X) R^-1: no product with A.
+  const Eigen::MatrixXcd MX = m.area.asDiagonal() * m.X;
+  Eigen::MatrixXcd W = m.solver->solve(MX);
+  Eigen::MatrixXcd small = W.adjoint().lazyProduct(MX), R1, R2;
+  Eigen::MatrixXcd Q = W;
+  if (cholesky_qr(Q, m.area, R1) && cholesky_qr(Q, m.area, R2)) {
+    const Eigen::MatrixXcd R = R2 * R1;  // W = Q R
+    const auto U = R.triangularView<Eigen::Upper>();
+    small = U.adjoint().solve(U.solve<Eigen::OnTheRight>(small));
+  } else {  // Householder QR of M^1/2 W, then Q^H A Q from A
+    const Eigen::Index nf = W.rows();
+    Eigen::MatrixXcd Y = m.sqrt_area.asDiagonal() * W;
+    Eigen::HouseholderQR<Eigen::MatrixXcd> qr(Y);
+    Y = qr.householderQ() * Eigen::MatrixXcd::Identity(nf, kBlock);
+    Q = m.sqrt_area.cwiseInverse().asDiagonal() * Y;
+    small = Q.adjoint() * (m.A * Q);
   }
-  const auto basis = m.V.leftCols(n);
-  for (int pass = 0; pass < 2; ++pass) {
-    const double before = m.m_norm(w);
-    const Eigen::VectorXcd c = basis.adjoint() * (m.area.asDiagonal() * w);
-    w.noalias() -= basis * c;
-    h += c;
-    if (m.m_norm(w) > 0.7 * before) break;
-  }
-  const double beta = m.m_norm(w);
-  m.H.col(j).head(n) = h;
-  m.H.row(j).head(n) = h.adjoint();
-  const Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(m.H.topLeftCorner(n, n));
-  const double theta = es.eigenvalues()[n - 1];  // the largest of T: 1 / the smallest of A
-  m.ritz = es.eigenvectors().col(n - 1);
-  lambda_ = 1 / theta - kShift;
-  residual_ = beta * std::abs(m.ritz[n - 1]) / theta;  // ||T y - theta y||_M / theta, ||y||_M = 1
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (small + small.adjoint()));
+  m.X = Q.lazyProduct(es.eigenvectors());
+  lambda_ = es.eigenvalues()[0] - kShift;
   ++iterations_;
-  // A basis of every face (a tiny mesh) is exact.
-  done_ = residual_ <= kTolerance || iterations_ >= kMaxIterations || n == m.V.rows();
-  if (done_) return true;
-  m.V.col(n) = w / beta;
-  m.size = n;
-  if (n == m.V.cols() - 1) {
-    // Thick restart: keep the top kKeep Ritz vectors and the next vector. H becomes diagonal
-    // on the kept ones; their couplings to the next vector (beta times the Ritz vectors' last
-    // coefficients) come out of the next step's orthogonalisation.
-    const int keep = std::min(kKeep, n);
-    const Eigen::MatrixXcd kept = m.V.leftCols(n) * es.eigenvectors().rightCols(keep);
-    m.V.col(keep) = m.V.col(n);
-    m.V.leftCols(keep) = kept;
-    m.H.setZero();
-    for (int i = 0; i < keep; ++i) m.H(i, i) = es.eigenvalues()[n - keep + i];
-    m.size = keep;
-    m.ritz = Eigen::VectorXcd::Unit(keep, keep - 1);
-  }
-  return false;
-}
-
-std::vector<std::complex<double>> SmoothestFieldSolver::power_vector() const {
-  const Impl& m = *impl_;
-  const Eigen::VectorXcd y = m.V.leftCols(m.ritz.size()) * m.ritz;
-  return {y.data(), y.data() + y.size()};
+  done_ = (prev_ >= 0 && std::abs(prev_ - lambda_) <= 1e-4 * std::abs(lambda_)) || iterations_ >= kMaxIterations;
+  prev_ = lambda_;
+  return done_;
 }
 
 RosyField SmoothestFieldSolver::field() const {
-  const std::vector<C> y = power_vector();
-  RosyField field{N_, std::vector<double>(y.size())};
-  for (size_t f = 0; f < y.size(); ++f) field.angle[f] = std::arg(y[f]) / N_;
+  const Eigen::Index nf = impl_->X.rows();
+  RosyField field{N_, std::vector<double>(nf)};
+  for (Eigen::Index f = 0; f < nf; ++f) field.angle[f] = std::arg(impl_->X(f, 0)) / N_;
   return field;
 }
 
