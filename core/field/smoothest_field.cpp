@@ -6,6 +6,7 @@
 #include <complex>
 
 #include "core/common/error.h"
+#include "core/linalg/thin_block.h"
 #include "core/mesh/geometry.h"
 
 namespace bcs {
@@ -15,22 +16,20 @@ using C = std::complex<double>;
 constexpr double kShift = 1e-8;
 constexpr int kBlock = 4;
 
+using Small = ThinSmall;
+static_assert(kBlock == kThinWidth);
+
 // Makes the columns of W M-orthonormal (W^H M W = I) by Cholesky QR, W <- W R^-1 with
 // R^H R = W^H M W, and returns R; false where W is too ill-conditioned for it (a pivot below
 // 1e-6 of the largest), leaving W as it was.
-bool cholesky_qr(Eigen::MatrixXcd& W, const Eigen::VectorXd& area, Eigen::MatrixXcd& R) {
-  // Products of an n x k block with a k x k matrix or another block are written as lazy
-  // (coefficient-wise) products: Eigen's general product spends more packing such thin
-  // shapes than multiplying them.
-  const Eigen::MatrixXcd MW = area.asDiagonal() * W;
-  const Eigen::MatrixXcd G = W.adjoint().lazyProduct(MW);
-  const Eigen::LLT<Eigen::MatrixXcd> llt(0.5 * (G + G.adjoint()));
+bool cholesky_qr(Eigen::MatrixXcd& W, const Eigen::VectorXd& area, Small& R) {
+  const Small G = weighted_gram(W, area);
+  const Eigen::LLT<Small> llt(0.5 * (G + G.adjoint()));
   if (llt.info() != Eigen::Success) return false;
-  const Eigen::VectorXd d = llt.matrixLLT().diagonal().real();
+  const Eigen::Matrix<double, kBlock, 1> d = llt.matrixLLT().diagonal().real();
   if (!(d.minCoeff() > 1e-6 * d.maxCoeff())) return false;
   R = llt.matrixU();
-  const Eigen::MatrixXcd Rinv = R.triangularView<Eigen::Upper>().solve(Eigen::MatrixXcd::Identity(R.rows(), R.cols()));
-  W = W.lazyProduct(Rinv).eval();
+  times_small(W, R.triangularView<Eigen::Upper>().solve(Small::Identity()), true);
   return true;
 }
 }  // namespace
@@ -94,10 +93,11 @@ bool SmoothestFieldSolver::iterate() {
   // iterations) and, since A W = M X, Q^H A Q = R^-H (W^H M X) R^-1: no product with A.
   const Eigen::MatrixXcd MX = m.area.asDiagonal() * m.X;
   Eigen::MatrixXcd W = m.solver->solve(MX);
-  Eigen::MatrixXcd small = W.adjoint().lazyProduct(MX), R1, R2;
+  Eigen::MatrixXcd small = weighted_gram(W, m.area, m.X);  // W^H M X
+  Small R1, R2;
   Eigen::MatrixXcd Q = W;
   if (cholesky_qr(Q, m.area, R1) && cholesky_qr(Q, m.area, R2)) {
-    const Eigen::MatrixXcd R = R2 * R1;  // W = Q R
+    const Small R = R2 * R1;  // W = Q R
     const auto U = R.triangularView<Eigen::Upper>();
     small = U.adjoint().solve(U.solve<Eigen::OnTheRight>(small));
   } else {  // Householder QR of M^1/2 W, then Q^H A Q from A
@@ -109,7 +109,8 @@ bool SmoothestFieldSolver::iterate() {
     small = Q.adjoint() * (m.A * Q);
   }
   Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (small + small.adjoint()));
-  m.X = Q.lazyProduct(es.eigenvectors());
+  times_small(Q, es.eigenvectors());
+  m.X = std::move(Q);
   lambda_ = es.eigenvalues()[0] - kShift;
   ++iterations_;
   done_ = (prev_ >= 0 && std::abs(prev_ - lambda_) <= 1e-4 * std::abs(lambda_)) || iterations_ >= kMaxIterations;

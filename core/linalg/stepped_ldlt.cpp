@@ -128,6 +128,8 @@ void SteppedLDLT<Scalar>::factorise_row(int k) {
     const Scalar yi = Y_[i];
     Y_[i] = Scalar(0);
     const int p2 = Lp_[i] + Lnz_[i];
+    // Unrolled: the loop's own counting and branch were a sixth of its instructions.
+#pragma GCC unroll 4
     for (int p = Lp_[i]; p < p2; ++p) sub_product(Y_[Li_[p]], Lx_[p], yi);
     const Scalar l_ki = yi / D_[i];  // conj(L(k, i))
     d -= Eigen::numext::real(Eigen::numext::conj(yi) * l_ki);
