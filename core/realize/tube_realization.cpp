@@ -1,5 +1,6 @@
 #include "core/realize/tube_realization.h"
 
+#include <algorithm>
 #include <array>
 #include <cmath>
 #include <string>
@@ -8,6 +9,7 @@
 #include "core/realize/layer_placement.h"
 #include "core/realize/self_intersections.h"
 #include "core/realize/tube_path.h"
+#include "core/realize/tube_router.h"
 
 namespace bcs {
 
@@ -125,6 +127,41 @@ bool push_crossing_tubes(TubeRealization& r, const std::vector<std::pair<int, in
   return true;
 }
 
+// The parts as the router sees them: the layer faces' vertices (each a ball of the longest
+// layer edge over sqrt 3, the farthest a face's point lies from its nearest corner), each
+// station's ball, and each tube's ends in the frames that carry them.
+TubeClearance clearance_of(const TubeRealization& r) {
+  const SurfaceMesh& base = r.base.verified.safe.mesh;
+  std::vector<char> on_layer(base.num_vertices(), 0);
+  double longest = 0;
+  for (int f = 0; f < base.num_faces(); ++f) {
+    if (r.base.regions.face_part[f] != RealizedPart::layer) continue;
+    const auto& t = base.triangle(f);
+    for (int k = 0; k < 3; ++k) {
+      on_layer[t[k]] = 1;
+      longest = std::max(longest, (base.position(t[k]) - base.position(t[(k + 1) % 3])).norm());
+    }
+  }
+  std::vector<Vec3> points;
+  for (int v = 0; v < base.num_vertices(); ++v)
+    if (on_layer[v]) points.push_back(base.position(v));
+  std::vector<double> station_radius;
+  std::vector<RestEnds> rest;
+  const std::vector<Vec3>& colocated = r.cover_mesh().positions();
+  std::vector<Vec3> in_frame = colocated;  // each station at home in its own frame
+  for (const StationShape& s : r.stations) {
+    double rho = 0;
+    for (size_t j = 0; j < s.vertices.size(); ++j) in_frame[s.vertices[j]] = s.local[j], rho = std::max(rho, s.local[j].norm());
+    station_radius.push_back(rho);
+  }
+  for (int i = 0; i < r.components(); ++i)
+    for (int l = 0; l < r.N(); ++l) {
+      const TubeEnds a = tube_ends(r.tubes[i], l, colocated), b = tube_ends(r.tubes[i], l, in_frame);
+      rest.push_back({a.start, a.start_direction, a.start_radius, b.end, b.end_direction, b.end_radius});
+    }
+  return TubeClearance(r.N(), r.centre, points, longest / std::sqrt(3.0), std::move(station_radius), std::move(rest));
+}
+
 }  // namespace
 
 TubeRealization start_tube_realization(TubeBase base) {
@@ -146,6 +183,7 @@ TubeRealization start_tube_realization(TubeBase base) {
   in.hole_half_angle = station_hole_half_angle(cover.N);
   for (const TubeGeometry& g : r.tubes) in.openings.push_back(tube_ends(g, 0, r.realization.positions));
   r.layout = default_tube_layout(in);
+  r.clearance = clearance_of(r);
   place_all(r);
   return r;
 }
@@ -177,11 +215,57 @@ void check_tube_layout(const TubeRealization& r, const TubeLayout& layout) {
   for (const TubePath& p : layout.tubes) check_path(p);
 }
 
-TubeLayout station_placed(const TubeRealization& r, TubeLayout layout, int component, const LayerTransform& placement) {
+namespace {
+// The layout with station `component` at `placement` (kept out of the other stations and the
+// layers) and its tubes and the tubes they block routed; false when the move makes a tube
+// touch something that no route clears.
+bool routed_with(const TubeRealization& r, TubeLayout& layout, int component, const LayerTransform& placement,
+                 const std::vector<int>& touching_before) {
+  layout.stations.at(component) = clamp_station(r.clearance, layout, component, placement);
+  std::vector<int> own;
+  for (int l = 0; l < r.N(); ++l) own.push_back(component * r.N() + l);
+  for (int t : route_tubes(r.clearance, layout, own).touching)
+    if (std::find(touching_before.begin(), touching_before.end(), t) == touching_before.end()) return false;
+  return true;
+}
+}  // namespace
+
+TubeLayout station_placed(const TubeRealization& r, TubeLayout layout, int component, const LayerTransform& placement,
+                          std::string* note) {
   check_component(r, component);
   check_finite(placement, "a docking station's");
-  layout.stations.at(component) = placement;
-  return layout;
+  if (note) note->clear();
+  if (r.clearance.empty()) {
+    layout.stations.at(component) = placement;
+    return layout;
+  }
+  // Only what the move makes touch counts (the parts' models may touch where nothing crosses).
+  const std::vector<int> touching_before = tubes_not_clear(r.clearance, layout, 0);
+  TubeLayout out = layout;
+  if (routed_with(r, out, component, placement, touching_before)) {
+    if (note && out.stations[component] != placement)
+      *note = "docking station " + std::to_string(component) + " was kept clear of the other stations and the layers";
+    return out;
+  }
+  // Stop short: the farthest place on the way (halving 6 times) whose tubes route clear.
+  const LayerTransform from = layout.stations.at(component);
+  double lo = 0, hi = 1;
+  TubeLayout best;
+  for (int k = 0; k < 6; ++k) {
+    const double mid = 0.5 * (lo + hi);
+    LayerTransform at = placement;
+    for (int a = 0; a < 3; ++a) at.translate[a] = from.translate[a] + mid * (placement.translate[a] - from.translate[a]);
+    TubeLayout trial = layout;
+    if (routed_with(r, trial, component, at, touching_before)) lo = mid, best = std::move(trial);
+    else hi = mid;
+  }
+  if (lo == 0)
+    throw CoverError("docking station " + std::to_string(component) +
+                     " cannot move that way: no route keeps its tubes clear of the other parts; move it elsewhere");
+  if (note)
+    *note = "docking station " + std::to_string(component) + " stopped at " + std::to_string(static_cast<int>(100 * lo)) +
+            "% of the way: no route keeps its tubes clear of the other parts farther";
+  return best;
 }
 
 TubeLayout layer_placed(const TubeRealization& r, TubeLayout layout, int layer, const LayerTransform& placement) {

@@ -10,11 +10,13 @@
 // Edits re-place only what they touch: a station and its N tubes, a layer and its tubes, one
 // tube. Each takes the layout's plain data (tube_layout.h) and throws CoverError (one line)
 // for an index out of range or a value that is not finite, leaving the realization as it was.
+#include <string>
 #include <vector>
 
 #include "core/realize/docking_station.h"
 #include "core/realize/realization.h"
 #include "core/realize/tube_base.h"
+#include "core/realize/tube_clearance.h"
 #include "core/realize/tube_layout.h"
 #include "core/realize/tube_sweep.h"
 
@@ -31,6 +33,7 @@ struct TubeRealization {
   std::vector<int> face_layer;          // per cover face: its layer (for a station face, its sheet's)
   std::vector<std::vector<int>> layer_vertices;  // per layer: the cover vertices its transform places
   Vec3 centre{0, 0, 0};                 // the base's bounding-box centre (layer transforms turn about it)
+  TubeClearance clearance;              // the parts as the router sees them (tube_router.h)
   long long self_intersections = -1;    // of the layout as built (after routing); -1 when not counted
   int routing_rounds = 0;
 
@@ -53,7 +56,8 @@ TubeRealization start_tube_realization(TubeBase base);
 bool route_tubes_round(TubeRealization& r, int max_rounds);
 
 // Edits (see the header comment). A layer's tubes keep their via points where they were
-// relative to the layer (they move with it); a station's tubes keep theirs where they are.
+// relative to the layer (they move with it); a station's tubes keep theirs where they are
+// unless the router must move them (station_placed below).
 void set_station_placement(TubeRealization& r, int component, const LayerTransform& placement);
 void move_station(TubeRealization& r, int component, const Vec3& position);
 void set_layer_placement(TubeRealization& r, int layer, const LayerTransform& placement);
@@ -67,9 +71,16 @@ void set_tube_layout(TubeRealization& r, const TubeLayout& layout);
 // positions beside it (a scene, whose edits must be undoable): each returns `layout` with the
 // edit made (checked as the edits above), and place_tube_layout re-places in `positions`
 // (placed for `before`) only the layers, stations and tubes whose placement differs in
-// `after`: moving a station re-sweeps its N tubes and nothing else. check_tube_layout throws
-// as set_tube_layout does for a layout that does not fit.
-TubeLayout station_placed(const TubeRealization& r, TubeLayout layout, int component, const LayerTransform& placement);
+// `after`: moving a station re-sweeps its N tubes and the tubes the router moved.
+// check_tube_layout throws as set_tube_layout does for a layout that does not fit.
+//
+// station_placed routes (tube_router.h): the station is kept out of the other stations'
+// balls and the layers, and its tubes and any tube they block are routed round what they
+// could hit. Where no route clears, the station stops short, at the farthest place on the
+// way that routes (found by halving); where none does, CoverError (one line) refuses the
+// move. `note` (if given) gets one line when the station was not put where asked, "" else.
+TubeLayout station_placed(const TubeRealization& r, TubeLayout layout, int component, const LayerTransform& placement,
+                          std::string* note = nullptr);
 TubeLayout layer_placed(const TubeRealization& r, TubeLayout layout, int layer, const LayerTransform& placement);
 TubeLayout tube_routed(const TubeRealization& r, TubeLayout layout, int component, int layer, const TubePath& path);
 void check_tube_layout(const TubeRealization& r, const TubeLayout& layout);

@@ -487,8 +487,12 @@ void Scene::set_tube_groups(std::vector<std::vector<int>> groups) {
 }
 
 void Scene::set_station_placement(int component, const LayerTransform& placement) {
-  const TubeLayout next = station_placed(tubes_or_throw("docking stations"), realization_->layout, component, placement);
-  edit([&](SceneParams& p) { p.tubes.layout = next; });
+  std::string note;  // where the router stopped the station short
+  const TubeLayout next = station_placed(tubes_or_throw("docking stations"), realization_->layout, component, placement, &note);
+  edit([&](SceneParams& p) {
+    pending_note_ = note;
+    p.tubes.layout = next;
+  });
 }
 
 void Scene::move_station(int component, const Vec3& position) {
@@ -496,8 +500,12 @@ void Scene::move_station(int component, const Vec3& position) {
   const std::vector<LayerTransform>& stations = realization_->layout.stations;
   LayerTransform t = component >= 0 && component < static_cast<int>(stations.size()) ? stations[component] : LayerTransform{};
   t.translate = {position.x(), position.y(), position.z()};
-  const TubeLayout next = station_placed(r, realization_->layout, component, t);
-  edit([&](SceneParams& p) { p.tubes.layout = next; });
+  std::string note;
+  const TubeLayout next = station_placed(r, realization_->layout, component, t, &note);
+  edit([&](SceneParams& p) {
+    pending_note_ = note;
+    p.tubes.layout = next;
+  });
 }
 
 void Scene::set_tube_path(int component, int layer, const TubePath& path) {

@@ -51,12 +51,14 @@ TEST(RealizeTubesEdit, MovingAStationPlacesOnlyItAndItsTubes) {
   TubeRealization r = preset("torus-3-two-pairs");
   const std::vector<Vec3> before = r.realization.positions;
   const LayerTransform old = r.layout.stations[1];
-  const Vec3 delta(0.2, -0.1, 0.35);
+  const TubeLayout layout = r.layout;
+  const Vec3 delta(0.1, -0.05, -0.15);  // a move its tubes follow without routing round anything
   move_station(r, 1, Vec3(old.translate[0], old.translate[1], old.translate[2]) + delta);
   const auto station = marks(before.size(), r.stations[1].vertices);
   std::vector<char> tube(before.size(), 0);
   for (int l = 0; l < r.N(); ++l)
     for (int v : tube_interior(r, 1, l)) tube[v] = 1;
+  EXPECT_EQ(r.layout.tubes, layout.tubes);  // nothing was routed
   int moved_tube = 0;
   for (size_t v = 0; v < before.size(); ++v) {
     if (station[v]) {
