@@ -1,9 +1,11 @@
 // Figures for the realization issue's tube rows: the first build of the tube realization of
 // each preset (goal for the largest, sphere-10: <= 200 ms), that build in its parts, and the
-// edits a user makes (moving a station: goal <= 16 ms; dragging a layer; a stroke).
+// edits a user makes (moving a station: goal <= 16 ms, one its tubes follow as they are and
+// one the router must route; dragging a layer; a stroke).
 // The field each preset starts from is a scene's earlier stage and is timed apart.
 #include <benchmark/benchmark.h>
 
+#include <cmath>
 #include <cstdio>
 #include <map>
 #include <string>
@@ -93,6 +95,26 @@ void BM_MoveStation(benchmark::State& state) {
   set_station_placement(r, 2, home);
 }
 
+// A move the router must work for (issue 10's case): station 1 of torus-2-two-pairs 30% of the
+// way towards the middle of tube (0, 0), where its tube from layer 0 cannot follow, so the
+// station stops short (halving the way 6 times), and back home.
+void BM_MoveStationRouted(benchmark::State& state) {
+  const PresetField& f = field_of("torus-2-two-pairs");
+  TubeRealization r = realize_tubes(f.mesh, f.field, f.k, options_of(f));
+  const TubeGeometry& g = r.tubes[0];
+  Vec3 middle = Vec3::Zero();
+  int n = 0;
+  for (size_t v = 0; v < g.chart.s.size(); ++v)
+    if (std::abs(g.chart.s[v] - 0.5) < 0.05) middle += r.realization.positions[g.lift[0][v]], ++n;
+  middle /= n;
+  const TubeLayout home = r.layout;
+  const Vec3 at(home.stations[1].translate[0], home.stations[1].translate[1], home.stations[1].translate[2]);
+  for (auto _ : state) {
+    move_station(r, 1, at + 0.3 * (middle - at));
+    set_tube_layout(r, home);
+  }
+}
+
 void BM_DragLayer(benchmark::State& state) {
   TubeRealization& r = largest();
   const LayerTransform home = r.layout.layers[1];
@@ -129,6 +151,7 @@ const bool registered = [] {
   benchmark::RegisterBenchmark("Part/sphere-10/place_everything", BM_PartPlaceEverything)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("Part/sphere-10/count_crossings", BM_PartCountCrossings)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("Edit/sphere-10/move_station", BM_MoveStation)->Unit(benchmark::kMillisecond);
+  benchmark::RegisterBenchmark("Edit/torus-2-two-pairs/move_station_routed", BM_MoveStationRouted)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("Edit/sphere-10/drag_layer", BM_DragLayer)->Unit(benchmark::kMillisecond);
   benchmark::RegisterBenchmark("Edit/sphere-10/reroute_by_stroke", BM_RerouteByStroke)->Unit(benchmark::kMillisecond);
   return true;

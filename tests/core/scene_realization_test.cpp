@@ -254,6 +254,30 @@ TEST(SceneRealization, AStationDragIsOneUndoStep) {
   EXPECT_FALSE(s.can_undo());
 }
 
+TEST(SceneRealization, AStationMovedWhereItsTubesCannotFollowStopsShortWithANote) {
+  // Issue 10's case through the scene: station 1 of torus-2-two-pairs 30% of the way towards
+  // the middle of tube (0, 0). The router stops it short, the page gets one line saying so,
+  // nothing crosses, and undo puts everything back bit for bit.
+  Scene s(preset_scene_params("torus-2-two-pairs"));
+  const std::vector<Vec3> start = s.realization().positions();
+  const TubeRealization& r = *s.realization().tubes;
+  const TubeGeometry& g = r.tubes[0];
+  Vec3 middle = Vec3::Zero();
+  int n = 0;
+  for (size_t v = 0; v < g.chart.s.size(); ++v)
+    if (std::abs(g.chart.s[v] - 0.5) < 0.05) middle += start[g.lift[0][v]], ++n;
+  middle /= n;
+  const LayerTransform at = s.realization().layout.stations[1];
+  const Vec3 from(at.translate[0], at.translate[1], at.translate[2]);
+  s.move_station(1, from + 0.3 * (middle - from));
+  EXPECT_EQ(s.last_note().rfind("docking station 1 stopped at ", 0), 0u) << s.last_note();
+  EXPECT_EQ(s.last_note().find('\n'), std::string::npos);
+  EXPECT_EQ(count_self_intersections(s.realization().positions(), r.cover_mesh().triangles()), 0);
+  bcs_test::expect_cover_topology(r.base.verified, s.realization().positions());
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.realization().positions(), start);
+}
+
 TEST(SceneRealization, DeformationHandlesMoveTheirRegionAndIdentityChangesNothing) {
   Scene s;
   s.set_realization(RealizationMode::laplacian);
