@@ -11,30 +11,18 @@
 #include "core/realize/tube_realization.h"
 #include "core/realize/tube_router.h"
 #include "tests/core/realize_test_support.h"
+#include "tests/core/realize_tube_test_support.h"
 
 using namespace bcs;
 
 namespace {
 
-TubeRealization preset(const std::string& name) {
-  const PresetField f = preset_field(realization_preset(name));
-  TubeOptions o;
-  o.groups = f.groups;
-  return realize_tubes(f.mesh, f.field, f.k, o);
-}
+using bcs_test::tube_middle;
+
+TubeRealization preset(const std::string& name) { return bcs_test::tube_preset(name); }
 
 long long crossings(const TubeRealization& r) {
   return count_self_intersections(r.realization.positions, r.cover_mesh().triangles());
-}
-
-// Mean position of a tube's vertices half way along it.
-Vec3 tube_middle(const TubeRealization& r, int i, int l) {
-  const TubeGeometry& g = r.tubes[i];
-  Vec3 sum = Vec3::Zero();
-  int n = 0;
-  for (size_t v = 0; v < g.chart.s.size(); ++v)
-    if (std::abs(g.chart.s[v] - 0.5) < 0.05) sum += r.realization.positions[g.lift[l][v]], ++n;
-  return sum / n;
 }
 
 Vec3 station_at(const TubeRealization& r, int i) {

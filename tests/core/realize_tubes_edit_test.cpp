@@ -14,17 +14,13 @@
 #include "core/realize/tube_path.h"
 #include "core/realize/tube_realization.h"
 #include "tests/core/realize_test_support.h"
+#include "tests/core/realize_tube_test_support.h"
 
 using namespace bcs;
 
 namespace {
 
-TubeRealization preset(const std::string& name) {
-  const PresetField f = preset_field(realization_preset(name));
-  TubeOptions o;
-  o.groups = f.groups;
-  return realize_tubes(f.mesh, f.field, f.k, o);
-}
+TubeRealization preset(const std::string& name) { return bcs_test::tube_preset(name); }
 
 std::vector<char> marks(size_t n, const std::vector<int>& ids) {
   std::vector<char> out(n, 0);
@@ -35,15 +31,7 @@ std::vector<char> marks(size_t n, const std::vector<int>& ids) {
 // The cover vertices a tube places (its interior).
 const std::vector<int>& tube_interior(const TubeRealization& r, int i, int l) { return r.tubes[i].interior[l]; }
 
-// Mean position of a tube's vertices half way along it.
-Vec3 tube_middle(const TubeRealization& r, int i, int l) {
-  const TubeGeometry& g = r.tubes[i];
-  Vec3 sum = Vec3::Zero();
-  int n = 0;
-  for (size_t v = 0; v < g.chart.s.size(); ++v)
-    if (std::abs(g.chart.s[v] - 0.5) < 0.05) sum += r.realization.positions[g.lift[l][v]], ++n;
-  return sum / n;
-}
+using bcs_test::tube_middle;
 
 }  // namespace
 

@@ -15,6 +15,7 @@
 #include "core/scene/preset_scene.h"
 #include "core/scene/scene.h"
 #include "tests/core/realize_test_support.h"
+#include "tests/core/realize_tube_test_support.h"
 
 using namespace bcs;
 
@@ -261,12 +262,7 @@ TEST(SceneRealization, AStationMovedWhereItsTubesCannotFollowStopsShortWithANote
   Scene s(preset_scene_params("torus-2-two-pairs"));
   const std::vector<Vec3> start = s.realization().positions();
   const TubeRealization& r = *s.realization().tubes;
-  const TubeGeometry& g = r.tubes[0];
-  Vec3 middle = Vec3::Zero();
-  int n = 0;
-  for (size_t v = 0; v < g.chart.s.size(); ++v)
-    if (std::abs(g.chart.s[v] - 0.5) < 0.05) middle += start[g.lift[0][v]], ++n;
-  middle /= n;
+  const Vec3 middle = bcs_test::tube_middle(r, 0, 0, start);
   const LayerTransform at = s.realization().layout.stations[1];
   const Vec3 from(at.translate[0], at.translate[1], at.translate[2]);
   s.move_station(1, from + 0.3 * (middle - from));
