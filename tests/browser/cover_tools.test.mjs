@@ -89,7 +89,7 @@ test('a docking station dragged on screen moves in the screen plane, its tubes f
     at = await pixelOf(await value('partFaces', 'station', { component: 0 }), { part: 'station', component: 0 });
   assert.ok(at, 'station 0 shows on the canvas');
   const centre = await value('stationScreen', 0);
-  const d = { x: 70, y: -45 };
+  const d = { x: -30, y: 18 };  // a place its tubes can follow as they are: farther, the router may stop it short (docs/realization.md)
   await drag(at, line(at, d));
   const s1 = await scene();
   assert.equal(s1.partDrag.kind, 'station');
@@ -437,7 +437,7 @@ test('touch: a finger drags a docking station (one undo step); a cancelled touch
     const cdp = await ctx.newCDPSession(page);
     const box = await page.locator('#canvas').boundingBox();
     const touch = (type, x, y) => cdp.send('Input.dispatchTouchEvent', { type, touchPoints: type === 'touchEnd' ? [] : [{ x: box.x + x, y: box.y + y, id: 1 }] });
-    const d = { x: -50, y: 40 };
+    const d = { x: -25, y: 20 };  // as above: a place its tubes can follow
     await touch('touchStart', at.x, at.y);
     await waitFrames(page, 1);
     for (const p of line(at, d, 6)) {
