@@ -14,17 +14,13 @@
 #include "core/realize/tube_path.h"
 #include "core/realize/tube_realization.h"
 #include "tests/core/realize_test_support.h"
+#include "tests/core/realize_tube_test_support.h"
 
 using namespace bcs;
 
 namespace {
 
-TubeRealization preset(const std::string& name) {
-  const PresetField f = preset_field(realization_preset(name));
-  TubeOptions o;
-  o.groups = f.groups;
-  return realize_tubes(f.mesh, f.field, f.k, o);
-}
+TubeRealization preset(const std::string& name) { return bcs_test::tube_preset(name); }
 
 std::vector<char> marks(size_t n, const std::vector<int>& ids) {
   std::vector<char> out(n, 0);
@@ -35,15 +31,7 @@ std::vector<char> marks(size_t n, const std::vector<int>& ids) {
 // The cover vertices a tube places (its interior).
 const std::vector<int>& tube_interior(const TubeRealization& r, int i, int l) { return r.tubes[i].interior[l]; }
 
-// Mean position of a tube's vertices half way along it.
-Vec3 tube_middle(const TubeRealization& r, int i, int l) {
-  const TubeGeometry& g = r.tubes[i];
-  Vec3 sum = Vec3::Zero();
-  int n = 0;
-  for (size_t v = 0; v < g.chart.s.size(); ++v)
-    if (std::abs(g.chart.s[v] - 0.5) < 0.05) sum += r.realization.positions[g.lift[l][v]], ++n;
-  return sum / n;
-}
+using bcs_test::tube_middle;
 
 }  // namespace
 
@@ -51,12 +39,14 @@ TEST(RealizeTubesEdit, MovingAStationPlacesOnlyItAndItsTubes) {
   TubeRealization r = preset("torus-3-two-pairs");
   const std::vector<Vec3> before = r.realization.positions;
   const LayerTransform old = r.layout.stations[1];
-  const Vec3 delta(0.2, -0.1, 0.35);
+  const TubeLayout layout = r.layout;
+  const Vec3 delta(0.1, -0.05, -0.15);  // a move its tubes follow without routing round anything
   move_station(r, 1, Vec3(old.translate[0], old.translate[1], old.translate[2]) + delta);
   const auto station = marks(before.size(), r.stations[1].vertices);
   std::vector<char> tube(before.size(), 0);
   for (int l = 0; l < r.N(); ++l)
     for (int v : tube_interior(r, 1, l)) tube[v] = 1;
+  EXPECT_EQ(r.layout.tubes, layout.tubes);  // nothing was routed
   int moved_tube = 0;
   for (size_t v = 0; v < before.size(); ++v) {
     if (station[v]) {

@@ -15,6 +15,7 @@
 #include "core/scene/preset_scene.h"
 #include "core/scene/scene.h"
 #include "tests/core/realize_test_support.h"
+#include "tests/core/realize_tube_test_support.h"
 
 using namespace bcs;
 
@@ -252,6 +253,25 @@ TEST(SceneRealization, AStationDragIsOneUndoStep) {
   ASSERT_TRUE(s.undo());
   EXPECT_EQ(s.realization().positions(), start);
   EXPECT_FALSE(s.can_undo());
+}
+
+TEST(SceneRealization, AStationMovedWhereItsTubesCannotFollowStopsShortWithANote) {
+  // Issue 10's case through the scene: station 1 of torus-2-two-pairs 30% of the way towards
+  // the middle of tube (0, 0). The router stops it short, the page gets one line saying so,
+  // nothing crosses, and undo puts everything back bit for bit.
+  Scene s(preset_scene_params("torus-2-two-pairs"));
+  const std::vector<Vec3> start = s.realization().positions();
+  const TubeRealization& r = *s.realization().tubes;
+  const Vec3 middle = bcs_test::tube_middle(r, 0, 0, start);
+  const LayerTransform at = s.realization().layout.stations[1];
+  const Vec3 from(at.translate[0], at.translate[1], at.translate[2]);
+  s.move_station(1, from + 0.3 * (middle - from));
+  EXPECT_EQ(s.last_note().rfind("docking station 1 stopped at ", 0), 0u) << s.last_note();
+  EXPECT_EQ(s.last_note().find('\n'), std::string::npos);
+  EXPECT_EQ(count_self_intersections(s.realization().positions(), r.cover_mesh().triangles()), 0);
+  bcs_test::expect_cover_topology(r.base.verified, s.realization().positions());
+  ASSERT_TRUE(s.undo());
+  EXPECT_EQ(s.realization().positions(), start);
 }
 
 TEST(SceneRealization, DeformationHandlesMoveTheirRegionAndIdentityChangesNothing) {
