@@ -4,27 +4,33 @@
 import { forwardInput } from './input.js';
 import { attachTextEntry } from './text_entry.js';
 import { sceneMethods } from './scene_bridge.js';
+import { moduleRecovery } from './module_recovery.js';
 
 // The wasm compiles while app.js and the page's modules still load: streaming compilation
-// (application/wasm) of the bytes as they arrive, instead of after app.js has run. Returns
-// the factory's instantiateWasm hook and a promise that rejects if compiling fails.
+// (application/wasm) of the bytes as they arrive, instead of after app.js has run. Compiled
+// once per page: a restarted module (see startApp) is a new instance of the same module.
 function compileEarly(appUrl) {
   const compiled = WebAssembly.compileStreaming(fetch(new URL('app.wasm', appUrl), { credentials: 'same-origin' }));
-  compiled.catch(() => {});  // reported through compileFailure
-  let failed;
-  const compileFailure = new Promise((_, reject) => { failed = reject; });
-  const instantiateWasm = (imports, receiveInstance) => {
-    compiled.then((module) => WebAssembly.instantiate(module, imports).then((instance) => receiveInstance(instance, module)))
-      .catch((e) => failed(e));
-    return {};  // asynchronous: receiveInstance gets the exports
+  compiled.catch(() => {});  // reported through each instance's compileFailure
+  // The factory's instantiateWasm hook for one instance, and a promise that rejects if
+  // compiling or instantiating fails.
+  return () => {
+    let failed;
+    const compileFailure = new Promise((_, reject) => { failed = reject; });
+    const instantiateWasm = (imports, receiveInstance) => {
+      compiled.then((module) => WebAssembly.instantiate(module, imports).then((instance) => receiveInstance(instance, module)))
+        .catch((e) => failed(e));
+      return {};  // asynchronous: receiveInstance gets the exports
+    };
+    return { instantiateWasm, compileFailure };
   };
-  return { instantiateWasm, compileFailure };
 }
 
 // Frames drawn as the app reports them: waits for a frame count, per-frame listeners, and
 // screenshots read inside the frame that draws them.
 function frameTracker(canvas) {
   let frames = 0;
+  let base = 0;  // frames drawn by modules lost before this one (a restarted module counts from 0)
   let waiters = [];
   let grabs = [];  // screenshot requests, served right after the next frame is drawn
   let surfaceMarked = false;
@@ -32,11 +38,11 @@ function frameTracker(canvas) {
   return {
     listeners,
     drawn(n, surfaces) {
-      frames = n;
+      frames = base + n;
       // For the first-frame benchmark and test: the first frame with a surface in it.
       if (!surfaceMarked && surfaces > 0) { surfaceMarked = true; performance.mark('bcs-first-surface'); }
-      waiters = waiters.filter((w) => (n >= w.target ? (w.resolve(n), false) : true));
-      listeners.forEach((fn) => fn(n));
+      waiters = waiters.filter((w) => (frames >= w.target ? (w.resolve(frames), false) : true));
+      listeners.forEach((fn) => fn(frames));
       // The drawing buffer is readable only until the browser presents it (no
       // preserveDrawingBuffer, which would cost every frame): read it now, inside the frame.
       if (grabs.length) {
@@ -48,13 +54,20 @@ function frameTracker(canvas) {
     // Resolves once `count` more frames have been drawn (the caller asks the app for them).
     after: (count) => new Promise((resolve) => waiters.push({ target: frames + count, resolve })),
     nextImage: () => new Promise((resolve) => grabs.push(resolve)),
+    // A restarted module draws on `fresh` and counts its frames from 0: frames go on counting.
+    restarted(fresh) { canvas = fresh; base = frames; },
   };
 }
 
+// What the page says of a trap (a RuntimeError: "unreachable", "memory access out of bounds").
+const trapReason = (e) => `a fault inside the app: ${e?.message ?? e}`;
+
 // Imports app.js and runs its factory on the canvas with the page's hooks; resolves with the
-// module once main() has run, or rejects with a one-line reason.
-async function loadApp({ appUrl, canvas, options, onFrameDrawn, showMessage, hideMessage, applyRepair }) {
-  const { instantiateWasm, compileFailure } = compileEarly(appUrl);
+// module once main() has run, or rejects with a one-line reason. Once it runs, an abort
+// inside it (std::abort, a failed assertion: Module.onAbort) or an exception out of its
+// animation loop (a trap: Emscripten passes it to Module.quit) is onLost(reason).
+async function loadApp({ appUrl, instance, canvas, options, onFrameDrawn, showMessage, hideMessage, applyRepair, onLost }) {
+  const { instantiateWasm, compileFailure } = instance();
   let factory;
   try {
     factory = (await import(appUrl)).default;
@@ -62,6 +75,7 @@ async function loadApp({ appUrl, canvas, options, onFrameDrawn, showMessage, hid
     throw new Error(`cannot load the app (${appUrl}): ${e.message}`);
   }
   let aborted = null;
+  let running = false;
   performance.mark('bcs-app-imported');  // for the first-frame benchmark: app.js is here
   const app = await Promise.race([compileFailure, factory({
     instantiateWasm,
@@ -73,12 +87,14 @@ async function loadApp({ appUrl, canvas, options, onFrameDrawn, showMessage, hid
     onAppError: (text, repairLabel) => showMessage(text, repairLabel ? { repair: { label: repairLabel, run: applyRepair } } : {}),
     onAppNote: (text) => showMessage(text, { note: true }),
     onAppEditDone: () => hideMessage(),
-    onAbort: (what) => { aborted = String(what); },
+    onAbort: (what) => { aborted = String(what ?? '') || 'an abort inside the app'; if (running) onLost(aborted); },
+    quit: (status, thrown) => { if (!running) throw thrown; onLost(trapReason(thrown)); },
     print: (text) => console.log(text),
     printErr: (text) => console.error(text),
   })]).catch((e) => {
     throw new Error(`the app could not start: ${aborted || e.message || e}`);
   });
+  running = true;
   performance.mark('bcs-app-started');  // the wasm compiled, main() ran (the App exists)
   return app;
 }
@@ -87,14 +103,18 @@ async function loadApp({ appUrl, canvas, options, onFrameDrawn, showMessage, hid
 // can (preventDefault asks for that); the app then makes its GPU resources again from the
 // scene it kept, so the student loses nothing (state().gl.lost, .restores). The note shown
 // meanwhile goes once restored, unless another message has replaced it (`lastMessage()`).
-function keepThroughContextLoss(canvas, call, { showMessage, hideMessage, lastMessage }) {
+// `current()` is the canvas the running module draws on: a canvas left by a lost module
+// (startApp) says nothing to the new one.
+function keepThroughContextLoss(canvas, call, { showMessage, hideMessage, lastMessage, current }) {
   const lostNote = 'The 3D view lost its graphics context (the GPU was reset or is busy): it comes back by itself when the browser restores it.';
   canvas.addEventListener('webglcontextlost', (e) => {
+    if (current() !== canvas) return;
     e.preventDefault();
     call('graphicsLost');
     showMessage(lostNote, { note: true });
   });
   canvas.addEventListener('webglcontextrestored', () => {
+    if (current() !== canvas) return;
     call('graphicsRestored');
     if (lastMessage() === lostNote) hideMessage();
   });
@@ -139,22 +159,42 @@ function viewMethods(call, frames, waitFrames) {
 // the app's messages: an error, with `repair` ({label, run}) when a repair fixes it, or a
 // `note` saying what an edit did; hideMessage() is called when an edit succeeds (a message
 // lives until then or until dismissed). Steps: track frames, load the app, wire the canvas
-// (context loss, text entry, input), and return the bridge at once.
+// (context loss, text entry, input), and return the bridge at once; a lost module is
+// restarted (module_recovery.js says how).
 export function startApp({ canvas, showMessage: show = (text) => console.error(text), hideMessage = () => {},
                            appUrl = new URL('../app.js', import.meta.url).href, options = {} }) {
   let lastMessage = null;  // the last one the app showed (the context-loss note goes when restored)
   const showMessage = (text, how) => { lastMessage = text; show(text, how); };
   let app = null;
+  let wired = null;  // what the running module has on the page: its text entry
   const frames = frameTracker(canvas);
+  const instance = compileEarly(appUrl);
+  const recovery = moduleRecovery();
 
+  const notRunning = () => new Error(recovery.restarting ? recovery.notice : 'the 3D view is not ready yet: await bcs.ready first');
+  // A RuntimeError (trap, abort) out of the module loses it; the caller gets the notice.
+  const lostOr = (e) => {
+    if (!(e instanceof WebAssembly.RuntimeError)) return e;
+    moduleLost(trapReason(e));
+    return notRunning();
+  };
   // Calls a C++ bridge command; a C++ exception arrives as {ok:false,error} (and the app
   // has already shown it on the page): it is thrown here as an Error with that message.
   const call = (name, args = {}) => {
-    if (!app) throw new Error('the 3D view is not ready yet: await bcs.ready first');
-    const result = JSON.parse(app.call(name, JSON.stringify(args)));
+    if (!app) throw notRunning();
+    let text;
+    try { text = app.call(name, JSON.stringify(args)); } catch (e) { throw lostOr(e); }
+    const result = JSON.parse(text);
     if (!result.ok) throw new Error(result.error);
     return result.value;
   };
+  // The module's own entry points (bytes in and out, scene_bridge.js), guarded the same way.
+  const guardedApp = new Proxy({}, {
+    get: (_, name) => (...args) => {
+      if (!app) throw notRunning();
+      try { return app[name](...args); } catch (e) { throw lostOr(e); }
+    },
+  });
 
   const waitFrames = (n = 1) => {
     const count = Math.max(1, Math.floor(n));
@@ -163,23 +203,84 @@ export function startApp({ canvas, showMessage: show = (text) => console.error(t
     return done;
   };
 
+  const load = () => loadApp({ appUrl, instance, canvas, options, onFrameDrawn: frames.drawn, showMessage, hideMessage,
+                               applyRepair: () => bridge.applyRepair(), onLost: moduleLost });
+  // The running module's page side: context loss, the soft keyboard, input on its canvas.
+  const wire = () => {
+    call('meshes');  // throws when the app could not create its WebGL2 view (state() would make the scene)
+    keepThroughContextLoss(canvas, call, { showMessage, hideMessage, lastMessage: () => lastMessage, current: () => canvas });
+    const textEntry = attachTextEntry(canvas, app, call);
+    frames.listeners.add(textEntry.sync);
+    forwardInput(canvas, app, textEntry.tapped);
+    wired = { textEntry };
+  };
+
+  // `bare`: a module lost while its restart reopened the page's scene (that scene may be what
+  // kills it) starts on its default scene, without the hooks, so a crash cannot loop.
+  let generation = 0;  // a restart overtaken by another loss stops where it is
+  async function restart(bare) {
+    const mine = ++generation;
+    const old = canvas;
+    const focused = document.activeElement === old;
+    canvas = old.cloneNode(false);
+    old.replaceWith(canvas);
+    frames.restarted(canvas);
+    if (wired) { wired.textEntry.remove(); frames.listeners.delete(wired.textEntry.sync); }
+    old.getContext('webgl2')?.getExtension('WEBGL_lose_context')?.loseContext();  // its GPU memory, now
+    let failure = null;
+    try {
+      app = await load();
+      wire();
+      if (focused) canvas.focus();
+      await waitFrames(1);
+      for (const hook of bare ? [] : recovery.hooks) {
+        if (mine !== generation) return;
+        try { await hook(); } catch (e) { console.error(`restart hook: ${e.message}`); }
+      }
+    } catch (e) {
+      if (mine !== generation) return;
+      app = null;
+      failure = e;
+    }
+    if (mine !== generation) return;
+    showMessage(recovery.restarted(failure, bare));
+  }
+  function moduleLost(reason) {
+    if (!app) return;  // lost already: an abort reports through onAbort and again as its RuntimeError
+    const lost = app;
+    app = null;
+    try { lost.pauseMainLoop(); } catch { /* it stopped by itself */ }
+    const again = recovery.restarting;
+    recovery.lose(reason);
+    showMessage(recovery.notice, { note: true });
+    restart(again);
+  }
+  // A trap in an input handler (input.js calls the module directly) reaches the window.
+  if (typeof window !== 'undefined') {
+    window.addEventListener('error', (e) => {
+      if (e.error instanceof WebAssembly.RuntimeError && app) { e.preventDefault(); moduleLost(trapReason(e.error)); }
+    });
+  }
+
   // `started`: the app exists (calls work) but has not drawn its first frames yet.
   let appStarted, appFailed;
   const started = new Promise((resolve, reject) => { appStarted = resolve; appFailed = reject; });
   started.catch(() => {});  // `ready` reports it
   const ready = (async () => {
-    app = await loadApp({ appUrl, canvas, options, onFrameDrawn: frames.drawn, showMessage, hideMessage,
-                          applyRepair: () => bridge.applyRepair() });
-    call('meshes');  // throws when the app could not create its WebGL2 view (state() would make the scene)
-    keepThroughContextLoss(canvas, call, { showMessage, hideMessage, lastMessage: () => lastMessage });
-    const textEntry = attachTextEntry(canvas, app, call);
-    frames.listeners.add(textEntry.sync);
-    forwardInput(canvas, app, textEntry.tapped);
+    app = await load();
+    wire();
     appStarted();
     await waitFrames(3);  // Dear ImGui shows its windows from the second frame on
   })();
   ready.catch((e) => { appFailed(e); showMessage(e.message); });
 
-  const bridge = { ready, started, ...viewMethods(call, frames, waitFrames), ...sceneMethods(call, () => app, waitFrames), call };
+  const bridge = {
+    ready, started, ...viewMethods(call, frames, waitFrames), ...sceneMethods(call, () => guardedApp, waitFrames), call,
+    // Recovery: {restarting, restarts, lastLoss}; a promise that the module runs (again);
+    // fn() (may be async) run after a restarted module's first frame; returns the unsubscribe.
+    moduleState: () => recovery.state(),
+    whenRunning: () => recovery.whenRunning(),
+    onRestart: (fn) => { recovery.hooks.add(fn); return () => recovery.hooks.delete(fn); },
+  };
   return bridge;
 }

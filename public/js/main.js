@@ -83,6 +83,15 @@ const firstScene = lessonLoad ? new Promise((resolve) => {
 }) : autosave && !params.has('scene') ? Promise.resolve(autosave.savedScene()) : null;
 setupScenePage(bcs, showMessage, params, { controls: explorer, firstScene });
 if (autosave) bcs.sceneReady.then(() => autosave.start(), () => {});
+// A module lost to a trap or an abort is restarted by the bridge: the explorer then reopens its
+// last scene (the lesson page reopens its step, lesson_page.js).
+if (autosave) {
+  bcs.onRestart(async () => {
+    const last = autosave.lastScene();
+    if (last) await bcs.loadSceneJson(last);
+    else bcs.showScene(true);
+  });
+}
 // "Reset saved work": forget the saved scene and lesson progress, and open the page afresh.
 document.getElementById('reset-saved').addEventListener('click', () => {
   forgetSaved();

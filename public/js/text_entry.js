@@ -64,6 +64,7 @@ export function attachTextEntry(canvas, app, call) {
   };
   return {
     sync,
+    remove: () => input.remove(),  // the app that owned it is gone (bridge.js, a restart)
     tapped: (pointerType) => {
       touched = pointerType === 'touch' || pointerType === 'pen';
       if (!touched) return;

@@ -24,11 +24,12 @@ const CHROMIUM_ARGS = [
 const SOFTWARE_COMPOSITING_NOTICE =
   /^\[\.WebGL-[0-9a-fx]+\]GL Driver Message \(OpenGL, Performance, [A-Z_]+, High\): GPU stall due to ReadPixels( \(this message will no longer repeat\))?$/;
 
-// Starts the server and the browser. Returns { browser, server, baseUrl, close() }.
-export async function launch({ publicDir = path.join(root, 'public') } = {}) {
+// Starts the server and the browser. Returns { browser, server, baseUrl, close() }. `args`:
+// more Chromium switches (recovery.test.mjs caps wasm memory as a small device does).
+export async function launch({ publicDir = path.join(root, 'public'), args = [] } = {}) {
   const server = await startServer(publicDir, 0);
   const baseUrl = `http://127.0.0.1:${server.address().port}/`;
-  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: CHROMIUM_ARGS });
+  const browser = await chromium.launch({ executablePath: '/usr/bin/chromium', args: [...CHROMIUM_ARGS, ...args] });
   return {
     browser, server, baseUrl,
     async close() {

@@ -12,6 +12,7 @@
 #include "core/common/error.h"
 #include "imgui_internal.h"
 #include "web/platform/builtin_meshes.h"
+#include "web/platform/error_text.h"
 #include "web/platform/memory_facts.h"
 #include "web/platform/page_hooks.h"
 #include "web/platform/scene_commands.h"
@@ -376,7 +377,7 @@ void App::apply(const ViewPanelEdits& e) {
     if (e.mesh) set_mesh(*e.mesh, default_face_count(*e.mesh));
     if (e.faces) set_mesh(mesh_name_, *e.faces);
   } catch (const std::exception& ex) {
-    report_error(ex.what());
+    report_error(error_text(ex));
   }
   if (e.reset_camera || e.up_changed) reset_camera();
 }

@@ -16,6 +16,8 @@
 #include "web/platform/app.h"
 #include "web/platform/bridge_result.h"
 #include "web/platform/builtin_meshes.h"
+#include "web/platform/error_text.h"
+#include "web/platform/fault_injection.h"
 #include "web/platform/scene_commands.h"
 #include "web/platform/ui_items.h"
 
@@ -144,6 +146,13 @@ const std::map<std::string, Command>& commands() {
          a.request_frames(2);
          return facts;
        }},
+      // Diagnostics: a real abort or trap inside the module (web/platform/fault_injection.h).
+      {"injectFault",
+       [](App& a, const json& args) {
+         inject_fault(args.at("kind").get<std::string>(), args.value("when", std::string("now")));
+         a.request_frames(1);
+         return json(true);
+       }},
       // The page's webglcontextlost / webglcontextrestored handlers (public/js/bridge.js).
       {"graphicsLost", [](App& a, const json&) { a.graphics_lost(); return json(true); }},
       {"graphicsRestored", [](App& a, const json&) { a.graphics_restored(); return json(true); }},
@@ -182,7 +191,7 @@ void pointer(PointerPhase phase, int id, PointerKind kind, float x, float y, int
     }
     a->request_frames(3);
   } catch (const std::exception& e) {
-    a->report_error(e.what());
+    a->report_error(error_text(e));
   }
 }
 

@@ -6,16 +6,19 @@
 #include <memory>
 
 #include "web/platform/app.h"
+#include "web/platform/error_text.h"
+#include "web/platform/fault_injection.h"
 #include "web/platform/page_hooks.h"
 
 namespace {
 void tick() {
   bcs::web::App* a = bcs::web::app();
   if (!a) return;
+  bcs::web::run_pending_fault();  // a test's injected fault, inside the animation callback
   try {
     a->tick(emscripten_get_now());
   } catch (const std::exception& e) {
-    a->report_error(e.what());
+    a->report_error(bcs::web::error_text(e));
   }
 }
 }  // namespace

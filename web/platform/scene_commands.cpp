@@ -19,6 +19,7 @@
 #include "web/platform/bridge_result.h"
 #include "web/platform/cover_pointer.h"
 #include "web/platform/cover_tool_commands.h"
+#include "web/platform/error_text.h"
 #include "web/scene/scene_state.h"
 
 namespace bcs::web {
@@ -465,7 +466,7 @@ emscripten::val scene_cover_glb() {
     if (a) g_export = glb_bytes(a->scene().cover_soup(CoverPositions::shown),
                                 cover_face_colours(a->scene().scene().realization().cover->cover));
   } catch (const std::exception& e) {
-    a->report_error(e.what());
+    a->report_error(error_text(e));
   }
   return emscripten::val(emscripten::typed_memory_view(g_export.size(), g_export.data()));
 }

@@ -6,6 +6,7 @@
 
 #include "core/common/stopwatch.h"
 #include "core/mesh/repair/require_closed_manifold.h"
+#include "web/platform/error_text.h"
 
 namespace bcs::web {
 
@@ -33,7 +34,7 @@ void SceneJobs::fail(const std::exception& e, const SceneJob* job) {
     repair_ = {refused->problem.repair_label, *refused->problem.repair, job->target().mesh};
     error_ = refused->problem.what;
   } else {
-    error_ = e.what();
+    error_ = error_text(e);
   }
   if (listener_.error) listener_.error(error_, repair_.label);
 }
@@ -57,7 +58,7 @@ bool SceneJobs::run(const std::function<void(Scene&)>& edit, bool report) {
     return true;
   } catch (const std::exception& e) {
     if (report) fail(e, nullptr);
-    else error_ = e.what();
+    else error_ = error_text(e);
     return false;
   }
 }

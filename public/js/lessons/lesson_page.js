@@ -101,7 +101,7 @@ class LessonPage {
   update() {
     this.pending = false;
     this.lastUpdate = performance.now();
-    if (!this.runner.current()) return;
+    if (!this.runner.current() || this.bcs.moduleState().restarting) return;
     const st = this.bcs.state();
     this.runner.checkTasks(st);
     this.view?.update(st);
@@ -334,6 +334,12 @@ class LessonPage {
     const json = this.firstScene ? sceneJson(this.firstScene) : null;
     if (json && this.bcs.firstSceneOpened === json) noteSceneShown(this.bcs, this.firstScene);
     this.bcs.setPanelsVisible(false);  // a lesson shows only what it needs; "Explore freely" brings them back
+    // A module lost to a trap or an abort is restarted by the bridge (bridge.js): the step's
+    // scene is shown again; the progress is the page's and was never lost.
+    this.bcs.onRestart(async () => {
+      this.bcs.setPanelsVisible(false);
+      if (this.runner.current()) await this.runner.show();
+    });
     this.refreshNotice();
     if (first) await this.openLesson(first.lesson, first.step).catch(() => this.openList());
     else this.openList();
