@@ -10,3 +10,11 @@ foreach(program pipeline_timings realization_counts)
     bcs_wasm_node_program(${program})
   endif()
 endforeach()
+# `memory_figures` measures the heavy stages' peak memory per face in wasm, as the app's heap
+# sees it (the memory budget's estimates, core/scene/memory_budget.h): wasm only, since
+# glibc's malloc keeps large blocks outside the figures it reports.
+if(EMSCRIPTEN)
+  add_executable(memory_figures memory_figures.cpp)
+  target_link_libraries(memory_figures PRIVATE bcs_core)
+  bcs_wasm_node_program(memory_figures)
+endif()

@@ -21,26 +21,27 @@ std::string memory_size(std::int64_t bytes) {
   return text;
 }
 
-std::int64_t cover_peak_bytes(std::int64_t in_use, int N, int faces) {
-  return in_use + static_cast<std::int64_t>(N) * faces * kCoverBytesPerTriangle;
+namespace {
+// in_use + per x N x faces: the peak estimate of a stage of `per` bytes per unit.
+std::int64_t peak_bytes(std::int64_t in_use, int per, int N, int faces) {
+  return in_use + static_cast<std::int64_t>(N) * faces * per;
 }
 
-int largest_n_within(std::int64_t budget, std::int64_t in_use, int faces, int max_n) {
+int largest_n(std::int64_t budget, std::int64_t in_use, int per, int faces, int max_n) {
   if (faces <= 0 || budget <= in_use) return 0;
-  const std::int64_t n = (budget - in_use) / (static_cast<std::int64_t>(faces) * kCoverBytesPerTriangle);
+  const std::int64_t n = (budget - in_use) / (static_cast<std::int64_t>(faces) * per);
   return static_cast<int>(std::min<std::int64_t>(n, max_n));
 }
 
-int largest_faces_within(std::int64_t budget, std::int64_t in_use, int N) {
+int largest_faces(std::int64_t budget, std::int64_t in_use, int per, int N) {
   if (N <= 0 || budget <= in_use) return 0;
-  std::int64_t f = (budget - in_use) / (static_cast<std::int64_t>(N) * kCoverBytesPerTriangle);
+  std::int64_t f = (budget - in_use) / (static_cast<std::int64_t>(N) * per);
   f = std::min<std::int64_t>(f, 1'000'000'000);
   std::int64_t unit = 1;  // round down to two significant digits
   while (f / unit >= 100) unit *= 10;
   return static_cast<int>(f / unit * unit);
 }
 
-namespace {
 // 20000 -> "20k", 1500 -> "1.5k", 1200000 -> "1.2M" (counts of two significant digits).
 std::string face_count(int f) {
   const auto in_units = [](int v, int unit, const char* suffix) {
@@ -51,17 +52,11 @@ std::string face_count(int f) {
   if (f >= 1000) return in_units(f, 1000, "k");
   return std::to_string(f);
 }
-}  // namespace
 
-void check_cover_budget(const MemoryBudget& budget, int N, int faces, int max_n) {
-  if (budget.bytes <= 0) return;
-  const std::int64_t in_use = budget.in_use ? budget.in_use() : 0;
-  const std::int64_t needed = cover_peak_bytes(in_use, N, faces);
-  if (needed <= budget.bytes) return;
-  const int n = largest_n_within(budget.bytes, in_use, faces, max_n);
-  const int f = largest_faces_within(budget.bytes, in_use, N);
+// "try N <= n or a F-face surface" (n when offer_n and at least 1), or what else to do.
+std::string what_fits(int n, int f, bool offer_n) {
   std::string fix;
-  if (n >= 1) fix = "try N <= " + std::to_string(n);
+  if (offer_n && n >= 1) fix = "try N <= " + std::to_string(n);
   if (f >= 4) {
     const std::string count = face_count(f);
     // "an 8k-face", "an 18k-face", "a 20k-face": the article as the number is spoken.
@@ -71,7 +66,67 @@ void check_cover_budget(const MemoryBudget& budget, int N, int faces, int max_n)
     fix += (fix.empty() ? "try " : " or ") + std::string(an ? "an " : "a ") + count + "-face surface";
   }
   if (fix.empty()) fix = "close other scenes or use a device with more memory";
+  return fix;
+}
+}  // namespace
+
+std::int64_t cover_peak_bytes(std::int64_t in_use, int N, int faces) {
+  return peak_bytes(in_use, kCoverBytesPerTriangle, N, faces);
+}
+
+int largest_n_within(std::int64_t budget, std::int64_t in_use, int faces, int max_n) {
+  return largest_n(budget, in_use, kCoverBytesPerTriangle, faces, max_n);
+}
+
+int largest_faces_within(std::int64_t budget, std::int64_t in_use, int N) {
+  return largest_faces(budget, in_use, kCoverBytesPerTriangle, N);
+}
+
+void check_cover_budget(const MemoryBudget& budget, int N, int faces, int max_n) {
+  if (budget.bytes <= 0) return;
+  const std::int64_t in_use = budget.in_use ? budget.in_use() : 0;
+  const std::int64_t needed = cover_peak_bytes(in_use, N, faces);
+  if (needed <= budget.bytes) return;
+  const std::string fix = what_fits(largest_n_within(budget.bytes, in_use, faces, max_n),
+                                    largest_faces_within(budget.bytes, in_use, N), true);
   throw CoverError(memory_size(needed) + " needed, " + memory_size(budget.bytes) + " available here: " + fix);
+}
+
+int bytes_per_unit(HeavyStage stage) {
+  // Measured in wasm (2026-12-22) with `node --no-experimental-fetch
+  // build/wasm/bench/timings/memory_figures.js STAGE FACES N`; the largest figure, rounded up.
+  switch (stage) {
+    case HeavyStage::factorisation: return 640;  // torus, 20k / 80k faces: 577 / 630 per face
+    case HeavyStage::smoothest: return 1150;     // torus, 20k / 80k faces: 1022 / 1142 per face
+    case HeavyStage::laplacian: return 290;      // torus 10k / 40k at N = 4 (40k / 160k cover triangles): 284 / 284
+    case HeavyStage::tubes: return 5400;         // presets sphere-10 / torus-cut-a (2560 / 4080 cover triangles): 5348 / 2973
+    case HeavyStage::deformation: return 600;    // default handles on the laplacian, as laplacian: 514 / 594
+  }
+  return 0;
+}
+
+const char* stage_name(HeavyStage stage) {
+  switch (stage) {
+    case HeavyStage::factorisation: return "the surface's factorisation";
+    case HeavyStage::smoothest: return "the smoothest field";
+    case HeavyStage::laplacian: return "the Laplacian layer connection";
+    case HeavyStage::tubes: return "the tube realization";
+    case HeavyStage::deformation: return "the deformation";
+  }
+  return "";
+}
+
+void check_stage_budget(const MemoryBudget& budget, HeavyStage stage, int N, int faces, int max_n) {
+  if (budget.bytes <= 0) return;
+  const int per = bytes_per_unit(stage);
+  const std::int64_t in_use = budget.in_use ? budget.in_use() : 0;
+  const std::int64_t needed = peak_bytes(in_use, per, N, faces);
+  if (needed <= budget.bytes) return;
+  const bool realization = stage != HeavyStage::factorisation && stage != HeavyStage::smoothest;
+  const std::string fix = what_fits(largest_n(budget.bytes, in_use, per, faces, max_n),
+                                    largest_faces(budget.bytes, in_use, per, N), realization);
+  throw CoverError(memory_size(needed) + " needed for " + stage_name(stage) + ", " + memory_size(budget.bytes) +
+                   " available here: " + fix);
 }
 
 }  // namespace bcs

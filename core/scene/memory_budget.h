@@ -1,5 +1,5 @@
 #pragma once
-// A device's memory budget for a scene's cover (issue 12). Phones and tablets fail to grow a
+// A device's memory budget for a scene's cover and its other heavy stages (issue 12). Phones and tablets fail to grow a
 // page's wasm memory, or kill the tab, far below the app's 2 GB cap (Android Chrome around
 // 250-300 MB, iOS Safari near 600 MB), so the page gives the scene the budget of the device
 // it runs on. Before a cover is built its peak is estimated: the bytes in use now (the mesh
@@ -36,5 +36,28 @@ int largest_faces_within(std::int64_t budget, std::int64_t in_use, int N);
 // N-fold cover of `faces` faces does not fit the budget; does nothing without a budget.
 // `max_n`: the largest N the scene may have (also bounded by its largest cover).
 void check_cover_budget(const MemoryBudget& budget, int N, int faces, int max_n);
+
+// The scene's other heavy stages, estimated the same way before they run: the bytes in use
+// plus bytes_per_unit(stage) per face of the mesh (the field's) or per triangle of the
+// colocated cover (a realization's). Measured in wasm (bench/timings/memory_figures.cpp: the
+// heap's footprint after the stage less the bytes in use before it, an upper bound of the
+// stage's extra peak), the largest figure over the sizes measured, rounded up; the measured
+// figures are in memory_budget.cpp beside each. The tube realization was measured on the two
+// small presets only, where its fixed costs weigh most: its figure errs high for large covers.
+enum class HeavyStage {
+  factorisation,  // a new mesh: its Laplacian's factorisation and the prescribed field's solve
+  smoothest,      // the smoothest field: the connection Laplacian's factorisation, its iterations
+  laplacian,      // the Laplacian layer connection (per cover triangle)
+  tubes,          // the tube realization: refined base, cover on it, tubes (per cover triangle)
+  deformation,    // the deformation by handles, on top of its realization (per cover triangle)
+};
+int bytes_per_unit(HeavyStage stage);
+const char* stage_name(HeavyStage stage);  // "the field's factorisation", for the refusal
+
+// Throws CoverError when `stage` on `units` faces or cover triangles (N x `faces` for a
+// realization: N = 1 for a field stage) does not fit the budget: "X needed for the
+// <stage name>, Y available here: try N <= n or a F-face surface" (N only for a realization,
+// `max_n` as above). Does nothing without a budget.
+void check_stage_budget(const MemoryBudget& budget, HeavyStage stage, int N, int faces, int max_n);
 
 }  // namespace bcs

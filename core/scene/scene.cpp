@@ -59,6 +59,21 @@ void drop_stale_realization(const SceneParams& before, SceneParams& next, bool f
   if (cover_stale && next.animation == before.animation) next.animation = {};
 }
 
+// A realization whose parts are built anew (not re-solved or re-placed) is estimated first
+// (core/scene/memory_budget.h): its mode's parts, and a deformation's factorisation when its
+// handles are new.
+void check_realization_budget(const MemoryBudget& budget, const SceneParams& next, const VerifiedCover& cover,
+                              bool same_parts, bool same_deformation) {
+  const int faces = cover.safe.mesh.num_faces();
+  const int max_n = static_cast<int>(std::min<long long>(kMaxRosyN, kMaxSceneCoverFaces / faces));
+  if (!same_parts && next.realization == RealizationMode::laplacian)
+    check_stage_budget(budget, HeavyStage::laplacian, next.N, faces, max_n);
+  if (!same_parts && next.realization == RealizationMode::tubes)
+    check_stage_budget(budget, HeavyStage::tubes, next.N, faces, max_n);
+  if (!same_deformation && !next.deformation.handles.empty())
+    check_stage_budget(budget, HeavyStage::deformation, next.N, faces, max_n);
+}
+
 }  // namespace
 
 SceneParams default_scene_params() {
@@ -93,6 +108,8 @@ void SceneJob::step() {
       break;
     case Step::generators:
       generators_mesh_stage(*mesh_);
+      // The device's budget (core/scene/memory_budget.h) before the factorisation allocates.
+      check_stage_budget(budget_, HeavyStage::factorisation, 1, mesh_->input.num_faces(), 1);
       step_ = Step::factorise;
       break;
     case Step::factorise:
@@ -100,6 +117,7 @@ void SceneJob::step() {
       break;
     case Step::field:
       if (next_.field_mode == FieldMode::smoothest) {
+        check_stage_budget(budget_, HeavyStage::smoothest, 1, mesh_->input.num_faces(), 1);
         smoothest_ = std::make_unique<SmoothestFieldSolver>(mesh_->input, mesh_->solver->transport(), next_.N,
                                                             Factorise::in_steps);
         step_ = Step::smoothest_factorise;
@@ -153,6 +171,7 @@ void SceneJob::step() {
       advance_to_realization();
       break;
     case Step::realize:
+      if (!realize_) check_realization_budget(budget_, next_, *cover_, same_parts_, same_deformation_);
       if (!realize_)
         realize_ = std::make_unique<RealizationBuild>(RealizationBuild::Input{
             realization_params(next_), field_, cover_, realization_, same_parts_, same_deformation_, same_rest_});

@@ -60,3 +60,26 @@ test('under ?memory=48 on a 10k-face torus the largest N offered is built and on
   assert.ok(used <= 48 * MB, `in use ${used} bytes, within the budget`);
   console.log(`memory_budget: 10k-face torus, 48 MB: largest N ${n}; N = ${n + 1}: "${above.error}"; in use at N = ${n}: ${(used / MB).toFixed(1)} MB`);
 });
+
+test('under ?memory=48 the smoothest field of a 40k-face torus is estimated before it is factorised and refused in one line', async () => {
+  const t = await openPage(env, { pagePath: '?explore=1&memory=48' });
+  const { page } = t;
+  try {
+    await waitForReady(page);
+    await page.evaluate(() => window.bcs.sceneReady);
+    const before = await page.evaluate(() => window.bcs.sceneJson(false));
+    // A primitive's scene has the smoothest field: its surface's factorisation fits 48 MB, the
+    // connection Laplacian's does not.
+    const r = await bridgeAsync(page, 'setScenePrimitiveStaged', 'torus', 40000);
+    const m = (r.error ?? '').match(/^(\d+(?:\.\d)? MB) needed for the smoothest field, 48 MB available here: try an? (\d+(?:\.\d)?k)-face surface$/);
+    assert.ok(m, `the refusal: ${r.error}`);
+    assert.equal(await page.locator('#message-text').textContent(), r.error, 'shown on the page');
+    assert.equal(await page.evaluate(() => window.bcs.sceneJson(false)), before, 'the scene is kept');
+    const steps = (await page.evaluate(() => window.bcs.sceneState())).lastJob.stepMs.map(([name]) => name);
+    assert.ok(steps.some((n) => n.startsWith('factorising the surface')), `the surface was factorised: ${steps}`);
+    assert.ok(!steps.some((n) => n.startsWith('factorising the connection Laplacian')), 'refused before the smoothest field\'s factorisation ran');
+    console.log(`memory_budget: smoothest field on a 40k-face torus under 48 MB: "${r.error}"`);
+  } finally {
+    await t.close();
+  }
+});

@@ -50,7 +50,14 @@ async function untilSaved(page, pred) {
 const injectFault = (page, kind, when = 'now') => page.evaluate(([k, w]) => {
   try { window.bcs.call('injectFault', { kind: k, when: w }); return null; } catch (e) { return e.message; }
 }, [kind, when]);
-const untilRestarted = (page) => page.evaluate(async () => { await window.bcs.whenRunning(); return window.bcs.moduleState(); });
+// Waits, a frame at a time, until the page reports `restarts` restarts done (a fault asked
+// for the next frame comes a frame or two later), then for the module to run.
+const untilRestarted = (page, restarts = 1) => page.evaluate(async (n) => {
+  for (let i = 0; i < 600 && !window.bcs.moduleState().restarting && window.bcs.moduleState().restarts < n; ++i)
+    await new Promise((r) => requestAnimationFrame(() => r()));
+  await window.bcs.whenRunning();
+  return window.bcs.moduleState();
+}, restarts);
 
 test(`out of wasm memory (grown to the device's ${CAP_MB} MB) below the budget's estimate: one line, the scene kept and drawn`, async () => {
   const tab = await openExplorer('?explore=1&memory=1024');

@@ -1,6 +1,7 @@
-// The device memory budget for covers (core/scene/memory_budget.h): sizes as a person reads
-// them, the largest N and face count that fit, the one-line refusal in the form, and
-// a scene that refuses a cover above its budget and keeps what it had.
+// The device memory budget (core/scene/memory_budget.h): sizes as a person reads them, the
+// largest N and face count that fit, the one-line refusal in the form, and a scene
+// that refuses a cover, a factorisation, a smoothest field or a realization above its budget
+// and keeps what it had.
 #include <gtest/gtest.h>
 
 #include "core/common/error.h"
@@ -72,3 +73,84 @@ TEST(MemoryBudget, ASceneRefusesACoverAboveItsBudgetAndKeepsItsCover) {
   EXPECT_EQ(s.params().N, n);
   EXPECT_EQ(s.cover().cover.N, n);
 }
+
+TEST(MemoryBudget, EachHeavyStageIsRefusedInOneLineWithWhatFits) {
+  const MemoryBudget b{100 * MB, [] { return std::int64_t{4} * MB; }};
+  const int per = bytes_per_unit(HeavyStage::factorisation);
+  const int fits = static_cast<int>(96 * MB / per);
+  EXPECT_NO_THROW(check_stage_budget(b, HeavyStage::factorisation, 1, fits, 1));
+  try {
+    check_stage_budget(b, HeavyStage::factorisation, 1, fits + 1000, 1);
+    FAIL();
+  } catch (const CoverError& e) {
+    const std::string m = e.what();
+    EXPECT_NE(m.find(" needed for the surface's factorisation, 100 MB available here: try a"), std::string::npos) << m;
+    EXPECT_EQ(m.find("N <="), std::string::npos) << "a field has no N to offer: " << m;
+    EXPECT_EQ(m.find('\n'), std::string::npos);
+  }
+  // A realization offers N and a face count, from its own figure per cover triangle.
+  for (const HeavyStage stage : {HeavyStage::laplacian, HeavyStage::tubes, HeavyStage::deformation}) {
+    const int faces = 5000;
+    const int n = static_cast<int>(96 * MB / (static_cast<std::int64_t>(faces) * bytes_per_unit(stage)));
+    EXPECT_NO_THROW(check_stage_budget(b, stage, n, faces, 255)) << stage_name(stage);
+    try {
+      check_stage_budget(b, stage, n + 1, faces, 255);
+      FAIL() << stage_name(stage);
+    } catch (const CoverError& e) {
+      const std::string m = e.what();
+      EXPECT_NE(m.find(std::string("needed for ") + stage_name(stage) + ", 100 MB available here: try N <= " + std::to_string(n) + " or a"),
+                std::string::npos) << m;
+    }
+  }
+  EXPECT_NO_THROW(check_stage_budget({}, HeavyStage::smoothest, 1, 10'000'000, 1)) << "no budget: nothing to check";
+}
+
+TEST(MemoryBudget, ASceneRefusesAFactorisationOrASmoothestFieldAboveItsBudgetAndKeepsItsScene) {
+  Scene s;
+  const SceneParams before = s.params();
+  const int faces = 20000;
+  const std::int64_t factorisation = static_cast<std::int64_t>(bytes_per_unit(HeavyStage::factorisation)) * faces;
+  s.set_memory_budget({factorisation - MB, [] { return std::int64_t{0}; }});
+  try {
+    s.set_mesh({MeshSourceKind::primitive, "torus", faces, nullptr, {}});
+    FAIL() << "the factorisation of " << faces << " faces is above the budget";
+  } catch (const CoverError& e) {
+    EXPECT_NE(std::string(e.what()).find("needed for the surface's factorisation"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(s.params(), before) << "the scene is kept";
+  // Room for the factorisation and the cover, not for the smoothest field's.
+  const std::int64_t smoothest = static_cast<std::int64_t>(bytes_per_unit(HeavyStage::smoothest)) * faces;
+  ASSERT_LT(factorisation + MB, smoothest) << "the test needs a smoothest field dearer than the factorisation";
+  s.set_memory_budget({factorisation + MB, [] { return std::int64_t{0}; }});
+  s.set_mesh({MeshSourceKind::primitive, "torus", faces, nullptr, {}});
+  const SceneParams on_torus = s.params();
+  try {
+    s.set_field_mode(FieldMode::smoothest);
+    FAIL() << "the smoothest field of " << faces << " faces is above the budget";
+  } catch (const CoverError& e) {
+    EXPECT_NE(std::string(e.what()).find("needed for the smoothest field"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(s.params(), on_torus);
+  EXPECT_EQ(s.params().field_mode, FieldMode::prescribed);
+}
+
+TEST(MemoryBudget, ASceneRefusesARealizationAboveItsBudgetAndKeepsItsRealization) {
+  Scene s;
+  s.set_mesh({MeshSourceKind::primitive, "torus", 4000, nullptr, {}});
+  const int faces = s.cover_base().num_faces();
+  const std::int64_t laplacian = static_cast<std::int64_t>(bytes_per_unit(HeavyStage::laplacian)) * 2 * faces;
+  s.set_memory_budget({laplacian - MB / 4, [] { return std::int64_t{0}; }});
+  try {
+    s.set_realization(RealizationMode::laplacian);
+    FAIL() << "the Laplacian connection of the 2-fold cover of " << faces << " faces is above the budget";
+  } catch (const CoverError& e) {
+    EXPECT_NE(std::string(e.what()).find("needed for the Laplacian layer connection"), std::string::npos) << e.what();
+    EXPECT_NE(std::string(e.what()).find("try N <= 1 or a"), std::string::npos) << e.what();
+  }
+  EXPECT_EQ(s.params().realization, RealizationMode::colocated);
+  EXPECT_EQ(s.realization().mode, RealizationMode::colocated);
+  s.set_memory_budget({laplacian + MB, [] { return std::int64_t{0}; }});
+  s.set_realization(RealizationMode::laplacian);
+  EXPECT_EQ(s.realization().mode, RealizationMode::laplacian) << "within the budget it is built";
+}
+
