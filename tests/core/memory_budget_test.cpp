@@ -118,20 +118,23 @@ TEST(MemoryBudget, ASceneRefusesAFactorisationOrASmoothestFieldAboveItsBudgetAnd
     EXPECT_NE(std::string(e.what()).find("needed for the surface's factorisation"), std::string::npos) << e.what();
   }
   EXPECT_EQ(s.params(), before) << "the scene is kept";
-  // Room for the factorisation and the cover, not for the smoothest field's.
+  // Room for the factorisation, not for the smoothest field's (a new mesh's field: the old
+  // singularities are another mesh's vertices).
   const std::int64_t smoothest = static_cast<std::int64_t>(bytes_per_unit(HeavyStage::smoothest)) * faces;
   ASSERT_LT(factorisation + MB, smoothest) << "the test needs a smoothest field dearer than the factorisation";
   s.set_memory_budget({factorisation + MB, [] { return std::int64_t{0}; }});
-  s.set_mesh({MeshSourceKind::primitive, "torus", faces, nullptr, {}});
-  const SceneParams on_torus = s.params();
   try {
-    s.set_field_mode(FieldMode::smoothest);
+    s.set_mesh({MeshSourceKind::primitive, "torus", faces, nullptr, {}});
     FAIL() << "the smoothest field of " << faces << " faces is above the budget";
   } catch (const CoverError& e) {
     EXPECT_NE(std::string(e.what()).find("needed for the smoothest field"), std::string::npos) << e.what();
   }
-  EXPECT_EQ(s.params(), on_torus);
-  EXPECT_EQ(s.params().field_mode, FieldMode::prescribed);
+  EXPECT_EQ(s.params(), before);
+  // With room for both it is built.
+  s.set_memory_budget({smoothest + MB, [] { return std::int64_t{0}; }});
+  s.set_mesh({MeshSourceKind::primitive, "torus", faces, nullptr, {}});
+  EXPECT_EQ(s.params().mesh.faces, faces);
+  EXPECT_EQ(s.params().field_mode, FieldMode::smoothest);
 }
 
 TEST(MemoryBudget, ASceneRefusesARealizationAboveItsBudgetAndKeepsItsRealization) {
