@@ -46,7 +46,9 @@ int largest_faces(std::int64_t budget, std::int64_t in_use, int per, int N) {
 std::string face_count(int f) {
   const auto in_units = [](int v, int unit, const char* suffix) {
     const int tenth = v / (unit / 10) % 10;
-    return std::to_string(v / unit) + (tenth ? "." + std::to_string(tenth) : "") + suffix;
+    std::string out = std::to_string(v / unit);  // appended: g++ 12 warns falsely on "." + string&&
+    if (tenth) out += '.' + std::to_string(tenth);
+    return out + suffix;
   };
   if (f >= 1'000'000) return in_units(f, 1'000'000, "M");
   if (f >= 1000) return in_units(f, 1000, "k");
