@@ -100,6 +100,38 @@ std::vector<std::pair<int, int>> self_intersecting_pairs(const std::vector<Vec3>
   return pairs;
 }
 
+long long count_intersections_of(const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& triangles,
+                                 const std::vector<int>& which) {
+  check_input(positions, triangles);
+  const auto points = [&](int f) {
+    const std::array<int, 3>& t = triangles[f];
+    return std::array<const Vec3*, 3>{&positions[t[0]], &positions[t[1]], &positions[t[2]]};
+  };
+  std::vector<Aabb> boxes(which.size());
+  std::vector<char> chosen(triangles.size(), 0);
+  for (size_t k = 0; k < which.size(); ++k) {
+    const auto q = points(which[k]);
+    boxes[k] = Aabb::around(*q[0], *q[1], *q[2]);
+    chosen[which[k]] = 1;
+  }
+  if (which.empty()) return 0;
+  const AabbTree tree(boxes);
+  long long count = 0;
+  for (int f = 0; f < static_cast<int>(triangles.size()); ++f) {
+    const auto a = points(f);
+    int axis_a = -2;
+    tree.for_each_overlapping(Aabb::around(*a[0], *a[1], *a[2]), [&](int k) {
+      const int g = which[k];
+      if (chosen[f] && g <= f) return;  // a pair of two chosen triangles once
+      if (share_vertex(triangles[f], triangles[g])) return;
+      if (axis_a == -2) axis_a = projection_axis(a);
+      const auto b = points(g);
+      if (triangles_intersect(a, axis_a, b, projection_axis(b))) ++count;
+    });
+  }
+  return count;
+}
+
 SelfIntersectionCount::SelfIntersectionCount(std::vector<Vec3> positions, const std::vector<std::array<int, 3>>& triangles)
     : scan_(std::make_unique<IntersectionScan>(std::move(positions), triangles)) {}
 

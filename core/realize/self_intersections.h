@@ -18,6 +18,10 @@ namespace bcs {
 // Throws MeshError for a triangle naming a vertex out of range or a position that is not finite.
 long long count_self_intersections(const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& triangles);
 long long count_self_intersections(const SurfaceMesh& mesh);
+// The intersecting pairs with at least one triangle in `which` (distinct ids): what a change
+// to those triangles alone can add or remove, without the cost of the whole count.
+long long count_intersections_of(const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& triangles,
+                                 const std::vector<int>& which);
 // The pairs themselves (i < j), sorted.
 std::vector<std::pair<int, int>> self_intersecting_pairs(const std::vector<Vec3>& positions,
                                                          const std::vector<std::array<int, 3>>& triangles);

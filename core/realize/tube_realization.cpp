@@ -241,8 +241,31 @@ TubeLayout station_placed(const TubeRealization& r, TubeLayout layout, int compo
   }
   // Only what the move makes touch counts (the parts' models may touch where nothing crosses).
   const std::vector<int> touching_before = tubes_not_clear(r.clearance, layout, 0);
+  // The models are sampled, so a route they call clear is checked on the placed triangles:
+  // a move may not add a crossing (exact; only pairs with a moved triangle can change, so
+  // only those are counted, the ones before only when the trial crosses at all). Found in
+  // wasm, whose sines differ from glibc's in the last bits: torus-3-two-pairs' station 1
+  // routed clear in the models with 3 crossings.
+  const std::vector<std::array<int, 3>>& triangles = r.cover_mesh().triangles();
+  const std::vector<Vec3>& now = r.realization.positions;  // placed for r.layout
+  const auto adds_no_crossing = [&](const TubeLayout& trial) {
+    std::vector<Vec3> positions = now;
+    place_tube_layout(r, r.layout, trial, positions);
+    std::vector<int> moved;
+    for (int f = 0; f < static_cast<int>(triangles.size()); ++f)
+      for (int v : triangles[f])
+        if (positions[v] != now[v]) {
+          moved.push_back(f);
+          break;
+        }
+    const long long after = count_intersections_of(positions, triangles, moved);
+    return after == 0 || after <= count_intersections_of(now, triangles, moved);
+  };
+  const auto routes = [&](TubeLayout& trial, const LayerTransform& at) {
+    return routed_with(r, trial, component, at, touching_before) && adds_no_crossing(trial);
+  };
   TubeLayout out = layout;
-  if (routed_with(r, out, component, placement, touching_before)) {
+  if (routes(out, placement)) {
     if (note && out.stations[component] != placement)
       *note = "docking station " + std::to_string(component) + " was kept clear of the other stations and the layers";
     return out;
@@ -256,7 +279,7 @@ TubeLayout station_placed(const TubeRealization& r, TubeLayout layout, int compo
     LayerTransform at = placement;
     for (int a = 0; a < 3; ++a) at.translate[a] = from.translate[a] + mid * (placement.translate[a] - from.translate[a]);
     TubeLayout trial = layout;
-    if (routed_with(r, trial, component, at, touching_before)) lo = mid, best = std::move(trial);
+    if (routes(trial, at)) lo = mid, best = std::move(trial);
     else hi = mid;
   }
   if (lo == 0)

@@ -78,7 +78,8 @@ void set_tube_layout(TubeRealization& r, const TubeLayout& layout);
 // balls and the layers, and its tubes and any tube they block are routed round what they
 // could hit. Where no route clears, the station stops short, at the farthest place on the
 // way that routes (found by halving); where none does, CoverError (one line) refuses the
-// move. `note` (if given) gets one line when the station was not put where asked, "" else.
+// move. A route counts only where the placed triangles cross no more than before (the exact
+// count). `note` (if given) gets one line when the station was not put where asked, "" else.
 TubeLayout station_placed(const TubeRealization& r, TubeLayout layout, int component, const LayerTransform& placement,
                           std::string* note = nullptr);
 TubeLayout layer_placed(const TubeRealization& r, TubeLayout layout, int layer, const LayerTransform& placement);
