@@ -3,6 +3,7 @@
 # the two figures compare like with like: `node --no-experimental-fetch
 # build/wasm/bench/timings/pipeline_timings.js` vs `build/native/bench/timings/pipeline_timings`.
 # `realization_counts` prints the self-intersection counts of every preset's realizations.
+# `step_counts` (native only: callgrind) prints a staged edit's steps, one callgrind dump each.
 foreach(program pipeline_timings realization_counts)
   add_executable(${program} ${program}.cpp)
   target_link_libraries(${program} PRIVATE bcs_core bcs_test_data)
@@ -10,3 +11,7 @@ foreach(program pipeline_timings realization_counts)
     bcs_wasm_node_program(${program})
   endif()
 endforeach()
+if(NOT EMSCRIPTEN)
+  add_executable(step_counts step_counts.cpp)
+  target_link_libraries(step_counts PRIVATE bcs_core)
+endif()

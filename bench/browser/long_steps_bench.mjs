@@ -1,0 +1,38 @@
+// Long steps of a staged heavy edit in headless Chromium (not a test: prints figures).
+// The app runs a staged edit's steps between frames and never splits one, so the longest
+// step is how long the page stops answering (issue 12: under about 100 ms). Opens the
+// explorer, runs setScenePrimitiveStaged('torus', FACES) (a torus with its smoothest
+// field) and prints the step count, the longest step and every step over THRESHOLD ms,
+// from state().scene.lastJob.stepMs. Wall times: quote them with the load average.
+// Usage: node bench/browser/long_steps_bench.mjs [faces=200000] [thresholdMs=50]
+import { loadavg } from 'node:os';
+import { launch, openPage, waitForReady } from '../../tests/browser/harness.mjs';
+
+const faces = Number(process.argv[2] ?? 200000);
+const threshold = Number(process.argv[3] ?? 50);
+const env = await launch();
+const tab = await openPage(env, { viewport: { width: 1280, height: 720 } });
+const { page } = tab;
+try {
+  await waitForReady(page);
+  await page.evaluate(() => window.bcs.sceneReady);
+  const load = loadavg()[0];
+  const r = await page.evaluate(async (f) => {
+    const b = window.bcs;
+    const f0 = b.state().frames, t0 = performance.now();
+    await b.setScenePrimitiveStaged('torus', f);
+    const s = b.state();
+    return { ms: performance.now() - t0, frames: s.frames - f0, F: s.scene.inputMesh.F, job: s.scene.lastJob };
+  }, faces);
+  const { job } = r;
+  console.log(`staged torus, smoothest field: ${r.F} faces, ${job.steps} steps, longest ${job.longestStepMs.toFixed(1)} ms, ` +
+              `compute ${job.totalMs.toFixed(0)} ms, wall ${r.ms.toFixed(0)} ms, ${r.frames} frames drawn meanwhile ` +
+              `(load average ${load.toFixed(1)} at the start)`);
+  const long = job.stepMs.filter(([, ms]) => ms > threshold);
+  console.log(`${long.length} steps over ${threshold} ms:`);
+  for (const [stage, ms] of long) console.log(`  ${ms.toFixed(0).padStart(6)} ms  ${stage}`);
+  if (tab.problems.length) console.log('console problems:', tab.problems);
+} finally {
+  await tab.close();
+  await env.close();
+}
