@@ -154,6 +154,40 @@ function viewMethods(call, frames, waitFrames) {
   };
 }
 
+// Calls into the running module (`getApp()`; none: notRunning()). call(name, args) runs a C++
+// bridge command; a C++ exception arrives as {ok:false,error} (and the app has already shown
+// it on the page): it is thrown here as an Error with that message. `guardedApp` is the
+// module's own entry points (bytes in and out, scene_bridge.js), guarded the same way. A
+// RuntimeError (trap, abort) out of the module loses it (`lose(reason)`); the caller gets
+// notRunning()'s notice.
+function moduleCalls(getApp, notRunning, lose) {
+  const lostOr = (e) => {
+    if (!(e instanceof WebAssembly.RuntimeError)) return e;
+    lose(trapReason(e));
+    return notRunning();
+  };
+  const running = () => {
+    const app = getApp();
+    if (!app) throw notRunning();
+    return app;
+  };
+  const call = (name, args = {}) => {
+    const app = running();
+    let text;
+    try { text = app.call(name, JSON.stringify(args)); } catch (e) { throw lostOr(e); }
+    const result = JSON.parse(text);
+    if (!result.ok) throw new Error(result.error);
+    return result.value;
+  };
+  const guardedApp = new Proxy({}, {
+    get: (_, name) => (...args) => {
+      const app = running();
+      try { return app[name](...args); } catch (e) { throw lostOr(e); }
+    },
+  });
+  return { call, guardedApp };
+}
+
 // `options` (optional): { floatTargets: false } runs the app as if the browser lacked float
 // render targets (to see the translucency fallback). showMessage(text, {repair, note}) shows
 // the app's messages: an error, with `repair` ({label, run}) when a repair fixes it, or a
@@ -172,29 +206,7 @@ export function startApp({ canvas, showMessage: show = (text) => console.error(t
   const recovery = moduleRecovery();
 
   const notRunning = () => new Error(recovery.restarting ? recovery.notice : 'the 3D view is not ready yet: await bcs.ready first');
-  // A RuntimeError (trap, abort) out of the module loses it; the caller gets the notice.
-  const lostOr = (e) => {
-    if (!(e instanceof WebAssembly.RuntimeError)) return e;
-    moduleLost(trapReason(e));
-    return notRunning();
-  };
-  // Calls a C++ bridge command; a C++ exception arrives as {ok:false,error} (and the app
-  // has already shown it on the page): it is thrown here as an Error with that message.
-  const call = (name, args = {}) => {
-    if (!app) throw notRunning();
-    let text;
-    try { text = app.call(name, JSON.stringify(args)); } catch (e) { throw lostOr(e); }
-    const result = JSON.parse(text);
-    if (!result.ok) throw new Error(result.error);
-    return result.value;
-  };
-  // The module's own entry points (bytes in and out, scene_bridge.js), guarded the same way.
-  const guardedApp = new Proxy({}, {
-    get: (_, name) => (...args) => {
-      if (!app) throw notRunning();
-      try { return app[name](...args); } catch (e) { throw lostOr(e); }
-    },
-  });
+  const { call, guardedApp } = moduleCalls(() => app, notRunning, (reason) => moduleLost(reason));
 
   const waitFrames = (n = 1) => {
     const count = Math.max(1, Math.floor(n));
