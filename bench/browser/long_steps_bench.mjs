@@ -7,6 +7,7 @@
 // Usage: node bench/browser/long_steps_bench.mjs [faces=200000] [thresholdMs=50]
 import { loadavg } from 'node:os';
 import { launch, openPage, waitForReady } from '../../tests/browser/harness.mjs';
+import { timeStagedEdit } from './staged_edit.mjs';
 
 const faces = Number(process.argv[2] ?? 200000);
 const threshold = Number(process.argv[3] ?? 50);
@@ -17,13 +18,7 @@ try {
   await waitForReady(page);
   await page.evaluate(() => window.bcs.sceneReady);
   const load = loadavg()[0];
-  const r = await page.evaluate(async (f) => {
-    const b = window.bcs;
-    const f0 = b.state().frames, t0 = performance.now();
-    await b.setScenePrimitiveStaged('torus', f);
-    const s = b.state();
-    return { ms: performance.now() - t0, frames: s.frames - f0, F: s.scene.inputMesh.F, job: s.scene.lastJob };
-  }, faces);
+  const r = await timeStagedEdit(page, 'setScenePrimitiveStaged', 'torus', faces);
   const { job } = r;
   console.log(`staged torus, smoothest field: ${r.F} faces, ${job.steps} steps, longest ${job.longestStepMs.toFixed(1)} ms, ` +
               `compute ${job.totalMs.toFixed(0)} ms, wall ${r.ms.toFixed(0)} ms, ${r.frames} frames drawn meanwhile ` +

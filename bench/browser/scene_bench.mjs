@@ -9,6 +9,7 @@
 //     stops answering), total time, frames drawn meanwhile.
 // Usage: node bench/browser/scene_bench.mjs [dragFaces] [frameFaces] [stagedFaces]
 import { launch, openPage, waitForReady, waitFrames } from '../../tests/browser/harness.mjs';
+import { timeStagedEdit } from './staged_edit.mjs';
 
 const dragFaces = Number(process.argv[2] ?? 10000);
 const frameFaces = Number(process.argv[3] ?? 20000);
@@ -62,12 +63,7 @@ try {
   console.log(`  shaded ${shaded.toFixed(1)} ms/frame, peeled (4 passes) ${peeled.toFixed(1)} ms/frame, ratio ${(peeled / shaded).toFixed(2)}`);
   for (const [what, edit] of [[`${stagedFaces}-face torus, smoothest field`, ['setScenePrimitiveStaged', 'torus', stagedFaces]],
                               ['N = 12 on it', ['setNStaged', 12]]]) {
-    const r = await page.evaluate(async ([name, ...args]) => {
-      const b = window.bcs;
-      const f0 = b.state().frames, t0 = performance.now();
-      const s = await b[name](...args);
-      return { ms: performance.now() - t0, frames: b.state().frames - f0, job: s.lastJob, coverF: s.cover.F };
-    }, edit);
+    const r = await timeStagedEdit(page, ...edit);
     console.log(`staged: ${what} (${r.coverF} cover faces): ${r.job.steps} steps, longest ${r.job.longestStepMs.toFixed(1)} ms, ` +
                 `compute ${r.job.totalMs.toFixed(0)} ms, wall ${r.ms.toFixed(0)} ms, ${r.frames} frames drawn meanwhile`);
     console.log('  ' + r.job.stepMs.map(([stage, ms]) => `${stage}: ${ms.toFixed(0)}`).join('; '));

@@ -13,14 +13,7 @@ namespace {
 
 const std::vector<LayerTransform> kTurned{{}, {{0.3, 0, 0}, {90, 0, 30}, 1}, {{0, 0.5, 0}, {0, 20, 0}, 0.8}};
 
-std::string message_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const CoverError& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string message_of(const std::function<void()>& f) { return bcs_test::message_of<CoverError>(f); }
 
 }  // namespace
 

@@ -9,18 +9,12 @@
 #include "core/cover/verify_cover.h"
 #include "core/realize/realized_field.h"
 #include "core/scene/scene.h"
+#include "tests/core/error_message.h"
 
 namespace bcs_test {
 
 // The CoverError message `f` throws ("" when it throws none).
-inline std::string cover_error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const bcs::CoverError& e) {
-    return e.what();
-  }
-  return "";
-}
+inline std::string cover_error_of(const std::function<void()>& f) { return message_of<bcs::CoverError>(f); }
 
 // A scene on a primitive with the given N and index-numerator singularities (vertex ids of
 // the input mesh); its cover is verified by construction (the scene throws otherwise).

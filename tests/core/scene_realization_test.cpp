@@ -41,14 +41,7 @@ void expect_measured_topology(const Scene& s) {
   bcs_test::expect_cover_topology(*r.cover, r.positions());
 }
 
-std::string error_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "";
-}
+std::string error_of(const std::function<void()>& f) { return bcs_test::message_of(f); }
 
 // The scene's cover with the realized positions: the lifts of one base vertex on layer l.
 Vec3 lift_on_layer(const Scene& s, int layer, int base_vertex) {

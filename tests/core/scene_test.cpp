@@ -7,6 +7,7 @@
 #include "core/scene/base64.h"
 #include "core/scene/cover_export.h"
 #include "core/scene/scene.h"
+#include "tests/core/error_message.h"
 
 #include <algorithm>
 #include <fstream>
@@ -19,15 +20,7 @@ using namespace bcs;
 namespace {
 int chi_of(const SurfaceMesh& m) { return m.num_vertices() - m.num_edges() + m.num_faces(); }
 
-// The message of the bcs::Error `f` throws, or "(accepted)".
-std::string refusal_of(const std::function<void()>& f) {
-  try {
-    f();
-  } catch (const Error& e) {
-    return e.what();
-  }
-  return "(accepted)";
-}
+using bcs_test::message_of;
 }  // namespace
 
 TEST(Scene, DefaultSceneIsAGenusTwoCoverOfTheTorus) {
@@ -445,11 +438,11 @@ TEST(Scene, TheLayerLayoutIsWrittenAsRealizationAndTheOldLayersKeyStillReads) {
 }
 
 TEST(Scene, ModeNamesOutsideTheirTablesAreRefusedWithTheAcceptedOnes) {
-  const auto message = [](const std::string& json) { return refusal_of([&] { scene_from_json(json); }); };
+  const auto message = [](const std::string& json) { return message_of([&] { scene_from_json(json); }); };
   const std::string head = R"({"schema":1,"mesh":{"kind":"primitive","name":"torus","faces":1200},"N":2,)";
   const std::string smoothest = R"("field":{"mode":"smoothest","singularities":[]})";
   // Every realization mode reads, from the realization key and the older layers key.
-  EXPECT_EQ(message(head + smoothest + R"(,"realization":{"mode":"laplacian"}})"), "(accepted)");
+  EXPECT_EQ(message(head + smoothest + R"(,"realization":{"mode":"laplacian"}})"), "");
   EXPECT_EQ(scene_from_json(head + smoothest + R"(,"layers":{"mode":"tubes"}})").realization, RealizationMode::tubes);
   EXPECT_EQ(message(head + smoothest + R"(,"layers":{"mode":"exploded"}})"),
             "scene: layers.mode must be colocated, stacked, laplacian or tubes, got 'exploded'");
@@ -585,7 +578,7 @@ TEST(Scene, SettingAHolonomyInSmoothestModeContinuesAsADesignAndSaysSo) {
 // number beyond int's range was converted by nlohmann's get<int>(): undefined behaviour for a
 // float such as 1.2e23, a silent wrap for a big integer. Each is now refused in one line.
 TEST(Scene, WholeNumbersOutOfRangeAreRefusedInOneLine) {
-  const auto message = [](const std::string& json) { return refusal_of([&] { scene_from_json(json); }); };
+  const auto message = [](const std::string& json) { return message_of([&] { scene_from_json(json); }); };
   std::ifstream found(std::string(BCS_TEST_DATA_DIR) + "/../fuzz/seeds/scene/found_faces_1e23.json");
   const std::string fuzzed((std::istreambuf_iterator<char>(found)), std::istreambuf_iterator<char>());
   ASSERT_FALSE(fuzzed.empty());
@@ -623,15 +616,15 @@ TEST(Scene, AFileNameStaysOneLineInEveryRefusal) {
   std::ifstream found(std::string(BCS_TEST_DATA_DIR) + "/../fuzz/seeds/scene/found_file_name_line_break.json");
   const std::string fuzzed((std::istreambuf_iterator<char>(found)), std::istreambuf_iterator<char>());
   ASSERT_FALSE(fuzzed.empty());
-  EXPECT_EQ(refusal_of([&] { scene_from_json(fuzzed); }),
+  EXPECT_EQ(message_of([&] { scene_from_json(fuzzed); }),
             R"(scene: the mesh file 'gAuNDcx\\\\ ibgLTAuNDQ4yNbQ5NDMKdiAtNi41...' is not in the scene (open the file again))");
 
   const std::string name = "bad\r\nname " + std::string(300, 'x') + ".obj";
   const std::string shown = "bad  name " + std::string(190, 'x') + "...";
   Scene s;
-  EXPECT_EQ(refusal_of([&] { s.set_mesh({MeshSourceKind::file, name, 0, std::make_shared<const std::string>("v 0 0\n")}); }),
+  EXPECT_EQ(message_of([&] { s.set_mesh({MeshSourceKind::file, name, 0, std::make_shared<const std::string>("v 0 0\n")}); }),
             shown + ":1: vertex has 2 coordinates, needs x y z");
-  EXPECT_EQ(refusal_of([&] { s.set_mesh({MeshSourceKind::file, "a\nb", 0, std::make_shared<const std::string>("")}); }),
+  EXPECT_EQ(message_of([&] { s.set_mesh({MeshSourceKind::file, "a\nb", 0, std::make_shared<const std::string>("")}); }),
             "a b: unknown mesh format '(no extension)': use .obj, .off, .ply, .gltf or .glb");
   EXPECT_EQ(s.params().mesh.kind, MeshSourceKind::primitive);
 }
