@@ -245,6 +245,7 @@ export function startApp({ canvas, showMessage: show = (text) => console.error(t
       wire();
       if (focused) canvas.focus();
       await waitFrames(1);
+      if (bare) call('showScene', { on: true });  // what a page shows when it has no scene to open
       for (const hook of bare ? [] : recovery.hooks) {
         if (mine !== generation) return;
         try { await hook(); } catch (e) { console.error(`restart hook: ${e.message}`); }

@@ -142,6 +142,48 @@ test('an abort, then a trap in the animation callback: the module restarts with 
   }
 });
 
+test('lost again while reopening the saved scene: the module starts on its default scene, which is saved instead, so no crash loop', async () => {
+  const tab = await openExplorer('?explore=1');
+  const { page, problems } = tab;
+  try {
+    const initial = await sceneJson(page);
+    assert.equal((await bridgeAsync(page, 'setNStaged', 3)).value.N, 3);
+    await untilSaved(page, (s) => s.N === 3);
+    // The saved scene kills the module as it is reopened: a restart hook after the page's own
+    // one (which reopened it) traps inside the module, before the restart is done.
+    await page.evaluate(() => {
+      window.unhookTrap = window.bcs.onRestart(() => window.bcs.call('injectFault', { kind: 'trap', when: 'now' }));
+    });
+    assert.match(await injectFault(page, 'trap') ?? '', /^The 3D view crashed \(a fault inside the app: unreachable\): restarting it/);
+    const m = await untilRestarted(page);
+    await page.evaluate(() => window.unhookTrap());
+    assert.deepEqual(m, { restarting: false, restarts: 1, lastLoss: 'a fault inside the app: unreachable' },
+      'one restart done: the one the second loss overtook never finished');
+    assert.equal(await message(page),
+      'The 3D view crashed (a fault inside the app: unreachable) again while reopening your saved scene, so it was restarted on its default scene: open a smaller scene, or reload the page.');
+    assert.deepEqual(await sceneJson(page), initial, 'the default scene, not the saved one');
+    // The default scene replaces the saved one, so a reload does not reopen what killed it.
+    await untilSaved(page, (s) => s.N === initial.N && JSON.stringify(s) === JSON.stringify(initial));
+    assert.equal(await page.locator('canvas').count(), 1, 'one canvas');
+    assert.equal(await page.locator('.bcs-text-entry').count(), 1, 'one soft-keyboard field');
+    // It is drawn (not left hidden, as a module is before its page shows a scene), as a reload
+    // that opens the newly saved scene draws it.
+    await page.evaluate(() => window.bcs.setPanelsVisible(false));
+    const bare = await picture(page);
+    await page.reload();
+    await waitForReady(page);
+    await page.evaluate(() => window.bcs.sceneReady);
+    assert.deepEqual(await sceneJson(page), initial, 'a reload opens the default scene saved instead');
+    await page.evaluate(() => window.bcs.setPanelsVisible(false));
+    const changed = differingFraction(bare, await picture(page));
+    assert.ok(changed < 0.01, `the picture of a reload (${(100 * changed).toFixed(2)} % of pixels differ)`);
+    assert.equal((await bridgeAsync(page, 'setNStaged', 4)).value.N, 4, 'the module takes edits');
+    assert.deepEqual(problems.filter((p) => !/^restart hook: /.test(p.replace(/^console error: /, ''))), []);
+  } finally {
+    await tab.close();
+  }
+});
+
 test('a trap in lesson mode: the module restarts on the step shown, with the lesson progress kept', async () => {
   const tab = await openPage(env, { pagePath: '#lesson=layers&step=1', viewport: { width: 900, height: 600 } });
   const { page, problems } = tab;
