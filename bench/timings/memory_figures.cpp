@@ -8,7 +8,8 @@
 //   field stages (per face of the input mesh): prescribed (the Laplacian's factorisation and
 //   the designed field's solve), smoothest (the connection Laplacian's factorisation and its
 //   iterations); realization stages (per colocated cover triangle): laplacian, deformation
-//   (laplacian + the default handles), tubes (FACES 0: preset sphere-10, 1: torus-cut-a).
+//   (laplacian + the default handles), tubes (FACES 0: preset sphere-10, 1: torus-cut-a,
+//   more: sphere-10 on a sphere of FACES faces).
 // Usage: memory_figures STAGE [FACES] [N]   (node build/wasm/bench/timings/memory_figures.js ...)
 #include <malloc.h>
 
@@ -80,7 +81,9 @@ int main(int argc, char** argv) {
             [](const std::string& n) { return prefix(n, "splitting singular edges"); }, stage.c_str(), faces);
     return 0;
   }
-  Scene scene = stage == "tubes" ? Scene(preset_scene_params(faces == 1 ? "torus-cut-a" : "sphere-10")) : Scene(torus(faces, N));
+  // tubes: FACES 0 the preset sphere-10, 1 torus-cut-a, more: sphere-10 on a sphere of FACES faces.
+  const SceneParams tubes = faces == 1 ? preset_scene_params("torus-cut-a") : preset_scene_params("sphere-10", faces > 1 ? faces : 0);
+  Scene scene = stage == "tubes" ? Scene(tubes) : Scene(torus(faces, N));
   if (stage == "tubes") scene.set_realization(RealizationMode::colocated);
   const long long triangles = scene.cover().cover.mesh.num_faces();
   const auto any = [](const std::string&) { return true; };

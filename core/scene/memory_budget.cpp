@@ -22,20 +22,22 @@ std::string memory_size(std::int64_t bytes) {
 }
 
 namespace {
-// in_use + per x N x faces: the peak estimate of a stage of `per` bytes per unit.
-std::int64_t peak_bytes(std::int64_t in_use, int per, int N, int faces) {
-  return in_use + static_cast<std::int64_t>(N) * faces * per;
+// in_use + fixed + per x N x faces: the peak estimate of a stage that costs `c`.
+std::int64_t peak_bytes(std::int64_t in_use, StageCost c, int N, int faces) {
+  return in_use + c.fixed + static_cast<std::int64_t>(N) * faces * c.per_unit;
 }
 
-int largest_n(std::int64_t budget, std::int64_t in_use, int per, int faces, int max_n) {
-  if (faces <= 0 || budget <= in_use) return 0;
-  const std::int64_t n = (budget - in_use) / (static_cast<std::int64_t>(faces) * per);
+int largest_n(std::int64_t budget, std::int64_t in_use, StageCost c, int faces, int max_n) {
+  const std::int64_t left = budget - in_use - c.fixed;
+  if (faces <= 0 || left <= 0) return 0;
+  const std::int64_t n = left / (static_cast<std::int64_t>(faces) * c.per_unit);
   return static_cast<int>(std::min<std::int64_t>(n, max_n));
 }
 
-int largest_faces(std::int64_t budget, std::int64_t in_use, int per, int N) {
-  if (N <= 0 || budget <= in_use) return 0;
-  std::int64_t f = (budget - in_use) / (static_cast<std::int64_t>(N) * per);
+int largest_faces(std::int64_t budget, std::int64_t in_use, StageCost c, int N) {
+  const std::int64_t left = budget - in_use - c.fixed;
+  if (N <= 0 || left <= 0) return 0;
+  std::int64_t f = left / (static_cast<std::int64_t>(N) * c.per_unit);
   f = std::min<std::int64_t>(f, 1'000'000'000);
   std::int64_t unit = 1;  // round down to two significant digits
   while (f / unit >= 100) unit *= 10;
@@ -72,16 +74,18 @@ std::string what_fits(int n, int f, bool offer_n) {
 }
 }  // namespace
 
-std::int64_t cover_peak_bytes(std::int64_t in_use, int N, int faces) {
-  return peak_bytes(in_use, kCoverBytesPerTriangle, N, faces);
-}
+namespace {
+constexpr StageCost kCover{kCoverBytesPerTriangle, 0};
+}  // namespace
+
+std::int64_t cover_peak_bytes(std::int64_t in_use, int N, int faces) { return peak_bytes(in_use, kCover, N, faces); }
 
 int largest_n_within(std::int64_t budget, std::int64_t in_use, int faces, int max_n) {
-  return largest_n(budget, in_use, kCoverBytesPerTriangle, faces, max_n);
+  return largest_n(budget, in_use, kCover, faces, max_n);
 }
 
 int largest_faces_within(std::int64_t budget, std::int64_t in_use, int N) {
-  return largest_faces(budget, in_use, kCoverBytesPerTriangle, N);
+  return largest_faces(budget, in_use, kCover, N);
 }
 
 void check_cover_budget(const MemoryBudget& budget, int N, int faces, int max_n) {
@@ -94,17 +98,22 @@ void check_cover_budget(const MemoryBudget& budget, int N, int faces, int max_n)
   throw CoverError(memory_size(needed) + " needed, " + memory_size(budget.bytes) + " available here: " + fix);
 }
 
-int bytes_per_unit(HeavyStage stage) {
+StageCost stage_cost(HeavyStage stage) {
   // Measured in wasm (2026-12-22) with `node --no-experimental-fetch
   // build/wasm/bench/timings/memory_figures.js STAGE FACES N`; the largest figure, rounded up.
+  constexpr std::int64_t MiB = 1 << 20;
   switch (stage) {
-    case HeavyStage::factorisation: return 640;  // torus, 20k / 80k faces: 577 / 630 per face
-    case HeavyStage::smoothest: return 1150;     // torus, 20k / 80k faces: 1022 / 1142 per face
-    case HeavyStage::laplacian: return 290;      // torus 10k / 40k at N = 4 (40k / 160k cover triangles): 284 / 284
-    case HeavyStage::tubes: return 5400;         // presets sphere-10 / torus-cut-a (2560 / 4080 cover triangles): 5348 / 2973
-    case HeavyStage::deformation: return 600;    // default handles on the laplacian, as laplacian: 514 / 594
+    case HeavyStage::factorisation: return {640, 0};  // torus, 20k / 80k faces: 577 / 630 per face
+    case HeavyStage::smoothest: return {1150, 0};     // torus, 20k / 80k faces: 1022 / 1142 per face
+    case HeavyStage::laplacian: return {290, 0};      // torus 10k / 40k at N = 4 (40k / 160k cover triangles): 284 / 284
+    // The tubes and stations are a fixed cost; the refined layers grow with the cover.
+    // sphere-10 on 1280 (the preset) / 5k / 20k / 80k faces, 2560 / 10240 / 40960 / 163840
+    // cover triangles: 13.2 / 13.7 / 29.1 / 62.1 MiB (torus-cut-a, 4080: 12.0 MiB); all
+    // below 14 MiB + 420 per triangle (15.1 / 18.3 / 31.2 / 82.8 MiB).
+    case HeavyStage::tubes: return {420, 14 * MiB};
+    case HeavyStage::deformation: return {600, 0};    // default handles on the laplacian, as laplacian: 514 / 594
   }
-  return 0;
+  return {0, 0};
 }
 
 const char* stage_name(HeavyStage stage) {
@@ -120,13 +129,13 @@ const char* stage_name(HeavyStage stage) {
 
 void check_stage_budget(const MemoryBudget& budget, HeavyStage stage, int N, int faces, int max_n) {
   if (budget.bytes <= 0) return;
-  const int per = bytes_per_unit(stage);
+  const StageCost cost = stage_cost(stage);
   const std::int64_t in_use = budget.in_use ? budget.in_use() : 0;
-  const std::int64_t needed = peak_bytes(in_use, per, N, faces);
+  const std::int64_t needed = peak_bytes(in_use, cost, N, faces);
   if (needed <= budget.bytes) return;
   const bool realization = stage != HeavyStage::factorisation && stage != HeavyStage::smoothest;
-  const std::string fix = what_fits(largest_n(budget.bytes, in_use, per, faces, max_n),
-                                    largest_faces(budget.bytes, in_use, per, N), realization);
+  const std::string fix = what_fits(largest_n(budget.bytes, in_use, cost, faces, max_n),
+                                    largest_faces(budget.bytes, in_use, cost, N), realization);
   throw CoverError(memory_size(needed) + " needed for " + stage_name(stage) + ", " + memory_size(budget.bytes) +
                    " available here: " + fix);
 }

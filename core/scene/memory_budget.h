@@ -38,12 +38,11 @@ int largest_faces_within(std::int64_t budget, std::int64_t in_use, int N);
 void check_cover_budget(const MemoryBudget& budget, int N, int faces, int max_n);
 
 // The scene's other heavy stages, estimated the same way before they run: the bytes in use
-// plus bytes_per_unit(stage) per face of the mesh (the field's) or per triangle of the
-// colocated cover (a realization's). Measured in wasm (bench/timings/memory_figures.cpp: the
-// heap's footprint after the stage less the bytes in use before it, an upper bound of the
-// stage's extra peak), the largest figure over the sizes measured, rounded up; the measured
-// figures are in memory_budget.cpp beside each. The tube realization was measured on the two
-// small presets only, where its fixed costs weigh most: its figure errs high for large covers.
+// plus stage_cost(stage): a fixed part and a part per face of the mesh (the field's) or per
+// triangle of the colocated cover (a realization's). Measured in wasm
+// (bench/timings/memory_figures.cpp: the heap's footprint after the stage less the bytes in
+// use before it, an upper bound of the stage's extra peak) over a range of sizes, rounded up
+// so every measured figure is below the estimate; the figures are in memory_budget.cpp.
 enum class HeavyStage {
   factorisation,  // a new mesh: its Laplacian's factorisation and the prescribed field's solve
   smoothest,      // the smoothest field: the connection Laplacian's factorisation, its iterations
@@ -51,7 +50,11 @@ enum class HeavyStage {
   tubes,          // the tube realization: refined base, cover on it, tubes (per cover triangle)
   deformation,    // the deformation by handles, on top of its realization (per cover triangle)
 };
-int bytes_per_unit(HeavyStage stage);
+struct StageCost {
+  int per_unit = 0;        // bytes per face or cover triangle
+  std::int64_t fixed = 0;  // bytes whatever the size (the tubes and stations)
+};
+StageCost stage_cost(HeavyStage stage);
 const char* stage_name(HeavyStage stage);  // "the field's factorisation", for the refusal
 
 // Throws CoverError when `stage` on `units` faces or cover triangles (N x `faces` for a

@@ -5,8 +5,9 @@
 
 namespace bcs {
 
-SceneParams preset_scene_params(const std::string& name) {
-  const RealizationPreset& preset = realization_preset(name);
+SceneParams preset_scene_params(const std::string& name, int faces) {
+  RealizationPreset preset = realization_preset(name);
+  if (faces > 0) preset.faces = faces;
   const PresetField field = preset_field(preset);  // the holonomies the tubes need, and the groups
   SceneParams p;
   p.mesh = {MeshSourceKind::primitive, preset.primitive, preset.faces, nullptr, {}};

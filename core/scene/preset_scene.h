@@ -11,7 +11,9 @@
 
 namespace bcs {
 
-// Throws Error listing the presets' names for an unknown one.
-SceneParams preset_scene_params(const std::string& name);
+// Throws Error listing the presets' names for an unknown one. `faces` > 0 builds the preset
+// on a finer or coarser primitive (the same points, so the same singularities' places; for
+// measuring how a realization scales with the base); 0 keeps the preset's own.
+SceneParams preset_scene_params(const std::string& name, int faces = 0);
 
 }  // namespace bcs

@@ -76,7 +76,7 @@ TEST(MemoryBudget, ASceneRefusesACoverAboveItsBudgetAndKeepsItsCover) {
 
 TEST(MemoryBudget, EachHeavyStageIsRefusedInOneLineWithWhatFits) {
   const MemoryBudget b{100 * MB, [] { return std::int64_t{4} * MB; }};
-  const int per = bytes_per_unit(HeavyStage::factorisation);
+  const int per = stage_cost(HeavyStage::factorisation).per_unit;
   const int fits = static_cast<int>(96 * MB / per);
   EXPECT_NO_THROW(check_stage_budget(b, HeavyStage::factorisation, 1, fits, 1));
   try {
@@ -91,7 +91,8 @@ TEST(MemoryBudget, EachHeavyStageIsRefusedInOneLineWithWhatFits) {
   // A realization offers N and a face count, from its own figure per cover triangle.
   for (const HeavyStage stage : {HeavyStage::laplacian, HeavyStage::tubes, HeavyStage::deformation}) {
     const int faces = 5000;
-    const int n = static_cast<int>(96 * MB / (static_cast<std::int64_t>(faces) * bytes_per_unit(stage)));
+    const StageCost c = stage_cost(stage);
+    const int n = static_cast<int>((96 * MB - c.fixed) / (static_cast<std::int64_t>(faces) * c.per_unit));
     EXPECT_NO_THROW(check_stage_budget(b, stage, n, faces, 255)) << stage_name(stage);
     try {
       check_stage_budget(b, stage, n + 1, faces, 255);
@@ -102,6 +103,16 @@ TEST(MemoryBudget, EachHeavyStageIsRefusedInOneLineWithWhatFits) {
                 std::string::npos) << m;
     }
   }
+  // The tubes' fixed part: where it alone is over the budget no N or surface fits.
+  const StageCost tubes = stage_cost(HeavyStage::tubes);
+  ASSERT_GT(tubes.fixed, 0);
+  try {
+    check_stage_budget({tubes.fixed, [] { return std::int64_t{0}; }}, HeavyStage::tubes, 2, 100, 255);
+    FAIL() << "a tube realization needs more than its fixed part";
+  } catch (const CoverError& e) {
+    EXPECT_NE(std::string(e.what()).find("available here: close other scenes or use a device with more memory"), std::string::npos)
+        << e.what();
+  }
   EXPECT_NO_THROW(check_stage_budget({}, HeavyStage::smoothest, 1, 10'000'000, 1)) << "no budget: nothing to check";
 }
 
@@ -109,7 +120,7 @@ TEST(MemoryBudget, ASceneRefusesAFactorisationOrASmoothestFieldAboveItsBudgetAnd
   Scene s;
   const SceneParams before = s.params();
   const int faces = 20000;
-  const std::int64_t factorisation = static_cast<std::int64_t>(bytes_per_unit(HeavyStage::factorisation)) * faces;
+  const std::int64_t factorisation = static_cast<std::int64_t>(stage_cost(HeavyStage::factorisation).per_unit) * faces;
   s.set_memory_budget({factorisation - MB, [] { return std::int64_t{0}; }});
   try {
     s.set_mesh({MeshSourceKind::primitive, "torus", faces, nullptr, {}});
@@ -120,7 +131,7 @@ TEST(MemoryBudget, ASceneRefusesAFactorisationOrASmoothestFieldAboveItsBudgetAnd
   EXPECT_EQ(s.params(), before) << "the scene is kept";
   // Room for the factorisation, not for the smoothest field's (a new mesh's field: the old
   // singularities are another mesh's vertices).
-  const std::int64_t smoothest = static_cast<std::int64_t>(bytes_per_unit(HeavyStage::smoothest)) * faces;
+  const std::int64_t smoothest = static_cast<std::int64_t>(stage_cost(HeavyStage::smoothest).per_unit) * faces;
   ASSERT_LT(factorisation + MB, smoothest) << "the test needs a smoothest field dearer than the factorisation";
   s.set_memory_budget({factorisation + MB, [] { return std::int64_t{0}; }});
   try {
@@ -141,7 +152,7 @@ TEST(MemoryBudget, ASceneRefusesARealizationAboveItsBudgetAndKeepsItsRealization
   Scene s;
   s.set_mesh({MeshSourceKind::primitive, "torus", 4000, nullptr, {}});
   const int faces = s.cover_base().num_faces();
-  const std::int64_t laplacian = static_cast<std::int64_t>(bytes_per_unit(HeavyStage::laplacian)) * 2 * faces;
+  const std::int64_t laplacian = static_cast<std::int64_t>(stage_cost(HeavyStage::laplacian).per_unit) * 2 * faces;
   s.set_memory_budget({laplacian - MB / 4, [] { return std::int64_t{0}; }});
   try {
     s.set_realization(RealizationMode::laplacian);
