@@ -7,7 +7,9 @@
 //   valgrind --tool=callgrind --collect-atstart=no --callgrind-out-file=/tmp/steps.%p
 //       build/native/bench/timings/step_counts 200000
 //   grep -H -e '^desc: Trigger' -e '^totals:' /tmp/steps.*   (one "totals" per step)
-// Usage: step_counts [faces=200000]
+// Usage: step_counts [faces=200000] [realization: colocated|stacked|laplacian|tubes [N=4]]
+//   (with a realization: then a prescribed N-field with one +-1 pair (tubes: the preset
+//   sphere-10 on a FACES-face sphere), the realization, and its measurement, each a job)
 #include <chrono>
 #include <cstdio>
 #include <cstdlib>
@@ -22,31 +24,66 @@
 #define CALLGRIND_DUMP_STATS_AT(x) (void)(x)
 #endif
 
+#include "core/common/enum_names.h"
+#include "core/scene/preset_scene.h"
 #include "core/scene/scene.h"
 
-int main(int argc, char** argv) {
-  using namespace bcs;
-  const int faces = argc > 1 ? std::atoi(argv[1]) : 200000;
-  Scene scene;
-  std::unique_ptr<SceneJob> job =
-      scene.make_job([&](Scene& s) { s.set_mesh({MeshSourceKind::primitive, "torus", faces, nullptr, {}}); });
+namespace {
+using namespace bcs;
+
+// Runs `job` one step at a time, printing each step (and, under callgrind, dumping it);
+// returns the longest step's wall time and name.
+std::pair<double, std::string> run_steps(Scene& scene, std::unique_ptr<SceneJob> job, int& numbered) {
   double longest = 0, total = 0;
   std::string longest_name;
-  for (int i = 1; job && !job->done(); ++i) {
+  const int first = numbered;
+  for (; job && !job->done(); ++numbered) {
     const std::string name = job->step_name();
     const auto t0 = std::chrono::steady_clock::now();
     CALLGRIND_START_INSTRUMENTATION;
     CALLGRIND_TOGGLE_COLLECT;
     job->step();
     CALLGRIND_TOGGLE_COLLECT;
-    const std::string trigger = std::to_string(i) + " " + name;
+    const std::string trigger = std::to_string(numbered) + " " + name;
     CALLGRIND_DUMP_STATS_AT(trigger.c_str());
     const double ms = std::chrono::duration<double, std::milli>(std::chrono::steady_clock::now() - t0).count();
-    std::printf("%4d %9.1f ms  %s\n", i, ms, name.c_str());
+    std::printf("%4d %9.1f ms  %s\n", numbered, ms, name.c_str());
     total += ms;
     if (ms > longest) longest = ms, longest_name = name;
   }
   if (job) scene.finish(*job);
-  std::printf("%d-face torus: %d steps, longest %.1f ms (%s), total %.0f ms\n", scene.mesh().input.num_faces(),
-              job ? job->steps_run() : 0, longest, longest_name.c_str(), total);
+  std::printf("  %d steps, longest %.1f ms (%s), total %.0f ms\n", numbered - first, longest, longest_name.c_str(), total);
+  return {longest, longest_name};
+}
+}  // namespace
+
+int main(int argc, char** argv) {
+  const int faces = argc > 1 ? std::atoi(argv[1]) : 200000;
+  const std::string mode = argc > 2 ? argv[2] : "";
+  const int N = argc > 3 ? std::atoi(argv[3]) : 4;
+  Scene scene;
+  int numbered = 1;
+  auto [longest, longest_name] = run_steps(
+      scene, scene.make_job([&](Scene& s) { s.set_mesh({MeshSourceKind::primitive, "torus", faces, nullptr, {}}); }), numbered);
+  std::printf("%d-face torus with its smoothest field\n", scene.mesh().input.num_faces());
+  if (!mode.empty()) {
+    // A realization of the cover of a +-1 pair at N (tubes: of the preset sphere-10 on a
+    // FACES-face sphere), then its measurement.
+    const RealizationMode m = parse_enum(kRealizationModeNames, mode, "the realization");
+    run_steps(scene, scene.make_job([&](Scene& s) {
+      SceneParams p = s.params();
+      if (m == RealizationMode::tubes) {  // the tubes need trivial holonomy: the preset's sphere
+        p = preset_scene_params("sphere-10", faces);
+        p.realization = RealizationMode::colocated;
+      } else {
+        p.N = N;
+        p.field_mode = FieldMode::prescribed;
+        p.singularities = {{0, 1}, {scene.mesh().input.num_vertices() / 2, -1}};
+      }
+      s.apply(p);
+    }), numbered);
+    run_steps(scene, scene.make_job([&](Scene& s) { s.set_realization(m); }), numbered);
+    run_steps(scene, scene.make_job([](Scene& s) { s.measure_realization(); }), numbered);
+    std::printf("%d-fold cover of %d faces, %s realization\n", scene.params().N, scene.cover_base().num_faces(), mode.c_str());
+  }
 }

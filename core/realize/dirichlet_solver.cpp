@@ -33,22 +33,30 @@ void require_anchored(const Eigen::SparseMatrix<double>& K, const std::vector<ch
                        " has no constrained vertex, so its position is not determined: constrain one of its vertices");
 }
 
+// K_UU and K_UC (as |U| x n) of K, written column by column into their compressed storage:
+// free_index grows with the vertex id, so each column's rows stay sorted (the matrices
+// setFromTriplets would make of their entries).
 Eigen::SparseMatrix<double> free_block(const Eigen::SparseMatrix<double>& K, const std::vector<int>& free_index, int nu,
                                        Eigen::SparseMatrix<double>& coupling) {
-  std::vector<Eigen::Triplet<double>> uu, uc;
-  for (int c = 0; c < K.outerSize(); ++c)
-    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it) {
-      const int r = free_index[it.row()];
-      if (r < 0) continue;
-      if (free_index[c] >= 0)
-        uu.emplace_back(r, free_index[c], it.value());
-      else
-        uc.emplace_back(r, c, it.value());
-    }
-  coupling.resize(nu, K.cols());
-  coupling.setFromTriplets(uc.begin(), uc.end());
+  const int n = static_cast<int>(K.cols());
+  Eigen::Index uu = 0, uc = 0;
+  for (int c = 0; c < n; ++c)
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it)
+      if (free_index[it.row()] >= 0) ++(free_index[c] >= 0 ? uu : uc);
   Eigen::SparseMatrix<double> A(nu, nu);
-  A.setFromTriplets(uu.begin(), uu.end());
+  coupling = Eigen::SparseMatrix<double>(nu, n);
+  A.resizeNonZeros(uu);
+  coupling.resizeNonZeros(uc);
+  uu = uc = 0;
+  for (int c = 0; c < n; ++c) {
+    const bool free_column = free_index[c] >= 0;
+    Eigen::SparseMatrix<double>& M = free_column ? A : coupling;
+    Eigen::Index& k = free_column ? uu : uc;
+    for (Eigen::SparseMatrix<double>::InnerIterator it(K, c); it; ++it)
+      if (const int r = free_index[it.row()]; r >= 0) M.innerIndexPtr()[k] = r, M.valuePtr()[k++] = it.value();
+    if (free_column) A.outerIndexPtr()[free_index[c] + 1] = static_cast<int>(uu);
+    coupling.outerIndexPtr()[c + 1] = static_cast<int>(uc);
+  }
   return A;
 }
 

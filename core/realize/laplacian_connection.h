@@ -18,6 +18,7 @@
 // held and the realization is the placement.
 #include <cstdint>
 #include <optional>
+#include <string>
 #include <vector>
 
 #include "core/realize/dirichlet_solver.h"
@@ -37,14 +38,21 @@ enum class ConnectionRole : std::uint8_t {
 class LaplacianConnection {
  public:
   // `base`: the cover base the cover was built on. Throws CoverError for a threshold that is
-  // negative or not finite, or one that leaves no vertex farther from the essential cut
-  // graph (it would hold nothing but the stitches: the message gives the largest distance).
+  // negative or not finite, and (in the constructor with Factorise::now, else in prepare())
+  // for one that leaves no vertex farther from the essential cut graph (it would hold
+  // nothing but the stitches: the message gives the largest distance). With
+  // Factorise::in_steps the constructor only checks the threshold, and `cover` and `base`
+  // must outlive the prepare() calls.
   LaplacianConnection(const BranchedCover& cover, const SurfaceMesh& base, double threshold_radii,
                       Factorise when = Factorise::now);
 
-  bool prepare(double budget_ms) { return solver_->prepare(budget_ms); }
-  double prepare_progress() const { return solver_->prepare_progress(); }
-  bool ready() const { return solver_->ready(); }
+  // The next parts of the set-up for about budget_ms (at least one: each vertex's layers,
+  // the distances and roles, the cover's Laplacian, its free block, then the factorisation
+  // in steps); true once ready.
+  bool prepare(double budget_ms);
+  double prepare_progress() const;
+  std::string prepare_step_name() const;  // "the cover's Laplacian", "factorising (40%)"
+  bool ready() const { return solver_ && solver_->ready(); }
 
   // Positions per cover vertex for this placement (N must be the cover's); held vertices
   // get their placed positions exactly. Throws InternalError before prepare() finished.
@@ -53,17 +61,26 @@ class LaplacianConnection {
   const std::vector<ConnectionRole>& roles() const { return roles_; }    // per cover vertex
   const std::vector<double>& cut_distance() const { return distance_; }  // per base vertex, absolute
   double threshold() const { return threshold_; }                        // absolute
-  int num_smoothed() const { return solver_->num_free(); }
+  int num_smoothed() const { return solver_ ? solver_->num_free() : 0; }
 
  private:
+  enum class Part { layers, roles, laplacian, solver, factorise };
+  void set_up(Part part);
+
+  const BranchedCover* cover_;  // until the solver is made
+  const SurfaceMesh* base_;
+  Part next_ = Part::layers;
   int N_ = 1;
+  double threshold_radii_ = 0;
   VertexLayers layers_;
   std::vector<int> base_vertex_;
   std::vector<Vec3> base_positions_;
   std::vector<ConnectionRole> roles_;
+  std::vector<char> held_;
   std::vector<double> distance_;
   double threshold_ = 0;
-  std::optional<DirichletSolver> solver_;  // set by the constructor, after the roles
+  Eigen::SparseMatrix<double> K_;          // until the solver has its free block
+  std::optional<DirichletSolver> solver_;  // made after the roles and K
 };
 
 // Construct, factorise and realize in one call.

@@ -46,23 +46,29 @@ Vec3 place_on_layer(const LayerPlacement& placement, int layer, const Vec3& base
 
 VertexLayers vertex_layers(const BranchedCover& cover) {
   const SurfaceMesh& m = cover.mesh;
-  // Each corner's (vertex, layer), sorted and made unique: the distinct layers per vertex.
-  std::vector<long long> keys(m.num_halfedges());
-  for (int h = 0; h < m.num_halfedges(); ++h)
-    keys[h] = static_cast<long long>(m.tail(h)) * cover.N + cover.layer(SurfaceMesh::face_of(h));
-  std::sort(keys.begin(), keys.end());
+  const int nv = m.num_vertices();
+  // Each vertex's corners' layers, bucketed by vertex, then sorted and counted per vertex (a
+  // vertex has few corners: linear, where one sort of all corners was not).
+  std::vector<int> start(nv + 1, 0);
+  for (int h = 0; h < m.num_halfedges(); ++h) ++start[m.tail(h) + 1];
+  for (int v = 0; v < nv; ++v) start[v + 1] += start[v];
+  std::vector<int> fill(start.begin(), start.end() - 1), layer(m.num_halfedges());
+  for (int h = 0; h < m.num_halfedges(); ++h) layer[fill[m.tail(h)]++] = cover.layer(SurfaceMesh::face_of(h));
   VertexLayers out;
-  out.first.assign(m.num_vertices() + 1, 0);
-  for (size_t i = 0; i < keys.size(); ++i) {
-    if (i > 0 && keys[i] == keys[i - 1]) {
-      ++out.corners.back();
-      continue;
+  out.first.assign(nv + 1, 0);
+  for (int v = 0; v < nv; ++v) {
+    const auto begin = layer.begin() + start[v], end = layer.begin() + start[v + 1];
+    std::sort(begin, end);
+    for (auto it = begin; it != end; ++it) {
+      if (it != begin && *it == *(it - 1)) {
+        ++out.corners.back();
+        continue;
+      }
+      out.layers.push_back(*it);
+      out.corners.push_back(1);
     }
-    ++out.first[keys[i] / cover.N + 1];
-    out.layers.push_back(static_cast<int>(keys[i] % cover.N));
-    out.corners.push_back(1);
+    out.first[v + 1] = static_cast<int>(out.layers.size());
   }
-  for (int v = 0; v < m.num_vertices(); ++v) out.first[v + 1] += out.first[v];
   return out;
 }
 

@@ -143,10 +143,10 @@ void RealizationBuild::step() {
         step_ = Step::place;
       }
       break;
-    case Step::connect:
+    case Step::connect:  // the connection keeps references to the cover, which in_ holds
       connection_ = std::make_shared<LaplacianConnection>(in_.cover->cover, in_.cover->safe.mesh, p.threshold, Factorise::in_steps);
       step_ = Step::connect_factorise;
-      break;
+      [[fallthrough]];
     case Step::connect_factorise:
       if (connection_->prepare(kStepBudgetMs)) {
         out_->connection = connection_;
@@ -307,8 +307,8 @@ std::string RealizationBuild::step_name() const {
     case Step::tube_verify_lifted: return "tubes: verifying the refined cover: lifted indices";
     case Step::tube_start: return "tubes: charting the docking stations and tubes";
     case Step::tube_route: return "tubes: routing round what they cross (round " + std::to_string(tubes_->routing_rounds + 1) + ")";
-    case Step::connect: return "Laplacian connection: distances to the essential cut graph";
-    case Step::connect_factorise: return "Laplacian connection: factorising" + percent(connection_->prepare_progress());
+    case Step::connect: return "Laplacian connection: each vertex's layers";
+    case Step::connect_factorise: return "Laplacian connection: " + connection_->prepare_step_name();
     case Step::place: return "placing the layers";
     case Step::deform_setup: return "deformation: handle weights";
     case Step::deform_factorise: return "deformation: factorising" + percent(deformation_->prepare_progress());
@@ -354,20 +354,25 @@ void RealizationMeasure::step() {
     case Step::lifted: {
       RealizationCheck& r = *out_->check;
       try {
-        const std::optional<SurfaceMesh> moved = out_->at_cover_positions() ? std::nullopt : std::optional(out_->mesh());
-        const SurfaceMesh& realized = moved ? *moved : c.cover.mesh;
-        const std::vector<int> index = realized_lifted_indices(c.cover, c.safe.mesh, c.safe.field, realized);
+        if (!lifted_) {
+          if (!out_->at_cover_positions()) moved_.emplace(out_->mesh());
+          lifted_ = std::make_unique<SteppedLiftedIndices>(c.cover, c.safe.mesh, c.safe.field, moved_ ? *moved_ : c.cover.mesh);
+        }
+        if (!lifted_->step(kStepBudgetMs)) break;
+        const std::vector<int>& index = lifted_->indices();
         std::vector<int> k(c.safe.mesh.num_vertices(), 0);
         for (const Ramification& ram : c.cover.ramification) k[ram.base_vertex] = ram.k;
         const int N = c.cover.N;
-        for (int v = 0; v < realized.num_vertices(); ++v) {
+        for (size_t v = 0; v < index.size(); ++v) {
           const int kv = k[c.cover.base_vertex[v]];
           r.wrong_lifted_indices += index[v] != (kv - N) / std::gcd(kv, N) + 1;
         }
-        r.lifts_checked = realized.num_vertices();
+        r.lifts_checked = static_cast<int>(index.size());
       } catch (const MeshError& e) {  // a degenerate realized face has no tangent plane
         r.report.failures.push_back(std::string("lifted indices not measured: ") + e.what());
       }
+      lifted_.reset();
+      moved_.reset();
       step_ = Step::count;
       break;
     }
@@ -386,7 +391,7 @@ void RealizationMeasure::step() {
 std::string RealizationMeasure::step_name() const {
   switch (step_) {
     case Step::structure: return "measuring the realization: closed, manifold, genus";
-    case Step::lifted: return "measuring the realization: lifted indices";
+    case Step::lifted: return std::string("measuring the realization: lifted indices, ") + (lifted_ ? lifted_->next_part() : "the frames");
     case Step::count:
       return "counting self-intersections" + (count_ ? " (" + std::to_string(count_->count()) + " so far)" : std::string());
     case Step::done: return "done";

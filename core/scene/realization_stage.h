@@ -27,6 +27,7 @@
 #include "core/cover/verified_cover.h"
 #include "core/realize/deformation.h"
 #include "core/realize/laplacian_connection.h"
+#include "core/realize/realized_field.h"
 #include "core/realize/self_intersections.h"
 #include "core/realize/tube_realization.h"
 #include "core/scene/scene_params.h"
@@ -155,6 +156,8 @@ class RealizationMeasure {
   static constexpr double kStepBudgetMs = 30;
   std::shared_ptr<RealizationStage> out_;
   std::vector<int> base_face_, direction_;
+  std::optional<SurfaceMesh> moved_;              // the realized mesh, while its indices are measured
+  std::unique_ptr<SteppedLiftedIndices> lifted_;  // in parts, a step each
   std::unique_ptr<SelfIntersectionCount> count_;
   Step step_ = Step::structure;
 };

@@ -1,10 +1,13 @@
 #include <gtest/gtest.h>
 
 #include <cmath>
+#include <string>
+#include <vector>
 
 #include "core/common/error.h"
 #include "core/realize/cotan_laplacian.h"
 #include "core/realize/laplacian_connection.h"
+#include "core/realize/realized_field.h"
 #include "tests/core/realize_test_support.h"
 
 using namespace bcs;
@@ -74,9 +77,15 @@ TEST(RealizeConnection, NewTransformsAreOnlyANewRightHandSide) {
   LaplacianConnection stepped(c.cover, c.safe.mesh, 0.4, Factorise::in_steps);
   EXPECT_FALSE(stepped.ready());
   EXPECT_THROW(stepped.realize(layer_placement(c.safe.mesh, 3, {})), InternalError);
-  int steps = 0;
-  while (!stepped.prepare(0.0)) ++steps;
-  EXPECT_GT(steps, 0);
+  // Each part of the set-up is a step of its own, then the factorisation's steps.
+  std::vector<std::string> parts;
+  do parts.push_back(stepped.prepare_step_name());
+  while (!stepped.prepare(0.0));
+  ASSERT_GT(parts.size(), 5u);
+  EXPECT_EQ(std::vector<std::string>(parts.begin(), parts.begin() + 4),
+            (std::vector<std::string>{"each vertex's layers", "distances to the essential cut graph", "the cover's Laplacian",
+                                      "the free vertices' block"}));
+  EXPECT_EQ(parts[4].rfind("factorising (", 0), 0u) << parts[4];
   // realize() is const: the factorisation made once serves every placement, and gives what
   // a connection built for that placement gives.
   const LaplacianConnection& once = stepped;
@@ -106,4 +115,21 @@ TEST(RealizeConnection, WithoutStitchesTheRealizationIsThePlacement) {
   EXPECT_EQ(lc.num_smoothed(), 0);
   const LayerPlacement p = layer_placement(c.safe.mesh, 3, kTurned);
   EXPECT_EQ(lc.realize(p).positions, placed_positions(c.cover, c.safe.mesh, p));
+}
+
+TEST(RealizeConnection, LiftedIndicesInPartsAreTheIndicesAtOnce) {
+  const Scene s = bcs_test::realize_scene("torus", 1200, 3, {{10, 1}, {300, -1}});
+  const VerifiedCover& c = s.cover();
+  SurfaceMesh realized = c.cover.mesh;
+  realized.positions() = laplacian_realization(c.cover, c.safe.mesh, layer_placement(c.safe.mesh, 3, kTurned, 2.0)).positions;
+  SteppedLiftedIndices stepped(c.cover, c.safe.mesh, c.safe.field, realized);
+  std::vector<std::string> parts;
+  do parts.push_back(stepped.next_part());
+  while (!stepped.step(0.0));
+  EXPECT_EQ(parts, (std::vector<std::string>{"the frames", "the lifted field", "the transport", "the angle defects", "the matching"}));
+  EXPECT_TRUE(stepped.step(0.0)) << "done stays done";
+  EXPECT_EQ(stepped.indices(), realized_lifted_indices(c.cover, c.safe.mesh, c.safe.field, realized));
+  bool ramified = false;  // the pair's lifts: (1 - 3) / 1 + 1 = -1 and (-1 - 3) / 1 + 1 = -3
+  for (int v = 0; v < realized.num_vertices(); ++v) ramified = ramified || stepped.indices()[v] < 0;
+  EXPECT_TRUE(ramified);
 }

@@ -1,6 +1,10 @@
 #include <gtest/gtest.h>
 
+#include <algorithm>
+#include <cstring>
+#include <map>
 #include <random>
+#include <utility>
 
 #include "core/common/error.h"
 #include "core/cover/cover_layout.h"
@@ -72,6 +76,54 @@ TEST(RealizeLaplacian, CoverWeightsAreTheBasesOnAColocatedCover) {
   placed.positions() = placed_positions(c.cover, c.safe.mesh, layer_placement(c.safe.mesh, 3, {{{0, 0, 0}, {0, 40, 0}, 1}}));
   EXPECT_EQ(cover_cotan_laplacian(c.cover, c.safe.mesh).nonZeros(), own.nonZeros());
   EXPECT_GT((cotan_laplacian(placed) - own).norm(), 1e-3 * own.norm());  // the stitches are stretched
+}
+
+// K as the triplets (a, b, -w), (b, a, -w) per halfedge a -> b and the diagonal give it
+// through Eigen's setFromTriplets: what cotan_laplacian builds directly, bit for bit.
+Eigen::SparseMatrix<double> triplet_laplacian(const SurfaceMesh& m, const std::vector<double>& cot) {
+  std::vector<Eigen::Triplet<double>> t;
+  std::vector<double> diagonal(m.num_vertices(), 0.0);
+  for (int h = 0; h < m.num_halfedges(); ++h) {
+    const int a = m.tail(h), b = m.head(h);
+    const double w = 0.5 * cot[h];
+    t.emplace_back(a, b, -w);
+    t.emplace_back(b, a, -w);
+    diagonal[a] += w;
+    diagonal[b] += w;
+  }
+  for (int v = 0; v < m.num_vertices(); ++v) t.emplace_back(v, v, diagonal[v]);
+  Eigen::SparseMatrix<double> K(m.num_vertices(), m.num_vertices());
+  K.setFromTriplets(t.begin(), t.end());
+  return K;
+}
+
+void expect_same_bits(const Eigen::SparseMatrix<double>& a, const Eigen::SparseMatrix<double>& b) {
+  ASSERT_TRUE(a.isCompressed() && b.isCompressed());
+  ASSERT_EQ(a.rows(), b.rows());
+  ASSERT_EQ(a.nonZeros(), b.nonZeros());
+  for (Eigen::Index c = 0; c <= a.outerSize(); ++c) ASSERT_EQ(a.outerIndexPtr()[c], b.outerIndexPtr()[c]) << c;
+  for (Eigen::Index i = 0; i < a.nonZeros(); ++i) {
+    ASSERT_EQ(a.innerIndexPtr()[i], b.innerIndexPtr()[i]) << i;
+    ASSERT_EQ(std::memcmp(&a.valuePtr()[i], &b.valuePtr()[i], sizeof(double)), 0) << i;
+  }
+}
+
+TEST(RealizeLaplacian, IsBitForBitTheMatrixOfItsTriplets) {
+  const SurfaceMesh grid = jittered_grid(6, 3);  // open
+  expect_same_bits(cotan_laplacian(grid), triplet_laplacian(grid, halfedge_cotangents(grid)));
+  const Scene s = bcs_test::realize_scene("torus", 800, 3, {{0, 1}, {200, -1}});  // stitched, closed
+  const BranchedCover& c = s.cover().cover;
+  std::vector<double> cot(c.mesh.num_halfedges());
+  const std::vector<double> base_cot = halfedge_cotangents(s.cover().safe.mesh);
+  for (int h = 0; h < c.mesh.num_halfedges(); ++h) cot[h] = base_cot[3 * c.base_face(h / 3) + h % 3];
+  expect_same_bits(cover_cotan_laplacian(c, s.cover().safe.mesh), triplet_laplacian(c.mesh, cot));
+  // Vertices 0 and 1 joined by two edges (faces 0 | 1 and 2 | 3 glued): the entry is a sum.
+  const SurfaceMesh two_edges = SurfaceMesh::from_gluing(
+      {{0, 0, 0}, {1, 0, 0}, {0.4, 1, 0}, {0.6, -1, 0}, {0.5, 0.3, 1}, {0.5, -0.2, -1}},
+      {{0, 1, 2}, {1, 0, 3}, {0, 1, 4}, {1, 0, 5}}, {3, -1, -1, 0, -1, -1, 9, -1, -1, 6, -1, -1});
+  const Eigen::SparseMatrix<double> K = cotan_laplacian(two_edges);
+  expect_same_bits(K, triplet_laplacian(two_edges, halfedge_cotangents(two_edges)));
+  EXPECT_EQ(K.col(1).nonZeros(), 6) << "rows 0 (once, summed), 1 to 5";
 }
 
 TEST(RealizeLaplacian, DegenerateFaceIsRefused) {
@@ -147,6 +199,23 @@ TEST(RealizeDirichlet, PartWithoutConstraintIsRefused) {
   const DirichletSolver none(cotan_laplacian(m), all);
   EXPECT_TRUE(none.ready());
   EXPECT_EQ(none.solve(m.positions()), m.positions());
+}
+
+TEST(RealizePlacement, VertexLayersAreEachVertexsDistinctLayersInOrderWithTheirCorners) {
+  const Scene s = bcs_test::realize_scene("torus", 800, 3, {{10, 1}, {200, -1}});
+  const BranchedCover& c = s.cover().cover;
+  const VertexLayers L = vertex_layers(c);
+  ASSERT_EQ(static_cast<int>(L.first.size()), c.mesh.num_vertices() + 1);
+  std::vector<std::map<int, int>> want(c.mesh.num_vertices());  // layer -> corners
+  for (int h = 0; h < c.mesh.num_halfedges(); ++h) ++want[c.mesh.tail(h)][c.layer(h / 3)];
+  for (int v = 0; v < c.mesh.num_vertices(); ++v) {
+    ASSERT_EQ(L.count(v), static_cast<int>(want[v].size())) << v;
+    int i = L.first[v];
+    for (const auto& [layer, corners] : want[v]) {
+      EXPECT_EQ(L.layers[i], layer) << v;
+      EXPECT_EQ(L.corners[i++], corners) << v;
+    }
+  }
 }
 
 TEST(RealizePlacement, LayersSpreadAboutTheCentreAsStackedDoes) {

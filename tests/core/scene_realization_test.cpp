@@ -369,8 +369,24 @@ TEST(SceneRealization, MeasuringIsAJobOfItsOwnInSteps) {
   EXPECT_TRUE(s.realization().measured());
   EXPECT_FALSE(s.can_undo());  // no undo step
   EXPECT_EQ(names.front(), "measuring the realization: closed, manifold, genus");
-  EXPECT_NE(std::find(names.begin(), names.end(), "counting self-intersections"), names.end());
+  // The lifted indices in parts (core/realize/realized_field.h; how many share a step
+  // depends on the time they take), in order from the first, then the count.
+  const std::vector<std::string> parts = {"the frames", "the lifted field", "the transport", "the angle defects", "the matching"};
+  size_t i = 1, part = 0;
+  for (; i < names.size() && names[i].rfind("measuring the realization: lifted indices, ", 0) == 0; ++i) {
+    const std::string name = names[i].substr(43);
+    while (part < parts.size() && parts[part] != name) ++part;
+    EXPECT_LT(part, parts.size()) << names[i] << " is not a part, or out of order";
+    EXPECT_TRUE(i > 1 || name == parts[0]) << names[i];
+  }
+  EXPECT_GT(i, 1u);
+  ASSERT_LT(i, names.size());
+  EXPECT_EQ(names[i], "counting self-intersections");
+  const RealizationCheck& check = *s.realization().check;
+  EXPECT_EQ(check.lifts_checked, s.realization().cover->cover.mesh.num_vertices());  // the tubes' refined cover
+  EXPECT_EQ(check.wrong_lifted_indices, 0);
   EXPECT_EQ(s.make_job([](Scene& sc) { sc.measure_realization(); }), nullptr);  // measured already
+
 
   // Building tubes in a job runs the tube base, its verification and the routing as steps.
   Scene t;
