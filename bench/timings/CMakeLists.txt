@@ -4,6 +4,7 @@
 # build/wasm/bench/timings/pipeline_timings.js` vs `build/native/bench/timings/pipeline_timings`.
 # `realization_counts` prints the self-intersection counts of every preset's realizations.
 # `step_counts` (native only: callgrind) prints a staged edit's steps, one callgrind dump each.
+# `ordering_fill` (native only) compares SteppedLDLT's stepped ordering with plain AMD.
 foreach(program pipeline_timings realization_counts)
   add_executable(${program} ${program}.cpp)
   target_link_libraries(${program} PRIVATE bcs_core bcs_test_data)
@@ -21,4 +22,6 @@ if(EMSCRIPTEN)
 else()
   add_executable(step_counts step_counts.cpp)
   target_link_libraries(step_counts PRIVATE bcs_core)
+  add_executable(ordering_fill ordering_fill.cpp)
+  target_link_libraries(ordering_fill PRIVATE bcs_core bcs_test_data)
 endif()

@@ -14,6 +14,10 @@ namespace bcs {
 
 namespace {
 constexpr long long kEntriesBetweenClockReads = 2048;
+// An analysis unit: entries of A read or steps up the elimination tree (about 10-30 us), and
+// entries of L allocated and first touched (about 0.2 ms).
+constexpr long long kEntriesPerAnalysisUnit = 8192;
+constexpr long long kEntriesPerAllocationUnit = 1 << 16;
 
 // acc -= a * b, and acc -= conj(a) * b, written out: std::complex's operator* carries the C99
 // infinity/NaN recovery (a test and a branch per product), which finite factors never need
@@ -29,7 +33,8 @@ inline void sub_conj_product(std::complex<double>& acc, const std::complex<doubl
 }  // namespace
 
 template <class Scalar>
-SteppedLDLT<Scalar>::SteppedLDLT(Matrix A) : A_(std::move(A)), n_(static_cast<int>(A_.rows())) {
+SteppedLDLT<Scalar>::SteppedLDLT(Matrix A, OrderingOptions ordering)
+    : A_(std::move(A)), n_(static_cast<int>(A_.rows())), ordering_options_(ordering) {
   if (A_.rows() != A_.cols()) throw InternalError("SteppedLDLT needs a square matrix");
 }
 
@@ -47,6 +52,8 @@ void SteppedLDLT<Scalar>::refactorise(const Matrix& A) {
     if (A.rows() != n_ || A.cols() != n_) throw InternalError("SteppedLDLT::refactorise: a matrix of another size");
     A_ = A;
     ordered_ = false;  // ordered for the old pattern
+    ordering_.reset();
+    permuted_ = Matrix();
     factorise();
     return;
   }
@@ -67,26 +74,96 @@ void SteppedLDLT<Scalar>::refactorise(const Matrix& A) {
 template <class Scalar>
 void SteppedLDLT<Scalar>::order() {
   // Fill-reducing ordering on the full pattern.
-  Eigen::AMDOrdering<int> amd;
-  amd(A_, Pinv_);
+  if (n_ <= ordering_options_.dissect_above) {
+    Eigen::AMDOrdering<int> amd;
+    amd(A_, Pinv_);
+  } else if (!ordering_) {  // a unit: the graph (a 200k-face Laplacian: about 5 ms)
+    ordering_ = std::make_unique<SteppedOrdering>(A_, ordering_options_);
+    return;
+  } else {
+    if (!ordering_->step(0.0)) return;  // one unit
+    Pinv_ = ordering_->order();
+    ordering_.reset();
+  }
   P_ = Pinv_.inverse();
   ordered_ = true;
+  start_analysis();
 }
 
 template <class Scalar>
-void SteppedLDLT<Scalar>::analyse() {
-  // C = P A P^T with its upper part stored.
-  A_ = permuted_upper(A_);
-  // Elimination tree and the number of entries in each column of L.
+void SteppedLDLT<Scalar>::start_analysis() {
+  stage_ = Stage::permute_count;
+  cursor_ = 0;
+  next_.assign(n_, 0);
+}
+
+// P A P^T with its upper part stored, entry for entry what Eigen's permute_symm_to_symm
+// (permuted_upper) builds: refactorise() compares the two patterns, and the factor's rounding
+// depends on the order of each column's entries. First the entries per column of the result.
+template <class Scalar>
+void SteppedLDLT<Scalar>::permute_count() {
+  const int* perm = P_.indices().data();
+  long long work = 0;
+  for (; cursor_ < n_ && work < kEntriesPerAnalysisUnit; ++cursor_) {
+    const int j = cursor_, jp = perm[j];
+    for (typename Matrix::InnerIterator it(A_, j); it; ++it, ++work) {
+      const int i = static_cast<int>(it.index());
+      if (i < j) continue;  // the lower part is read
+      ++next_[std::max(perm[i], jp)];
+    }
+  }
+  if (cursor_ < n_) return;
+  permuted_ = Matrix(n_, n_);
+  int* outer = permuted_.outerIndexPtr();
+  outer[0] = 0;
+  for (int j = 0; j < n_; ++j) outer[j + 1] = outer[j] + next_[j];
+  permuted_.resizeNonZeros(outer[n_]);
+  for (int j = 0; j < n_; ++j) next_[j] = outer[j];
+  stage_ = Stage::permute_fill;
+  cursor_ = 0;
+}
+
+template <class Scalar>
+void SteppedLDLT<Scalar>::permute_fill() {
+  const int* perm = P_.indices().data();
+  int* inner = permuted_.innerIndexPtr();
+  Scalar* value = permuted_.valuePtr();
+  long long work = 0;
+  for (; cursor_ < n_ && work < kEntriesPerAnalysisUnit; ++cursor_) {
+    const int j = cursor_, jp = perm[j];
+    for (typename Matrix::InnerIterator it(A_, j); it; ++it, ++work) {
+      const int i = static_cast<int>(it.index());
+      if (i < j) continue;
+      const int ip = perm[i];
+      const int k = next_[std::max(ip, jp)]++;
+      inner[k] = std::min(ip, jp);
+      value[k] = ip > jp ? Eigen::numext::conj(it.value()) : it.value();  // A(j, i) = conj(A(i, j))
+    }
+  }
+  if (cursor_ < n_) return;
+  A_ = std::move(permuted_);
+  permuted_ = Matrix();
+  std::vector<int>().swap(next_);
   parent_.assign(n_, -1);
   Lnz_.assign(n_, 0);
   flag_.assign(n_, -1);
   row_work_.assign(n_ + 1, 0);
-  for (int k = 0; k < n_; ++k) {
+  stage_ = Stage::count_columns;
+  cursor_ = 0;
+}
+
+// The elimination tree and the number of entries in each column of L, rows k of L in order:
+// the walks up the tree from row k's entries are the work counted.
+template <class Scalar>
+void SteppedLDLT<Scalar>::count_columns() {
+  long long work = 0;
+  for (; cursor_ < n_ && work < kEntriesPerAnalysisUnit; ++cursor_) {
+    const int k = cursor_;
     flag_[k] = k;
     row_work_[k + 1] = row_work_[k] + 1;
     for (typename Matrix::InnerIterator it(A_, k); it; ++it) {
       int i = static_cast<int>(it.row());
+      ++work;
       if (i >= k) continue;
       for (; flag_[i] != k; i = parent_[i]) {
         if (parent_[i] == -1) parent_[i] = k;
@@ -95,17 +172,52 @@ void SteppedLDLT<Scalar>::analyse() {
         flag_[i] = k;
       }
     }
+    work += row_work_[k + 1] - row_work_[k];
   }
+  if (cursor_ < n_) return;
   Lp_.assign(n_ + 1, 0);
   for (int k = 0; k < n_; ++k) Lp_[k + 1] = Lp_[k] + Lnz_[k];
-  Li_.assign(Lp_[n_], 0);
-  Lx_.assign(Lp_[n_], Scalar(0));
+  std::vector<int>().swap(Li_);
+  std::vector<Scalar>().swap(Lx_);
+  Li_.reserve(Lp_[n_]);
+  Lx_.reserve(Lp_[n_]);
+  stage_ = Stage::allocate;
+  cursor_ = 0;
+}
+
+template <class Scalar>
+void SteppedLDLT<Scalar>::allocate() {
+  const std::size_t total = static_cast<std::size_t>(Lp_[n_]);
+  const std::size_t size = std::min(total, Lx_.size() + static_cast<std::size_t>(kEntriesPerAllocationUnit));
+  Li_.resize(size, 0);  // within the capacity reserved: no reallocation
+  Lx_.resize(size, Scalar(0));
+  if (size < total) return;
   D_.assign(n_, 0.0);
   Y_.assign(n_, Scalar(0));
   pattern_.assign(n_, 0);
   std::fill(Lnz_.begin(), Lnz_.end(), 0);
   std::fill(flag_.begin(), flag_.end(), -1);
   analysed_ = true;
+}
+
+template <class Scalar>
+void SteppedLDLT<Scalar>::analyse_unit() {
+  switch (stage_) {
+    case Stage::permute_count: permute_count(); break;
+    case Stage::permute_fill: permute_fill(); break;
+    case Stage::count_columns: count_columns(); break;
+    case Stage::allocate: allocate(); break;
+  }
+}
+
+template <class Scalar>
+double SteppedLDLT<Scalar>::analysis_progress() const {
+  if (analysed_) return 1.0;
+  if (!ordered_) return 0.0;
+  const double share = stage_ == Stage::allocate
+                           ? static_cast<double>(Lx_.size()) / static_cast<double>(std::max(Lp_[n_], 1))
+                           : static_cast<double>(cursor_) / static_cast<double>(std::max(n_, 1));
+  return (static_cast<int>(stage_) + share) / 4.0;
 }
 
 template <class Scalar>
@@ -152,19 +264,24 @@ void SteppedLDLT<Scalar>::factorise_row(int k) {
 
 template <class Scalar>
 double SteppedLDLT<Scalar>::progress() const {
-  if (!analysed_) return 0.0;
+  if (!analysed_) {
+    const double ordering = ordered_ ? 1.0 : ordering_ ? ordering_->progress() : 0.0;
+    return 0.05 * ordering + 0.05 * analysis_progress();
+  }
   return 0.1 + 0.9 * static_cast<double>(row_work_[row_]) / static_cast<double>(std::max<long long>(row_work_[n_], 1));
 }
 
 template <class Scalar>
 bool SteppedLDLT<Scalar>::step(double budget_ms) {
   const auto t0 = std::chrono::steady_clock::now();
-  if (!ordered_) {  // a unit of its own: half the analysis (a 200k-face Laplacian: 190 M instructions)
-    order();
+  if (!ordered_) {
+    do order();
+    while (!ordered_ && ms_since(t0) < budget_ms);
     if (ms_since(t0) >= budget_ms && n_ > 0) return false;
   }
   if (!analysed_) {
-    analyse();
+    do analyse_unit();
+    while (!analysed_ && !(ms_since(t0) >= budget_ms && n_ > 0));
     if (ms_since(t0) >= budget_ms && n_ > 0) return false;
   }
   // The clock is read after every few thousand entries of L: late rows (the separators) are

@@ -12,10 +12,13 @@
 // was not positive definite: a bug in the caller's assembly, or a singular system).
 #include <complex>
 #include <limits>
+#include <memory>
 #include <vector>
 
 #include <Eigen/Dense>
 #include <Eigen/Sparse>
+
+#include "core/linalg/stepped_ordering.h"
 
 namespace bcs {
 
@@ -28,12 +31,18 @@ class SteppedLDLT {
   using Matrix = Eigen::SparseMatrix<Scalar>;
   using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
-  explicit SteppedLDLT(Matrix A);
-  // Runs the next part of the work for about budget_ms (at least one unit: the ordering, the
-  // symbolic analysis, then rows of L in blocks). Returns true once factorised.
+  // `ordering`: above its dissect_above unknowns the ordering is a SteppedOrdering, in units
+  // of about 20 ms at most natively; at or below, one call of Eigen's AMD.
+  explicit SteppedLDLT(Matrix A, OrderingOptions ordering = {});
+  // Runs the next part of the work for about budget_ms, at least one unit. The units, each a
+  // few thousand entries' work: the ordering, then the symbolic analysis (P A P^T by blocks of
+  // columns, counted then filled; the elimination tree and column counts by blocks of rows;
+  // L's arrays by blocks), then rows of L in blocks. Returns true once factorised. Neither the
+  // factor nor any solve depends on the budgets.
   bool step(double budget_ms);
   bool done() const { return row_ == n_ && analysed_; }
-  // Share of the work done, the analysis counted as a tenth; rows weighted by their entries.
+  // Share of the work done: the ordering and the analysis a twentieth each (by their units'
+  // shares), rows weighted by their entries. Never decreases.
   double progress() const;
   void factorise() { step(std::numeric_limits<double>::infinity()); }
   // Factorises `A` at once, reusing the ordering and symbolic analysis when it has the
@@ -46,8 +55,14 @@ class SteppedLDLT {
   long long nonzeros() const { return analysed_ ? static_cast<long long>(Lp_[n_]) : 0; }
 
  private:
-  void order();    // the fill-reducing ordering P
-  void analyse();  // P A P^T, the elimination tree and column counts
+  void order();          // a unit of the fill-reducing ordering P; sets ordered_ after the last
+  void analyse_unit();   // the next unit of the analysis; sets analysed_ after the last
+  void start_analysis();
+  void permute_count();  // P A P^T (as permuted_upper's) in two passes over blocks of A's columns
+  void permute_fill();
+  void count_columns();  // the elimination tree and column counts, a block of rows of L
+  void allocate();       // L's arrays, a block at a time (their first touch is most of the cost)
+  double analysis_progress() const;
   Matrix permuted_upper(const Matrix& A) const;  // P A P^T, upper part (A's lower part read)
   // The two triangular passes on `width` right-hand sides stored row by row (Width > 0: fixed).
   template <int Width>
@@ -57,6 +72,15 @@ class SteppedLDLT {
   Matrix A_;  // the input, then (after analyse) P A P^T, upper part used
   int n_ = 0, row_ = 0;
   bool ordered_ = false, analysed_ = false;
+  OrderingOptions ordering_options_;
+  std::unique_ptr<SteppedOrdering> ordering_;  // a large matrix's ordering while it is computed
+  // The analysis in units: its stage, how far into it (columns, rows or entries), and P A P^T
+  // while it is built.
+  enum class Stage { permute_count, permute_fill, count_columns, allocate };
+  Stage stage_ = Stage::permute_count;
+  int cursor_ = 0;
+  Matrix permuted_;
+  std::vector<int> next_;  // where each column of permuted_ is filled next
   Eigen::PermutationMatrix<Eigen::Dynamic, Eigen::Dynamic, int> P_, Pinv_;
   std::vector<int> parent_, Lp_, Li_, Lnz_, flag_, pattern_;
   std::vector<long long> row_work_;  // prefix sums of the entries per row of L (+1 for D)

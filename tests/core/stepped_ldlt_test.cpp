@@ -6,37 +6,14 @@
 #include <Eigen/SparseCholesky>
 
 #include "core/common/error.h"
-#include "core/field/face_frames.h"
-#include "core/field/transport.h"
 #include "core/linalg/stepped_ldlt.h"
-#include "core/mesh/primitives.h"
+#include "tests/core/torus_laplacians.h"
 
 using namespace bcs;
-using C = std::complex<double>;
 
-namespace {
-// The face connection Laplacian of a torus (Hermitian positive definite with the shift).
-Eigen::SparseMatrix<C> connection_laplacian(int faces, int N) {
-  const SurfaceMesh m = SurfaceMesh::from_soup(make_primitive("torus", faces));
-  const std::vector<double> tr = edge_transport(m, face_frames(m));
-  std::vector<Eigen::Triplet<C>> t;
-  std::vector<double> diag(m.num_faces(), 0.0);
-  for (int e = 0; e < m.num_edges(); ++e) {
-    const int h = m.edge_halfedge(e), f = SurfaceMesh::face_of(h), g = SurfaceMesh::face_of(m.twin(h));
-    const C rho = std::polar(1.0, N * tr[e]);
-    diag[f] += 1, diag[g] += 1;
-    t.emplace_back(g, f, -rho);
-    t.emplace_back(f, g, -std::conj(rho));
-  }
-  for (int f = 0; f < m.num_faces(); ++f) t.emplace_back(f, f, C(diag[f] + 1e-6, 0));
-  Eigen::SparseMatrix<C> A(m.num_faces(), m.num_faces());
-  A.setFromTriplets(t.begin(), t.end());
-  return A;
-}
-}  // namespace
 
 TEST(SteppedLDLT, ComplexSolvesMatchEigenWhateverTheSteps) {
-  const Eigen::SparseMatrix<C> A = connection_laplacian(2000, 4);
+  const Eigen::SparseMatrix<C> A = connection_laplacian(20000, 4);
   Eigen::MatrixXcd b = Eigen::MatrixXcd::Random(A.rows(), 3);
   Eigen::SimplicialLDLT<Eigen::SparseMatrix<C>> ref(A);
   const Eigen::MatrixXcd want = ref.solve(b);
@@ -49,15 +26,25 @@ TEST(SteppedLDLT, ComplexSolvesMatchEigenWhateverTheSteps) {
 
   SteppedLDLT<C> stepped(A);
   EXPECT_THROW(stepped.solve(b), InternalError);
-  // The ordering and the symbolic analysis are a step each (a page shows progress between).
+  // The smallest steps run one unit each: the ordering, then the analysis in several units
+  // (P A P^T, the elimination tree and column counts, L's arrays), then blocks of rows. A page
+  // shows progress between them.
   EXPECT_FALSE(stepped.step(0.0));
   EXPECT_EQ(stepped.nonzeros(), 0);  // ordered, not analysed
-  EXPECT_FALSE(stepped.step(0.0));
+  EXPECT_DOUBLE_EQ(stepped.progress(), 0.05);
+  int analysis_units = 0;
+  double last = stepped.progress();
+  while (stepped.nonzeros() == 0) {
+    EXPECT_FALSE(stepped.step(0.0));
+    EXPECT_GE(stepped.progress(), last);
+    last = stepped.progress();
+    ++analysis_units;
+  }
+  EXPECT_GE(analysis_units, 8);  // its stages take several units each at this size
   EXPECT_EQ(stepped.nonzeros(), whole.nonzeros());
   EXPECT_DOUBLE_EQ(stepped.progress(), 0.1);  // analysed, no row of L yet
   int steps = 0;
-  double last = -1;
-  while (!stepped.step(0.0)) {  // the smallest steps: one block of rows each
+  while (!stepped.step(0.0)) {  // one block of rows each
     EXPECT_GE(stepped.progress(), last);
     last = stepped.progress();
     ++steps;
@@ -65,6 +52,10 @@ TEST(SteppedLDLT, ComplexSolvesMatchEigenWhateverTheSteps) {
   EXPECT_GT(steps, 3);
   EXPECT_EQ(stepped.solve(b), got);  // bit for bit: the split does not change the arithmetic
   EXPECT_EQ(stepped.nonzeros(), whole.nonzeros());
+  // The stepped P A P^T is Eigen's, entry for entry: refactorise() builds Eigen's and refuses
+  // another pattern, and the same values in the same places give the same factor.
+  stepped.refactorise(A);
+  EXPECT_EQ(stepped.solve(b), got);
 }
 
 TEST(SteppedLDLT, RealSolveAndARefusedIndefiniteMatrix) {
