@@ -8,7 +8,7 @@
 // right-hand sides each). Natively only. Times are the thread's CPU time, which a loaded
 // machine disturbs less than wall time (still quote the load with them).
 // The factorisation and solve times are the least of three runs.
-// Usage: ordering_fill [faces=200000] [piece_size=30000] [only: a mesh name's start, "torus"
+// Usage: ordering_fill [faces=200000] [piece_size=20000] [only: a mesh name's start, "torus"
 // or "genus2"] [matrix: "surface" or "connection"]; ORDERING_UNITS=1 prints each unit's time.
 #include <algorithm>
 #include <ctime>

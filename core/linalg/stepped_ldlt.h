@@ -3,9 +3,10 @@
 // matrix that can be computed in steps, so an interactive caller can factorise a large
 // matrix a few milliseconds at a time and show progress in between. The method is the
 // classic up-looking one (T. Davis, "Algorithm 849: a concise sparse Cholesky
-// factorization package", 2005): an AMD fill-reducing ordering (Eigen's), the elimination
-// tree and column counts, then one row of L per numeric step. The result does not depend on
-// how the work was split.
+// factorization package", 2005): an AMD fill-reducing ordering (Eigen's; for a large matrix
+// a dissection into pieces that Eigen's AMD orders one at a time, stepped_ordering.h), the
+// elimination tree and column counts, then one row of L per numeric step. The result does not
+// depend on how the work was split.
 //
 // Usage: construct (stores the matrix), call step(budget_ms) until it returns true, then
 // solve. solve() before that throws InternalError; so does a non-positive pivot (the matrix
@@ -32,7 +33,8 @@ class SteppedLDLT {
   using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
 
   // `ordering`: above its dissect_above unknowns the ordering is a SteppedOrdering, in units
-  // of about 20 ms at most natively; at or below, one call of Eigen's AMD.
+  // of 15 ms at most natively at 200k faces (bench/README.md); at or below, one call of
+  // Eigen's AMD, as for any small mesh.
   explicit SteppedLDLT(Matrix A, OrderingOptions ordering = {});
   // Runs the next part of the work for about budget_ms, at least one unit. The units, each a
   // few thousand entries' work: the ordering, then the symbolic analysis (P A P^T by blocks of

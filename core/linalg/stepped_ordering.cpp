@@ -75,28 +75,38 @@ int SteppedOrdering::bfs(int root, int label) {
   return static_cast<int>(queue_.size());
 }
 
-void SteppedOrdering::cut(int b) {
-  const std::vector<int> vertices = std::move(blocks_[b].vertices);
-  blocks_[b].vertices.clear();
+void SteppedOrdering::reset_levels(int b) {
+  for (int v : blocks_[b].vertices) level_[v] = -1;
+}
+
+int SteppedOrdering::far_end() const {
+  // The vertex of least degree on the last level of the breadth-first search just run.
+  const int depth = level_[queue_.back()];
+  int far = -1;
+  for (auto it = queue_.rbegin(); it != queue_.rend() && level_[*it] == depth; ++it)
+    if (far < 0 || xadj_[*it + 1] - xadj_[*it] <= xadj_[far + 1] - xadj_[far]) far = *it;
+  return far;
+}
+
+void SteppedOrdering::add_child(int b, std::vector<int> part, bool separator) {
+  if (part.empty()) return;
+  const int size = static_cast<int>(part.size());
+  const int c = new_block(std::move(part), separator);
+  blocks_[b].children.push_back(c);
+  if (separator) {
+    settled_ += size, separated_ += size;
+    to_order_.push_back(c);
+  } else if (size > options_.piece_size) {
+    to_cut_.push_back(c);
+  } else {
+    settled_ += size, ++pieces_;
+    to_order_.push_back(c);
+  }
+}
+
+void SteppedOrdering::start_cut(int b) {
+  const std::vector<int>& vertices = blocks_[b].vertices;
   const int m = static_cast<int>(vertices.size());
-  auto reset_levels = [&] {
-    for (int v : vertices) level_[v] = -1;
-  };
-  auto add_child = [&](std::vector<int> part, bool separator) {
-    if (part.empty()) return;
-    const int size = static_cast<int>(part.size());
-    const int c = new_block(std::move(part), separator);
-    blocks_[b].children.push_back(c);
-    if (separator) {
-      settled_ += size, separated_ += size;
-      to_order_.push_back(c);
-    } else if (size > options_.piece_size) {
-      to_cut_.push_back(c);
-    } else {
-      settled_ += size, ++pieces_;
-      to_order_.push_back(c);
-    }
-  };
   // Components first: a part that is not connected needs no separator.
   if (bfs(vertices[0], b) < m) {
     std::vector<std::vector<int>> components(1, queue_);
@@ -105,24 +115,41 @@ void SteppedOrdering::cut(int b) {
         bfs(v, b);
         components.push_back(queue_);
       }
-    reset_levels();
-    for (std::vector<int>& c : components) add_child(std::move(c), false);
+    reset_levels(b);
+    blocks_[b].vertices.clear();
+    for (std::vector<int>& c : components) add_child(b, std::move(c), false);
     return;
   }
-  // A pseudo-peripheral root (George and Liu): from the far end of each sweep, the vertex of
-  // least degree, while that makes the level structure deeper.
-  int root = vertices[0], depth = level_[queue_.back()];
-  for (int sweep = 0; sweep < kMaxSweeps; ++sweep) {
-    int far = -1;
-    for (auto it = queue_.rbegin(); it != queue_.rend() && level_[*it] == depth; ++it)
-      if (far < 0 || xadj_[*it + 1] - xadj_[*it] <= xadj_[far + 1] - xadj_[far]) far = *it;
-    reset_levels();
-    bfs(far, b);
-    const int d = level_[queue_.back()];
-    if (d <= depth) break;
-    root = far, depth = d;
-  }
-  reset_levels();
+  cutting_ = b;
+  cut_root_ = vertices[0];
+  cut_depth_ = level_[queue_.back()];
+  cut_far_ = far_end();
+  cut_sweeps_ = 0;
+  reset_levels(b);
+}
+
+void SteppedOrdering::sweep() {
+  // A pseudo-peripheral root (George and Liu): from the far end of each search, while that
+  // makes the level structure deeper. One breadth-first search per unit.
+  const int b = cutting_;
+  bfs(cut_far_, b);
+  const int depth = level_[queue_.back()];
+  const bool deeper = depth > cut_depth_;
+  if (deeper) cut_root_ = cut_far_, cut_depth_ = depth, cut_far_ = far_end();
+  reset_levels(b);
+  if (!deeper || ++cut_sweeps_ >= kMaxSweeps) cut_sweeps_ = -1;  // the root is found: the cut is next
+}
+
+void SteppedOrdering::cut() {
+  const int b = cutting_;
+  cutting_ = -1;
+  const std::vector<int> vertices = std::move(blocks_[b].vertices);
+  blocks_[b].vertices.clear();
+  const int m = static_cast<int>(vertices.size());
+  auto clear_levels = [&] {
+    for (int v : vertices) level_[v] = -1;
+  };
+  const int root = cut_root_, depth = cut_depth_;
   bfs(root, b);
   // The cut: the smallest level leaving each side at least kBalance of the rest.
   std::vector<int> size(depth + 1, 0);
@@ -158,7 +185,7 @@ void SteppedOrdering::cut(int b) {
   }
   std::vector<int> a, s, c;
   for (int v : queue_) (where[v] == kA ? a : where[v] == kSep ? s : c).push_back(v);
-  reset_levels();
+  clear_levels();
   if (a.empty() || c.empty()) {  // nothing separated (a clique, say): a piece as it is
     blocks_[b].vertices = vertices;
     settled_ += m, ++pieces_;
@@ -169,9 +196,9 @@ void SteppedOrdering::cut(int b) {
   std::sort(a.begin(), a.end());
   std::sort(c.begin(), c.end());
   std::sort(s.begin(), s.end());
-  add_child(std::move(a), false);
-  add_child(std::move(c), false);
-  add_child(std::move(s), true);
+  add_child(b, std::move(a), false);
+  add_child(b, std::move(c), false);
+  add_child(b, std::move(s), true);
 }
 
 void SteppedOrdering::order_block(int b) {
@@ -215,7 +242,8 @@ void SteppedOrdering::emit(int b, std::vector<int>& out) const {
 }
 
 void SteppedOrdering::unit() {
-  if (next_cut_ < to_cut_.size()) return cut(to_cut_[next_cut_++]);
+  if (cutting_ >= 0) return cut_sweeps_ < 0 ? cut() : sweep();
+  if (next_cut_ < to_cut_.size()) return start_cut(to_cut_[next_cut_++]);
   if (next_order_ < to_order_.size()) return order_block(to_order_[next_order_++]);
   std::vector<int> out;
   out.reserve(n_);

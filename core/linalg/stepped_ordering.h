@@ -24,8 +24,8 @@ namespace bcs {
 // How SteppedLDLT orders: a matrix of at most dissect_above unknowns by one call of Eigen's
 // AMD (small meshes keep exactly that factor), a larger one by a SteppedOrdering.
 struct OrderingOptions {
-  int dissect_above = 60000;
-  int piece_size = 30000;  // the largest piece (vertices) that one AMD call orders
+  int dissect_above = 50000;  // the 40k-face torus (40,050 faces) keeps plain AMD
+  int piece_size = 20000;  // the largest piece (vertices) that one AMD call orders
 };
 
 class SteppedOrdering {
@@ -40,8 +40,10 @@ class SteppedOrdering {
                         options) {}
   SteppedOrdering(int n, const int* outer, const int* inner, const int* inner_nonzeros, OrderingOptions options);
 
-  // Runs units (one cut of a part, or one AMD call on a piece or a separator) for about
-  // budget_ms, at least one. Returns true once the order is complete.
+  // Runs units for about budget_ms, at least one. Returns true once the order is complete.
+  // The units: the graph is built by the constructor; each cut is a breadth-first search per
+  // unit (the components, then up to 8 sweeps for a pseudo-peripheral root, then the cut
+  // itself); each piece and each separator is an AMD call; the last unit assembles the order.
   bool step(double budget_ms);
   bool done() const { return done_; }
   double progress() const;  // share of the work done; never decreases
@@ -57,7 +59,12 @@ class SteppedOrdering {
     bool separator = false;
   };
   void unit();
-  void cut(int b);               // splits block b into components, or two sides and a separator
+  void start_cut(int b);  // splits block b into its components, or starts a cut of it
+  void sweep();           // one search for the cut's root
+  void cut();             // the cut: two sides and a separator
+  void add_child(int b, std::vector<int> part, bool separator);
+  void reset_levels(int b);
+  int far_end() const;
   void order_block(int b);       // AMD on block b's submatrix
   int bfs(int root, int label);  // levels from root within `label`; returns how many reached
   int new_block(std::vector<int> vertices, bool separator);
@@ -71,6 +78,8 @@ class SteppedOrdering {
   std::vector<int> level_, queue_;
   std::vector<int> to_cut_, to_order_;  // blocks, in the order they are handled
   std::size_t next_cut_ = 0, next_order_ = 0;
+  int cutting_ = -1;  // the block being cut, if any: its root so far, the depth from it, the
+  int cut_root_ = 0, cut_depth_ = 0, cut_far_ = 0, cut_sweeps_ = 0;  // next root tried, searches (-1: done)
   long long settled_ = 0, ordered_ = 0;  // vertices in pieces or separators; vertices ordered
   int pieces_ = 0, separated_ = 0;
   bool done_ = false;

@@ -77,7 +77,7 @@ TEST(SteppedOrdering, TheOrderIsAPermutationThatDoesNotDependOnTheBudget) {
 
 TEST(SteppedOrdering, DissectedFactorsSolveLikeEigensAndFillLittleMoreThanAMD) {
   // Both matrices a staged edit factorises, dissected into pieces far smaller than the
-  // defaults' (so more fill than at 200k faces with 30k-vertex pieces, where bench/README.md
+  // defaults' (so more fill than at 200k faces with 20k-vertex pieces, where bench/README.md
   // has the figures): the solves still agree with Eigen's to rounding.
   const Eigen::SparseMatrix<C> A = connection_laplacian(20000, 4);
   const Eigen::MatrixXcd b = Eigen::MatrixXcd::Random(A.rows(), 4);
