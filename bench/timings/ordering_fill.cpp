@@ -39,19 +39,17 @@ double cpu_ms() {
   return 1e3 * static_cast<double>(t.tv_sec) + 1e-6 * static_cast<double>(t.tv_nsec);
 }
 
+// Av Av^T as PrescribedFieldSolver builds it: the vertex-edge incidence, vertex 0 dropped.
 Eigen::SparseMatrix<double> surface_laplacian(const SurfaceMesh& m) {
   std::vector<Eigen::Triplet<double>> t;
-  std::vector<double> diag(m.num_vertices(), 0.0);
   for (int e = 0; e < m.num_edges(); ++e) {
     const int h = m.edge_halfedge(e);
-    const int a = m.tail(h), b = m.head(h);
-    diag[a] += 1, diag[b] += 1;
-    if (a > 0 && b > 0) t.emplace_back(a - 1, b - 1, -1.0), t.emplace_back(b - 1, a - 1, -1.0);
+    if (m.tail(h) > 0) t.emplace_back(m.tail(h) - 1, e, -1.0);
+    if (m.head(h) > 0) t.emplace_back(m.head(h) - 1, e, 1.0);
   }
-  for (int v = 1; v < m.num_vertices(); ++v) t.emplace_back(v - 1, v - 1, diag[v]);
-  Eigen::SparseMatrix<double> A(m.num_vertices() - 1, m.num_vertices() - 1);
-  A.setFromTriplets(t.begin(), t.end());
-  return A;
+  Eigen::SparseMatrix<double> Av(m.num_vertices() - 1, m.num_edges());
+  Av.setFromTriplets(t.begin(), t.end());
+  return Av * Av.transpose();
 }
 
 Eigen::SparseMatrix<C> connection_laplacian(const SurfaceMesh& m) {
