@@ -1,11 +1,14 @@
 #include "core/field/smoothest_field.h"
 
 #include <Eigen/Dense>
+#include <chrono>
 #include <cmath>
+#include <limits>
 #include <optional>
 #include <complex>
 
 #include "core/common/error.h"
+#include "core/common/stopwatch.h"
 #include "core/linalg/thin_block.h"
 #include "core/mesh/geometry.h"
 
@@ -19,18 +22,21 @@ constexpr int kBlock = 4;
 using Small = ThinSmall;
 static_assert(kBlock == kThinWidth);
 
-// Makes the columns of W M-orthonormal (W^H M W = I) by Cholesky QR, W <- W R^-1 with
-// R^H R = W^H M W, and returns R; false where W is too ill-conditioned for it (a pivot below
-// 1e-6 of the largest), leaving W as it was.
-bool cholesky_qr(Eigen::MatrixXcd& W, const Eigen::VectorXd& area, Small& R) {
+// The Cholesky QR of W (W = Q R, Q^H M Q = I) in two halves, so each is a pass or two over
+// W: R with R^H R = W^H M W, false where W is too ill-conditioned for it (a pivot below 1e-6
+// of the largest); then W <- W R^-1.
+bool cholesky_factor(const Eigen::MatrixXcd& W, const Eigen::VectorXd& area, Small& R) {
   const Small G = weighted_gram(W, area);
   const Eigen::LLT<Small> llt(0.5 * (G + G.adjoint()));
   if (llt.info() != Eigen::Success) return false;
   const Eigen::Matrix<double, kBlock, 1> d = llt.matrixLLT().diagonal().real();
   if (!(d.minCoeff() > 1e-6 * d.maxCoeff())) return false;
   R = llt.matrixU();
-  times_small(W, R.triangularView<Eigen::Upper>().solve(Small::Identity()), true);
   return true;
+}
+
+void divide_by(Eigen::MatrixXcd& W, const Small& R) {
+  times_small(W, R.triangularView<Eigen::Upper>().solve(Small::Identity()), true);
 }
 }  // namespace
 
@@ -39,6 +45,14 @@ struct SmoothestFieldSolver::Impl {
   std::optional<SteppedLDLT<C>> solver;
   Eigen::VectorXd area, sqrt_area;
   Eigen::MatrixXcd X;
+  // The iteration in progress, one unit after another: the block solve W = A^-1 M X (in
+  // pieces), then the Rayleigh-Ritz passes: the Gram matrices of W and R1, Q = W R1^-1 and R2,
+  // Q R2^-1 and the small eigenproblem's rotation. What a unit leaves for the next:
+  enum class Unit { solve, first_factor, second_factor, rotate };
+  Unit next = Unit::solve;
+  std::optional<SteppedLDLT<C>::SteppedSolve> solving;
+  Eigen::MatrixXcd W, Q, small;
+  Small R1, R2;
 };
 
 SmoothestFieldSolver::SmoothestFieldSolver(const SurfaceMesh& mesh, const std::vector<double>& transport, int N,
@@ -84,33 +98,71 @@ SmoothestFieldSolver::~SmoothestFieldSolver() = default;
 bool SmoothestFieldSolver::prepare(double budget_ms) { return impl_->solver->done() || impl_->solver->step(budget_ms); }
 double SmoothestFieldSolver::prepare_progress() const { return impl_->solver->progress(); }
 
-bool SmoothestFieldSolver::iterate() {
+bool SmoothestFieldSolver::iterate() { return iterate_for(std::numeric_limits<double>::infinity()); }
+
+double SmoothestFieldSolver::solve_progress() const {
+  const Impl& m = *impl_;
+  if (m.next != Impl::Unit::solve) return 1.0;
+  return m.solving ? m.solving->progress() : 0.0;
+}
+
+bool SmoothestFieldSolver::solved() const { return impl_->next != Impl::Unit::solve; }
+
+bool SmoothestFieldSolver::iterate_for(double budget_ms) {
   if (done_) return true;
+  const auto t0 = std::chrono::steady_clock::now();
   Impl& m = *impl_;
-  if (!m.solver->done()) m.solver->factorise();
+  if (!m.solver->done() && !m.solver->step(budget_ms)) return false;
   // W = A^-1 M X; Rayleigh-Ritz on its span. Q = W R^-1 (M-orthonormal, Cholesky QR twice:
   // once is not orthonormal to rounding when W is ill-conditioned, as in the first
   // iterations) and, since A W = M X, Q^H A Q = R^-H (W^H M X) R^-1: no product with A.
-  const Eigen::MatrixXcd MX = m.area.asDiagonal() * m.X;
-  Eigen::MatrixXcd W = m.solver->solve(MX);
-  Eigen::MatrixXcd small = weighted_gram(W, m.area, m.X);  // W^H M X
-  Small R1, R2;
-  Eigen::MatrixXcd Q = W;
-  if (cholesky_qr(Q, m.area, R1) && cholesky_qr(Q, m.area, R2)) {
-    const Small R = R2 * R1;  // W = Q R
-    const auto U = R.triangularView<Eigen::Upper>();
-    small = U.adjoint().solve(U.solve<Eigen::OnTheRight>(small));
-  } else {  // Householder QR of M^1/2 W, then Q^H A Q from A
-    const Eigen::Index nf = W.rows();
-    Eigen::MatrixXcd Y = m.sqrt_area.asDiagonal() * W;
+  using Unit = Impl::Unit;
+  const auto householder = [&] {  // Householder QR of M^1/2 W, then Q^H A Q from A
+    const Eigen::Index nf = m.W.rows();
+    Eigen::MatrixXcd Y = m.sqrt_area.asDiagonal() * m.W;
     Eigen::HouseholderQR<Eigen::MatrixXcd> qr(Y);
     Y = qr.householderQ() * Eigen::MatrixXcd::Identity(nf, kBlock);
-    Q = m.sqrt_area.cwiseInverse().asDiagonal() * Y;
-    small = Q.adjoint() * (m.A * Q);
-  }
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (small + small.adjoint()));
-  times_small(Q, es.eigenvectors());
-  m.X = std::move(Q);
+    m.Q = m.sqrt_area.cwiseInverse().asDiagonal() * Y;
+    m.small = m.Q.adjoint() * (m.A * m.Q);
+  };
+  bool ritz = false;  // Q and small ready: the last unit rotates Q to the Ritz vectors
+  do {
+    switch (m.next) {
+      case Unit::solve:
+        if (!m.solving) m.solving.emplace(m.solver->start_solve(m.area.asDiagonal() * m.X));
+        if (m.solving->step(budget_ms - ms_since(t0))) {
+          m.W = m.solving->result();
+          m.solving.reset();
+          m.next = Unit::first_factor;
+        }
+        break;
+      case Unit::first_factor:
+        m.small = weighted_gram(m.W, m.area, m.X);  // W^H M X
+        m.Q = m.W;
+        if (cholesky_factor(m.Q, m.area, m.R1)) m.next = Unit::second_factor;
+        else householder(), ritz = true;
+        break;
+      case Unit::second_factor:
+        divide_by(m.Q, m.R1);
+        if (cholesky_factor(m.Q, m.area, m.R2)) m.next = Unit::rotate;
+        else householder(), ritz = true;
+        break;
+      case Unit::rotate: {
+        divide_by(m.Q, m.R2);
+        const Small R = m.R2 * m.R1;  // W = Q R
+        const auto U = R.triangularView<Eigen::Upper>();
+        m.small = U.adjoint().solve(U.solve<Eigen::OnTheRight>(m.small));
+        ritz = true;
+        break;
+      }
+    }
+  } while (!ritz && ms_since(t0) < budget_ms);
+  if (!ritz) return false;
+  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (m.small + m.small.adjoint()));
+  times_small(m.Q, es.eigenvectors());
+  m.X = std::move(m.Q);
+  m.W = Eigen::MatrixXcd();
+  m.next = Unit::solve;
   lambda_ = es.eigenvalues()[0] - kShift;
   ++iterations_;
   done_ = (prev_ >= 0 && std::abs(prev_ - lambda_) <= 1e-4 * std::abs(lambda_)) || iterations_ >= kMaxIterations;

@@ -6,8 +6,9 @@
 // LDLT factorisation. Singularities fall wherever the optimum puts them.
 //
 // SmoothestFieldSolver does the same in steps (prepare() factorises a few milliseconds at a
-// time when built with Factorise::in_steps, each iterate() is one block iteration), so an
-// interactive caller can show progress between them; smoothest_field() runs it to the end.
+// time when built with Factorise::in_steps, each iterate() is one block iteration and
+// iterate_for() a few milliseconds of one), so an interactive caller can show progress
+// between them; smoothest_field() runs it to the end.
 #include <memory>
 
 #include "core/field/rosy_field.h"
@@ -33,6 +34,15 @@ class SmoothestFieldSolver {
   // One block iteration (factorising first if needed); returns true once converged (energy
   // stable to 1e-4) or out of iterations.
   bool iterate();
+  // The same iteration in pieces of about budget_ms (at least one: a part of the factorisation
+  // or of the block solve, or one pass of the Rayleigh-Ritz products); it stops at the end of
+  // an iteration, so a call never runs into the next one. Returns true once converged. The
+  // iterates do not depend on how the work was split (bit for bit).
+  bool iterate_for(double budget_ms);
+  // The iteration in progress: the share of its block solve done (0 before it starts), and
+  // whether only the Rayleigh-Ritz products are left.
+  double solve_progress() const;
+  bool solved() const;
   RosyField field() const;  // of the current iterate
   SmoothestFieldStats stats() const { return {iterations_, lambda_}; }
 

@@ -14,6 +14,9 @@ namespace bcs {
 
 namespace {
 constexpr long long kEntriesBetweenClockReads = 2048;
+// A block of a stepped solve: the entries of L read between two reads of the clock (with
+// 4 right-hand sides, about 16k complex multiply-adds: tens of microseconds).
+constexpr long long kSolveBlockEntries = 4096;
 
 // acc -= a * b, and acc -= conj(a) * b, written out: std::complex's operator* carries the C99
 // infinity/NaN recovery (a test and a branch per product), which finite factors never need
@@ -193,47 +196,67 @@ typename SteppedLDLT<Scalar>::Dense SteppedLDLT<Scalar>::solve(const Dense& b) c
   if (b.rows() != n_) throw InternalError("SteppedLDLT::solve: right-hand side of the wrong size");
   if (b.cols() == 1) return solve(Eigen::Matrix<Scalar, Eigen::Dynamic, 1>(b.col(0)));
   // All right-hand sides together, row-major, so each entry of L is read once per pass.
-  using Rows = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
   Rows x = P_ * b;
-  switch (x.cols()) {  // a fixed width lets the compiler unroll the inner loops
-    case 2: substitute<2>(x.data(), 2); break;
-    case 4: substitute<4>(x.data(), 4); break;
-    case 6: substitute<6>(x.data(), 6); break;
-    case 8: substitute<8>(x.data(), 8); break;
-    default: substitute<0>(x.data(), x.cols());
-  }
+  for (Pass pass : {Pass::forward, Pass::diagonal, Pass::backward}) substitute(pass, x.data(), x.cols(), 0, n_);
   return Pinv_ * Dense(x);
 }
 
 template <class Scalar>
+Eigen::Matrix<Scalar, Eigen::Dynamic, 1> SteppedLDLT<Scalar>::solve(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& b) const {
+  if (!done()) throw InternalError("SteppedLDLT::solve before the factorisation finished");
+  if (b.rows() != n_) throw InternalError("SteppedLDLT::solve: right-hand side of the wrong size");
+  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> x = P_ * b;
+  for (Pass pass : {Pass::forward, Pass::diagonal, Pass::backward}) substitute(pass, x.data(), 1, 0, n_);
+  return Pinv_ * x;
+}
+
+template <class Scalar>
+void SteppedLDLT<Scalar>::substitute(Pass pass, Scalar* v, Eigen::Index width, int j0, int j1) const {
+  switch (width) {  // a fixed width lets the compiler unroll the inner loops
+    case 1: substitute<1>(pass, v, 1, j0, j1); break;
+    case 2: substitute<2>(pass, v, 2, j0, j1); break;
+    case 4: substitute<4>(pass, v, 4, j0, j1); break;
+    case 6: substitute<6>(pass, v, 6, j0, j1); break;
+    case 8: substitute<8>(pass, v, 8, j0, j1); break;
+    default: substitute<0>(pass, v, width, j0, j1);
+  }
+}
+
+template <class Scalar>
 template <int Width>
-void SteppedLDLT<Scalar>::substitute(Scalar* v, Eigen::Index width) const {
+void SteppedLDLT<Scalar>::substitute(Pass pass, Scalar* v, Eigen::Index width, int j0, int j1) const {
+  const int* Li = Li_.data();
+  const Scalar* Lx = Lx_.data();
+  if (pass == Pass::diagonal) {
+    for (int j = j0; j < j1; ++j)
+      for (Eigen::Index c = 0; c < width; ++c) v[j * width + c] /= D_[j];
+    return;
+  }
   if constexpr (Width == 0) {
     const Eigen::Index m = width;
-    for (int j = 0; j < n_; ++j) {  // L z = b
-      const Scalar* xj = v + j * m;
-      for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
-        Scalar* xr = v + static_cast<Eigen::Index>(Li_[p]) * m;
-        const Scalar l = Lx_[p];
-        for (Eigen::Index c = 0; c < m; ++c) sub_product(xr[c], l, xj[c]);
+    if (pass == Pass::forward) {
+      for (int j = j0; j < j1; ++j) {  // L z = b
+        const Scalar* xj = v + j * m;
+        for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
+          Scalar* xr = v + static_cast<Eigen::Index>(Li[p]) * m;
+          const Scalar l = Lx[p];
+          for (Eigen::Index c = 0; c < m; ++c) sub_product(xr[c], l, xj[c]);
+        }
+      }
+    } else {
+      for (int j = j1 - 1; j >= j0; --j) {  // L^H x = z / D
+        Scalar* xj = v + j * m;
+        for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
+          const Scalar* xr = v + static_cast<Eigen::Index>(Li[p]) * m;
+          const Scalar l = Lx[p];
+          for (Eigen::Index c = 0; c < m; ++c) sub_conj_product(xj[c], l, xr[c]);
+        }
       }
     }
-    for (int j = 0; j < n_; ++j)
-      for (Eigen::Index c = 0; c < m; ++c) v[j * m + c] /= D_[j];
-    for (int j = n_ - 1; j >= 0; --j) {  // L^H x = z / D
-      Scalar* xj = v + j * m;
-      for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
-        const Scalar* xr = v + static_cast<Eigen::Index>(Li_[p]) * m;
-        const Scalar l = Lx_[p];
-        for (Eigen::Index c = 0; c < m; ++c) sub_conj_product(xj[c], l, xr[c]);
-      }
-    }
-  } else {
-    // The same passes, row j held in registers: through the pointers the compiler must assume
-    // that a store to row Li[p] may change row j, and would read it again after each one.
-    const int* Li = Li_.data();
-    const Scalar* Lx = Lx_.data();
-    for (int j = 0; j < n_; ++j) {  // L z = b
+  } else if (pass == Pass::forward) {
+    // Row j held in registers: through the pointers the compiler must assume that a store to
+    // row Li[p] may change row j, and would read it again after each one.
+    for (int j = j0; j < j1; ++j) {  // L z = b
       Scalar xj[Width];
       for (int c = 0; c < Width; ++c) xj[c] = v[j * Width + c];
       for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
@@ -242,9 +265,8 @@ void SteppedLDLT<Scalar>::substitute(Scalar* v, Eigen::Index width) const {
         for (int c = 0; c < Width; ++c) sub_product(xr[c], l, xj[c]);
       }
     }
-    for (int j = 0; j < n_; ++j)
-      for (int c = 0; c < Width; ++c) v[j * Width + c] /= D_[j];
-    for (int j = n_ - 1; j >= 0; --j) {  // L^H x = z / D
+  } else {
+    for (int j = j1 - 1; j >= j0; --j) {  // L^H x = z / D
       Scalar acc[Width];
       for (int c = 0; c < Width; ++c) acc[c] = v[j * Width + c];
       for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) {
@@ -258,25 +280,59 @@ void SteppedLDLT<Scalar>::substitute(Scalar* v, Eigen::Index width) const {
 }
 
 template <class Scalar>
-Eigen::Matrix<Scalar, Eigen::Dynamic, 1> SteppedLDLT<Scalar>::solve(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& b) const {
-  if (!done()) throw InternalError("SteppedLDLT::solve before the factorisation finished");
-  if (b.rows() != n_) throw InternalError("SteppedLDLT::solve: right-hand side of the wrong size");
-  // One right-hand side: the same passes as above without the inner loop over columns.
-  Eigen::Matrix<Scalar, Eigen::Dynamic, 1> x = P_ * b;
-  Scalar* v = x.data();
-  const int* Li = Li_.data();
-  const Scalar* Lx = Lx_.data();
-  for (int j = 0; j < n_; ++j) {
-    const Scalar xj = v[j];
-    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) sub_product(v[Li[p]], Lx[p], xj);
+int SteppedLDLT<Scalar>::solve_block_end(Pass pass, int from) const {
+  if (pass == Pass::diagonal) return static_cast<int>(std::min<long long>(n_, from + kSolveBlockEntries));
+  long long entries = 0;
+  int r = from;
+  while (r < n_ && entries < kSolveBlockEntries) {
+    const int j = pass == Pass::forward ? r : n_ - 1 - r;
+    entries += 1 + Lp_[j + 1] - Lp_[j];
+    ++r;
   }
-  for (int j = 0; j < n_; ++j) v[j] /= D_[j];
-  for (int j = n_ - 1; j >= 0; --j) {
-    Scalar acc = v[j];
-    for (int p = Lp_[j]; p < Lp_[j + 1]; ++p) sub_conj_product(acc, Lx[p], v[Li[p]]);
-    v[j] = acc;
+  return r;
+}
+
+template <class Scalar>
+SteppedLDLT<Scalar>::SteppedSolve::SteppedSolve(const SteppedLDLT& ldlt, const Dense& b) : ldlt_(&ldlt) {
+  if (!ldlt.done()) throw InternalError("SteppedLDLT::solve before the factorisation finished");
+  if (b.rows() != ldlt.n_) throw InternalError("SteppedLDLT::solve: right-hand side of the wrong size");
+  x_ = ldlt.P_ * b;
+  if (ldlt.n_ == 0) pass_ = Pass::done;
+}
+
+template <class Scalar>
+bool SteppedLDLT<Scalar>::SteppedSolve::step(double budget_ms) {
+  const auto t0 = std::chrono::steady_clock::now();
+  const int n = ldlt_->n_;
+  while (pass_ != Pass::done) {
+    const int end = ldlt_->solve_block_end(pass_, row_);
+    if (pass_ == Pass::backward) ldlt_->substitute(pass_, x_.data(), x_.cols(), n - end, n - row_);
+    else ldlt_->substitute(pass_, x_.data(), x_.cols(), row_, end);
+    row_ = end;
+    if (row_ == n) {
+      pass_ = static_cast<Pass>(static_cast<int>(pass_) + 1);
+      row_ = 0;
+    }
+    if (ms_since(t0) >= budget_ms) break;
   }
-  return Pinv_ * x;
+  return done();
+}
+
+template <class Scalar>
+double SteppedLDLT<Scalar>::SteppedSolve::progress() const {
+  // Each substitution reads L once (its entries plus one per row); the diagonal is one per row.
+  const SteppedLDLT& L = *ldlt_;
+  const double n = L.n_, entries = L.Lp_[L.n_] + n, total = 2 * entries + n;
+  if (pass_ == Pass::done || total == 0) return 1.0;
+  if (pass_ == Pass::forward) return (L.Lp_[row_] + row_) / total;
+  if (pass_ == Pass::diagonal) return (entries + row_) / total;
+  return (entries + n + L.Lp_[L.n_] - L.Lp_[L.n_ - row_] + row_) / total;
+}
+
+template <class Scalar>
+typename SteppedLDLT<Scalar>::Dense SteppedLDLT<Scalar>::SteppedSolve::result() const {
+  if (!done()) throw InternalError("SteppedLDLT::SteppedSolve::result before the solve finished");
+  return ldlt_->Pinv_ * Dense(x_);
 }
 
 template class SteppedLDLT<double>;

@@ -27,6 +27,9 @@ class SteppedLDLT {
  public:
   using Matrix = Eigen::SparseMatrix<Scalar>;
   using Dense = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic>;
+  using Rows = Eigen::Matrix<Scalar, Eigen::Dynamic, Eigen::Dynamic, Eigen::RowMajor>;
+  // The passes of a solve: L z = P b, y = D^-1 z, L^H x = y (then x is permuted back).
+  enum class Pass { forward, diagonal, backward, done };
 
   explicit SteppedLDLT(Matrix A);
   // Runs the next part of the work for about budget_ms (at least one unit: the ordering, the
@@ -43,15 +46,43 @@ class SteppedLDLT {
 
   Dense solve(const Dense& b) const;  // one column per right-hand side
   Eigen::Matrix<Scalar, Eigen::Dynamic, 1> solve(const Eigen::Matrix<Scalar, Eigen::Dynamic, 1>& b) const;
+
+  // A solve run in pieces of about budget_ms each (the forward substitution, the diagonal and
+  // the backward substitution, over blocks of rows), for a caller that must not block for a
+  // whole solve: a 200k-face connection Laplacian's solve on 4 columns is 50 to 90 ms. Its
+  // result equals solve(b) bit for bit whatever the budgets: the same operations in the same
+  // order. The factorisation must outlive it and not change while it runs.
+  class SteppedSolve {
+   public:
+    // Throws InternalError like solve() (not factorised, or b of the wrong size).
+    SteppedSolve(const SteppedLDLT& ldlt, const Dense& b);
+    // Runs the next blocks of rows for about budget_ms (at least one); true once solved.
+    bool step(double budget_ms);
+    bool done() const { return pass_ == Pass::done; }
+    double progress() const;  // 0 .. 1, by the entries of L read
+    Dense result() const;     // the solution; InternalError before done()
+
+   private:
+    const SteppedLDLT* ldlt_;
+    Rows x_;  // the right-hand sides, permuted, row by row: solved in place
+    Pass pass_ = Pass::forward;
+    int row_ = 0;  // rows of the current pass done (the backward pass counts from the last row)
+  };
+  SteppedSolve start_solve(const Dense& b) const { return SteppedSolve(*this, b); }
   long long nonzeros() const { return analysed_ ? static_cast<long long>(Lp_[n_]) : 0; }
 
  private:
   void order();    // the fill-reducing ordering P
   void analyse();  // P A P^T, the elimination tree and column counts
   Matrix permuted_upper(const Matrix& A) const;  // P A P^T, upper part (A's lower part read)
-  // The two triangular passes on `width` right-hand sides stored row by row (Width > 0: fixed).
+  // Rows [j0, j1) of one pass (the backward one from j1 - 1 down to j0) on the `width`
+  // right-hand sides stored row by row in v; substitute<Width> with the width fixed (0: any).
+  void substitute(Pass pass, Scalar* v, Eigen::Index width, int j0, int j1) const;
   template <int Width>
-  void substitute(Scalar* v, Eigen::Index width) const;
+  void substitute(Pass pass, Scalar* v, Eigen::Index width, int j0, int j1) const;
+  // The end of the block of rows from `from` in `pass` that reads about kSolveBlockEntries
+  // entries of L (at least one row).
+  int solve_block_end(Pass pass, int from) const;
   void factorise_row(int k);
 
   Matrix A_;  // the input, then (after analyse) P A P^T, upper part used

@@ -129,7 +129,7 @@ void SceneJob::step() {
       if (smoothest_->prepare(kStepBudgetMs)) step_ = Step::smoothest;
       break;
     case Step::smoothest:
-      if (smoothest_->iterate()) {
+      if (smoothest_->iterate_for(kStepBudgetMs)) {
         field_ = smoothest_field_stage(*mesh_, smoothest_->field());
         smoothest_.reset();
         step_ = Step::safe_base;
@@ -211,7 +211,9 @@ std::string SceneJob::step_name() const {
     case Step::smoothest_factorise: return "factorising the connection Laplacian" + percent(smoothest_->prepare_progress());
     case Step::smoothest:
       return "smoothest field: iteration " + std::to_string(smoothest_->stats().iterations + 1) + " (at most " +
-             std::to_string(SmoothestFieldSolver::kMaxIterations) + ")";
+             std::to_string(SmoothestFieldSolver::kMaxIterations) + "), " +
+             (smoothest_->solved() ? std::string("Rayleigh-Ritz")
+                                   : "solving " + std::to_string(static_cast<int>(100 * smoothest_->solve_progress())) + "%");
     case Step::safe_base: return "splitting singular edges, matching";
     case Step::stitch: return "growing the cut graph, stitching " + std::to_string(next_.N) + " layers";
     case Step::verify: return "verifying the cover: closed, manifold, Riemann-Hurwitz";

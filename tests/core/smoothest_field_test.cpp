@@ -74,3 +74,36 @@ TEST(SmoothestField, FindsTheSmallestEigenvalue) {
   smoothest_field(m, fr, t, N, &stats);
   EXPECT_NEAR(stats.eigenvalue, smallest, 1e-3 * smallest) << "the solver stopped at another eigenvalue";
 }
+
+// Issue 12 (no step blocks the page long): iterations run in pieces (parts of the block
+// solve, then the Rayleigh-Ritz passes) give the iterates of whole iterations bit for bit;
+// a piece never runs into the next iteration.
+TEST(SmoothestField, IterationsInPiecesGiveTheSameFieldBitForBit) {
+  const SurfaceMesh m = SurfaceMesh::from_soup(make_torus(3000));
+  const auto t = edge_transport(m, face_frames(m));
+  SmoothestFieldSolver whole(m, t, 4);
+  while (!whole.iterate()) {
+  }
+  SmoothestFieldSolver pieces(m, t, 4, Factorise::in_steps);
+  int calls = 0, solving = 0, ritz = 0;
+  bool converged = false;
+  while (!converged) {
+    const int before = pieces.stats().iterations;
+    const double progress = pieces.solve_progress();
+    const bool was_solved = pieces.solved();
+    converged = pieces.iterate_for(0.0);
+    ++calls;
+    const int after = pieces.stats().iterations;
+    EXPECT_LE(after - before, 1) << "one call ran into the next iteration";
+    if (after == before && pieces.prepare_progress() == 1.0 && !was_solved)
+      EXPECT_TRUE(pieces.solved() || pieces.solve_progress() > progress) << "a piece moved the solve on";
+    if (was_solved) ++ritz;
+    else if (progress > 0) ++solving;
+  }
+  EXPECT_EQ(pieces.stats().iterations, whole.stats().iterations);
+  EXPECT_GT(solving, 2 * whole.stats().iterations) << "each solve in several pieces";
+  EXPECT_GE(ritz, 2 * whole.stats().iterations) << "the Rayleigh-Ritz passes are pieces too";
+  EXPECT_EQ(pieces.stats().eigenvalue, whole.stats().eigenvalue);
+  EXPECT_EQ(pieces.field().angle, whole.field().angle);
+  EXPECT_GT(calls, whole.stats().iterations);
+}

@@ -110,3 +110,58 @@ TEST(SteppedLDLT, RefactorisingNewValuesMatchesAFreshFactorisation) {
   other.coeffRef(0, A.rows() - 1) = C(-1e-3, 0), other.coeffRef(A.rows() - 1, 0) = C(-1e-3, 0);
   EXPECT_THROW(s.refactorise(other), InternalError);
 }
+
+// Issue 12 (no step blocks the page long): a solve run in pieces, one block of rows per
+// piece at the smallest budget, gives solve()'s numbers bit for bit, for any width (the
+// fixed widths and the general one) and any budget.
+TEST(SteppedLDLT, ASolveInPiecesEqualsTheWholeSolveBitForBit) {
+  const Eigen::SparseMatrix<C> A = connection_laplacian(3000, 4);
+  SteppedLDLT<C> ldlt(A);
+  ldlt.factorise();
+  for (int width : {1, 3, 4}) {
+    const Eigen::MatrixXcd b = Eigen::MatrixXcd::Random(A.rows(), width);
+    const Eigen::MatrixXcd want = ldlt.solve(b);
+    for (double budget : {0.0, 0.05, std::numeric_limits<double>::infinity()}) {
+      SteppedLDLT<C>::SteppedSolve s = ldlt.start_solve(b);
+      EXPECT_THROW(s.result(), InternalError);
+      EXPECT_EQ(s.progress(), 0.0);
+      int pieces = 0;
+      double last = 0;
+      while (!s.step(budget)) {
+        EXPECT_GT(s.progress(), last) << "every piece moves the solve on";
+        EXPECT_LT(s.progress(), 1.0);
+        last = s.progress();
+        ++pieces;
+      }
+      EXPECT_EQ(s.progress(), 1.0);
+      if (budget == 0.0) EXPECT_GT(pieces, 6) << "the three passes, each in several blocks";
+      EXPECT_EQ(s.result(), want) << "width " << width << ", budget " << budget;
+    }
+  }
+  EXPECT_THROW(ldlt.start_solve(Eigen::MatrixXcd::Zero(A.rows() + 1, 4)), InternalError);
+  SteppedLDLT<C> unfactorised(A);
+  EXPECT_THROW(unfactorised.start_solve(Eigen::MatrixXcd::Zero(A.rows(), 4)), InternalError);
+}
+
+TEST(SteppedLDLT, ARealSolveInPiecesEqualsTheWholeSolve) {
+  // The surface Laplacian's kind: a grid graph Laplacian plus a small shift.
+  const int side = 60, n = side * side;
+  std::vector<Eigen::Triplet<double>> t;
+  for (int i = 0; i < side; ++i)
+    for (int j = 0; j < side; ++j) {
+      const int v = i * side + j;
+      t.emplace_back(v, v, 4.01);
+      if (j + 1 < side) t.emplace_back(v, v + 1, -1.0), t.emplace_back(v + 1, v, -1.0);
+      if (i + 1 < side) t.emplace_back(v, v + side, -1.0), t.emplace_back(v + side, v, -1.0);
+    }
+  Eigen::SparseMatrix<double> A(n, n);
+  A.setFromTriplets(t.begin(), t.end());
+  SteppedLDLT<double> ldlt(A);
+  ldlt.factorise();
+  const Eigen::MatrixXd b = Eigen::MatrixXd::Random(n, 2);
+  SteppedLDLT<double>::SteppedSolve s = ldlt.start_solve(b);
+  while (!s.step(0.0)) {
+  }
+  EXPECT_EQ(s.result(), ldlt.solve(b));
+  EXPECT_LT((A * s.result() - b).norm() / b.norm(), 1e-12);
+}
