@@ -1,6 +1,7 @@
 #include "core/field/prescribed_field.h"
 
 #include <Eigen/Dense>
+#include <chrono>
 #include <cmath>
 #include <functional>
 #include <limits>
@@ -11,6 +12,8 @@
 #include <string>
 
 #include "core/common/error.h"
+#include "core/common/stopwatch.h"
+#include "core/field/laplacian_assembly.h"
 #include "core/field/transport.h"
 #include "core/mesh/geometry.h"
 
@@ -60,6 +63,7 @@ struct PrescribedFieldSolver::Impl {
   Eigen::VectorXd inv_weight;                        // 1 / w_e; empty: every w_e = 1
   std::optional<SteppedLDLT<double>> laplacian;     // Av Av^T
   bool ready = false;                                // laplacian factorised and the Schur complement built
+  std::optional<SteppedLDLT<double>::SteppedSolve> schur_solve;  // Z, in prepare() steps
   Eigen::MatrixXd Z;                                 // L^-1 C, C = Av Ag^T
   Eigen::MatrixXd CtAg;                              // C^T (dense, for the Schur right-hand side)
   Eigen::LDLT<Eigen::MatrixXd> schur;                // G - C^T L^-1 C
@@ -71,11 +75,11 @@ struct PrescribedFieldSolver::Impl {
   Eigen::SparseMatrix<double> weighted_laplacian(const std::vector<double>& edge_weight) {
     if (edge_weight.empty()) {
       inv_weight.resize(0);
-      return Av * Av.transpose();
+    } else {
+      if (static_cast<Eigen::Index>(edge_weight.size()) != Av.cols()) throw InternalError("PrescribedFieldSolver: one weight per edge");
+      inv_weight = Eigen::Map<const Eigen::VectorXd>(edge_weight.data(), Av.cols()).cwiseInverse();
     }
-    if (static_cast<Eigen::Index>(edge_weight.size()) != Av.cols()) throw InternalError("PrescribedFieldSolver: one weight per edge");
-    inv_weight = Eigen::Map<const Eigen::VectorXd>(edge_weight.data(), Av.cols()).cwiseInverse();
-    return Av * inv_weight.asDiagonal() * Av.transpose();
+    return weighted_outer_product(Av, inv_weight);  // Av W^-1 Av^T
   }
 };
 
@@ -88,23 +92,17 @@ PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vecto
     if (mesh.twin(h) < 0) throw MeshError("mesh has boundary edges: fields with prescribed singularities need a closed surface; add --fill-holes");
   I.loops = std::move(generators);
   I.geometry = geometry ? std::move(geometry) : measure_base_geometry(mesh);
-  const int nv = mesh.num_vertices(), ne = mesh.num_edges(), ng = static_cast<int>(I.loops.size());
+  const int ne = mesh.num_edges(), ng = static_cast<int>(I.loops.size());
 
   auto sign = [&](int h) { return mesh.edge_halfedge(mesh.edge(h)) == h ? 1.0 : -1.0; };
-  std::vector<Eigen::Triplet<double>> tv, tg;
-  for (int v = 1; v < nv; ++v)
-    for (int h : mesh.outgoing_halfedges(v)) {
-      const int c = SurfaceMesh::prev(h);
-      tv.emplace_back(v - 1, mesh.edge(c), sign(c));
-    }
+  std::vector<Eigen::Triplet<double>> tg;
   I.loop_transport.assign(ng, 0.0);
   for (int i = 0; i < ng; ++i)
     for (int c : I.loops[i].halfedges) {
       tg.emplace_back(i, mesh.edge(c), sign(c));
       I.loop_transport[i] += crossing_transport(mesh, I.geometry->transport, c);
     }
-  I.Av.resize(nv - 1, ne);
-  I.Av.setFromTriplets(tv.begin(), tv.end());
+  I.Av = vertex_constraint_rows(mesh);
   I.Ag.resize(ng, ne);
   I.Ag.setFromTriplets(tg.begin(), tg.end());
   // Dual spanning tree (BFS from face 0) for integrating rotations into angles.
@@ -135,14 +133,23 @@ PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vecto
 bool PrescribedFieldSolver::prepare(double budget_ms) {
   Impl& I = *impl_;
   if (I.ready) return true;
-  if (!I.laplacian->step(budget_ms)) return false;
+  const auto t0 = std::chrono::steady_clock::now();
+  if (!I.laplacian->done() && !I.laplacian->step(budget_ms)) return false;
   if (!I.loops.empty()) {
-    const Eigen::SparseMatrix<double> AgD =
-        I.inv_weight.size() ? Eigen::SparseMatrix<double>(I.Ag * I.inv_weight.asDiagonal()) : I.Ag;
-    const Eigen::MatrixXd C = Eigen::MatrixXd(I.Av * AgD.transpose());
-    I.Z = I.laplacian->solve(C);
-    I.CtAg = C.transpose();
-    const Eigen::MatrixXd G = Eigen::MatrixXd(I.Ag * AgD.transpose());
+    // Z = L^-1 C: a solve on 2g columns, itself in pieces (150 M instructions at 200k faces).
+    const auto weighted_Ag = [&] {
+      return I.inv_weight.size() ? Eigen::SparseMatrix<double>(I.Ag * I.inv_weight.asDiagonal()) : I.Ag;
+    };
+    if (!I.schur_solve) {
+      if (ms_since(t0) >= budget_ms) return false;
+      const Eigen::MatrixXd C = Eigen::MatrixXd(I.Av * weighted_Ag().transpose());
+      I.CtAg = C.transpose();
+      I.schur_solve.emplace(I.laplacian->start_solve(C));
+    }
+    if (!I.schur_solve->step(budget_ms - ms_since(t0))) return false;
+    I.Z = I.schur_solve->result();
+    I.schur_solve.reset();
+    const Eigen::MatrixXd G = Eigen::MatrixXd(I.Ag * weighted_Ag().transpose());
     I.schur.compute(G - I.CtAg * I.Z);
   }
   I.ready = true;
@@ -151,12 +158,19 @@ bool PrescribedFieldSolver::prepare(double budget_ms) {
 
 void PrescribedFieldSolver::reweight(const std::vector<double>& edge_weight) {
   Impl& I = *impl_;
+  I.schur_solve.reset();
   I.laplacian->refactorise(I.weighted_laplacian(edge_weight));
   I.ready = false;
   prepare(std::numeric_limits<double>::infinity());
 }
 
-double PrescribedFieldSolver::prepare_progress() const { return impl_->ready ? 1.0 : impl_->laplacian->progress(); }
+double PrescribedFieldSolver::prepare_progress() const {
+  // The generators' solve (Z) counted as the last 3 %.
+  const Impl& I = *impl_;
+  if (I.ready) return 1.0;
+  if (!I.laplacian->done()) return 0.97 * I.laplacian->progress();
+  return 0.97 + 0.03 * (I.schur_solve ? I.schur_solve->progress() : 0.0);
+}
 
 PrescribedFieldSolver::~PrescribedFieldSolver() = default;
 

@@ -1,6 +1,7 @@
 #include "core/field/smoothest_field.h"
 
 #include <Eigen/Dense>
+#include <algorithm>
 #include <chrono>
 #include <cmath>
 #include <limits>
@@ -9,6 +10,7 @@
 
 #include "core/common/error.h"
 #include "core/common/stopwatch.h"
+#include "core/field/laplacian_assembly.h"
 #include "core/linalg/thin_block.h"
 #include "core/mesh/geometry.h"
 
@@ -41,6 +43,12 @@ void divide_by(Eigen::MatrixXcd& W, const Small& R) {
 }  // namespace
 
 struct SmoothestFieldSolver::Impl {
+  // The set-up (prepare() units): the mesh and its transport until the matrix is built.
+  const SurfaceMesh* mesh = nullptr;
+  const std::vector<double>* transport = nullptr;
+  std::vector<C> rho;  // exp(i N transport) per edge
+  size_t rotations_done = 0;
+  Eigen::Index start_rows = 0;  // rows of the start block X made
   Eigen::SparseMatrix<C> A;
   std::optional<SteppedLDLT<C>> solver;
   Eigen::VectorXd area, sqrt_area;
@@ -53,50 +61,80 @@ struct SmoothestFieldSolver::Impl {
   std::optional<SteppedLDLT<C>::SteppedSolve> solving;
   Eigen::MatrixXcd W, Q, small;
   Small R1, R2;
+  // How long each Rayleigh-Ritz unit took last time: one that would not fit in what is left
+  // of a call's budget waits for the next call.
+  double unit_ms[4] = {0, 0, 0, 0};
 };
 
 SmoothestFieldSolver::SmoothestFieldSolver(const SurfaceMesh& mesh, const std::vector<double>& transport, int N,
                                            Factorise when)
     : impl_(std::make_unique<Impl>()), N_(N) {
   check_rosy_n(N);
+  if (static_cast<int>(transport.size()) != mesh.num_edges())
+    throw InternalError("SmoothestFieldSolver: one transport angle per edge");
   const int nf = mesh.num_faces();
   Impl& m = *impl_;
+  m.mesh = &mesh;
+  m.transport = &transport;
   m.area.resize(nf);
   double total = 0;
   for (int f = 0; f < nf; ++f) total += m.area[f] = face_area(mesh, f);
   m.area *= nf / total;  // mean 1: keeps the shift well scaled
-
-  std::vector<Eigen::Triplet<C>> t;
-  t.reserve(4 * mesh.num_edges());
-  std::vector<double> diag(nf, 0.0);
-  for (int e = 0; e < mesh.num_edges(); ++e) {
-    const int h = mesh.edge_halfedge(e), tw = mesh.twin(h);
-    if (tw < 0) continue;
-    const int f = SurfaceMesh::face_of(h), g = SurfaceMesh::face_of(tw);
-    const C rho = std::polar(1.0, N * transport[e]);  // carries z_f into g's frame
-    diag[f] += 1;
-    diag[g] += 1;
-    t.emplace_back(g, f, -rho);
-    t.emplace_back(f, g, -std::conj(rho));
-  }
-  for (int f = 0; f < nf; ++f) t.emplace_back(f, f, C(diag[f] + kShift * m.area[f], 0));
-  m.A.resize(nf, nf);
-  m.A.setFromTriplets(t.begin(), t.end());
-  m.solver.emplace(m.A);
-  if (when == Factorise::now) m.solver->factorise();
   m.sqrt_area = m.area.cwiseSqrt();
+  m.rho.resize(mesh.num_edges());
   // Plain inverse iteration converges like lambda1/lambda2, close to 1 on surfaces with
   // near-degenerate optima (tori, symmetric shapes). Subspace iteration on a block of vectors
   // with a Rayleigh-Ritz step converges like lambda1/lambda(b+1) instead.
   m.X.resize(nf, kBlock);
-  for (int j = 0; j < kBlock; ++j)
-    for (int f = 0; f < nf; ++f) m.X(f, j) = std::polar(1.0, 0.37 * f * (j + 1) + 0.11 * j);
+  if (when == Factorise::now) prepare(std::numeric_limits<double>::infinity());
 }
 
 SmoothestFieldSolver::~SmoothestFieldSolver() = default;
 
-bool SmoothestFieldSolver::prepare(double budget_ms) { return impl_->solver->done() || impl_->solver->step(budget_ms); }
-double SmoothestFieldSolver::prepare_progress() const { return impl_->solver->progress(); }
+bool SmoothestFieldSolver::prepare(double budget_ms) {
+  Impl& m = *impl_;
+  const auto t0 = std::chrono::steady_clock::now();
+  // The set-up's units (the sines and cosines are most of it: 1.1 M at 200k faces), in blocks
+  // of rows with the clock read between them: the rotations, the matrix, the start block.
+  constexpr int kRowsPerBlock = 4096;
+  const auto out_of_time = [&] { return ms_since(t0) >= budget_ms; };
+  while (m.rotations_done < m.rho.size()) {
+    const size_t end = std::min(m.rho.size(), m.rotations_done + kRowsPerBlock);
+    for (size_t e = m.rotations_done; e < end; ++e) m.rho[e] = std::polar(1.0, N_ * (*m.transport)[e]);  // carries z_f into g's frame
+    m.rotations_done = end;
+    if (out_of_time()) return false;
+  }
+  if (!m.solver) {
+    m.A = connection_laplacian(*m.mesh, m.rho, kShift * m.area);
+    std::vector<C>().swap(m.rho);
+    m.solver.emplace(m.A);
+    m.mesh = nullptr;
+    m.transport = nullptr;
+    if (out_of_time()) return false;
+  }
+  const Eigen::Index nf = m.X.rows();
+  while (m.start_rows < nf) {
+    const Eigen::Index end = std::min<Eigen::Index>(nf, m.start_rows + kRowsPerBlock);
+    for (int j = 0; j < kBlock; ++j)
+      for (Eigen::Index f = m.start_rows; f < end; ++f) m.X(f, j) = std::polar(1.0, 0.37 * static_cast<int>(f) * (j + 1) + 0.11 * j);
+    m.start_rows = end;
+    if (out_of_time()) return false;
+  }
+  return m.solver->done() || m.solver->step(budget_ms - ms_since(t0));
+}
+
+bool SmoothestFieldSolver::set_up() const { return impl_->solver && impl_->start_rows == impl_->X.rows(); }
+
+double SmoothestFieldSolver::setup_progress() const {
+  // Weighted by their sines and cosines: a rotation per edge, four per face for the start block.
+  const Impl& m = *impl_;
+  const double edges = static_cast<double>(m.rho.size() ? m.rho.size() : 1), rows = static_cast<double>(std::max<Eigen::Index>(m.X.rows(), 1));
+  if (set_up()) return 1.0;
+  if (!m.solver) return 0.25 * static_cast<double>(m.rotations_done) / edges;
+  return 0.35 + 0.65 * static_cast<double>(m.start_rows) / rows;
+}
+
+double SmoothestFieldSolver::prepare_progress() const { return impl_->solver ? impl_->solver->progress() : 0.0; }
 
 bool SmoothestFieldSolver::iterate() { return iterate_for(std::numeric_limits<double>::infinity()); }
 
@@ -112,7 +150,7 @@ bool SmoothestFieldSolver::iterate_for(double budget_ms) {
   if (done_) return true;
   const auto t0 = std::chrono::steady_clock::now();
   Impl& m = *impl_;
-  if (!m.solver->done() && !m.solver->step(budget_ms)) return false;
+  if ((!set_up() || !m.solver->done()) && !prepare(budget_ms)) return false;
   // W = A^-1 M X; Rayleigh-Ritz on its span. Q = W R^-1 (M-orthonormal, Cholesky QR twice:
   // once is not orthonormal to rounding when W is ill-conditioned, as in the first
   // iterations) and, since A W = M X, Q^H A Q = R^-H (W^H M X) R^-1: no product with A.
@@ -126,8 +164,14 @@ bool SmoothestFieldSolver::iterate_for(double budget_ms) {
     m.small = m.Q.adjoint() * (m.A * m.Q);
   };
   bool ritz = false;  // Q and small ready: the last unit rotates Q to the Ritz vectors
+  bool first = true;
   do {
-    switch (m.next) {
+    const Unit unit = m.next;
+    double& unit_ms = m.unit_ms[static_cast<int>(unit)];
+    if (!first && unit != Unit::solve && ms_since(t0) + unit_ms > budget_ms) break;
+    first = false;
+    const auto t1 = std::chrono::steady_clock::now();
+    switch (unit) {
       case Unit::solve:
         if (!m.solving) m.solving.emplace(m.solver->start_solve(m.area.asDiagonal() * m.X));
         if (m.solving->step(budget_ms - ms_since(t0))) {
@@ -156,17 +200,19 @@ bool SmoothestFieldSolver::iterate_for(double budget_ms) {
         break;
       }
     }
+    if (ritz) {  // the Ritz vectors: the next iterate
+      Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (m.small + m.small.adjoint()));
+      times_small(m.Q, es.eigenvectors());
+      m.X = std::move(m.Q);
+      m.W = Eigen::MatrixXcd();
+      m.next = Unit::solve;
+      lambda_ = es.eigenvalues()[0] - kShift;
+      ++iterations_;
+      done_ = (prev_ >= 0 && std::abs(prev_ - lambda_) <= 1e-4 * std::abs(lambda_)) || iterations_ >= kMaxIterations;
+      prev_ = lambda_;
+    }
+    unit_ms = ms_since(t1);
   } while (!ritz && ms_since(t0) < budget_ms);
-  if (!ritz) return false;
-  Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (m.small + m.small.adjoint()));
-  times_small(m.Q, es.eigenvectors());
-  m.X = std::move(m.Q);
-  m.W = Eigen::MatrixXcd();
-  m.next = Unit::solve;
-  lambda_ = es.eigenvalues()[0] - kShift;
-  ++iterations_;
-  done_ = (prev_ >= 0 && std::abs(prev_ - lambda_) <= 1e-4 * std::abs(lambda_)) || iterations_ >= kMaxIterations;
-  prev_ = lambda_;
   return done_;
 }
 

@@ -24,13 +24,18 @@ struct SmoothestFieldStats {
 class SmoothestFieldSolver {
  public:
   static constexpr int kMaxIterations = 25;
-  // Throws FieldError for a bad N, InternalError if the factorisation fails.
+  // Throws FieldError for a bad N, InternalError if the factorisation fails. With
+  // Factorise::in_steps the set-up too is left to prepare(): `mesh` and `transport` must
+  // outlive it until set_up().
   SmoothestFieldSolver(const SurfaceMesh& mesh, const std::vector<double>& transport, int N,
                        Factorise when = Factorise::now);
   ~SmoothestFieldSolver();
-  // Factorises for about budget_ms more; true once factorised.
+  // Sets up (the edges' rotations, the connection Laplacian, the start block, in blocks of
+  // rows), then factorises, for about budget_ms more; true once factorised.
   bool prepare(double budget_ms);
-  double prepare_progress() const;
+  bool set_up() const;
+  double setup_progress() const;    // 0 .. 1 of the set-up
+  double prepare_progress() const;  // 0 .. 1 of the factorisation
   // One block iteration (factorising first if needed); returns true once converged (energy
   // stable to 1e-4) or out of iterations.
   bool iterate();

@@ -208,7 +208,9 @@ std::string SceneJob::step_name() const {
     case Step::generators: return "finding the homology generators";
     case Step::factorise: return factorise_mesh_step_name(*mesh_);
     case Step::field: return next_.field_mode == FieldMode::smoothest ? "setting up the connection Laplacian" : "solving for the field";
-    case Step::smoothest_factorise: return "factorising the connection Laplacian" + percent(smoothest_->prepare_progress());
+    case Step::smoothest_factorise:
+      return smoothest_->set_up() ? "factorising the connection Laplacian" + percent(smoothest_->prepare_progress())
+                                  : "setting up the connection Laplacian" + percent(smoothest_->setup_progress());
     case Step::smoothest:
       return "smoothest field: iteration " + std::to_string(smoothest_->stats().iterations + 1) + " (at most " +
              std::to_string(SmoothestFieldSolver::kMaxIterations) + "), " +
