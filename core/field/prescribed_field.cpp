@@ -61,7 +61,8 @@ struct PrescribedFieldSolver::Impl {
   std::vector<double> loop_transport;               // sum of transport along each loop
   Eigen::SparseMatrix<double> Av, Ag;               // constraint rows (vertex 0 dropped) x edges
   Eigen::VectorXd inv_weight;                        // 1 / w_e; empty: every w_e = 1
-  std::optional<SteppedLDLT<double>> laplacian;     // Av Av^T
+  std::vector<double> edge_weight;                   // until the Laplacian is built
+  std::optional<SteppedLDLT<double>> laplacian;     // Av W^-1 Av^T
   bool ready = false;                                // laplacian factorised and the Schur complement built
   std::optional<SteppedLDLT<double>::SteppedSolve> schur_solve;  // Z, in prepare() steps
   Eigen::MatrixXd Z;                                 // L^-1 C, C = Av Ag^T
@@ -126,15 +127,26 @@ PrescribedFieldSolver::PrescribedFieldSolver(const SurfaceMesh& mesh, std::vecto
   }
   if (static_cast<int>(I.tree_order.size()) != mesh.num_faces())
     throw MeshError("mesh is not connected: fields need one connected surface; add --largest-component");
-  I.laplacian.emplace(I.weighted_laplacian(edge_weight));
+  // The Laplacian itself (a product over the edges: 100 M instructions at 200k faces) is
+  // prepare()'s first unit.
+  I.edge_weight = edge_weight;
   if (when == Factorise::now) prepare(std::numeric_limits<double>::infinity());
 }
+
+bool PrescribedFieldSolver::assembled() const { return impl_->laplacian.has_value(); }
 
 bool PrescribedFieldSolver::prepare(double budget_ms) {
   Impl& I = *impl_;
   if (I.ready) return true;
   const auto t0 = std::chrono::steady_clock::now();
-  if (!I.laplacian->done() && !I.laplacian->step(budget_ms)) return false;
+  if (!I.laplacian) {
+    I.laplacian.emplace(I.weighted_laplacian(I.edge_weight));
+    std::vector<double>().swap(I.edge_weight);
+    // The factorisation's first unit (the ordering) is long and cannot be cut short: it
+    // starts in the next call.
+    if (budget_ms < std::numeric_limits<double>::infinity()) return false;
+  }
+  if (!I.laplacian->done() && !I.laplacian->step(budget_ms - ms_since(t0))) return false;
   if (!I.loops.empty()) {
     // Z = L^-1 C: a solve on 2g columns, itself in pieces (150 M instructions at 200k faces).
     const auto weighted_Ag = [&] {
@@ -159,6 +171,12 @@ bool PrescribedFieldSolver::prepare(double budget_ms) {
 void PrescribedFieldSolver::reweight(const std::vector<double>& edge_weight) {
   Impl& I = *impl_;
   I.schur_solve.reset();
+  I.ready = false;
+  if (!I.laplacian) {  // not built yet: built with these weights
+    I.edge_weight = edge_weight;
+    prepare(std::numeric_limits<double>::infinity());
+    return;
+  }
   I.laplacian->refactorise(I.weighted_laplacian(edge_weight));
   I.ready = false;
   prepare(std::numeric_limits<double>::infinity());
@@ -168,6 +186,7 @@ double PrescribedFieldSolver::prepare_progress() const {
   // The generators' solve (Z) counted as the last 3 %.
   const Impl& I = *impl_;
   if (I.ready) return 1.0;
+  if (!I.laplacian) return 0.0;
   if (!I.laplacian->done()) return 0.97 * I.laplacian->progress();
   return 0.97 + 0.03 * (I.schur_solve ? I.schur_solve->progress() : 0.0);
 }

@@ -42,8 +42,10 @@ class PrescribedFieldSolver {
   PrescribedFieldSolver(const SurfaceMesh& mesh, std::vector<DualLoop> generators, Factorise when = Factorise::now,
                         const std::vector<double>& edge_weight = {},
                         std::shared_ptr<const BaseGeometry> geometry = nullptr);
-  // Factorises for about budget_ms more (then the generators' Schur complement); true when ready.
+  // Builds the Laplacian (a unit of its own), factorises for about budget_ms more, then the
+  // generators' Schur complement (its solve in pieces too); true when ready.
   bool prepare(double budget_ms);
+  bool assembled() const;  // the Laplacian built (prepare's first unit)
   double prepare_progress() const;
   // Other edge weights on the same mesh and loops: factorised again at once, reusing the
   // ordering (cheaper than a new solver).

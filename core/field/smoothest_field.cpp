@@ -97,7 +97,13 @@ bool SmoothestFieldSolver::prepare(double budget_ms) {
   // The set-up's units (the sines and cosines are most of it: 1.1 M at 200k faces), in blocks
   // of rows with the clock read between them: the rotations, the matrix, the start block.
   constexpr int kRowsPerBlock = 4096;
-  const auto out_of_time = [&] { return ms_since(t0) >= budget_ms; };
+  // A call that set up anything leaves the factorisation to the next: its first unit (the
+  // ordering) is long and cannot be cut short.
+  bool worked = false;
+  const auto out_of_time = [&] {
+    worked = true;
+    return ms_since(t0) >= budget_ms;
+  };
   while (m.rotations_done < m.rho.size()) {
     const size_t end = std::min(m.rho.size(), m.rotations_done + kRowsPerBlock);
     for (size_t e = m.rotations_done; e < end; ++e) m.rho[e] = std::polar(1.0, N_ * (*m.transport)[e]);  // carries z_f into g's frame
@@ -120,6 +126,7 @@ bool SmoothestFieldSolver::prepare(double budget_ms) {
     m.start_rows = end;
     if (out_of_time()) return false;
   }
+  if (worked && budget_ms < std::numeric_limits<double>::infinity()) return m.solver->done();
   return m.solver->done() || m.solver->step(budget_ms - ms_since(t0));
 }
 

@@ -63,7 +63,8 @@ bool factorise_mesh_stage(MeshStage& m, double budget_ms) {
 
 std::string factorise_mesh_step_name(const MeshStage& m) {
   if (!m.geometry) return "measuring the surface: frames, angles, transport";
-  if (!m.solver) return "assembling the surface's Laplacian";
+  if (!m.solver) return "assembling the surface's Laplacian: constraints";
+  if (!m.solver->assembled()) return "assembling the surface's Laplacian: the product";
   return "factorising the surface's Laplacian (" + std::to_string(static_cast<int>(100 * m.solver->prepare_progress())) + "%)";
 }
 

@@ -258,13 +258,14 @@ TEST(SceneJob, AMeshIsCheckedOneCheckPerStep) {
     names.push_back(name);
     job->step();
   }
-  // After the checks and the generators, the field solver's set-up is two steps before its
+  // After the checks and the generators, the field solver's set-up is three steps before its
   // factorisation (whose ordering and analysis are units of their own: SteppedLDLT's test).
   const auto at = std::find(names.begin(), names.end(), "finding the homology generators");
-  ASSERT_GE(names.end() - at, 4);
+  ASSERT_GE(names.end() - at, 5);
   EXPECT_EQ(at[1], "measuring the surface: frames, angles, transport");
-  EXPECT_EQ(at[2], "assembling the surface's Laplacian");
-  EXPECT_EQ(at[3], "factorising the surface's Laplacian (0%)");
+  EXPECT_EQ(at[2], "assembling the surface's Laplacian: constraints");
+  EXPECT_EQ(at[3], "assembling the surface's Laplacian: the product");
+  EXPECT_EQ(at[4], "factorising the surface's Laplacian (0%)");
   EXPECT_EQ(checks, (std::vector<std::string>{"edges", "vertices and faces", "duplicate faces", "components",
                                               "vertices per component", "boundary and non-manifold edges",
                                               "pinch vertices", "orientation", "Euler characteristic and genus",
