@@ -160,27 +160,71 @@ HomologyBasis generators_of(const SurfaceMesh& m, const FaceTree& C, const Verte
 
 }  // namespace
 
-HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex, int root_face) {
-  if (m.num_faces() == 0) throw MeshError("mesh has no faces: homology generators need a closed surface");
-  for (int h = 0; h < m.num_halfedges(); ++h)
-    if (m.twin(h) < 0)
-      throw MeshError("mesh has a boundary: homology generators need a closed surface; add --fill-holes");
-  if (count_components(m) != 1)
-    throw MeshError("mesh is not connected: homology generators need one surface; add --largest-component");
-  if (root_vertex < 0) root_vertex = m.tail(0);
-  if (root_vertex >= m.num_vertices() || root_face < 0 || root_face >= m.num_faces())
-    throw Error("homology root out of range");
+struct SteppedHomology::Impl {
+  const SurfaceMesh& m;
+  int root_vertex, root_face, piece = 0;
+  FaceTree C;
+  VertexTree T;
+  HomologyBasis basis;
+};
 
-  const FaceTree C = dual_cotree(m, root_face);
-  const VertexTree T = primal_tree(m, C, root_vertex);
-  HomologyBasis basis = generators_of(m, C, T);
-  // Euler's formula over the used vertices: exactly 2 - chi edges are left.
-  const int used = static_cast<int>(std::count_if(T.depth.begin(), T.depth.end(), [](int d) { return d >= 0; }));
-  const int chi = used - m.num_edges() + m.num_faces();
-  if (static_cast<int>(basis.dual_loops.size()) != 2 - chi)
-    throw InternalError("tree-cotree left " + std::to_string(basis.dual_loops.size()) +
-                        " edges on a surface of Euler characteristic " + std::to_string(chi));
-  return basis;
+SteppedHomology::SteppedHomology(const SurfaceMesh& m, int root_vertex, int root_face)
+    : impl_(std::make_unique<Impl>(Impl{m, root_vertex, root_face, 0, {}, {}, {}})) {}
+
+SteppedHomology::~SteppedHomology() = default;
+
+bool SteppedHomology::done() const { return impl_->piece == 4; }
+
+std::string SteppedHomology::next_piece() const {
+  static const char* const names[] = {"checks", "the face tree", "the vertex tree", "the loops", ""};
+  return names[impl_->piece];
+}
+
+bool SteppedHomology::step() {
+  Impl& I = *impl_;
+  const SurfaceMesh& m = I.m;
+  switch (I.piece) {
+    case 0:
+      if (m.num_faces() == 0) throw MeshError("mesh has no faces: homology generators need a closed surface");
+      for (int h = 0; h < m.num_halfedges(); ++h)
+        if (m.twin(h) < 0)
+          throw MeshError("mesh has a boundary: homology generators need a closed surface; add --fill-holes");
+      if (count_components(m) != 1)
+        throw MeshError("mesh is not connected: homology generators need one surface; add --largest-component");
+      if (I.root_vertex < 0) I.root_vertex = m.tail(0);
+      if (I.root_vertex >= m.num_vertices() || I.root_face < 0 || I.root_face >= m.num_faces())
+        throw Error("homology root out of range");
+      break;
+    case 1: I.C = dual_cotree(m, I.root_face); break;
+    case 2: I.T = primal_tree(m, I.C, I.root_vertex); break;
+    case 3: {
+      I.basis = generators_of(m, I.C, I.T);
+      // Euler's formula over the used vertices: exactly 2 - chi edges are left.
+      const int used = static_cast<int>(std::count_if(I.T.depth.begin(), I.T.depth.end(), [](int d) { return d >= 0; }));
+      const int chi = used - m.num_edges() + m.num_faces();
+      if (static_cast<int>(I.basis.dual_loops.size()) != 2 - chi)
+        throw InternalError("tree-cotree left " + std::to_string(I.basis.dual_loops.size()) +
+                            " edges on a surface of Euler characteristic " + std::to_string(chi));
+      I.C = FaceTree();
+      I.T = VertexTree();
+      break;
+    }
+    default: return true;
+  }
+  ++I.piece;
+  return done();
+}
+
+HomologyBasis SteppedHomology::take() {
+  if (!done()) throw InternalError("SteppedHomology::take before the last piece");
+  return std::move(impl_->basis);
+}
+
+HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex, int root_face) {
+  SteppedHomology stepped(m, root_vertex, root_face);
+  while (!stepped.step()) {
+  }
+  return stepped.take();
 }
 
 bool is_closed_dual_loop(const SurfaceMesh& m, const DualLoop& loop) {

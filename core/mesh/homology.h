@@ -13,6 +13,8 @@
 // halfedges with head(h_i) == tail(h_{i+1}), closed. The dual loops form a basis of H1(S, Z),
 // as do the primal loops; the field code measures holonomy along the dual ones.
 // Throws MeshError (one line) unless the mesh is closed and connected.
+#include <memory>
+#include <string>
 #include <vector>
 
 #include "core/mesh/surface_mesh.h"
@@ -31,6 +33,23 @@ struct HomologyBasis {
 
 // root_vertex < 0: the tail of halfedge 0; root_face: the cotree root.
 HomologyBasis homology_generators(const SurfaceMesh& m, int root_vertex = -1, int root_face = 0);
+
+// The same in pieces, for a caller that must not block (a 200k-face torus: 250 M instructions
+// at once): the checks, the face tree C, the vertex tree T, the loops; one per step(). The
+// result is homology_generators'. `m` must outlive it.
+class SteppedHomology {
+ public:
+  explicit SteppedHomology(const SurfaceMesh& m, int root_vertex = -1, int root_face = 0);
+  ~SteppedHomology();
+  bool step();  // the next piece; true once done. Throws like homology_generators.
+  bool done() const;
+  std::string next_piece() const;  // "checks", "the face tree", "the vertex tree", "the loops"; "" when done
+  HomologyBasis take();            // InternalError before done()
+
+ private:
+  struct Impl;
+  std::unique_ptr<Impl> impl_;
+};
 
 // True when `loop` is a non-empty closed chain of dual crossings of m.
 bool is_closed_dual_loop(const SurfaceMesh& m, const DualLoop& loop);

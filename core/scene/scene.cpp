@@ -106,7 +106,7 @@ void SceneJob::step() {
       if (validate_mesh_stage(*mesh_)) step_ = Step::generators;
       break;
     case Step::generators:
-      generators_mesh_stage(*mesh_);
+      if (!generators_mesh_stage(*mesh_)) break;
       // The device's budget (core/scene/memory_budget.h) before the factorisation allocates.
       check_stage_budget(budget_, HeavyStage::factorisation, 1, mesh_->input.num_faces(), 1);
       step_ = Step::factorise;
@@ -205,7 +205,7 @@ std::string SceneJob::step_name() const {
   switch (step_) {
     case Step::read_mesh: return "reading the mesh";
     case Step::validate_mesh: return validate_mesh_step_name(*mesh_);
-    case Step::generators: return "finding the homology generators";
+    case Step::generators: return generators_mesh_step_name(*mesh_);
     case Step::factorise: return factorise_mesh_step_name(*mesh_);
     case Step::field: return next_.field_mode == FieldMode::smoothest ? "setting up the connection Laplacian" : "solving for the field";
     case Step::smoothest_factorise:
@@ -256,18 +256,24 @@ std::unique_ptr<SceneJob> Scene::prepare(SceneParams next, History history, bool
   job->next_ = std::move(next);
   if (job->mesh_changed_) job->step_ = SceneJob::Step::read_mesh;
   else job->advance_to_field();
-  // Steps, estimated for progress(): mesh 14 (reading, 10 of validation, the generators, the
-  // geometry, the assembly) + factorisation, field 1 (+ factorisation and the
-  // most iterations for the smoothest), cover 4; a factorisation counts as 10 steps. A job
-  // that runs longer than the estimate shows 99% until it is done.
-  const int smoothest = job->next_.field_mode == FieldMode::smoothest ? 10 + SmoothestFieldSolver::kMaxIterations : 0;
+  // Steps, estimated for progress(): mesh 18 (reading, 10 of validation, 4 for the generators,
+  // the geometry, the assembly in 2) + factorisation, field 1 (+ set-up, factorisation and
+  // the most iterations for the smoothest), cover 4; a factorisation counts as 10 steps. A
+  // smoothest iteration is a step per 30 ms: natively about one per 50k faces (its block
+  // solve, then the Rayleigh-Ritz passes). A job that runs longer than the estimate shows 99%
+  // until it is done.
+  const long long faces = job->mesh_changed_ ? (job->next_.mesh.kind == MeshSourceKind::primitive ? job->next_.mesh.faces : 0)
+                                             : job->mesh_ ? job->mesh_->input.num_faces() : 0;
+  const int per_iteration = 1 + static_cast<int>(std::min<long long>(faces / 50000, 20));
+  const int smoothest =
+      job->next_.field_mode == FieldMode::smoothest ? 12 + SmoothestFieldSolver::kMaxIterations * per_iteration : 0;
   int realize = 0;
   if (job->realization_needed_)
     realize = job->same_parts_ ? 1 : after.mode == RealizationMode::tubes ? 10 : after.mode == RealizationMode::laplacian ? 12 : 1;
   if (job->realization_needed_ && !after.deformation.handles.empty() && !job->same_deformation_) realize += 12;
   if (job->realization_needed_ && after.animation.kind != InflationKind::none)
     realize += before.animation.kind == after.animation.kind && job->same_parts_ ? 1 : 12;
-  job->steps_total_ = std::max(1, (job->mesh_changed_ ? 24 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
+  job->steps_total_ = std::max(1, (job->mesh_changed_ ? 28 : 0) + (job->field_changed_ ? 1 + smoothest : 0) +
                                       (job->cover_needed_ ? 4 : 0) + realize + (measure ? 3 : 0));
   return job;
 }

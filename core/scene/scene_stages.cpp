@@ -46,7 +46,17 @@ std::string validate_mesh_step_name(const MeshStage& m) {
   return "checking the mesh: " + (next.empty() ? std::string("building its halfedges") : next);
 }
 
-void generators_mesh_stage(MeshStage& m) { m.generators = homology_generators(m.input).dual_loops; }
+bool generators_mesh_stage(MeshStage& m) {
+  if (!m.homology) m.homology = std::make_unique<SteppedHomology>(m.input);
+  if (!m.homology->step()) return false;
+  m.generators = m.homology->take().dual_loops;
+  m.homology.reset();
+  return true;
+}
+
+std::string generators_mesh_step_name(const MeshStage& m) {
+  return "finding the homology generators: " + (m.homology ? m.homology->next_piece() : std::string("checks"));
+}
 
 bool factorise_mesh_stage(MeshStage& m, double budget_ms) {
   if (!m.geometry) {

@@ -21,6 +21,7 @@ struct MeshStage {
   std::vector<RepairReport> repairs;  // what those repairs did
   std::unique_ptr<SteppedValidation> validation;  // of `soup`, until `input` is made
   SurfaceMesh input;   // the input mesh: the soup as a closed manifold
+  std::unique_ptr<SteppedHomology> homology;  // of `input`, until `generators` are found
   std::vector<DualLoop> generators;
   std::shared_ptr<const BaseGeometry> geometry;   // of `input`, for the solver
   std::unique_ptr<PrescribedFieldSolver> solver;  // factorised once per mesh
@@ -38,13 +39,15 @@ struct FieldStage {
 // Mesh in steps: read the file (a sample's or file's bytes are in src.data; throws Error with
 // the reader's line, or when a sample arrives without its bytes) and run src.repairs;
 // validate it into a closed manifold, one check per call, then the gate (the validator's
-// line) and the mesh (true once `input` is made); find the homology generators; then
+// line) and the mesh (true once `input` is made); find the homology generators, a piece per
+// call (true once found); then
 // measure the base geometry, assemble the field solver and factorise it for about budget_ms
 // per call, each a call of its own (true once ready).
 std::shared_ptr<MeshStage> read_soup_stage(const MeshSource& src);
 bool validate_mesh_stage(MeshStage& m);
 std::string validate_mesh_step_name(const MeshStage& m);  // "checking the mesh: orientation"
-void generators_mesh_stage(MeshStage& m);
+bool generators_mesh_stage(MeshStage& m);  // one piece of SteppedHomology per call; true once found
+std::string generators_mesh_step_name(const MeshStage& m);  // "finding the homology generators: the face tree"
 bool factorise_mesh_stage(MeshStage& m, double budget_ms);
 std::string factorise_mesh_step_name(const MeshStage& m);  // "factorising the surface's Laplacian (40%)"
 

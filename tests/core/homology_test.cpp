@@ -46,3 +46,27 @@ TEST(Homology, RefusesOpenOrDisconnectedMeshes) {
   s.triangles.pop_back();
   EXPECT_THROW(homology_generators(SurfaceMesh::from_soup(s)), MeshError);
 }
+
+// Issue 12 (no step blocks the page long): the generators in four pieces, named in order;
+// a refusal comes from the first piece.
+TEST(Homology, InPiecesNamedInOrder) {
+  const SurfaceMesh m = SurfaceMesh::from_soup(make_primitive("genus2", 2000));
+  SteppedHomology stepped(m);
+  std::vector<std::string> pieces;
+  EXPECT_THROW(stepped.take(), InternalError);
+  while (!stepped.done()) {
+    pieces.push_back(stepped.next_piece());
+    stepped.step();
+  }
+  EXPECT_EQ(pieces, (std::vector<std::string>{"checks", "the face tree", "the vertex tree", "the loops"}));
+  EXPECT_EQ(stepped.next_piece(), "");
+  const HomologyBasis basis = stepped.take();
+  EXPECT_EQ(basis.dual_loops.size(), 4u);
+  EXPECT_EQ(basis.generator_edges, homology_generators(m).generator_edges);
+
+  auto open = make_torus(600);
+  open.triangles.pop_back();
+  const SurfaceMesh holed = SurfaceMesh::from_soup(open);
+  SteppedHomology refused(holed);
+  EXPECT_THROW(refused.step(), MeshError);
+}

@@ -260,7 +260,13 @@ TEST(SceneJob, AMeshIsCheckedOneCheckPerStep) {
   }
   // After the checks and the generators, the field solver's set-up is three steps before its
   // factorisation (whose ordering and analysis are units of their own: SteppedLDLT's test).
-  const auto at = std::find(names.begin(), names.end(), "finding the homology generators");
+  // The generators in four pieces (SteppedHomology), then the solver's set-up.
+  const auto first = std::find(names.begin(), names.end(), "finding the homology generators: checks");
+  ASSERT_GE(names.end() - first, 4);
+  EXPECT_EQ(first[1], "finding the homology generators: the face tree");
+  EXPECT_EQ(first[2], "finding the homology generators: the vertex tree");
+  const auto at = first + 3;
+  EXPECT_EQ(at[0], "finding the homology generators: the loops");
   ASSERT_GE(names.end() - at, 5);
   EXPECT_EQ(at[1], "measuring the surface: frames, angles, transport");
   EXPECT_EQ(at[2], "assembling the surface's Laplacian: constraints");
