@@ -146,8 +146,14 @@ Eigen::SparseMatrix<std::complex<double>> connection_laplacian(const SurfaceMesh
     long long listed;
     C value;
   };
-  std::vector<int> outer(nf + 1, 0), inner(4 * static_cast<size_t>(nf));
-  std::vector<C> values(4 * static_cast<size_t>(nf));
+  // Written straight into the matrix (at most 4 entries a column): fresh pages are a good part
+  // of the cost, so nothing is staged and copied.
+  Eigen::SparseMatrix<C> M(nf, nf);
+  M.resizeNonZeros(4 * static_cast<Eigen::Index>(nf));
+  int* outer = M.outerIndexPtr();
+  int* inner = M.innerIndexPtr();
+  C* values = M.valuePtr();
+  outer[0] = 0;
   int out = 0;
   for (int f = 0; f < nf; ++f) {
     Entry col[4];
@@ -169,7 +175,8 @@ Eigen::SparseMatrix<std::complex<double>> connection_laplacian(const SurfaceMesh
     }
     outer[f + 1] = out;
   }
-  return compressed(nf, nf, outer, inner, values);
+  M.data().resize(out);  // keeps the allocation
+  return M;
 }
 
 }  // namespace bcs

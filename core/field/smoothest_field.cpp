@@ -110,12 +110,16 @@ bool SmoothestFieldSolver::prepare(double budget_ms) {
     m.rotations_done = end;
     if (out_of_time()) return false;
   }
-  if (!m.solver) {
+  const bool in_steps = budget_ms < std::numeric_limits<double>::infinity();
+  if (m.mesh) {  // the matrix: a unit that ends its call (fresh pages are much of its cost)
     m.A = connection_laplacian(*m.mesh, m.rho, kShift * m.area);
     std::vector<C>().swap(m.rho);
-    m.solver.emplace(m.A);
     m.mesh = nullptr;
     m.transport = nullptr;
+    if (in_steps) return false;
+  }
+  if (!m.solver) {  // the factorisation's copy of it
+    m.solver.emplace(m.A);
     if (out_of_time()) return false;
   }
   const Eigen::Index nf = m.X.rows();
@@ -126,7 +130,7 @@ bool SmoothestFieldSolver::prepare(double budget_ms) {
     m.start_rows = end;
     if (out_of_time()) return false;
   }
-  if (worked && budget_ms < std::numeric_limits<double>::infinity()) return m.solver->done();
+  if (worked && in_steps) return m.solver->done();
   return m.solver->done() || m.solver->step(budget_ms - ms_since(t0));
 }
 
@@ -137,7 +141,8 @@ double SmoothestFieldSolver::setup_progress() const {
   const Impl& m = *impl_;
   const double edges = static_cast<double>(m.rho.size() ? m.rho.size() : 1), rows = static_cast<double>(std::max<Eigen::Index>(m.X.rows(), 1));
   if (set_up()) return 1.0;
-  if (!m.solver) return 0.25 * static_cast<double>(m.rotations_done) / edges;
+  if (m.mesh) return 0.25 * static_cast<double>(m.rotations_done) / edges;
+  if (!m.solver) return 0.3;
   return 0.35 + 0.65 * static_cast<double>(m.start_rows) / rows;
 }
 
