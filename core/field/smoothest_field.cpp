@@ -62,8 +62,9 @@ struct SmoothestFieldSolver::Impl {
   Eigen::MatrixXcd W, Q, small;
   Small R1, R2;
   // How long each Rayleigh-Ritz unit took last time: one that would not fit in what is left
-  // of a call's budget waits for the next call.
-  double unit_ms[4] = {0, 0, 0, 0};
+  // of a call's budget waits for the next call (unmeasured: it starts a call).
+  static constexpr double kUnmeasured = std::numeric_limits<double>::infinity();
+  double unit_ms[4] = {0, kUnmeasured, kUnmeasured, kUnmeasured};
 };
 
 SmoothestFieldSolver::SmoothestFieldSolver(const SurfaceMesh& mesh, const std::vector<double>& transport, int N,
@@ -111,6 +112,7 @@ bool SmoothestFieldSolver::prepare(double budget_ms) {
     if (out_of_time()) return false;
   }
   const bool in_steps = budget_ms < std::numeric_limits<double>::infinity();
+  if (m.mesh && worked && in_steps) return false;  // the matrix starts a call of its own
   if (m.mesh) {  // the matrix: a unit that ends its call (fresh pages are much of its cost)
     m.A = connection_laplacian(*m.mesh, m.rho, kShift * m.area);
     std::vector<C>().swap(m.rho);
