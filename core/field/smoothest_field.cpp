@@ -189,14 +189,14 @@ bool SmoothestFieldSolver::iterate_for(double budget_ms) {
       case Unit::solve:
         if (!m.solving) m.solving.emplace(m.solver->start_solve(m.area.asDiagonal() * m.X));
         if (m.solving->step(budget_ms - ms_since(t0))) {
-          m.W = m.solving->result();
+          m.solving->result(m.W);  // into the last iteration's storage
           m.solving.reset();
           m.next = Unit::first_factor;
         }
         break;
       case Unit::first_factor:
         m.small = weighted_gram(m.W, m.area, m.X);  // W^H M X
-        m.Q = m.W;
+        m.Q = m.W;  // a copy into Q's storage
         if (cholesky_factor(m.Q, m.area, m.R1)) m.next = Unit::second_factor;
         else householder(), ritz = true;
         break;
@@ -217,8 +217,7 @@ bool SmoothestFieldSolver::iterate_for(double budget_ms) {
     if (ritz) {  // the Ritz vectors: the next iterate
       Eigen::SelfAdjointEigenSolver<Eigen::MatrixXcd> es(0.5 * (m.small + m.small.adjoint()));
       times_small(m.Q, es.eigenvectors());
-      m.X = std::move(m.Q);
-      m.W = Eigen::MatrixXcd();
+      m.X.swap(m.Q);  // Q keeps the old X's storage for the next iteration
       m.next = Unit::solve;
       lambda_ = es.eigenvalues()[0] - kShift;
       ++iterations_;

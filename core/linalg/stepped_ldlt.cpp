@@ -335,6 +335,15 @@ typename SteppedLDLT<Scalar>::Dense SteppedLDLT<Scalar>::SteppedSolve::result() 
   return ldlt_->Pinv_ * Dense(x_);
 }
 
+template <class Scalar>
+void SteppedLDLT<Scalar>::SteppedSolve::result(Dense& out) const {
+  if (!done()) throw InternalError("SteppedLDLT::SteppedSolve::result before the solve finished");
+  out.resize(x_.rows(), x_.cols());  // a no-op when it has the size
+  const auto& to = ldlt_->Pinv_.indices();  // (Pinv x).row(to[i]) = x.row(i)
+  for (Eigen::Index c = 0; c < x_.cols(); ++c)
+    for (Eigen::Index i = 0; i < x_.rows(); ++i) out(to[i], c) = x_(i, c);
+}
+
 template class SteppedLDLT<double>;
 template class SteppedLDLT<std::complex<double>>;
 

@@ -61,6 +61,9 @@ class SteppedLDLT {
     bool done() const { return pass_ == Pass::done; }
     double progress() const;  // 0 .. 1, by the entries of L read
     Dense result() const;     // the solution; InternalError before done()
+    // The same into `out`, reusing its storage when it has the size (fresh pages of a
+    // 200k x 4 complex block cost milliseconds).
+    void result(Dense& out) const;
 
    private:
     const SteppedLDLT* ldlt_;

@@ -136,6 +136,9 @@ TEST(SteppedLDLT, ASolveInPiecesEqualsTheWholeSolveBitForBit) {
       EXPECT_EQ(s.progress(), 1.0);
       if (budget == 0.0) EXPECT_GT(pieces, 6) << "the three passes, each in several blocks";
       EXPECT_EQ(s.result(), want) << "width " << width << ", budget " << budget;
+      Eigen::MatrixXcd into = Eigen::MatrixXcd::Ones(A.rows(), width);
+      s.result(into);
+      EXPECT_EQ(into, want);
     }
   }
   EXPECT_THROW(ldlt.start_solve(Eigen::MatrixXcd::Zero(A.rows() + 1, 4)), InternalError);
