@@ -89,6 +89,24 @@ AabbTree::AabbTree(const std::vector<Aabb>& boxes, int leaf_size) : leaf_size_(s
   build(0, n);
 }
 
+void AabbTree::refit(const std::vector<std::pair<int, Aabb>>& items) {
+  if (items.empty()) return;
+  std::vector<int> slot(order_.size());
+  for (size_t x = 0; x < order_.size(); ++x) slot[order_[x]] = static_cast<int>(x);
+  for (const auto& [id, box] : items) sorted_[slot[id]] = box;
+  // Children come after their parent (the build is depth first), so a backward pass sees them first.
+  for (int id = static_cast<int>(nodes_.size()) - 1; id >= 0; --id) {
+    Node& n = nodes_[id];
+    if (n.leaf()) {
+      n.box = sorted_[n.first];
+      for (int x = n.first + 1; x < n.first + n.count; ++x) n.box.include(sorted_[x]);
+    } else {
+      n.box = nodes_[n.left].box;
+      n.box.include(nodes_[n.right].box);
+    }
+  }
+}
+
 // A node's box is its children's union, so each item's box is read once, at its leaf.
 int AabbTree::build(int first, int count) {
   const int id = static_cast<int>(nodes_.size());

@@ -30,6 +30,10 @@ class AabbTree {
   explicit AabbTree(const std::vector<Aabb>& boxes, int leaf_size = 4);
 
   int size() const { return static_cast<int>(order_.size()); }
+  // New boxes for some items (id, box), the nodes' boxes grown or shrunk to fit, the order
+  // kept: queries stay exact, and cost more where items moved far from their neighbours in
+  // the order (rebuild then).
+  void refit(const std::vector<std::pair<int, Aabb>>& items);
   // Item ids in leaf order: items close in this order are close in space (callers can lay
   // their per-item data out in it).
   const std::vector<int>& leaf_order() const { return order_; }
@@ -55,6 +59,12 @@ class AabbTree {
   // visit(i) for every item whose box overlaps `query`.
   template <class Visit>
   void for_each_overlapping(const Aabb& query, Visit&& visit) const;
+  // visit(i, j) for every item i of this tree and j of `other` whose boxes overlap, walking
+  // both trees at once (the top levels are met once, not once per item). `wanted(first,
+  // count)` says whether other's items in slots first .. first + count of its leaf_order()
+  // may matter; a subtree of `other` that does not is skipped whole.
+  template <class Wanted, class Visit>
+  void for_each_overlapping_pair_with(const AabbTree& other, Wanted&& wanted, Visit&& visit) const;
 
  private:
   struct Node {
@@ -123,18 +133,44 @@ bool AabbTree::walk_overlapping_slot_pairs(PairWalk& walk, long long max_nodes, 
 template <class Visit>
 void AabbTree::for_each_overlapping(const Aabb& query, Visit&& visit) const {
   if (nodes_.empty()) return;
-  std::vector<int> stack{0};
-  while (!stack.empty()) {
-    const Node& n = nodes_[stack.back()];
-    stack.pop_back();
+  // On the call's stack, not the heap (callers query once per triangle): halving keeps the
+  // depth at most 32 for any int count, and the walk holds at most depth + 1 nodes.
+  std::array<int, 64> stack;
+  int top = 0;
+  stack[top++] = 0;
+  while (top > 0) {
+    const Node& n = nodes_[stack[--top]];
     if (!n.box.overlaps(query)) continue;
     if (!n.leaf()) {
-      stack.push_back(n.left);
-      stack.push_back(n.right);
+      stack[top++] = n.left;
+      stack[top++] = n.right;
       continue;
     }
     for (int x = n.first; x < n.first + n.count; ++x)
       if (sorted_[x].overlaps(query)) visit(order_[x]);
+  }
+}
+
+template <class Wanted, class Visit>
+void AabbTree::for_each_overlapping_pair_with(const AabbTree& other, Wanted&& wanted, Visit&& visit) const {
+  if (nodes_.empty() || other.nodes_.empty()) return;
+  std::vector<std::pair<int, int>> stack{{0, 0}};
+  while (!stack.empty()) {
+    const auto [ia, ib] = stack.back();
+    stack.pop_back();
+    const Node &a = nodes_[ia], &b = other.nodes_[ib];
+    if (!a.box.overlaps(b.box) || !wanted(b.first, b.count)) continue;
+    if (a.leaf() && b.leaf()) {
+      for (int x = a.first; x < a.first + a.count; ++x)
+        for (int y = b.first; y < b.first + b.count; ++y)
+          if (sorted_[x].overlaps(other.sorted_[y])) visit(order_[x], other.order_[y]);
+    } else if (b.leaf() || (!a.leaf() && a.count >= b.count)) {
+      stack.push_back({a.left, ib});
+      stack.push_back({a.right, ib});
+    } else {
+      stack.push_back({ia, b.left});
+      stack.push_back({ia, b.right});
+    }
   }
 }
 

@@ -17,7 +17,11 @@ Eigen::Matrix3d layer_rotation(const LayerTransform& t) {
 }
 
 Vec3 apply_layer_transform(const LayerTransform& t, const Vec3& centre, const Vec3& p) {
-  return centre + Vec3(t.translate[0], t.translate[1], t.translate[2]) + layer_rotation(t) * (t.scale * (p - centre));
+  return apply_layer_transform(t, layer_rotation(t), centre, p);
+}
+
+Vec3 apply_layer_transform(const LayerTransform& t, const Eigen::Matrix3d& rotation, const Vec3& centre, const Vec3& p) {
+  return centre + Vec3(t.translate[0], t.translate[1], t.translate[2]) + rotation * (t.scale * (p - centre));
 }
 
 LayerTransform layer_transform_of(const Eigen::Matrix3d& R, const Vec3& translate, double scale) {

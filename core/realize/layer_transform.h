@@ -20,6 +20,8 @@ struct LayerTransform {
 // The rotation part R (orthonormal).
 Eigen::Matrix3d layer_rotation(const LayerTransform& t);
 Vec3 apply_layer_transform(const LayerTransform& t, const Vec3& centre, const Vec3& p);
+// The same with `rotation` = layer_rotation(t) given, for a caller placing many points.
+Vec3 apply_layer_transform(const LayerTransform& t, const Eigen::Matrix3d& rotation, const Vec3& centre, const Vec3& p);
 // The transform with rotation part `rotation` (orthonormal, det 1; its angles recovered for
 // R = Rz Ry Rx, about x taken as 0 at the poles of the y turn), `translate` and `scale`.
 LayerTransform layer_transform_of(const Eigen::Matrix3d& rotation, const Vec3& translate, double scale = 1);

@@ -52,6 +52,14 @@ struct IntersectionScan {
 
   IntersectionScan(std::vector<Vec3> positions, const std::vector<std::array<int, 3>>& t)
       : p(std::move(positions)), tree(boxes_of(p, t)) {
+    lay_out(t);
+  }
+  IntersectionScan(std::vector<Vec3> positions, const std::vector<std::array<int, 3>>& t, AabbTree built)
+      : p(std::move(positions)), tree(std::move(built)) {
+    check_input(p, t);
+    lay_out(t);
+  }
+  void lay_out(const std::vector<std::array<int, 3>>& t) {
     const std::vector<int>& order = tree.leaf_order();
     tri.resize(order.size());
     for (size_t x = 0; x < order.size(); ++x) tri[x] = t[order[x]];
@@ -82,6 +90,13 @@ void for_each_intersection(const std::vector<Vec3>& p, const std::vector<std::ar
   IntersectionScan(p, t).scan(-1, visit);
 }
 
+std::vector<std::pair<int, int>> sorted_pairs(IntersectionScan&& scan) {
+  std::vector<std::pair<int, int>> pairs;
+  scan.scan(-1, [&](int i, int j) { pairs.emplace_back(std::min(i, j), std::max(i, j)); });
+  std::sort(pairs.begin(), pairs.end());
+  return pairs;
+}
+
 }  // namespace
 
 long long count_self_intersections(const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& triangles) {
@@ -94,10 +109,16 @@ long long count_self_intersections(const SurfaceMesh& mesh) { return count_self_
 
 std::vector<std::pair<int, int>> self_intersecting_pairs(const std::vector<Vec3>& positions,
                                                          const std::vector<std::array<int, 3>>& triangles) {
-  std::vector<std::pair<int, int>> pairs;
-  for_each_intersection(positions, triangles, [&](int i, int j) { pairs.emplace_back(std::min(i, j), std::max(i, j)); });
-  std::sort(pairs.begin(), pairs.end());
-  return pairs;
+  return sorted_pairs(IntersectionScan(positions, triangles));
+}
+
+std::vector<std::pair<int, int>> self_intersecting_pairs(const std::vector<Vec3>& positions,
+                                                         const std::vector<std::array<int, 3>>& triangles,
+                                                         const AabbTree& tree) {
+  if (tree.size() != static_cast<int>(triangles.size()))
+    throw InternalError("self_intersecting_pairs: a tree of " + std::to_string(tree.size()) + " boxes for " +
+                        std::to_string(triangles.size()) + " triangles");
+  return sorted_pairs(IntersectionScan(positions, triangles, tree));
 }
 
 long long count_intersections_of(const std::vector<Vec3>& positions, const std::vector<std::array<int, 3>>& triangles,

@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "core/mesh/surface_mesh.h"
+#include "core/realize/aabb_tree.h"
 
 namespace bcs {
 
@@ -25,6 +26,11 @@ long long count_intersections_of(const std::vector<Vec3>& positions, const std::
 // The pairs themselves (i < j), sorted.
 std::vector<std::pair<int, int>> self_intersecting_pairs(const std::vector<Vec3>& positions,
                                                          const std::vector<std::array<int, 3>>& triangles);
+// The same with the tree already built, over the triangles' boxes (Aabb::around their corners)
+// in triangle order, for a caller that keeps it (crossing_index.h).
+std::vector<std::pair<int, int>> self_intersecting_pairs(const std::vector<Vec3>& positions,
+                                                         const std::vector<std::array<int, 3>>& triangles,
+                                                         const AabbTree& tree);
 
 // The count in pieces, for a caller that spreads it over frames (a scene job): the
 // constructor builds the tree (throws as count_self_intersections); each step() counts for

@@ -45,6 +45,41 @@ TubeClearance::TubeClearance(int N, const Vec3& centre, const std::vector<Vec3>&
     cell_key_.push_back(key);
     points_.push_back(layer_points[v]);
   }
+  if (points_.empty()) return;
+  std::vector<std::array<long long, 3>> cells(points_.size());
+  std::array<long long, 3> hi{};
+  for (size_t v = 0; v < points_.size(); ++v) {
+    const Vec3 q = points_[v] / cell_;
+    for (int a = 0; a < 3; ++a) cells[v][a] = std::llround(std::floor(q[a]));
+    for (int a = 0; a < 3; ++a) {
+      grid_lo_[a] = v == 0 ? cells[v][a] : std::min(grid_lo_[a], cells[v][a]);
+      hi[a] = v == 0 ? cells[v][a] : std::max(hi[a], cells[v][a]);
+    }
+  }
+  for (int a = 0; a < 3; ++a) grid_n_[a] = hi[a] - grid_lo_[a] + 1;
+  constexpr long long kMostCells = 1 << 22;  // 16 MB of starts at most; beyond, search the keys
+  if (grid_n_[0] > kMostCells || grid_n_[1] > kMostCells || grid_n_[2] > kMostCells ||
+      grid_n_[0] * grid_n_[1] * grid_n_[2] > kMostCells) {
+    grid_n_ = {0, 0, 0};
+    return;
+  }
+  cell_start_.assign(grid_n_[0] * grid_n_[1] * grid_n_[2] + 1, 0);
+  for (const auto& c : cells) ++cell_start_[((c[0] - grid_lo_[0]) * grid_n_[1] + (c[1] - grid_lo_[1])) * grid_n_[2] + (c[2] - grid_lo_[2]) + 1];
+  for (size_t c = 1; c < cell_start_.size(); ++c) cell_start_[c] += cell_start_[c - 1];
+}
+
+std::pair<int, int> TubeClearance::column(long long x, long long y, long long z_lo, long long z_hi) const {
+  if (cell_start_.empty()) {
+    const auto first = std::lower_bound(cell_key_.begin(), cell_key_.end(), cell_key(x, y, z_lo));
+    const auto last = std::upper_bound(first, cell_key_.end(), cell_key(x, y, z_hi));
+    return {static_cast<int>(first - cell_key_.begin()), static_cast<int>(last - cell_key_.begin())};
+  }
+  // Cells outside the box hold no point: the clipped column holds the same points, in the same order.
+  x -= grid_lo_[0], y -= grid_lo_[1];
+  z_lo = std::max(z_lo - grid_lo_[2], 0LL), z_hi = std::min(z_hi - grid_lo_[2], grid_n_[2] - 1);
+  if (x < 0 || x >= grid_n_[0] || y < 0 || y >= grid_n_[1] || z_lo > z_hi) return {0, 0};
+  const long long base = (x * grid_n_[1] + y) * grid_n_[2];
+  return {cell_start_[base + z_lo], cell_start_[base + z_hi + 1]};
 }
 
 double TubeClearance::station_radius(const TubeLayout& layout, int component) const {
@@ -102,8 +137,11 @@ SampledTube TubeClearance::sample(const TubeLayout& layout, int tube, const std:
 }
 
 double TubeClearance::layer_distance(const TubeLayout& layout, int layer, const Vec3& p, double reach, Vec3* away) const {
-  const LayerTransform& T = layout.layers[layer];
-  const Eigen::Matrix3d R = layer_rotation(T);
+  return layer_distance(layout.layers[layer], layer_rotation(layout.layers[layer]), p, reach, away);
+}
+
+double TubeClearance::layer_distance(const LayerTransform& T, const Eigen::Matrix3d& R, const Vec3& p, double reach,
+                                     Vec3* away) const {
   const Vec3 b = centre_ + R.transpose() * (p - centre_ - Vec3(T.translate[0], T.translate[1], T.translate[2])) / T.scale;
   const double reach_b = reach / T.scale + spacing_;
   const Vec3 lo = (b - Vec3::Constant(reach_b)) / cell_, hi = (b + Vec3::Constant(reach_b)) / cell_;
@@ -111,10 +149,8 @@ double TubeClearance::layer_distance(const TubeLayout& layout, int layer, const 
   int nearest = -1;
   for (long long x = std::llround(std::floor(lo.x())); x <= std::llround(std::floor(hi.x())); ++x)
     for (long long y = std::llround(std::floor(lo.y())); y <= std::llround(std::floor(hi.y())); ++y) {
-      const auto first = std::lower_bound(cell_key_.begin(), cell_key_.end(), cell_key(x, y, std::llround(std::floor(lo.z()))));
-      const auto last = std::upper_bound(first, cell_key_.end(), cell_key(x, y, std::llround(std::floor(hi.z()))));
-      for (auto it = first; it != last; ++it) {
-        const int v = static_cast<int>(it - cell_key_.begin());
+      const auto [first, last] = column(x, y, std::llround(std::floor(lo.z())), std::llround(std::floor(hi.z())));
+      for (int v = first; v < last; ++v) {
         const double d2 = (points_[v] - b).squaredNorm();
         if (d2 < best) best = d2, nearest = v;
       }
@@ -137,6 +173,8 @@ double TubeClearance::violation(const TubeLayout& layout, const SampledTube& t, 
     if (gradient) (*gradient)[k] -= (2 * w / t.radius[k]) * u;
   };
   const int stations = static_cast<int>(layout.stations.size());
+  std::vector<Eigen::Matrix3d> rotation(N_);
+  for (int l = 0; l < N_; ++l) rotation[l] = layer_rotation(layout.layers[l]);
   for (int k = 0; k < n; ++k) {
     const Vec3& p = t.point[k];
     const double r = t.radius[k], m = margin * r;
@@ -157,7 +195,7 @@ double TubeClearance::violation(const TubeLayout& layout, const SampledTube& t, 
         q = std::min(q, 0.5 * std::max(h, 0.0));
       }
       Vec3 away;
-      const double d = layer_distance(layout, l, p, q, &away);
+      const double d = layer_distance(layout.layers[l], rotation[l], p, q, &away);
       if (d < q) hinge(k, q - d, away);
     }
     for (const SampledTube& o : others) {

@@ -19,6 +19,8 @@
 //
 // The shortfalls are squared hinges: zero when the tube is clear, with a gradient per
 // sample; `violation` is in units of the tube's radius squared.
+#include <array>
+#include <utility>
 #include <vector>
 
 #include "core/realize/tube_layout.h"
@@ -78,11 +80,21 @@ class TubeClearance {
   double layer_distance(const TubeLayout& layout, int layer, const Vec3& p, double reach, Vec3* away) const;
 
  private:
+  // layer_distance with the layer's rotation given (the router asks per sample and layer).
+  double layer_distance(const LayerTransform& T, const Eigen::Matrix3d& R, const Vec3& p, double reach, Vec3* away) const;
+
   int N_ = 1;
   Vec3 centre_{0, 0, 0};
   double spacing_ = 0, cell_ = 1;
   std::vector<Vec3> points_;                              // sorted by cell
   std::vector<long long> cell_key_;                       // per point, its cell's key (sorted)
+  // The cells of the points' bounding box, densely (x, then y, then z, as the keys sort):
+  // per cell the first of its points, so a column of cells is one range of points_ (empty
+  // when the box has too many cells; the keys are then searched).
+  std::array<long long, 3> grid_lo_{0, 0, 0}, grid_n_{0, 0, 0};
+  std::vector<int> cell_start_;
+  // The points in cells (x, y, z_lo .. z_hi), as a range of points_.
+  std::pair<int, int> column(long long x, long long y, long long z_lo, long long z_hi) const;
   std::vector<double> station_radius_;
   std::vector<RestEnds> rest_;
 };

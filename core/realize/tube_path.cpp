@@ -1,6 +1,7 @@
 #include "core/realize/tube_path.h"
 
 #include <algorithm>
+#include <array>
 #include <cmath>
 
 #include "core/common/error.h"
@@ -9,8 +10,16 @@ namespace bcs {
 
 namespace {
 
-Vec3 casteljau(std::vector<Vec3> p, double t) {
-  for (size_t n = p.size(); n > 1; --n)
+// On the call's stack for the usual few control points (the router samples curves by the
+// thousand; a copy on the heap per point was a large share of it).
+Vec3 casteljau(const std::vector<Vec3>& control, double t) {
+  constexpr size_t kSmall = 16;
+  std::array<Vec3, kSmall> small;
+  std::vector<Vec3> large;
+  Vec3* p = small.data();
+  if (control.size() <= kSmall) std::copy(control.begin(), control.end(), p);
+  else large = control, p = large.data();
+  for (size_t n = control.size(); n > 1; --n)
     for (size_t i = 0; i + 1 < n; ++i) p[i] = (1 - t) * p[i] + t * p[i + 1];
   return p[0];
 }

@@ -3,6 +3,7 @@
 #include <algorithm>
 #include <array>
 #include <cmath>
+#include <optional>
 #include <string>
 
 #include "core/common/error.h"
@@ -19,19 +20,26 @@ const std::vector<Vec3>& base_positions(const TubeRealization& r) { return r.bas
 
 void place_layer(const TubeRealization& r, const TubeLayout& layout, int l, std::vector<Vec3>& positions) {
   const std::vector<int>& base_vertex = r.base.verified.cover.base_vertex;
+  const Eigen::Matrix3d R = layer_rotation(layout.layers[l]);
   for (int v : r.layer_vertices[l])
-    positions[v] = apply_layer_transform(layout.layers[l], r.centre, base_positions(r)[base_vertex[v]]);
+    positions[v] = apply_layer_transform(layout.layers[l], R, r.centre, base_positions(r)[base_vertex[v]]);
 }
 
 void place_station(const TubeRealization& r, const TubeLayout& layout, int i, std::vector<Vec3>& positions) {
   const StationShape& s = r.stations[i];
+  const Eigen::Matrix3d R = layer_rotation(layout.stations[i]);
   for (size_t j = 0; j < s.vertices.size(); ++j)
-    positions[s.vertices[j]] = apply_layer_transform(layout.stations[i], Vec3::Zero(), s.local[j]);
+    positions[s.vertices[j]] = apply_layer_transform(layout.stations[i], R, Vec3::Zero(), s.local[j]);
 }
 
 void place_tube(const TubeRealization& r, const TubeLayout& layout, int i, int l, std::vector<Vec3>& positions) {
   const TubeEnds ends = tube_ends(r.tubes[i], l, positions);
   sweep_tube(r.tubes[i], l, tube_control_points(ends, layout.tubes[i * r.N() + l]), positions);
+}
+
+// The crossing index follows the placed positions, once the routing has built one.
+void follow_positions(TubeRealization& r) {
+  if (!r.crossings.empty()) r.crossings.update(r.realization.positions);
 }
 
 void place_all(TubeRealization& r) {
@@ -189,8 +197,9 @@ TubeRealization start_tube_realization(TubeBase base) {
 }
 
 bool route_tubes_round(TubeRealization& r, int max_rounds) {
-  const auto pairs = self_intersecting_pairs(r.realization.positions, r.cover_mesh().triangles());
-  r.self_intersections = static_cast<long long>(pairs.size());
+  r.crossings = CrossingIndex(r.realization.positions, r.cover_mesh().triangles());
+  const std::vector<std::pair<int, int>>& pairs = r.crossings.pairs();
+  r.self_intersections = r.crossings.count();
   if (pairs.empty() || r.routing_rounds >= max_rounds || !push_crossing_tubes(r, pairs)) return true;
   ++r.routing_rounds;
   return false;
@@ -243,23 +252,19 @@ TubeLayout station_placed(const TubeRealization& r, TubeLayout layout, int compo
   const std::vector<int> touching_before = tubes_not_clear(r.clearance, layout, 0);
   // The models are sampled, so a route they call clear is checked on the placed triangles:
   // a move may not add a crossing (exact; only pairs with a moved triangle can change, so
-  // only those are counted, the ones before only when the trial crosses at all). Found in
+  // only those are counted, and only until they outnumber those before). Found in
   // wasm, whose sines differ from glibc's in the last bits: torus-3-two-pairs' station 1
   // routed clear in the models with 3 crossings.
-  const std::vector<std::array<int, 3>>& triangles = r.cover_mesh().triangles();
+  // The index (crossing_index.h) has the placed triangles' tree and crossings, so a trial
+  // costs the queries of the triangles it moves; a realization not routed yet gets one here.
   const std::vector<Vec3>& now = r.realization.positions;  // placed for r.layout
+  std::optional<CrossingIndex> built;
+  const CrossingIndex* index = nullptr;
   const auto adds_no_crossing = [&](const TubeLayout& trial) {
+    if (!index) index = r.crossings.fits(now, r.cover_mesh().triangles()) ? &r.crossings : &built.emplace(now, r.cover_mesh().triangles());
     std::vector<Vec3> positions = now;
     place_tube_layout(r, r.layout, trial, positions);
-    std::vector<int> moved;
-    for (int f = 0; f < static_cast<int>(triangles.size()); ++f)
-      for (int v : triangles[f])
-        if (positions[v] != now[v]) {
-          moved.push_back(f);
-          break;
-        }
-    const long long after = count_intersections_of(positions, triangles, moved);
-    return after == 0 || after <= count_intersections_of(now, triangles, moved);
+    return !index->adds_crossings(positions);
   };
   const auto routes = [&](TubeLayout& trial, const LayerTransform& at) {
     return routed_with(r, trial, component, at, touching_before) && adds_no_crossing(trial);
@@ -341,6 +346,7 @@ namespace {
 void adopt_layout(TubeRealization& r, TubeLayout next) {
   place_tube_layout(r, r.layout, next, r.realization.positions);
   r.layout = std::move(next);
+  follow_positions(r);
 }
 }  // namespace
 
@@ -375,6 +381,7 @@ void set_tube_layout(TubeRealization& r, const TubeLayout& layout) {
   check_tube_layout(r, layout);
   r.layout = layout;
   place_all(r);
+  follow_positions(r);
 }
 
 SurfaceMesh realized_mesh(const TubeRealization& r) {

@@ -13,6 +13,7 @@
 #include <string>
 #include <vector>
 
+#include "core/realize/crossing_index.h"
 #include "core/realize/docking_station.h"
 #include "core/realize/realization.h"
 #include "core/realize/tube_base.h"
@@ -35,6 +36,9 @@ struct TubeRealization {
   Vec3 centre{0, 0, 0};                 // the base's bounding-box centre (layer transforms turn about it)
   TubeClearance clearance;              // the parts as the router sees them (tube_router.h)
   long long self_intersections = -1;    // of the layout as built (after routing); -1 when not counted
+  // The placed triangles' tree and crossing pairs (for the exact check of station moves): built
+  // by the last routing round, kept fitting `realization.positions` by the edits below.
+  CrossingIndex crossings;
   int routing_rounds = 0;
 
   int N() const { return base.verified.cover.N; }

@@ -39,7 +39,11 @@ struct Moved {
 Moved move_towards(TubeRealization& r, int station, const Vec3& target, double share) {
   const Vec3 from = station_at(r, station), to = from + share * (target - from);
   move_station(r, station, to);
-  return {(station_at(r, station) - from).norm() / (to - from).norm(), crossings(r)};
+  const auto pairs = self_intersecting_pairs(r.realization.positions, r.cover_mesh().triangles());
+  // The index the next move is checked with follows the placed triangles.
+  EXPECT_TRUE(r.crossings.fits(r.realization.positions, r.cover_mesh().triangles()));
+  EXPECT_EQ(r.crossings.pairs(), pairs);
+  return {(station_at(r, station) - from).norm() / (to - from).norm(), static_cast<long long>(pairs.size())};
 }
 
 }  // namespace
