@@ -37,9 +37,14 @@ void place_tube(const TubeRealization& r, const TubeLayout& layout, int i, int l
   sweep_tube(r.tubes[i], l, tube_control_points(ends, layout.tubes[i * r.N() + l]), positions);
 }
 
-// The crossing index follows the placed positions, once the routing has built one.
+// The crossing index follows the placed positions, once the routing has built one, where an
+// edit moved few triangles (a station, a tube). One that moved many (a layer: half of them at
+// N = 2) drops it: counting their pairs again costs more than a station move that needs it
+// (set_station_placement builds it again then), and layer drags should not pay for it.
 void follow_positions(TubeRealization& r) {
-  if (!r.crossings.empty()) r.crossings.update(r.realization.positions);
+  if (r.crossings.empty()) return;
+  if (4 * r.crossings.moved_by(r.realization.positions).size() > r.cover_mesh().triangles().size()) r.crossings = CrossingIndex();
+  else r.crossings.update(r.realization.positions);
 }
 
 void place_all(TubeRealization& r) {
@@ -351,6 +356,8 @@ void adopt_layout(TubeRealization& r, TubeLayout next) {
 }  // namespace
 
 void set_station_placement(TubeRealization& r, int component, const LayerTransform& placement) {
+  if (r.crossings.empty() && r.self_intersections >= 0)  // dropped by an edit that moved most of the mesh
+    r.crossings = CrossingIndex(r.realization.positions, r.cover_mesh().triangles());
   adopt_layout(r, station_placed(r, r.layout, component, placement));
 }
 

@@ -37,7 +37,8 @@ struct TubeRealization {
   TubeClearance clearance;              // the parts as the router sees them (tube_router.h)
   long long self_intersections = -1;    // of the layout as built (after routing); -1 when not counted
   // The placed triangles' tree and crossing pairs (for the exact check of station moves): built
-  // by the last routing round, kept fitting `realization.positions` by the edits below.
+  // by the last routing round and kept fitting `realization.positions` by the edits below;
+  // empty after an edit that moved most triangles (a layer), until the next station move.
   CrossingIndex crossings;
   int routing_rounds = 0;
 

@@ -83,11 +83,19 @@ Vec3 offset_at(const Rim& r, const std::vector<Vec3>& offset, double theta) {
 // A rim's offsets from its circle as a short Fourier series in theta (up to kHarmonics): the
 // tube's interior follows the rim's shape without the zigzag of its edges.
 constexpr int kHarmonics = 8;
+// cos(j theta), sin(j theta) for j = 1 .. kHarmonics: worked out once per vertex for both
+// rims' series (the sines and cosines were most of a sweep's time).
+struct Harmonics {
+  std::array<double, 2 * kHarmonics> cs;
+  explicit Harmonics(double theta) {
+    for (int j = 1; j <= kHarmonics; ++j) cs[2 * j - 2] = std::cos(j * theta), cs[2 * j - 1] = std::sin(j * theta);
+  }
+};
 struct Offsets {
   std::array<Vec3, 2 * kHarmonics + 1> c;  // mean, then cos j, sin j
-  Vec3 at(double theta) const {
+  Vec3 at(const Harmonics& h) const {
     Vec3 out = c[0];
-    for (int j = 1; j <= kHarmonics; ++j) out += std::cos(j * theta) * c[2 * j - 1] + std::sin(j * theta) * c[2 * j];
+    for (int j = 1; j <= kHarmonics; ++j) out += h.cs[2 * j - 2] * c[2 * j - 1] + h.cs[2 * j - 1] * c[2 * j];
     return out;
   }
 };
@@ -203,8 +211,9 @@ void sweep_tube(const TubeGeometry& g, int layer, const std::vector<Vec3>& contr
     const double s = g.chart.s[v], theta = g.chart.theta[v];
     // Within the first ring of either end the rim's own polygon takes over from its series.
     const double raw_from = std::clamp(1 - s / kRawBlend, 0.0, 1.0), raw_to = std::clamp(1 - (1 - s) / kRawBlend, 0.0, 1.0);
-    const Vec3 d_from = raw_from * offset_at(outer, outer_offset, theta) + (1 - raw_from) * from.at(theta);
-    const Vec3 d_to = raw_to * offset_at(inner, inner_offset, theta) + (1 - raw_to) * to.at(theta);
+    const Harmonics h(theta);
+    const Vec3 d_from = raw_from * offset_at(outer, outer_offset, theta) + (1 - raw_from) * from.at(h);
+    const Vec3 d_to = raw_to * offset_at(inner, inner_offset, theta) + (1 - raw_to) * to.at(h);
     positions[g.lift[layer][v]] = ideal(s, theta) + (1 - smoothstep(0, kBlend, s)) * d_from + smoothstep(1 - kBlend, 1, s) * d_to;
   }
 }
