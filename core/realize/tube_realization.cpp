@@ -37,14 +37,14 @@ void place_tube(const TubeRealization& r, const TubeLayout& layout, int i, int l
   sweep_tube(r.tubes[i], l, tube_control_points(ends, layout.tubes[i * r.N() + l]), positions);
 }
 
-// The crossing index follows the placed positions, once the routing has built one, where an
-// edit moved few triangles (a station, a tube). One that moved many (a layer: half of them at
-// N = 2) drops it: counting their pairs again costs more than a station move that needs it
-// (set_station_placement builds it again then), and layer drags should not pay for it.
-void follow_positions(TubeRealization& r) {
+// The crossing index follows the placed positions, once the routing has built one. A layer
+// edit drops it instead (`keep` false): it moves a whole layer (half the triangles at N = 2),
+// whose pairs cost more to count again than a station move that needs them
+// (set_station_placement builds the index again then), and layer drags should not pay for it.
+void follow_positions(TubeRealization& r, bool keep = true) {
   if (r.crossings.empty()) return;
-  if (4 * r.crossings.moved_by(r.realization.positions).size() > r.cover_mesh().triangles().size()) r.crossings = CrossingIndex();
-  else r.crossings.update(r.realization.positions);
+  if (keep) r.crossings.update(r.realization.positions);
+  else r.crossings = CrossingIndex();
 }
 
 void place_all(TubeRealization& r) {
@@ -349,9 +349,10 @@ void place_tube_layout(const TubeRealization& r, const TubeLayout& before, const
 
 namespace {
 void adopt_layout(TubeRealization& r, TubeLayout next) {
+  const bool layer_moved = next.layers != r.layout.layers;
   place_tube_layout(r, r.layout, next, r.realization.positions);
   r.layout = std::move(next);
-  follow_positions(r);
+  follow_positions(r, !layer_moved);
 }
 }  // namespace
 

@@ -40,12 +40,9 @@ Moved move_towards(TubeRealization& r, int station, const Vec3& target, double s
   const Vec3 from = station_at(r, station), to = from + share * (target - from);
   move_station(r, station, to);
   const auto pairs = self_intersecting_pairs(r.realization.positions, r.cover_mesh().triangles());
-  // The index the next move is checked with follows the placed triangles (or, where the move
-  // moved more than a quarter of them, is dropped until the next move builds it again).
-  if (!r.crossings.empty()) {
-    EXPECT_TRUE(r.crossings.fits(r.realization.positions, r.cover_mesh().triangles()));
-    EXPECT_EQ(r.crossings.pairs(), pairs);
-  }
+  // The index the next move is checked with follows the placed triangles.
+  EXPECT_TRUE(r.crossings.fits(r.realization.positions, r.cover_mesh().triangles()));
+  EXPECT_EQ(r.crossings.pairs(), pairs);
   return {(station_at(r, station) - from).norm() / (to - from).norm(), static_cast<long long>(pairs.size())};
 }
 
@@ -95,8 +92,6 @@ TEST(RealizeTubeRouter, MovesOnTheSpherePresetsRouteClear) {
       const Moved m = move_towards(r, st, tube_middle(r, other, 0), 0.3);
       EXPECT_EQ(m.crossings, 0) << "station " << st;
       EXPECT_GT(m.share, 0.5) << "station " << st;
-      // A station and its tubes are a fifth of sphere-10's triangles: the index follows the move.
-      if (std::string(name) == "sphere-10") EXPECT_FALSE(r.crossings.empty()) << "station " << st;
       if (st == 0) bcs_test::expect_cover_topology(r.base.verified, r.realization.positions);
     }
   }
