@@ -14,7 +14,9 @@ namespace {
 // thousand; a copy on the heap per point was a large share of it).
 Vec3 casteljau(const std::vector<Vec3>& control, double t) {
   constexpr size_t kSmall = 16;
+  if (control.empty()) return Vec3::Zero();
   std::array<Vec3, kSmall> small;
+  small[0] = control[0];  // (g++ 12 cannot see the copy below fills what is read)
   std::vector<Vec3> large;
   Vec3* p = small.data();
   if (control.size() <= kSmall) std::copy(control.begin(), control.end(), p);

@@ -106,11 +106,11 @@ StageCost stage_cost(HeavyStage stage) {
     case HeavyStage::factorisation: return {640, 0};  // torus, 20k / 80k faces: 577 / 630 per face
     case HeavyStage::smoothest: return {1150, 0};     // torus, 20k / 80k faces: 1022 / 1142 per face
     case HeavyStage::laplacian: return {290, 0};      // torus 10k / 40k at N = 4 (40k / 160k cover triangles): 284 / 284
-    // The tubes and stations are a fixed cost; the refined layers grow with the cover.
-    // sphere-10 on 1280 (the preset) / 5k / 20k / 80k faces, 2560 / 10240 / 40960 / 163840
-    // cover triangles: 13.2 / 13.7 / 29.1 / 62.1 MiB (torus-cut-a, 4080: 12.0 MiB); all
-    // below 14 MiB + 420 per triangle (15.1 / 18.3 / 31.2 / 82.8 MiB).
-    case HeavyStage::tubes: return {420, 14 * MiB};
+    // The tubes, stations and crossing index are a fixed cost; the refined layers grow with
+    // the cover. sphere-10 on 1280 (the preset) / 5k / 20k / 80k faces, 2560 / 10240 / 40960 /
+    // 163840 cover triangles: 15.9 / 16.7 / 34.1 / 72.5 MiB (torus-cut-a, 4080: 14.1 MiB); all
+    // below 17 MiB + 480 per triangle (18.2 / 21.7 / 35.8 / 92.0 MiB).
+    case HeavyStage::tubes: return {480, 17 * MiB};
     case HeavyStage::deformation: return {600, 0};    // default handles on the laplacian, as laplacian: 514 / 594
   }
   return {0, 0};
