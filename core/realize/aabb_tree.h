@@ -76,6 +76,17 @@ class AabbTree {
   int build(int first, int count);
   template <class Visit>
   void leaf_pairs(const Node& a, const Node& b, Visit& visit) const;
+  // A pair walk's descent below overlapping nodes a (index ia) and b (ib), not both leaves:
+  // split the larger, so the pairs shrink evenly.
+  static void split_larger(const Node& a, int ia, const Node& b, int ib, std::vector<std::pair<int, int>>& stack) {
+    if (b.leaf() || (!a.leaf() && a.count >= b.count)) {
+      stack.push_back({a.left, ib});
+      stack.push_back({a.right, ib});
+    } else {
+      stack.push_back({ia, b.left});
+      stack.push_back({ia, b.right});
+    }
+  }
 
   std::vector<int> order_;    // item ids in leaf order
   std::vector<Aabb> sorted_;  // their boxes in leaf order (leaf scans read memory in sequence)
@@ -117,15 +128,8 @@ bool AabbTree::walk_overlapping_slot_pairs(PairWalk& walk, long long max_nodes, 
       continue;
     }
     if (!a.box.overlaps(b.box)) continue;
-    if (a.leaf() && b.leaf()) {
-      leaf_pairs(a, b, visit);
-    } else if (b.leaf() || (!a.leaf() && a.count >= b.count)) {
-      stack.push_back({a.left, ib});
-      stack.push_back({a.right, ib});
-    } else {
-      stack.push_back({ia, b.left});
-      stack.push_back({ia, b.right});
-    }
+    if (a.leaf() && b.leaf()) leaf_pairs(a, b, visit);
+    else split_larger(a, ia, b, ib, stack);
   }
   return stack.empty();
 }
@@ -164,12 +168,8 @@ void AabbTree::for_each_overlapping_pair_with(const AabbTree& other, Wanted&& wa
       for (int x = a.first; x < a.first + a.count; ++x)
         for (int y = b.first; y < b.first + b.count; ++y)
           if (sorted_[x].overlaps(other.sorted_[y])) visit(order_[x], other.order_[y]);
-    } else if (b.leaf() || (!a.leaf() && a.count >= b.count)) {
-      stack.push_back({a.left, ib});
-      stack.push_back({a.right, ib});
     } else {
-      stack.push_back({ia, b.left});
-      stack.push_back({ia, b.right});
+      split_larger(a, ia, b, ib, stack);
     }
   }
 }

@@ -46,6 +46,18 @@ async function untilSaved(page, pred) {
   }
   throw new Error('the scene was not saved');
 }
+// Reloads the page; checks it opens the saved scene `saved`; returns the share of the 3D
+// view's pixels that differ between before and after the reload.
+async function reloadChanges(page, saved) {
+  await page.evaluate(() => window.bcs.setPanelsVisible(false));
+  const before = await picture(page);
+  await page.reload();
+  await waitForReady(page);
+  await page.evaluate(() => window.bcs.sceneReady);
+  assert.deepEqual(await sceneJson(page), saved, 'a reload opens the saved scene');
+  await page.evaluate(() => window.bcs.setPanelsVisible(false));
+  return differingFraction(before, await picture(page));
+}
 // Injects a fault; returns what the call threw (a fault in the next frame throws nothing).
 const injectFault = (page, kind, when = 'now') => page.evaluate(([k, w]) => {
   try { window.bcs.call('injectFault', { kind: k, when: w }); return null; } catch (e) { return e.message; }
@@ -116,16 +128,9 @@ test('an abort, then a trap in the animation callback: the module restarts with 
       'The 3D view crashed (an abort inside the app) and was restarted with your last saved scene: if it happens again, try a smaller N or surface, or reload the page.');
     assert.equal(await page.locator('canvas').count(), 1, 'one canvas');
     assert.equal(await page.locator('.bcs-text-entry').count(), 1, 'one soft-keyboard field');
-    await page.evaluate(() => window.bcs.setPanelsVisible(false));
-    const restarted = await picture(page);
     // What a reload shows of the autosaved scene is what the restarted module shows. (Where
     // the picture sits in the view is view state, not the scene's: a reload places it anew.)
-    await page.reload();
-    await waitForReady(page);
-    await page.evaluate(() => window.bcs.sceneReady);
-    assert.deepEqual(await sceneJson(page), saved);
-    await page.evaluate(() => window.bcs.setPanelsVisible(false));
-    const changed = differingFraction(restarted, await picture(page));
+    const changed = await reloadChanges(page, saved);
     assert.ok(changed < 0.01, `the picture of a reload (${(100 * changed).toFixed(2)} % of pixels differ)`);
 
     // A module takes edits, is saved as before, and survives a trap in its animation frame.
@@ -168,14 +173,7 @@ test('lost again while reopening the saved scene: the module starts on its defau
     assert.equal(await page.locator('.bcs-text-entry').count(), 1, 'one soft-keyboard field');
     // It is drawn (not left hidden, as a module is before its page shows a scene), as a reload
     // that opens the newly saved scene draws it.
-    await page.evaluate(() => window.bcs.setPanelsVisible(false));
-    const bare = await picture(page);
-    await page.reload();
-    await waitForReady(page);
-    await page.evaluate(() => window.bcs.sceneReady);
-    assert.deepEqual(await sceneJson(page), initial, 'a reload opens the default scene saved instead');
-    await page.evaluate(() => window.bcs.setPanelsVisible(false));
-    const changed = differingFraction(bare, await picture(page));
+    const changed = await reloadChanges(page, initial);
     assert.ok(changed < 0.01, `the picture of a reload (${(100 * changed).toFixed(2)} % of pixels differ)`);
     assert.equal((await bridgeAsync(page, 'setNStaged', 4)).value.N, 4, 'the module takes edits');
     assert.deepEqual(problems.filter((p) => !/^restart hook: /.test(p.replace(/^console error: /, ''))), []);
