@@ -3,15 +3,14 @@
 // 20k-face mesh: 80k triangles), 1280x720 page. Each figure is the wall time per frame over
 // 20 frames after 5 warm-up frames, as the page draws them (requestAnimationFrame paced, so
 // never below ~16.7 ms). Usage: node bench/browser/frame_time_bench.mjs [faces] [layers]
-import { launch, openPage, waitForReady, state, waitFrames, bridge } from '../../tests/browser/harness.mjs';
+import { launch, openScenePage, state, waitFrames, bridge } from '../../tests/browser/harness.mjs';
 
 const faces = Number(process.argv[2] ?? 20000);
 const layerCount = Number(process.argv[3] ?? 4);
 const env = await launch();
-const tab = await openPage(env, { viewport: { width: 1280, height: 720 } });
+const tab = await openScenePage(env, { width: 1280, height: 720 });
 const { page } = tab;
 try {
-  await waitForReady(page);
   await bridge(page, 'setMesh', 'torus', faces);
   const layers = Array.from({ length: layerCount }, (_, i) => ({ translate: [0.25 * i, 0, 0.1 * i] }));
   await bridge(page, 'setLayers', layers);

@@ -6,17 +6,15 @@
 // from state().scene.lastJob.stepMs. Wall times: quote them with the load average.
 // Usage: node bench/browser/long_steps_bench.mjs [faces=200000] [thresholdMs=50]
 import { loadavg } from 'node:os';
-import { launch, openPage, waitForReady } from '../../tests/browser/harness.mjs';
+import { launch, openScenePage } from '../../tests/browser/harness.mjs';
 import { timeStagedEdit } from './staged_edit.mjs';
 
 const faces = Number(process.argv[2] ?? 200000);
 const threshold = Number(process.argv[3] ?? 50);
 const env = await launch();
-const tab = await openPage(env, { viewport: { width: 1280, height: 720 } });
+const tab = await openScenePage(env, { width: 1280, height: 720 });
 const { page } = tab;
 try {
-  await waitForReady(page);
-  await page.evaluate(() => window.bcs.sceneReady);
   const load = loadavg()[0];
   const r = await timeStagedEdit(page, 'setScenePrimitiveStaged', 'torus', faces);
   const { job } = r;

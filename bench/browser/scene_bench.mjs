@@ -8,18 +8,16 @@
 //     its smoothest field, then N = 12 on it: steps, longest step (the longest the page
 //     stops answering), total time, frames drawn meanwhile.
 // Usage: node bench/browser/scene_bench.mjs [dragFaces] [frameFaces] [stagedFaces]
-import { launch, openPage, waitForReady, waitFrames } from '../../tests/browser/harness.mjs';
+import { launch, openScenePage, waitFrames } from '../../tests/browser/harness.mjs';
 import { timeStagedEdit } from './staged_edit.mjs';
 
 const dragFaces = Number(process.argv[2] ?? 10000);
 const frameFaces = Number(process.argv[3] ?? 20000);
 const stagedFaces = Number(process.argv[4] ?? 40000);
 const env = await launch();
-const tab = await openPage(env, { viewport: { width: 1280, height: 720 } });
+const tab = await openScenePage(env, { width: 1280, height: 720 });
 const { page } = tab;
 try {
-  await waitForReady(page);
-  await page.evaluate(() => window.bcs.sceneReady);
   const drag = await page.evaluate((faces) => {
     const b = window.bcs;
     b.setScenePrimitive('torus', faces);
